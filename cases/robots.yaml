@@ -23,11 +23,12 @@
 # - moving_mass_kg: M, the total moving mass of the robot for ISO/TS 15066 Annex A
 #   (m_R = M/2 + m_L); see each robot's `moving_mass_basis`.
 #
-# PLACEHOLDERS: the two-mass parameters of each payload (link_mass_kg = m_L, the link-side apparent mass
+# CALIBRATED: the two-mass parameters of each payload (link_mass_kg = m_L, the link-side apparent mass
 # at the contact point incl. payload and impactor; drive_mass_kg = m_D, the reflected drive inertia;
-# joint_stiffness_N_per_mm = c_T) are NOT published. The values below are plausible guesses, each
-# payload's `basis:` says how it was chosen; a later issue calibrates them (Khatib's apparent mass
-# from the kinematics above, and the seed's fixed-PFMD forces).
+# joint_stiffness_N_per_mm = c_T) are NOT published. The UR10e's are fitted to the seed's Section 7
+# measurements with physical anchors (Khatib's apparent mass from the kinematics above, harmonic-drive
+# joint stiffness); the UR3e's and M0607's follow the same reasoning with no published target. Each
+# payload's `basis:` says how; cases/calibration/README.md gives the procedure and what it reproduces.
 
 robots:
   - name: UR3e
@@ -45,12 +46,14 @@ robots:
     payloads:
       - mass_kg: 2.1
         percent_of_rated_payload: 70                # seed Table 3
-        link_mass_kg: 4.0                           # m_L, placeholder
-        drive_mass_kg: 1.6                          # m_D, placeholder
-        joint_stiffness_N_per_mm: 2000              # c_T, placeholder
+        link_mass_kg: 4.86                          # m_L, calibrated
+        drive_mass_kg: 3.48                         # m_D, calibrated
+        joint_stiffness_N_per_mm: 128               # c_T, calibrated
         basis: >-
-          placeholder: m_L = payload 2.1 kg + about 1.9 kg arm and impactor share (guess); m_D = 40 % of
-          m_L; c_T chosen stiff against the PFMD springs (10...75 N/mm); to be calibrated
+          set by the UR10e's reasoning, no published target (cases/calibration/README.md): m_L = payload
+          + 2.76 kg (Khatib link side, tool axis); m_D = 3.48 kg (Khatib with the rotor inertias x 5.4,
+          the UR10e's calibrated factor); c_T = 0.52 x the UR10e's = 128 N/mm (harmonic-drive stiffness
+          on the tool axis: about 73-135 vs 141-260 N/mm)
     kinematics:
       model: UR3e
       source: UR DH page and UniversalRobots ROS 2 description (config/ur3e/*.yaml)
@@ -106,29 +109,40 @@ robots:
     payloads:
       - mass_kg: 3.6
         percent_of_rated_payload: 36                # seed Table 3
-        link_mass_kg: 12.0                          # m_L, placeholder
-        drive_mass_kg: 6.0                          # m_D, placeholder
-        joint_stiffness_N_per_mm: 4000              # c_T, placeholder
+        link_mass_kg: 8.89                          # m_L, calibrated
+        drive_mass_kg: 12.93                        # m_D, calibrated
+        joint_stiffness_N_per_mm: 246               # c_T, calibrated
         basis: >-
-          placeholder: m_L = payload + 8.4 kg arm and impactor share (guess, the same for all three
-          payloads); m_D = 6 kg for every payload (drive inertia does not depend on the payload; 32...50 %
-          of m_L); c_T chosen stiff against the PFMD springs; to be calibrated
+          calibrated (cases/calibration/README.md): m_L = payload + 5.29 kg arm share, the same for
+          every payload (Khatib's link-side apparent mass along the tool axis at the Table 2 pose,
+          `pfmd-explorer mass`: 4.9-5.4 kg); m_D = 12.93 kg for every payload (Khatib with robots.yaml's
+          rotor inertias x 5.4: 12.8-13.3 kg); c_T = 246 N/mm (harmonic-drive joint stiffness on the
+          tool axis: about 140-260 N/mm); a, m_D, c_T fitted with the SH70 pad to the seed's Section 7
+          speeds (Nelder-Mead, calibrate.py); m_L + m_D <= 29.1 kg, the moving mass
       - mass_kg: 6.9
         percent_of_rated_payload: 69                # seed Table 3
-        link_mass_kg: 15.3                          # m_L, placeholder
-        drive_mass_kg: 6.0                          # m_D, placeholder
-        joint_stiffness_N_per_mm: 4000              # c_T, placeholder
+        link_mass_kg: 12.19                         # m_L, calibrated
+        drive_mass_kg: 12.93                        # m_D, calibrated
+        joint_stiffness_N_per_mm: 246               # c_T, calibrated
         basis: >-
-          placeholder: m_L = payload + 8.4 kg arm and impactor share (guess); m_D and c_T as for 3.6 kg;
-          to be calibrated
+          calibrated (cases/calibration/README.md): m_L = payload + 5.29 kg arm share, the same for
+          every payload (Khatib's link-side apparent mass along the tool axis at the Table 2 pose,
+          `pfmd-explorer mass`: 4.9-5.4 kg); m_D = 12.93 kg for every payload (Khatib with robots.yaml's
+          rotor inertias x 5.4: 12.8-13.3 kg); c_T = 246 N/mm (harmonic-drive joint stiffness on the
+          tool axis: about 140-260 N/mm); a, m_D, c_T fitted with the SH70 pad to the seed's Section 7
+          speeds (Nelder-Mead, calibrate.py); m_L + m_D <= 29.1 kg, the moving mass
       - mass_kg: 10.2
         percent_of_rated_payload: 102               # seed Table 3
-        link_mass_kg: 18.6                          # m_L, placeholder
-        drive_mass_kg: 6.0                          # m_D, placeholder
-        joint_stiffness_N_per_mm: 4000              # c_T, placeholder
+        link_mass_kg: 15.49                         # m_L, calibrated
+        drive_mass_kg: 12.93                        # m_D, calibrated
+        joint_stiffness_N_per_mm: 246               # c_T, calibrated
         basis: >-
-          placeholder: m_L = payload + 8.4 kg arm and impactor share (guess); m_D and c_T as for 3.6 kg;
-          to be calibrated
+          calibrated (cases/calibration/README.md): m_L = payload + 5.29 kg arm share, the same for
+          every payload (Khatib's link-side apparent mass along the tool axis at the Table 2 pose,
+          `pfmd-explorer mass`: 4.9-5.4 kg); m_D = 12.93 kg for every payload (Khatib with robots.yaml's
+          rotor inertias x 5.4: 12.8-13.3 kg); c_T = 246 N/mm (harmonic-drive joint stiffness on the
+          tool axis: about 140-260 N/mm); a, m_D, c_T fitted with the SH70 pad to the seed's Section 7
+          speeds (Nelder-Mead, calibrate.py); m_L + m_D <= 29.1 kg, the moving mass
     kinematics:
       model: UR10e
       source: UR DH page and UniversalRobots ROS 2 description (config/ur10e/*.yaml)
@@ -184,12 +198,15 @@ robots:
     payloads:
       - mass_kg: 0.6
         percent_of_rated_payload: 10                # seed Table 3
-        link_mass_kg: 6.0                           # m_L, placeholder
-        drive_mass_kg: 2.4                          # m_D, placeholder
-        joint_stiffness_N_per_mm: 3000              # c_T, placeholder
+        link_mass_kg: 7.52                          # m_L, calibrated
+        drive_mass_kg: 17.28                        # m_D, calibrated
+        joint_stiffness_N_per_mm: 246               # c_T, calibrated
         basis: >-
-          placeholder: m_L = payload 0.6 kg + 5.4 kg arm and impactor share (guess); m_D = 40 % of m_L;
-          c_T chosen stiff against the PFMD springs; to be calibrated
+          set by the UR10e's reasoning, no published target, M0609 stand-in data
+          (cases/calibration/README.md): m_L = payload + 6.92 kg (Khatib link side, tool axis); m_D =
+          17.28 kg = moving mass 24.2 kg - 6.92 kg, the bound (Khatib with the rotor inertias x 5.4
+          gives 44 kg, more than the arm moves); c_T = the UR10e's 246 N/mm (joint torques about half,
+          reach 0.9 vs 1.3 m; uncertain by a factor 2)
     kinematics:
       model: M0609
       source: >-

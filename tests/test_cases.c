@@ -235,12 +235,12 @@ static void test_robots(void **state) {
   assert_near(ur3e->joint_configuration[3], 247.0 * M_PI / 180.0, 1e-12);
   assert_near(ur10e->joint_configuration[4], 90.0 * M_PI / 180.0, 1e-12);
   assert_near(doosan->joint_configuration[1], -45.0 * M_PI / 180.0, 1e-12);
-  /* Every payload's m_L holds the payload; c_T in the chosen placeholder band. */
+  /* Every payload's m_L holds the payload; c_T in the calibrated band (cases/calibration/README.md, 50...500 N/mm). */
   for (size_t r = 0; r < real.robot_count; r++)
     for (size_t p = 0; p < real.robots[r].payload_count; p++) {
       const cases_payload *pl = &real.robots[r].payloads[p];
       assert_true(pl->link_mass > pl->mass);
-      assert_true(pl->joint_stiffness >= 1e6 && pl->joint_stiffness <= 5e6);
+      assert_true(pl->joint_stiffness >= 5e4 && pl->joint_stiffness <= 5e5);
     }
 }
 

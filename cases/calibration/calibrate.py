@@ -1,20 +1,29 @@
 #!/usr/bin/env python3
 """cases/calibration/calibrate.py: calibrate the default two-mass robot and pad parameters of cases/ against
-the seed's published results (issue 9), by running the pfmd-explorer binary itself.
+the seed's published results (issue 9), by running the pfmd-explorer binary itself. README.md beside this
+file documents the procedure and its results.
 
 Python 3 standard library only. Every evaluation copies cases/ into a scratch folder, writes the trial
-parameters into that copy (robots.yaml: link_mass_kg, drive_mass_kg, joint_stiffness_N_per_mm of the
-UR10e payloads; materials.yaml: SH70 stiffness and damping), runs `pfmd-explorer sweep` on the two seed
-studies with --cases pointing at the copy, and reads permissible_speeds.csv. The search is Nelder-Mead
-in the logarithms of the parameters, inside a box of physically plausible values (README.md, "Bounds").
+parameters into that copy (robots.yaml: link_mass_kg, drive_mass_kg, joint_stiffness_N_per_mm of every
+payload; materials.yaml: SH70 and SH10 stiffness and damping), runs `pfmd-explorer sweep` on the seed
+studies with --cases pointing at the copy, and reads permissible_speeds.csv and summary.json. The search
+is Nelder-Mead in the logarithms of the parameters, inside a box of physically plausible values (BOUNDS;
+README.md, "Procedure").
 
-  calibrate.py BIN evaluate [--cases DIR]      the targets with the parameters now in cases/
-  calibrate.py BIN fit [--cases DIR] [--start a,m_D,c_T,c_D,d_D] [--iterations N] [--targets fig2|all]
-                                               search; prints every improvement and the best parameters
-  calibrate.py BIN try a m_D c_T c_D d_D [--cases DIR]
-                                               the targets with these parameters (not written anywhere)
-  calibrate.py BIN write a m_D c_T c_D d_D [--cases DIR]
-                                               writes them into cases/ (only the value lines change)
+  calibrate.py BIN evaluate [--cases DIR]      the (a), (b) targets with the parameters now in cases/
+  calibrate.py BIN try a m_D c_T c_D d_D       the same with these parameters (scratch copy only)
+  calibrate.py BIN plan [a m_D c_T c_D d_D] [--guide-friction N]
+                                               the test plan's conversion errors, target (c)
+  calibrate.py BIN onset-force [a m_D c_T c_D d_D] [--thresholds 0,5,20]
+                                               target (c) with t0 at an absolute force trigger
+  calibrate.py BIN fit [--start a,m_D,c_T,c_D,d_D] [--iterations N] [--targets s7|all|PREFIX,...]
+                       [--bounds lo:hi,lo:hi,lo:hi,lo:hi,lo:hi]
+                                               the search; prints every improvement and the best
+  calibrate.py BIN write a m_D c_T c_D d_D     writes them into cases/ (only value lines and `basis:` texts
+                                               change; UR3e, M0607 and SH10 follow by derived())
+Every command takes --cases DIR (default: the cases/ folder above this one); try, plan, onset-force and fit
+take --study-options "study.key=value;..." to change a study's option in the scratch copy, e.g.
+"seed_section7.drive=stop" or "seed_test_plan.onset_fraction=0.2".
 
 Parameters: a = the UR10e arm share of m_L [kg] (m_L = a + payload, the same a for every payload),
 m_D [kg], c_T [N/mm] (the same for every payload), SH70 c_D [N/mm] and d_D [N s/m].
@@ -258,12 +267,12 @@ class Trial:
 # Khatib's apparent mass along the tool axis at the seed's Table 2 pose (`pfmd-explorer mass --robot R
 # --payload P --json`, robots.yaml's mass properties and tool offset): link-side arm share a = m_L - payload,
 # and m_D with the rotor inertias of robots.yaml multiplied by ROTOR_SCALE, the factor at which the UR10e's
-# Khatib m_D equals its calibrated m_D (12.7-13.2 kg at 5.35 for the three payloads, 12.73 kg fitted;
+# Khatib m_D equals its calibrated m_D (12.8-13.3 kg at 5.4 for the three payloads, 12.93 kg fitted;
 # 2.7-3.0 kg at the assumed values).
-ROTOR_SCALE = 5.35
+ROTOR_SCALE = 5.4
 KHATIB = {  # robot: (a [kg] at scale 1, m_D [kg] at ROTOR_SCALE, moving mass M [kg])
-    "UR3e": (2.76, 3.46, 8.80),
-    "M0607": (6.92, 43.6, 24.2),
+    "UR3e": (2.76, 3.48, 8.80),
+    "M0607": (6.92, 44.0, 24.2),
 }
 # c_T relative to the UR10e's: joint torsional stiffness K scales about like the rated joint torque, the
 # contact-point stiffness like K / r^2 with the reach r (README.md).
@@ -284,6 +293,37 @@ def derived(p):
     return robots, (cd * SH10_RATIO, dd * SH10_RATIO)
 
 
+def basis_text(p):
+    """The `basis:` text of each payload for the parameters p (README.md explains each step)."""
+    a, md, ct = p[0], p[1], p[2]
+    rob, _ = derived(p)
+
+    def text(name, pay):
+        if name == "UR10e":
+            return ("calibrated (cases/calibration/README.md): m_L = payload + %.2f kg arm share, the same for every "
+                    "payload (Khatib's link-side apparent mass along the tool axis at the Table 2 pose, `pfmd-explorer "
+                    "mass`: 4.9-5.4 kg); m_D = %.2f kg for every payload (Khatib with robots.yaml's rotor inertias x %.1f: "
+                    "12.8-13.3 kg); c_T = %.0f N/mm (harmonic-drive joint stiffness on the tool axis: about 140-260 "
+                    "N/mm); a, m_D, c_T fitted with the SH70 pad to the seed's Section 7 speeds (Nelder-Mead, "
+                    "calibrate.py); m_L + m_D <= 29.1 kg, the moving mass" % (a, md, ROTOR_SCALE, ct))
+        ml, mdr, ctr = rob[name][0][1:]
+        if name == "UR3e":
+            return ("set by the UR10e's reasoning, no published target (cases/calibration/README.md): m_L = payload + "
+                    "%.2f kg (Khatib link side, tool axis); m_D = %.2f kg (Khatib with the rotor inertias x %.1f, the "
+                    "UR10e's calibrated factor); c_T = %.2f x the UR10e's = %.0f N/mm (harmonic-drive stiffness on the "
+                    "tool axis: about 73-135 vs 141-260 N/mm)" % (ml - pay, mdr, ROTOR_SCALE, C_T_RATIO[name], ctr))
+        return ("set by the UR10e's reasoning, no published target, M0609 stand-in data (cases/calibration/README.md): "
+                "m_L = payload + %.2f kg (Khatib link side, tool axis); m_D = %.2f kg = moving mass 24.2 kg - %.2f kg, "
+                "the bound (Khatib with the rotor inertias x %.1f gives %.0f kg, more than the arm moves); c_T = the "
+                "UR10e's %.0f N/mm (joint torques about half, reach 0.9 vs 1.3 m; uncertain by a factor 2)" % (
+                    ml - pay, mdr, ml - pay, ROTOR_SCALE, KHATIB["M0607"][1], ctr))
+    return text
+
+
+COMMENTS = {"link_mass_kg": "m_L, calibrated", "drive_mass_kg": "m_D, calibrated",
+            "joint_stiffness_N_per_mm": "c_T, calibrated"}
+
+
 def write_params(robots, materials, p, cases, basis=None, only_ur10e=False):
     rob, sh10 = derived(p)
     for name, rows in rob.items():
@@ -291,7 +331,8 @@ def write_params(robots, materials, p, cases, basis=None, only_ur10e=False):
             continue
         for pay, ml, md, ct in rows:
             robots = set_robot_payload(robots, name, pay, round(ml, 2), round(md, 2), round(ct, 0),
-                                       basis=basis(name, pay) if basis else None)
+                                       basis=basis(name, pay) if basis else None,
+                                       comments=COMMENTS if basis else None)
     materials = set_material(materials, "SH70", round(p[3], 0), round(p[4], 0))
     materials = set_material(materials, "SH10", round(sh10[0], 1), round(sh10[1], 1))
     for name, text in (("robots.yaml", robots), ("materials.yaml", materials)):
@@ -363,7 +404,7 @@ def main(argv):
                 robots = f.read()
             with open(os.path.join(cases, "materials.yaml")) as f:
                 materials = f.read()
-            write_params(robots, materials, p, cases)
+            write_params(robots, materials, p, cases, basis=basis_text(p))
             print("wrote", ", ".join("%s=%s" % (n, fmt(v)) for n, v in zip(NAMES, p)))
             return 0
         t = Trial(cases)
@@ -404,6 +445,7 @@ def main(argv):
         # with t0 at an absolute threshold F_th (p from there to t_max, Eq. 2.2; p_app likewise) and
         # convert against the free forces of the same sweep.
         t = Trial(cases)
+        t.set_study_options(opts.get("study-options", ""))
         try:
             if pos:
                 t.apply([float(x) for x in pos[:5]])

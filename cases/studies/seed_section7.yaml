@@ -8,10 +8,11 @@
 # Payload: 10.2 kg, the test plan's 102 % (seed Table 3), the payload the seed's UR10e experiments used.
 # Device: KOLROBOT, whose carrier masses (6, 12, 17, 22 kg, devices.yaml) include the 17 kg class; the
 # study sets the free mass to the seed's 17.1 kg.
-# Drive: passive. The experiments ran with the robot's safety stop (100 N threshold, Table 3), but the
-# model's stop drive (`drive: stop`: 10 ms reaction, 10 m/s^2 braking, then holding) puts the fixed-PFMD
-# permissible speed 24-32 % above the measured 340 mm/s, while the passive drive meets it (within 1 %):
-# during the impact the UR10e's drive acts as if passive (cases/calibration/README.md, "Findings").
+# Drive: passive. The experiments ran with the robot's safety stop (100 N threshold, Table 3), but with
+# the model's stop drive (`drive: stop`: 10 ms reaction, 10 m/s^2 braking, then holding) this study gives
+# a fixed-PFMD permissible speed of 290 mm/s (-14.7 % against the measured 340 mm/s) and a conversion
+# 7 % above the seed's, while the passive drive meets 340 mm/s within 0.5 %: during the impact the UR10e
+# acts as a passive two-mass robot (cases/calibration/README.md, "Findings").
 # Trace: device. The seed's numbers are measured; the study analyses the trace as the KOLROBOT records
 # it (10 kHz, 0...1000 N, no saturation below 650 mm/s here). Against the simulation's trace it moves the
 # permissible speeds by less than 0.5 %.

@@ -1,0 +1,128 @@
+#!/usr/bin/env bash
+# tests/cli_seed.sh EXE [CASES]: the seed's published results as the default cases reproduce them (issue 9).
+#
+# Runs cases/studies/seed_fig2.yaml (seed §3, Fig. 2), cases/studies/seed_section7.yaml (seed §7, Fig. 10)
+# and the default study (the test plan, seed §6), and pins the reproduced figures of
+# cases/calibration/README.md ("seed vs pfmd-explorer"):
+#   - regression pins: each reproduced number within a band around the value recorded there (speeds 2 %,
+#     gains 2 percentage points, mean errors 1.5 points / 2 N, shares 5 points), so that a change of the
+#     physics or of cases/ that moves a published comparison is seen;
+#   - the seed's claims the calibration reproduces, within the issue's tolerances (speeds 3 %, gains
+#     5 points, share conservative 10 points, mean errors 5 points), and the seed's orderings.
+# The targets the calibration does not reach (README.md, "Findings") are pinned as regressions only.
+# CASES defaults to the cases/ folder beside this script. Prints "N passed, M failed"; exit status 1 on a
+# failure.
+set -u
+exe="$1"
+cases="${2:-$(cd "$(dirname "$0")/../cases" && pwd)}"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fails=0
+for study in seed_fig2 seed_section7 seed_test_plan; do
+  if ! "$exe" sweep "$cases/studies/$study.yaml" --cases "$cases" --output "$tmp/$study" --no-charts --quiet \
+    --threads 1 >"$tmp/$study.log" 2>&1; then
+    echo "FAIL: sweep $study: $(cat "$tmp/$study.log")"
+    fails=1
+  fi
+done
+
+python3 - "$tmp" "$fails" <<'EOF'
+import csv, json, os, sys
+
+tmp, sweep_failed = sys.argv[1], int(sys.argv[2])
+passed = failed = 0
+
+# The reproduced values, as recorded in cases/calibration/README.md ("seed vs pfmd-explorer").
+FIG2_FIXED, FIG2_FREE7, FIG2_FREE18 = 220.81, 489.77, 358.55          # mm/s
+FIG2_CONV7, FIG2_CONV18 = 485.55, 348.41                             # mm/s
+FIG2_GAIN_FREE, FIG2_GAIN_CONV = 0.6238, 0.5779                      # seed: 0.76, 0.74
+S7_FIXED, S7_FREE, S7_CONV, S7_TRI = 341.58, 556.35, 555.03, 515.64  # seed: 340, 553, 544, 535 mm/s
+PLAN_P_REL, PLAN_P_ABS, PLAN_P_SHARE = -0.0006, 2.00, 0.431          # seed: 0.13, 12 N, 0.90
+PLAN_T_REL, PLAN_T_ABS, PLAN_T_SHARE = 0.0835, 15.11, 0.980          # seed: 0.15, 13 N, -
+
+
+def check(name, ok, detail=""):
+    global passed, failed
+    if ok:
+        passed += 1
+    else:
+        failed += 1
+        print("FAIL: %s %s" % (name, detail))
+
+
+def speeds(study):
+    path = os.path.join(tmp, study, "permissible_speeds.csv")
+    out = {}
+    if os.path.exists(path):
+        for r in csv.DictReader(open(path)):
+            out[(float(r["free_mass_kg"]), r["method"])] = float(r["permissible_speed_mm_s"] or "nan")
+    return out
+
+
+def near_rel(name, value, expected, tol):
+    check(name, abs(value / expected - 1) <= tol, "%.2f, expected %.2f +- %.1f %%" % (value, expected, 100 * tol))
+
+
+def near_abs(name, value, expected, tol, unit=""):
+    check(name, abs(value - expected) <= tol, "%.4g%s, expected %.4g +- %.3g%s" % (value, unit, expected, tol, unit))
+
+
+check("all three sweeps ran", sweep_failed == 0)
+f2, s7 = speeds("seed_fig2"), speeds("seed_section7")
+try:
+    # ---- Fig. 2: UR10e 6.9 kg, back of the hand (25), limit 280 N -----------------------------------
+    fixed = f2[(0.0, "fixed")]
+    g_free, g_conv = f2[(18.0, "free")] / fixed - 1, f2[(18.0, "converted")] / fixed - 1
+    # regression pins (README.md, reproduced values)
+    near_rel("fig2 fixed", fixed, FIG2_FIXED, 0.02)
+    near_rel("fig2 free 7 kg", f2[(7.0, "free")], FIG2_FREE7, 0.02)
+    near_rel("fig2 free 18 kg", f2[(18.0, "free")], FIG2_FREE18, 0.02)
+    near_rel("fig2 converted 7 kg", f2[(7.0, "converted")], FIG2_CONV7, 0.02)
+    near_rel("fig2 converted 18 kg", f2[(18.0, "converted")], FIG2_CONV18, 0.02)
+    near_abs("fig2 gain free 18 kg", g_free, FIG2_GAIN_FREE, 0.02)
+    near_abs("fig2 gain converted 18 kg", g_conv, FIG2_GAIN_CONV, 0.02)
+    # the seed's claims reproduced: the 7 kg free curve below the 18 kg one (lower force, higher speed);
+    # the conversion slightly conservative (converted gain below the free gain, seed 74 % < 76 %)
+    check("fig2: 7 kg free curve below the 18 kg one", f2[(7.0, "free")] > f2[(18.0, "free")])
+    check("fig2: converted 7 kg curve below the 7 kg free one", f2[(7.0, "converted")] <= f2[(7.0, "free")])
+    check("fig2: conversion conservative at 18 kg (converted gain <= free gain)", g_conv <= g_free)
+    near_abs("fig2: margin free - converted gain vs the seed's 2 points", g_free - g_conv, 0.02, 0.05)
+
+    # ---- Section 7: UR10e 10.2 kg, sternum (8), limit 280 N, m_H 17.1 kg -----------------------------
+    fixed7, free7 = s7[(0.0, "fixed")], s7[(17.1, "free")]
+    conv7, tri7 = s7[(17.1, "converted")], s7[(17.1, "converted_triangle")]
+    near_rel("s7 fixed", fixed7, S7_FIXED, 0.02)
+    near_rel("s7 free", free7, S7_FREE, 0.02)
+    near_rel("s7 converted", conv7, S7_CONV, 0.02)
+    near_rel("s7 converted_triangle", tri7, S7_TRI, 0.02)
+    near_rel("s7 fixed vs the seed's 340 mm/s (3 %)", fixed7, 340.0, 0.03)
+    near_rel("s7 free vs the seed's 553 mm/s (3 %)", free7, 553.0, 0.03)
+    near_rel("s7 converted vs the seed's 544 mm/s (3 %)", conv7, 544.0, 0.03)
+    check("s7: ordering triangle <= converted <= free (seed 535 < 544 < 553)", tri7 <= conv7 <= free7 * 1.0005,
+          "%.1f, %.1f, %.1f" % (tri7, conv7, free7))
+except KeyError as e:
+    check("permissible speeds present", False, str(e))
+
+# ---- the test plan (default study): conversion errors against the free simulation -------------------
+path = os.path.join(tmp, "seed_test_plan", "summary.json")
+if os.path.exists(path):
+    s = json.load(open(path))
+    m, t = s["momentum"], s["triangle"]
+    check("test plan: 1200 conversions", m["count"] == 1200 and t["count"] == 1200)
+    near_abs("plan mean dx_rel with p", m["mean_dx_rel"], PLAN_P_REL, 0.015)
+    near_abs("plan mean dx_abs with p [N]", m["mean_dx_abs_N"], PLAN_P_ABS, 2.0, " N")
+    near_abs("plan share conservative with p", m["share_conservative"], PLAN_P_SHARE, 0.05)
+    near_abs("plan mean dx_rel with p_app", t["mean_dx_rel"], PLAN_T_REL, 0.015)
+    near_abs("plan mean dx_abs with p_app [N]", t["mean_dx_abs_N"], PLAN_T_ABS, 2.0, " N")
+    near_abs("plan share conservative with p_app", t["share_conservative"], PLAN_T_SHARE, 0.05)
+    # the seed's claims reproduced: p_app more conservative than p (§6.2: 15 % / 13 N vs 13 % / 12 N),
+    # and p_app's mean absolute error within 5 N of the seed's 13 N
+    check("plan: p_app more conservative than p", t["mean_dx_rel"] > m["mean_dx_rel"] and
+          t["mean_dx_abs_N"] > m["mean_dx_abs_N"])
+    near_abs("plan mean dx_abs with p_app vs the seed's 13 N (5 N)", t["mean_dx_abs_N"], 13.0, 5.0, " N")
+else:
+    check("test plan summary.json", False)
+
+print("%d passed, %d failed" % (passed, failed))
+sys.exit(1 if failed else 0)
+EOF
