@@ -16,6 +16,7 @@ add_library(pfmd_explorer_core STATIC
   sweep_output.c
   sweep.c
   charts.c
+  published.c
   report.c
   fit_forward.c)
 target_include_directories(pfmd_explorer_core PUBLIC ${PROJECT_SOURCE_DIR})

@@ -620,6 +620,14 @@ void cases_study_free(cases_study *study) {
   free(study->options.output);
   for (size_t i = 0; study->campaigns && i < study->campaign_count; i++) free_campaign(&study->campaigns[i]);
   free(study->campaigns);
+  cases_published *pub = &study->published;
+  free(pub->source);
+  for (size_t i = 0; pub->speeds && i < pub->speed_count; i++) free(pub->speeds[i].method);
+  free(pub->speeds);
+  for (size_t i = 0; pub->accuracy && i < pub->accuracy_count; i++) free(pub->accuracy[i].method);
+  free(pub->accuracy);
+  for (size_t i = 0; study->companions && i < study->companion_count; i++) cases_study_free(&study->companions[i]);
+  free(study->companions);
   memset(study, 0, sizeof *study);
 }
 
@@ -1379,7 +1387,20 @@ cases_status cases_link(cases_set *set, char *msg, size_t msg_size) {
 /* ------------------------------------------------------------------------------------------------ */
 /* Studies                                                                                           */
 
-static const key_spec STUDY_KEYS[] = {{"name", 1}, {"description", 0}, {"options", 0}, {"campaigns", 1}, {NULL, 0}};
+static const key_spec STUDY_KEYS[] = {{"name", 1},      {"description", 0}, {"options", 0}, {"campaigns", 1},
+                                      {"published", 0}, {"companions", 0},  {NULL, 0}};
+static const key_spec PUBLISHED_KEYS[] = {{"source", 1}, {"tolerances", 0}, {"speeds", 0}, {"accuracy", 0}, {NULL, 0}};
+static const key_spec TOLERANCE_KEYS[] = {{"speed_percent", 0},   {"gain_points", 0}, {"share_points", 0},
+                                          {"mean_rel_points", 0}, {"mean_abs_N", 0},  {NULL, 0}};
+static const key_spec PUBLISHED_SPEED_KEYS[] = {{"method", 1},       {"free_mass_kg", 0},
+                                                {"speed_mm_s", 0},   {"gain_percent", 0},
+                                                {"faster_than_free_mass_kg", 0}, {NULL, 0}};
+static const key_spec PUBLISHED_ACCURACY_KEYS[] = {{"method", 1},        {"mean_dx_rel_percent", 0},
+                                                   {"mean_dx_abs_N", 0}, {"share_conservative_percent", 0},
+                                                   {NULL, 0}};
+/* The methods of a permissible speed, by their names in the results store (explorer/store.h). */
+static const char *const SPEED_METHODS[] = {"fixed", "free", "converted", "converted_triangle", "iso_annex_a", NULL};
+static const char *const CONVERSION_METHODS[] = {"converted", "converted_triangle", NULL};
 static const key_spec OPTION_KEYS[] = {{"dt_s", 0},   {"drive", 0},  {"onset_fraction", 0},
                                         {"trace", 0},  {"output", 0}, {NULL, 0}};
 static const key_spec CAMPAIGN_KEYS[] = {{"robot", 1},  {"payloads_kg", 1}, {"devices", 1},
@@ -1595,6 +1616,164 @@ static cases_status parse_campaign(doc_ctx *c, const yaml_node_t *n, const cases
   return parse_runs(c, n, cp);
 }
 
+/* ---- published: what a study reproduces ---- */
+
+static const double *campaign_free_masses(const cases_campaign *cp, const cases_device *device, size_t *count);
+
+/* Number of set-ups (robot, payload, device, body area) a study runs. */
+static size_t setup_count(const cases_study *s) {
+  size_t n = 0;
+  for (size_t k = 0; k < s->campaign_count; k++)
+    n += s->campaigns[k].payload_count * s->campaigns[k].device_count * s->campaigns[k].body_area_count;
+  return n;
+}
+
+/* 1 when the study's campaigns run the free PFMD with `mass` [kg]. */
+static int study_runs_free_mass(const cases_study *s, double mass) {
+  for (size_t k = 0; k < s->campaign_count; k++)
+    for (size_t d = 0; d < s->campaigns[k].device_count; d++) {
+      size_t count = 0;
+      const double *m = campaign_free_masses(&s->campaigns[k], s->campaigns[k].devices[d], &count);
+      for (size_t i = 0; i < count; i++)
+        if (fabs(m[i] - mass) < 1e-9) return 1;
+    }
+  return 0;
+}
+
+/* Reads the tolerances (percent and points -> fractions); absent ones stay NAN, not judged. */
+static cases_status parse_tolerances(doc_ctx *c, const yaml_node_t *n, cases_published *pub) {
+  TRY(check_mapping(c, n, "the tolerances", TOLERANCE_KEYS));
+  TRY(get_number(c, n, "speed_percent", &NON_NEGATIVE, &pub->tol_speed));
+  TRY(get_number(c, n, "gain_points", &NON_NEGATIVE, &pub->tol_gain));
+  TRY(get_number(c, n, "share_points", &NON_NEGATIVE, &pub->tol_share));
+  TRY(get_number(c, n, "mean_rel_points", &NON_NEGATIVE, &pub->tol_mean_rel));
+  TRY(get_number(c, n, "mean_abs_N", &NON_NEGATIVE, &pub->tol_mean_abs));
+  pub->tol_speed /= 100, pub->tol_gain /= 100, pub->tol_share /= 100, pub->tol_mean_rel /= 100;
+  return CASES_OK;
+}
+
+/* Checks that a published speed names a free mass the study runs, and exactly one figure. */
+static cases_status check_published_speed(doc_ctx *c, const yaml_node_t *n, const cases_study *s,
+                                          const cases_published_speed *ps) {
+  int fixed = strcmp(ps->method, "fixed") == 0;
+  int kinds = !isnan(ps->speed) + !isnan(ps->gain) + (ps->faster_than > 0);
+  if (kinds != 1) return fail_node(c, n, "give exactly one of speed_mm_s, gain_percent, faster_than_free_mass_kg");
+  if (fixed && ps->free_mass > 0) return fail_node(c, n, "the fixed PFMD has no free mass; drop 'free_mass_kg'");
+  if (fixed && kinds == 1 && isnan(ps->speed)) return fail_node(c, n, "the fixed PFMD's figure is a speed_mm_s");
+  if (!fixed && !(ps->free_mass > 0)) return fail_node(c, n, "'free_mass_kg' is needed for method %s", ps->method);
+  const double mass[2] = {ps->free_mass, ps->faster_than};
+  for (int i = 0; i < 2; i++)
+    if (mass[i] > 0 && !study_runs_free_mass(s, mass[i]))
+      return fail_node(c, n, "the study runs no free PFMD of %g kg (set free_masses_kg)", mass[i]);
+  return CASES_OK;
+}
+
+/* Reads one published speed. */
+static cases_status parse_published_speed(doc_ctx *c, const yaml_node_t *n, const cases_study *s,
+                                          cases_published_speed *ps) {
+  int method = 0;
+  TRY(check_mapping(c, n, "a published speed", PUBLISHED_SPEED_KEYS));
+  ps->loc = loc_of(n);
+  ps->speed = ps->gain = NAN;
+  TRY(get_choice(c, n, "method", SPEED_METHODS, &method));
+  ps->method = strdup(SPEED_METHODS[method]);
+  if (!ps->method) return out_of_memory(c);
+  TRY(get_number(c, n, "free_mass_kg", &POSITIVE, &ps->free_mass));
+  TRY(get_number(c, n, "speed_mm_s", &POSITIVE, &ps->speed));
+  TRY(get_number(c, n, "gain_percent", &ANY_FINITE, &ps->gain));
+  TRY(get_number(c, n, "faster_than_free_mass_kg", &POSITIVE, &ps->faster_than));
+  ps->speed *= MM;
+  ps->gain /= 100;
+  return check_published_speed(c, n, s, ps);
+}
+
+/* Reads one published accuracy (percent -> fractions); absent figures stay NAN. */
+static cases_status parse_published_accuracy(doc_ctx *c, const yaml_node_t *n, cases_published_accuracy *pa) {
+  static const range PERCENT = {0.0, 100.0, 0};
+  int method = 0;
+  TRY(check_mapping(c, n, "a published accuracy", PUBLISHED_ACCURACY_KEYS));
+  pa->mean_dx_rel = pa->mean_dx_abs = pa->share_conservative = NAN;
+  TRY(get_choice(c, n, "method", CONVERSION_METHODS, &method));
+  pa->method = strdup(CONVERSION_METHODS[method]);
+  if (!pa->method) return out_of_memory(c);
+  TRY(get_number(c, n, "mean_dx_rel_percent", &ANY_FINITE, &pa->mean_dx_rel));
+  TRY(get_number(c, n, "mean_dx_abs_N", &ANY_FINITE, &pa->mean_dx_abs));
+  TRY(get_number(c, n, "share_conservative_percent", &PERCENT, &pa->share_conservative));
+  pa->mean_dx_rel /= 100;
+  pa->share_conservative /= 100;
+  return CASES_OK;
+}
+
+/* Reads `published:`; its speeds need a study of one set-up, whose fixed PFMD gives the gains' base. */
+static cases_status parse_published(doc_ctx *c, const yaml_node_t *n, cases_study *s) {
+  cases_published *pub = &s->published;
+  void *mem;
+  pub->tol_speed = pub->tol_gain = pub->tol_share = pub->tol_mean_rel = pub->tol_mean_abs = NAN;
+  TRY(check_mapping(c, n, "published", PUBLISHED_KEYS));
+  TRY(get_text(c, n, "source", &pub->source));
+  const yaml_node_t *tol = find_value(c, n, "tolerances"), *seq = find_value(c, n, "speeds");
+  if (tol) TRY(parse_tolerances(c, tol, pub));
+  if (seq) {
+    TRY(need_list(c, seq, "speeds"));
+    if (setup_count(s) != 1 || !s->campaigns[0].run_fixed)
+      return fail_node(c, seq, "published speeds need a study of one set-up (one robot, payload, device, "
+                       "body area) with the fixed PFMD; this one has %zu set-ups", setup_count(s));
+    TRY(alloc_items(c, list_length(seq), sizeof *pub->speeds, &mem));
+    pub->speeds = mem;
+    pub->speed_count = list_length(seq);
+    for (size_t i = 0; i < pub->speed_count; i++)
+      TRY(parse_published_speed(c, list_item(c, seq, i), s, &pub->speeds[i]));
+  }
+  seq = find_value(c, n, "accuracy");
+  if (!seq) return CASES_OK;
+  TRY(need_list(c, seq, "accuracy"));
+  TRY(alloc_items(c, list_length(seq), sizeof *pub->accuracy, &mem));
+  pub->accuracy = mem;
+  pub->accuracy_count = list_length(seq);
+  for (size_t i = 0; i < pub->accuracy_count; i++)
+    TRY(parse_published_accuracy(c, list_item(c, seq, i), &pub->accuracy[i]));
+  return CASES_OK;
+}
+
+/* Loads companion file `name` (relative to the study's folder) into *out; it may have no companions. */
+static cases_status load_companion(doc_ctx *c, const yaml_node_t *n, const char *name, study_data *d,
+                                   cases_study *out) {
+  const char *slash = strrchr(c->path, '/');
+  int dir_len = name[0] == '/' || !slash ? 0 : (int)(slash - c->path + 1);
+  size_t size = (size_t)dir_len + strlen(name) + 1;
+  char *path = malloc(size), why[640];
+  if (!path) return out_of_memory(c);
+  snprintf(path, size, "%.*s%s", dir_len, c->path, name);
+  cases_status st = cases_load_study(path, d->set, out, why, sizeof why);
+  free(path);
+  if (st != CASES_OK) return fail_node(c, n, "companion '%s': %s", name, why);
+  if (out->companion_count) return fail_node(c, n, "companion '%s' has companions of its own; one level only", name);
+  if (strcasecmp(out->name, d->study->name) == 0) return fail_node(c, n, "a study cannot be its own companion");
+  return CASES_OK;
+}
+
+/* Reads `companions:`, a list of study files beside this one; their names must differ (output folders). */
+static cases_status parse_companions(doc_ctx *c, const yaml_node_t *seq, study_data *d) {
+  cases_study *s = d->study;
+  void *mem;
+  TRY(need_list(c, seq, "companions"));
+  TRY(alloc_items(c, list_length(seq), sizeof *s->companions, &mem));
+  s->companions = mem;
+  s->companion_count = list_length(seq);
+  for (size_t i = 0; i < s->companion_count; i++) {
+    const yaml_node_t *n = list_item(c, seq, i);
+    char *name = NULL;
+    TRY(node_text(c, n, "companions", &name));
+    cases_status st = load_companion(c, n, name, d, &s->companions[i]);
+    free(name);
+    TRY(st);
+    for (size_t j = 0; j < i; j++)
+      if (strcasecmp(s->companions[j].name, s->companions[i].name) == 0)
+        return fail_node(c, n, "two companions are named '%s'", s->companions[i].name);
+  }
+  return CASES_OK;
+}
+
 /* Reads a study file: name, options over their defaults, campaigns. */
 static cases_status parse_study_file(doc_ctx *c, void *data) {
   study_data *d = data;
@@ -1614,7 +1793,10 @@ static cases_status parse_study_file(doc_ctx *c, void *data) {
   s->campaigns = mem;
   s->campaign_count = list_length(seq);
   for (size_t i = 0; i < s->campaign_count; i++) TRY(parse_campaign(c, list_item(c, seq, i), d->set, &s->campaigns[i]));
-  return CASES_OK;
+  const yaml_node_t *published = find_value(c, root, "published");
+  if (published) TRY(parse_published(c, published, s));
+  const yaml_node_t *companions = find_value(c, root, "companions");
+  return companions ? parse_companions(c, companions, d) : CASES_OK;
 }
 
 cases_status cases_load_study(const char *path, const cases_set *set, cases_study *study, char *msg,

@@ -181,14 +181,52 @@ typedef struct {
   char *output;          /* output directory */
 } cases_study_options;
 
-/* A study: what to run. Its pointers point into the cases_set it was loaded against. */
+/* A published permissible speed a study reproduces (`published: speeds:`): exactly one of speed, gain
+ * and faster_than is set. The study has one set-up (robot, payload, device, body area). */
 typedef struct {
+  char *method;          /* fixed, free, converted, converted_triangle or iso_annex_a */
+  double free_mass;      /* [kg] the free mass of the figure; 0 for the fixed PFMD */
+  double speed;          /* [m/s] the published speed; NAN: not this kind */
+  double gain;           /* [-] published speed / fixed-PFMD speed - 1; NAN: not this kind */
+  double faster_than;    /* [kg] the claim "faster than with this free mass" (a force curve below that
+                            mass's); 0: not this kind */
+  cases_loc loc;
+} cases_published_speed;
+
+/* A published accuracy of the conversion over a study's free scenarios (`published: accuracy:`). */
+typedef struct {
+  char *method;              /* converted or converted_triangle */
+  double mean_dx_rel;        /* [-] mean F_conv / F_free - 1 (seed Eq. 6.6); NAN: not published */
+  double mean_dx_abs;        /* [N] mean F_conv - F_free (seed Eq. 6.7); NAN: not published */
+  double share_conservative; /* [-] share with F_conv >= F_free; NAN: not published */
+} cases_published_accuracy;
+
+/* What a study reproduces of a publication, and how close counts as reproduced (NAN: not judged). */
+typedef struct {
+  char *source;                    /* "seed §3, Figure 2"; NULL: the study reproduces nothing */
+  cases_published_speed *speeds;
+  size_t speed_count;
+  cases_published_accuracy *accuracy;
+  size_t accuracy_count;
+  double tol_speed;                /* [-] relative deviation of a speed */
+  double tol_gain;                 /* [-] deviation of a gain (0.05 = 5 percentage points) */
+  double tol_share;                /* [-] deviation of the share conservative */
+  double tol_mean_rel;             /* [-] deviation of a mean relative error */
+  double tol_mean_abs;             /* [N] deviation of a mean absolute error */
+} cases_published;
+
+/* A study: what to run. Its pointers point into the cases_set it was loaded against. */
+typedef struct cases_study {
   char *path;            /* the file it was read from */
   char *name;
   char *description;     /* may be NULL */
   cases_study_options options;
   cases_campaign *campaigns;
   size_t campaign_count;
+  cases_published published;      /* published.source NULL: none */
+  struct cases_study *companions; /* studies run with this one, into its output folder, whose results its
+                                     report shows (`companions:`, files beside the study); none of their own */
+  size_t companion_count;
 } cases_study;
 
 /* One scenario family of an expanded study (it runs at every speed of its campaign). */

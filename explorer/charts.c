@@ -74,6 +74,12 @@ void charts_force_speed_name(const cases_combination *c, char name[CHARTS_NAME_S
   snprintf(name, CHARTS_NAME_SIZE, "force_speed_%s_free%gkg.png", setup, c->free_mass);
 }
 
+void charts_overview_name(const cases_combination *c, char name[CHARTS_NAME_SIZE]) {
+  char setup[120];
+  setup_name(c, setup, sizeof setup);
+  snprintf(name, CHARTS_NAME_SIZE, "force_speed_%s.png", setup);
+}
+
 void charts_map_name(const cases_combination *c, char name[CHARTS_NAME_SIZE]) {
   char setup[120];
   setup_name(c, setup, sizeof setup);
@@ -263,12 +269,10 @@ static int draw_histograms(const sweep_plan *p, const char *path, char *msg, siz
   return save_png(fig, path, msg, size);
 }
 
-/* ---- conservativeness map per set-up: dx_rel over speed x free mass, from the simulations ---- */
-
-/* The free combinations of fixed combination f, by increasing free mass; returns their number. */
+/* The free combinations of fixed combination f, by increasing free mass (at most 64); returns their number. */
 static size_t free_of(const sweep_plan *p, size_t f, size_t *out) {
   size_t n = 0;
-  for (size_t c = 0; c < p->comb_count; c++)
+  for (size_t c = 0; c < p->comb_count && n < 64; c++)
     if (c != f && p->fixed_comb[c] == f && p->combs[c].free_mass > 0) {
       size_t k = n++;
       while (k > 0 && p->combs[out[k - 1]].free_mass > p->combs[c].free_mass) out[k] = out[k - 1], k--;
@@ -276,6 +280,70 @@ static size_t free_of(const sweep_plan *p, size_t f, size_t *out) {
     }
   return n;
 }
+
+size_t charts_free_mass_count(const sweep_plan *p, size_t fixed) {
+  size_t frees[64];
+  return free_of(p, fixed, frees);
+}
+
+/* ---- one set-up, every free mass: fixed, free and converted (p) over speed (seed Fig. 2) ---- */
+
+/* "fixed 221 mm/s; 7 kg: free 490 (+122 %), conv. 486 (+120 %); ..." as lines of a note. */
+static void overview_note(const comb_speeds *s, size_t f, const size_t *frees, size_t nf, const sweep_plan *p,
+                          char *out, size_t size) {
+  double base = s[f].v[STORE_METHOD_FIXED];
+  size_t used = (size_t)snprintf(out, size, "permissible speeds: fixed %.0f mm/s", base);
+  for (size_t j = 0; j < nf && used < size; j++) {
+    const double *v = s[frees[j]].v;
+    used += (size_t)snprintf(out + used, size - used, "\n%g kg: free %.0f (%+.0f %%), conv. p %.0f (%+.0f %%)",
+                             p->combs[frees[j]].free_mass, v[STORE_METHOD_FREE],
+                             100 * (v[STORE_METHOD_FREE] / base - 1), v[STORE_METHOD_CONVERTED],
+                             100 * (v[STORE_METHOD_CONVERTED] / base - 1));
+  }
+}
+
+static int draw_overview(const sweep_plan *p, const comb_speeds *speeds, size_t f, const char *path, char *msg,
+                         size_t size) {
+  static const vis_marker markers[] = {VIS_MARKER_SQUARE, VIS_MARKER_DIAMOND, VIS_MARKER_TRIANGLE_UP,
+                                       VIS_MARKER_TRIANGLE_DOWN, VIS_MARKER_CROSS, VIS_MARKER_PLUS};
+  const cases_combination *cb = &p->combs[f];
+  size_t frees[64], nf = free_of(p, f, frees);
+  char title[256], label[96], note[1024];
+  snprintf(title, sizeof title, "%s %g kg, %s, %s (%d: %g N/mm, %s): fixed and every free mass", cb->robot->name,
+           cb->payload->mass, cb->device->name, cb->body_area->name, cb->body_area->id,
+           cb->body_area->pfmd_spring * 1e-3, cb->body_area->pfmd_pad);
+  vis_figure *fig = vis_figure_create(W, H);
+  if (!fig) return out_of_memory(msg, size);
+  vis_figure_set_title(fig, title);
+  vis_axes *ax = axes(fig, 0, 0, NULL, "impact speed v [mm/s]", "peak force F [N]");
+  vis_axes_set_range(ax, VIS_AXIS_X, 0, NAN);
+  vis_axes_set_range(ax, VIS_AXIS_Y, 0, NAN);
+  vis_style s = vis_style_line(VIS_COLOR_FIXED, VIS_LINE_SOLID, "fixed PFMD (simulated)");
+  s.marker = VIS_MARKER_CIRCLE;
+  plot_series(ax, p, f, STORE_METHOD_FIXED, &s);
+  for (size_t j = 0; j < nf; j++) {
+    vis_color color = vis_palette((int)j + 1);
+    snprintf(label, sizeof label, "free PFMD %g kg (simulated)", p->combs[frees[j]].free_mass);
+    s = vis_style_line(color, VIS_LINE_SOLID, label);
+    s.marker = markers[j % (sizeof markers / sizeof markers[0])];
+    plot_series(ax, p, frees[j], STORE_METHOD_FREE, &s);
+    snprintf(label, sizeof label, "converted with p, %g kg (Eq. 2.1)", p->combs[frees[j]].free_mass);
+    s = vis_style_line(color, VIS_LINE_DASHED, label);
+    plot_series(ax, p, frees[j], STORE_METHOD_CONVERTED, &s);
+  }
+  double limit = cases_transient_force_limit(cb->body_area);
+  if (limit > 0) {
+    char text[64];
+    snprintf(text, sizeof text, "transient limit %.0f N", limit);
+    vis_style lim = vis_style_line(VIS_COLOR_LIMIT, VIS_LINE_SOLID, NULL);
+    vis_hline(ax, limit, text, &lim);
+    overview_note(speeds, f, frees, nf, p, note, sizeof note);
+    vis_note(ax, note);
+  }
+  return save_png(fig, path, msg, size);
+}
+
+/* ---- conservativeness map per set-up: dx_rel over speed x free mass, from the simulations ---- */
 
 static void map_axes(vis_figure *fig, int col, const char *title, const double *x, size_t nx, const double *y,
                      size_t ny, const double *z) {
@@ -332,7 +400,7 @@ static int draw_map(const sweep_plan *p, size_t f, const char *path, char *msg, 
 
 typedef struct {
   size_t comb;
-  int kind; /* 0 force-speed, 1 map, 2 histograms */
+  int kind; /* 0 force-speed, 1 map, 2 histograms, 3 overview of a set-up */
 } chart_task;
 
 static int draw_task(const sweep_plan *p, const comb_speeds *speeds, const char *dir, const chart_task *t, char *msg,
@@ -340,16 +408,21 @@ static int draw_task(const sweep_plan *p, const comb_speeds *speeds, const char 
   char name[CHARTS_NAME_SIZE], path[1400];
   if (t->kind == 0) charts_force_speed_name(&p->combs[t->comb], name);
   else if (t->kind == 1) charts_map_name(&p->combs[t->comb], name);
+  else if (t->kind == 3) charts_overview_name(&p->combs[t->comb], name);
   else snprintf(name, sizeof name, "error_histograms.png");
   snprintf(path, sizeof path, "%s/charts/%s", dir, name);
   if (t->kind == 0) return draw_force_speed(p, speeds, t->comb, path, msg, size);
   if (t->kind == 1) return draw_map(p, t->comb, path, msg, size);
+  if (t->kind == 3) return draw_overview(p, speeds, t->comb, path, msg, size);
   return draw_histograms(p, path, msg, size);
 }
 
 static size_t list_chart_tasks(const sweep_plan *p, chart_task *tasks) {
   size_t n = 0;
-  for (size_t c = 0; c < p->comb_count; c++) tasks[n++] = (chart_task){c, p->combs[c].free_mass > 0 ? 0 : 1};
+  for (size_t c = 0; c < p->comb_count; c++) {
+    tasks[n++] = (chart_task){c, p->combs[c].free_mass > 0 ? 0 : 1};
+    if (p->combs[c].free_mass == 0 && charts_free_mass_count(p, c) > 0) tasks[n++] = (chart_task){c, 3};
+  }
   tasks[n++] = (chart_task){0, 2};
   return n;
 }
@@ -357,7 +430,7 @@ static size_t list_chart_tasks(const sweep_plan *p, chart_task *tasks) {
 int charts_write_sweep(const sweep_plan *p, store *db, const char *dir, int threads, size_t *written, char *msg,
                        size_t size) {
   comb_speeds *speeds = malloc((p->comb_count + 1) * sizeof *speeds);
-  chart_task *tasks = malloc((p->comb_count + 1) * sizeof *tasks);
+  chart_task *tasks = malloc((2 * p->comb_count + 1) * sizeof *tasks);
   int failed = 0;
   size_t count = 0;
   if (!speeds || !tasks) {

@@ -1,8 +1,9 @@
 /* explorer/charts.h: what the explorer draws (vision/ draws it) and where the PNG files go.
  *
- * A sweep writes into DIR/charts/: one force–speed chart per free configuration (seed Figs. 2, 4, 10),
- * the error histograms of the study (Figs. 7, 9), one conservativeness map per PFMD set-up (Δx_rel over
- * speed x free mass, from the simulations), and the sensitivity maps of the formula (Figs. 5, 6). Files
+ * A sweep writes into DIR/charts/: one force–speed chart per free configuration (seed Figs. 4, 10), one
+ * overview per PFMD set-up with every free mass (Fig. 2), the error histograms of the study (Figs. 7, 9),
+ * one conservativeness map per set-up with two or more free masses (Δx_rel over speed x free mass, from
+ * the simulations), and the sensitivity maps of the formula (Figs. 5, 6). Files
  * are written whole or not at all.
  */
 #ifndef EXPLORER_CHARTS_H
@@ -19,6 +20,13 @@
 
 /* File name (in charts/) of the force–speed chart of combination c. */
 void charts_force_speed_name(const cases_combination *c, char name[CHARTS_NAME_SIZE]);
+
+/* File name (in charts/) of the overview of the set-up of fixed combination c: the fixed PFMD, and the
+ * free PFMD and its conversion with p for every free mass (seed Fig. 2). */
+void charts_overview_name(const cases_combination *c, char name[CHARTS_NAME_SIZE]);
+
+/* Number of free combinations of fixed combination `fixed` (a map needs 2, an overview 1). */
+size_t charts_free_mass_count(const sweep_plan *plan, size_t fixed);
 
 /* File name (in charts/) of the conservativeness map of the set-up of fixed combination c. */
 void charts_map_name(const cases_combination *c, char name[CHARTS_NAME_SIZE]);

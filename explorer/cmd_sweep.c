@@ -11,6 +11,7 @@
 #include "explorer/cases.h"
 #include "explorer/commands.h"
 #include "explorer/outfile.h"
+#include "explorer/published.h"
 #include "explorer/store.h"
 #include "explorer/sweep.h"
 
@@ -119,7 +120,20 @@ static int load_study(const cases_set *set, const char *name, cases_study *study
   return 2;
 }
 
-static void print_summary(const sweep_report *r) {
+/* "seed vs pfmd-explorer: 6 of 14 published figures within tolerance ..." when the study has any. */
+static void print_comparison(const cases_study *study, store *db, const char *dir) {
+  published_row *rows = NULL;
+  size_t n = 0, within = 0, judged = 0;
+  char why[512] = "";
+  if (published_compare_all(study, db, dir, &rows, &n, why, sizeof why) != 0 || n == 0) return;
+  for (size_t i = 0; i < n; i++) judged += rows[i].verdict != PUBLISHED_NOT_JUDGED, within += rows[i].verdict == PUBLISHED_WITHIN;
+  printf("seed vs pfmd-explorer: %zu of %zu published figures within tolerance", within, judged);
+  if (n > judged) printf(" (%zu not judged)", n - judged);
+  printf("; the table is in report.html and summary.json\n");
+  free(rows);
+}
+
+static void print_summary(const cases_study *study, const sweep_report *r) {
   char path[1100];
   snprintf(path, sizeof path, "%s/results.sqlite", r->output_dir);
   store *db = NULL;
@@ -131,7 +145,7 @@ static void print_summary(const sweep_report *r) {
            "says why\n", r->rejected);
   if (store_open_readonly(path, &db, NULL, 0) == STORE_OK && store_summary_compute(db, NULL, &s, NULL, 0) == STORE_OK &&
       s.conversions > 0) {
-    printf("conversion against the free simulation (seed: 13 %% / 12 N / 90 %% with p; 15 %% / 13 N with p_app):\n");
+    printf("conversion against the free simulation:\n");
     printf("  with p      mean dx_rel %+.1f %%, mean dx_abs %+.1f N, conservative %.0f %% of %zu\n",
            100 * s.momentum.mean_dx_rel, s.momentum.mean_dx_abs_N, 100 * s.momentum.share_conservative,
            s.momentum.count);
@@ -139,9 +153,11 @@ static void print_summary(const sweep_report *r) {
            100 * s.triangle.mean_dx_rel, s.triangle.mean_dx_abs_N, 100 * s.triangle.share_conservative,
            s.triangle.count);
   }
+  if (db) print_comparison(study, db, r->output_dir);
   store_close(db, NULL, 0);
   printf("results in %s/: results.sqlite, results.csv, permissible_speeds.csv, summary.json", r->output_dir);
-  if (r->charts) printf(", report.html and %zu charts in charts/", r->charts + 2);
+  if (r->charts) printf(", report.html and %zu charts in charts/", r->charts);
+  for (size_t i = 0; i < study->companion_count; i++) printf("%s %s/", i ? "," : "; companion studies in", study->companions[i].name);
   printf("\n");
 }
 
@@ -173,7 +189,7 @@ int cmd_sweep(int argc, char **argv) {
               "continue\n", report.resumed + report.computed, report.scenarios);
       rc = 130;
     } else {
-      print_summary(&report);
+      print_summary(&study, &report);
     }
   }
   cases_study_free(&study);

@@ -7,9 +7,12 @@
 #include "explorer/store.h"
 #include "explorer/sweep_plan.h"
 
-/* Writes dir/report.html for the sweep of study `study`: run metadata, the summary figures beside the seed's, per PFMD
- * set-up a table of permissible speeds by method and free mass next to its charts, and the maps. It refers
- * to the PNG files of dir/charts/ (explorer/charts.h). Returns 0, or -1 with one line in msg. */
-int report_write(const sweep_plan *plan, store *db, const char *study, const char *dir, char *msg, size_t msg_size);
+/* Writes dir/report.html for the sweep of `study`: run metadata, the table "seed vs pfmd-explorer" (the
+ * study's and its companions' published figures, companions' results read from dir/NAME/), the accuracy
+ * of the conversion, per PFMD set-up a table of permissible speeds by method and free mass next to its
+ * charts, the companions' set-ups and the sensitivity maps. It refers to the PNG files of dir/charts/ and
+ * dir/NAME/charts/ (explorer/charts.h). Returns 0, or -1 with one line in msg. */
+int report_write(const sweep_plan *plan, store *db, const cases_study *study, const char *dir, char *msg,
+                 size_t msg_size);
 
 #endif

@@ -441,13 +441,14 @@ static void draw(sweep_ctx *x, const char *dir, sweep_report *rep) {
   snprintf(charts, sizeof charts, "%s/charts", dir);
   if (charts_write_sweep(&x->plan, x->db, dir, x->threads, &rep->charts, msg, sizeof msg) != 0 ||
       charts_write_sensitivity(charts, m_h, m_r, v, p, msg, sizeof msg) != 0 ||
-      report_write(&x->plan, x->db, x->study->name, dir, msg, sizeof msg) != 0)
+      report_write(&x->plan, x->db, x->study, dir, msg, sizeof msg) != 0)
     set_error(x, "%s", msg);
+  else
+    rep->charts += 2; /* the sensitivity maps */
 }
 
-int sweep_run(const cases_study *study, const sweep_options *o, sweep_report *report, char *msg, size_t size) {
-  sweep_report local;
-  sweep_report *rep = report ? report : &local;
+/* Runs one study (not its companions) into its folder. */
+static int run_one(const cases_study *study, const sweep_options *o, sweep_report *rep, char *msg, size_t size) {
   memset(rep, 0, sizeof *rep);
   double start = progress_now();
   sweep_ctx x = {.study = study, .opt = o, .threads = o->threads > 0 ? o->threads : omp_get_num_procs()};
@@ -472,7 +473,56 @@ int sweep_run(const cases_study *study, const sweep_options *o, sweep_report *re
   return x.failed ? 1 : 0;
 }
 
-int sweep_redraw(const cases_study *study, const char *dir, int threads, size_t *charts, char *msg, size_t size) {
+/* The output folder of a companion: DIR/NAME beside the study's own results. */
+static void companion_dir(const char *dir, const cases_study *companion, char *out, size_t size) {
+  snprintf(out, size, "%s/%s", dir, companion->name);
+}
+
+/* Prefixes msg with the companion's name; returns 1. */
+static int companion_failed(const cases_study *companion, char *msg, size_t size) {
+  char why[ERR];
+  snprintf(why, sizeof why, "%s", msg);
+  snprintf(msg, size, "companion study %s: %s", companion->name, why);
+  return 1;
+}
+
+/* Adds what one run did to the totals. */
+static void add_report(sweep_report *total, const sweep_report *part) {
+  total->scenarios += part->scenarios;
+  total->computed += part->computed;
+  total->resumed += part->resumed;
+  total->rejected += part->rejected;
+  total->simulations += part->simulations;
+  total->charts += part->charts;
+  total->interrupted |= part->interrupted;
+}
+
+int sweep_run(const cases_study *study, const sweep_options *o, sweep_report *report, char *msg, size_t size) {
+  sweep_report local, part;
+  sweep_report *rep = report ? report : &local;
+  double start = progress_now();
+  const char *dir = o->output_dir ? o->output_dir : study->options.output;
+  char sub[1100];
+  memset(rep, 0, sizeof *rep);
+  /* Companions first: the study's report shows their results. */
+  for (size_t i = 0; i < study->companion_count && !rep->interrupted; i++) {
+    sweep_options co = *o;
+    companion_dir(dir, &study->companions[i], sub, sizeof sub);
+    co.output_dir = sub;
+    co.study_path = study->companions[i].path;
+    if (run_one(&study->companions[i], &co, &part, msg, size) != 0) return companion_failed(&study->companions[i], msg, size);
+    add_report(rep, &part);
+  }
+  if (!rep->interrupted) {
+    if (run_one(study, o, &part, msg, size) != 0) return 1;
+    add_report(rep, &part);
+  }
+  snprintf(rep->output_dir, sizeof rep->output_dir, "%s", dir);
+  rep->seconds = progress_now() - start;
+  return 0;
+}
+
+static int redraw_one(const cases_study *study, const char *dir, int threads, size_t *charts, char *msg, size_t size) {
   sweep_options o;
   sweep_options_default(&o);
   sweep_ctx x = {.study = study, .opt = &o, .threads = threads > 0 ? threads : omp_get_num_procs()};
@@ -496,4 +546,18 @@ int sweep_redraw(const cases_study *study, const char *dir, int threads, size_t 
   if (charts) *charts = rep.charts;
   if (x.failed) snprintf(msg, size, "%s", x.error);
   return x.failed ? 1 : 0;
+}
+
+int sweep_redraw(const cases_study *study, const char *dir, int threads, size_t *charts, char *msg, size_t size) {
+  size_t total = 0, n = 0;
+  char sub[1100];
+  for (size_t i = 0; i < study->companion_count; i++) {
+    companion_dir(dir, &study->companions[i], sub, sizeof sub);
+    if (redraw_one(&study->companions[i], sub, threads, &n, msg, size) != 0)
+      return companion_failed(&study->companions[i], msg, size);
+    total += n;
+  }
+  int rc = redraw_one(study, dir, threads, &n, msg, size);
+  if (charts) *charts = total + n;
+  return rc;
 }

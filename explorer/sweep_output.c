@@ -1,4 +1,4 @@
-/* explorer/sweep_output.c: exports and the seed's summary figures (seed §6.1, Figs. 7 and 9). */
+/* explorer/sweep_output.c: exports, the summary figures (seed §6.1) and the comparison with the published ones. */
 #include "explorer/cli.h"
 #include "explorer/sweep_output.h"
 
@@ -11,6 +11,7 @@
 #include <cjson/cJSON.h>
 
 #include "explorer/outfile.h"
+#include "explorer/published.h"
 
 
 static cJSON *errors_json(const store_error_summary *e) {
@@ -22,20 +23,48 @@ static cJSON *errors_json(const store_error_summary *e) {
   return o;
 }
 
-/* The seed's published figures over its ~1000 experimental points (seed §6.1, §6.2). */
-static cJSON *seed_json(void) {
-  cJSON *o = cJSON_CreateObject(), *p = cJSON_AddObjectToObject(o, "momentum");
-  cJSON_AddNumberToObject(p, "mean_dx_rel", 0.13);
-  cJSON_AddNumberToObject(p, "mean_dx_abs_N", 12);
-  cJSON_AddNumberToObject(p, "share_conservative", 0.90);
-  cJSON *t = cJSON_AddObjectToObject(o, "triangle");
-  cJSON_AddNumberToObject(t, "mean_dx_rel", 0.15);
-  cJSON_AddNumberToObject(t, "mean_dx_abs_N", 13);
-  cJSON_AddStringToObject(o, "source", "seed §6.1 and §6.2: experiments, about 1000 points");
+/* One comparison with a published figure, in the units of permissible_speeds.csv and of the errors above
+ * (speeds mm/s, gains, relative errors and shares as fractions, absolute errors N). */
+static cJSON *comparison_json(const published_row *r) {
+  static const char *const kinds[] = {"speed_mm_s", "gain", "faster_than", "mean_dx_rel", "mean_dx_abs_N",
+                                      "share_conservative"};
+  static const char *const verdicts[] = {"not judged", "outside", "within"};
+  double scale = r->kind == PUBLISHED_SPEED ? 1e3 : 1;
+  char label[200];
+  published_row_label(r, label, sizeof label);
+  cJSON *o = cJSON_CreateObject();
+  cJSON_AddStringToObject(o, "study", r->study->name);
+  cJSON_AddStringToObject(o, "source", r->study->published.source);
+  cJSON_AddStringToObject(o, "figure", label);
+  cJSON_AddStringToObject(o, "quantity", kinds[r->kind]);
+  cJSON_AddStringToObject(o, "method", r->method);
+  if (r->free_mass > 0) cJSON_AddNumberToObject(o, "free_mass_kg", r->free_mass);
+  cli_json_number(o, "published", scale * r->published);
+  cli_json_number(o, "reproduced", scale * r->reproduced);
+  cli_json_number(o, "deviation", r->deviation);
+  cli_json_number(o, "tolerance", r->tolerance);
+  cJSON_AddStringToObject(o, "result", verdicts[r->verdict + 1]);
   return o;
 }
 
-static int write_summary(store *db, const cases_study *study, const char *path, char *msg, size_t size) {
+/* The study's and its companions' published figures against this run's (published.h). */
+static int comparisons_json(store *db, const cases_study *study, const char *dir, cJSON *root, char *msg,
+                            size_t size) {
+  published_row *rows = NULL;
+  size_t n = 0;
+  if (published_compare_all(study, db, dir, &rows, &n, msg, size) != 0) return -1;
+  if (n == 0) return 0;
+  cJSON *list = cJSON_AddArrayToObject(root, "seed_comparison");
+  for (size_t i = 0; i < n; i++) cJSON_AddItemToArray(list, comparison_json(&rows[i]));
+  cJSON_AddStringToObject(root, "seed_comparison_definitions",
+                          "deviation: reproduced / published - 1 for speeds, reproduced - published otherwise; "
+                          "result: within or outside the tolerance of the deviation, not judged without one");
+  free(rows);
+  return 0;
+}
+
+static int write_summary(store *db, const cases_study *study, const char *dir, const char *path, char *msg,
+                         size_t size) {
   store_summary s;
   if (store_summary_compute(db, NULL, &s, msg, size) != STORE_OK) return -1;
   cJSON *root = cJSON_CreateObject();
@@ -43,10 +72,13 @@ static int write_summary(store *db, const cases_study *study, const char *path, 
   cJSON_AddNumberToObject(root, "conversions", (double)s.conversions);
   cJSON_AddItemToObject(root, "momentum", errors_json(&s.momentum));
   cJSON_AddItemToObject(root, "triangle", errors_json(&s.triangle));
-  cJSON_AddItemToObject(root, "seed", seed_json());
   cJSON_AddStringToObject(root, "definitions",
                           "dx_rel = F_conv / F_free - 1, dx_abs = F_conv - F_free (seed Eqs. 6.6, 6.7), against "
                           "the free PFMD simulated; conservative: dx_abs >= 0");
+  if (comparisons_json(db, study, dir, root, msg, size) != 0) {
+    cJSON_Delete(root);
+    return -1;
+  }
   char *text = cJSON_Print(root);
   cJSON_Delete(root);
   outfile f;
@@ -72,5 +104,5 @@ int sweep_write_outputs(store *db, const cases_study *study, const char *dir, ch
   snprintf(path, sizeof path, "%s/permissible_speeds.csv", dir);
   if (store_export_permissible_speeds_csv(db, path, msg, size) != STORE_OK) return -1;
   snprintf(path, sizeof path, "%s/summary.json", dir);
-  return write_summary(db, study, path, msg, size);
+  return write_summary(db, study, dir, path, msg, size);
 }

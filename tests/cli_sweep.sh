@@ -42,7 +42,14 @@ check "five methods" '[[ $(cut -d, -f6 "$tmp/a/permissible_speeds.csv" | sort -u
 
 # Charts and report: every chart of the default study is there, is a PNG and is not blank (a blank
 # 1600 x 1000 chart compresses to a few kB); the report shows only files that exist.
-check "121 study charts + 2 sensitivity maps" '[[ $(ls "$tmp/a/charts"/*.png | wc -l) -eq 123 ]]'
+check "121 study charts + 24 set-up overviews + 2 sensitivity maps" '[[ $(ls "$tmp/a/charts"/*.png | wc -l) -eq 147 ]]'
+# the companion studies (seed Fig. 2, seed §7) ran into their own folders, with their charts
+check "companion seed_fig2: 1 overview + 2 force-speed + 1 map + histograms + 2 sensitivity" \
+  '[[ $(ls "$tmp/a/seed_fig2/charts"/*.png | wc -l) -eq 7 && -s "$tmp/a/seed_fig2/report.html" ]]'
+check "companion seed_section7: no map for one free mass" \
+  '[[ $(ls "$tmp/a/seed_section7/charts"/*.png | wc -l) -eq 5 && ! -e "$tmp/a/seed_section7/charts/conservativeness_UR10e_10.2kg_KOLROBOT_area8.png" ]]'
+check "sweep output says where the companions are" 'grep -q "companion studies in seed_fig2/, seed_section7/" "$tmp/a.out"'
+
 check "charts are non-blank PNGs" 'python3 - "$tmp/a/charts" <<"EOF"
 import os, sys
 d = sys.argv[1]
@@ -55,7 +62,8 @@ import os, re, sys
 d = sys.argv[1]
 html = open(os.path.join(d, "report.html")).read()
 srcs = re.findall(r"<img src=\"([^\"]+)\"", html)
-assert len(srcs) >= 122, len(srcs)
+assert len(srcs) >= 150, len(srcs)
+assert any(s.startswith("seed_fig2/charts/") for s in srcs) and any(s.startswith("seed_section7/charts/") for s in srcs)
 missing = [s for s in srcs if not os.path.exists(os.path.join(d, s))]
 assert not missing, missing
 EOF'
@@ -81,7 +89,8 @@ if wait_stored "$tmp/c" 100 $pid; then
   check "killed part-way ($n stored)" '[[ $n -ge 100 && $n -lt 1500 ]]'
   check "no export after a kill" '[[ ! -e "$tmp/c/results.csv" ]]'
   "$exe" sweep --output "$tmp/c" --threads 2 --quiet --no-charts >"$tmp/c.out" 2>&1 || fail "resume: $(cat "$tmp/c.out")"
-  check "resume simulates only what is missing" 'grep -q "$((1500 - n)) simulated now, $n from the store" "$tmp/c.out"'
+  check "resume simulates only what is missing (the 65 companion scenarios were stored)" \
+    'grep -q "$((1500 - n)) simulated now, $((n + 65)) from the store" "$tmp/c.out"'
   check "resumed results identical" 'cmp -s "$tmp/a/results.csv" "$tmp/c/results.csv"'
   check "resumed speeds identical" 'cmp -s "$tmp/a/permissible_speeds.csv" "$tmp/c/permissible_speeds.csv"'
   check "no scenario twice" '[[ $(python3 -c "import sqlite3; c=sqlite3.connect(\"$tmp/c/results.sqlite\"); print(c.execute(\"select count(*) - count(distinct key) from scenarios\").fetchone()[0])") -eq 0 ]]'
@@ -107,9 +116,9 @@ fi
 
 # 5. --fresh starts over.
 "$exe" sweep --output "$tmp/a" --threads 2 --quiet --fresh --no-charts >"$tmp/f.out" 2>&1 || fail "--fresh"
-check "--fresh recomputes everything" 'grep -q "1500 simulated now, 0 from the store" "$tmp/f.out"'
+check "--fresh recomputes everything" 'grep -q "1565 simulated now, 0 from the store" "$tmp/f.out"'
 "$exe" sweep --output "$tmp/a" --threads 2 --quiet --no-charts >"$tmp/g.out" 2>&1 || fail "rerun"
-check "a finished study reruns from the store" 'grep -q "0 simulated now, 1500 from the store" "$tmp/g.out"'
+check "a finished study reruns from the store" 'grep -q "0 simulated now, 1565 from the store" "$tmp/g.out"'
 
 # 6. A scenario the physics rejects (dt too coarse for the stiff sternum pad) is stored with its reason
 #    and the sweep goes on.

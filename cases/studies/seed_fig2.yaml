@@ -34,3 +34,12 @@ campaigns:
     body_areas: [25]
     speeds: {from_mm_s: 50, to_mm_s: 650, step_mm_s: 50}
     free_masses_kg: [7, 18]  # seed Figure 2: free PFMDs of 7 kg and 18 kg
+
+published:                   # what this study reproduces: report.html, "seed vs pfmd-explorer"
+  source: seed §3, Fig. 2 (simulation)
+  tolerances: {speed_percent: 3, gain_points: 5}     # issue 9
+  speeds:
+    - {method: fixed, speed_mm_s: 261}
+    - {method: free, free_mass_kg: 18, gain_percent: 76}
+    - {method: converted, free_mass_kg: 18, gain_percent: 74}
+    - {method: free, free_mass_kg: 7, faster_than_free_mass_kg: 18}   # the 7 kg free curve below the 18 kg one

@@ -35,3 +35,12 @@ campaigns:
     body_areas: [8]
     speeds: {from_mm_s: 50, to_mm_s: 650, step_mm_s: 50}
     free_masses_kg: [17.1]   # seed §7: m_H = 17.1 kg
+
+published:                   # what this study reproduces: report.html, "seed vs pfmd-explorer"
+  source: seed §7, Fig. 10 (measured)
+  tolerances: {speed_percent: 3}                     # issue 9
+  speeds:
+    - {method: fixed, speed_mm_s: 340}
+    - {method: free, free_mass_kg: 17.1, speed_mm_s: 553}
+    - {method: converted, free_mass_kg: 17.1, speed_mm_s: 544}
+    - {method: converted_triangle, free_mass_kg: 17.1, speed_mm_s: 535}
