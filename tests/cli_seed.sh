@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # tests/cli_seed.sh EXE [CASES]: the seed's published results as the default cases reproduce them (issue 9).
 #
-# Runs cases/studies/seed_fig2.yaml (seed §3, Fig. 2), cases/studies/seed_section7.yaml (seed §7, Fig. 10)
-# and the default study (the test plan, seed §6), and pins the reproduced figures of
+# Runs the default study (the test plan, seed §6) with its companions cases/studies/seed_fig2.yaml (seed §3,
+# Fig. 2) and cases/studies/seed_section7.yaml (seed §7, Fig. 10), and pins the reproduced figures of
 # cases/calibration/README.md ("seed vs pfmd-explorer"):
 #   - regression pins: each reproduced number within a band around the value recorded there (speeds 2 %,
 #     gains 2 percentage points, mean errors 1.5 points / 2 N, shares 5 points), so that a change of the
@@ -10,6 +10,8 @@
 #   - the seed's claims the calibration reproduces, within the issue's tolerances (speeds 3 %, gains
 #     5 points, share conservative 10 points, mean errors 5 points), and the seed's orderings.
 # The targets the calibration does not reach (README.md, "Findings") are pinned as regressions only.
+# It also checks the table the program writes (summary.json "seed_comparison", report.html) against the
+# figures computed here from permissible_speeds.csv and the published ones.
 # CASES defaults to the cases/ folder beside this script. Prints "N passed, M failed"; exit status 1 on a
 # failure.
 set -u
@@ -18,13 +20,11 @@ cases="${2:-$(cd "$(dirname "$0")/../cases" && pwd)}"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 fails=0
-for study in seed_fig2 seed_section7 seed_test_plan; do
-  if ! "$exe" sweep "$cases/studies/$study.yaml" --cases "$cases" --output "$tmp/$study" --no-charts --quiet \
-    --threads 1 >"$tmp/$study.log" 2>&1; then
-    echo "FAIL: sweep $study: $(cat "$tmp/$study.log")"
-    fails=1
-  fi
-done
+# The default study runs its companions seed_fig2 and seed_section7 into plan/seed_fig2, plan/seed_section7.
+if ! "$exe" sweep seed_test_plan --cases "$cases" --output "$tmp/plan" --quiet --threads 2 >"$tmp/plan.log" 2>&1; then
+  echo "FAIL: sweep seed_test_plan: $(cat "$tmp/plan.log")"
+  fails=1
+fi
 
 python3 - "$tmp" "$fails" <<'EOF'
 import csv, json, os, sys
@@ -51,7 +51,7 @@ def check(name, ok, detail=""):
 
 
 def speeds(study):
-    path = os.path.join(tmp, study, "permissible_speeds.csv")
+    path = os.path.join(tmp, "plan", study, "permissible_speeds.csv")
     out = {}
     if os.path.exists(path):
         for r in csv.DictReader(open(path)):
@@ -67,7 +67,7 @@ def near_abs(name, value, expected, tol, unit=""):
     check(name, abs(value - expected) <= tol, "%.4g%s, expected %.4g +- %.3g%s" % (value, unit, expected, tol, unit))
 
 
-check("all three sweeps ran", sweep_failed == 0)
+check("the default study and its companions ran", sweep_failed == 0)
 f2, s7 = speeds("seed_fig2"), speeds("seed_section7")
 try:
     # ---- Fig. 2: UR10e 6.9 kg, back of the hand (25), limit 280 N -----------------------------------
@@ -104,7 +104,7 @@ except KeyError as e:
     check("permissible speeds present", False, str(e))
 
 # ---- the test plan (default study): conversion errors against the free simulation -------------------
-path = os.path.join(tmp, "seed_test_plan", "summary.json")
+path = os.path.join(tmp, "plan", "summary.json")
 if os.path.exists(path):
     s = json.load(open(path))
     m, t = s["momentum"], s["triangle"]
@@ -122,6 +122,44 @@ if os.path.exists(path):
     near_abs("plan mean dx_abs with p_app vs the seed's 13 N (5 N)", t["mean_dx_abs_N"], 13.0, 5.0, " N")
 else:
     check("test plan summary.json", False)
+
+# ---- the program's own table "seed vs pfmd-explorer" (summary.json, report.html) -------------------------
+# Every published figure of the three study files once, with the value computed above from the exports
+# and the verdict of the issue's tolerances.
+try:
+    rows = {(r["study"], r["quantity"], r["method"], r.get("free_mass_kg", 0)): r for r in s["seed_comparison"]}
+    check("seed_comparison: 13 published figures", len(rows) == 13 == len(s["seed_comparison"]), str(len(rows)))
+    def row(study, quantity, method, mass=0):
+        return rows[(study, quantity, method, mass)]
+    def agrees(name, r, published, reproduced, tol, within):
+        ok = abs(r["published"] - published) < 1e-9 and abs(r["reproduced"] - reproduced) <= 1e-6 * max(1, abs(reproduced)) \
+             and abs(r["tolerance"] - tol) < 1e-9 and r["result"] == ("within" if within else "outside")
+        check("seed_comparison " + name, ok, str(r))
+    agrees("fig2 fixed", row("seed_fig2", "speed_mm_s", "fixed"), 261, fixed, 0.03, abs(fixed / 261 - 1) <= 0.03)
+    agrees("fig2 gain free 18", row("seed_fig2", "gain", "free", 18), 0.76, g_free, 0.05, abs(g_free - 0.76) <= 0.05)
+    agrees("fig2 gain converted 18", row("seed_fig2", "gain", "converted", 18), 0.74, g_conv, 0.05,
+           abs(g_conv - 0.74) <= 0.05)
+    r = row("seed_fig2", "faster_than", "free", 7)
+    check("seed_comparison fig2 7 kg faster than 18 kg", r["result"] == "within" and r["reproduced"] == 1, str(r))
+    for method, mass, pub, val in (("fixed", 0, 340, fixed7), ("free", 17.1, 553, free7), ("converted", 17.1, 544, conv7),
+                                   ("converted_triangle", 17.1, 535, tri7)):
+        agrees("s7 " + method, row("seed_section7", "speed_mm_s", method, mass), pub, val, 0.03, abs(val / pub - 1) <= 0.03)
+    for method, e in (("converted", m), ("converted_triangle", t)):
+        pub_rel, pub_abs = (0.13, 12) if method == "converted" else (0.15, 13)
+        agrees("plan rel " + method, row("seed_test_plan", "mean_dx_rel", method), pub_rel, e["mean_dx_rel"], 0.05,
+               abs(e["mean_dx_rel"] - pub_rel) <= 0.05)
+        agrees("plan abs " + method, row("seed_test_plan", "mean_dx_abs_N", method), pub_abs, e["mean_dx_abs_N"], 5,
+               abs(e["mean_dx_abs_N"] - pub_abs) <= 5)
+    agrees("plan share", row("seed_test_plan", "share_conservative", "converted"), 0.90, m["share_conservative"], 0.10,
+           abs(m["share_conservative"] - 0.90) <= 0.10)
+    html = open(os.path.join(tmp, "plan", "report.html"), encoding="utf-8").read()
+    table = html[html.find("<h2>Seed vs pfmd-explorer</h2>"):]
+    table = table[:table.find("</table>")]
+    check("report.html: the table 'seed vs pfmd-explorer' with one row per figure",
+          table.count("<tr>") == 14 and table.count(">within<") + table.count(">outside<") == 13)
+    check("report.html: the §7 fixed speed as computed", ("%.1f mm/s" % fixed7) in table)
+except (KeyError, NameError, TypeError) as e:
+    check("seed_comparison present and complete", False, repr(e))
 
 print("%d passed, %d failed" % (passed, failed))
 sys.exit(1 if failed else 0)

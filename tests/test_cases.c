@@ -297,6 +297,27 @@ static void test_seed_study(void **state) {
   assert_near(s->options.dt, 0.0, 0.0);
   assert_int_equal(s->options.drive, PHYS_DRIVE_PASSIVE);
   assert_string_equal(s->options.output, "output/seed_test_plan");
+  /* What it reproduces (seed §6.1, §6.2) and its companions (seed Fig. 2, §7), loaded from beside it. */
+  assert_int_equal(s->published.accuracy_count, 2);
+  assert_string_equal(s->published.accuracy[0].method, "converted");
+  assert_near(s->published.accuracy[0].mean_dx_rel, 0.13, 1e-12);
+  assert_near(s->published.accuracy[0].mean_dx_abs, 12, 1e-12);
+  assert_near(s->published.accuracy[0].share_conservative, 0.90, 1e-12);
+  assert_true(isnan(s->published.accuracy[1].share_conservative)); /* not published for p_app */
+  assert_near(s->published.tol_share, 0.10, 1e-12);
+  assert_true(isnan(s->published.tol_speed));
+  assert_int_equal(s->companion_count, 2);
+  const cases_study *fig2 = &s->companions[0], *s7 = &s->companions[1];
+  assert_string_equal(fig2->name, "seed_fig2");
+  assert_string_equal(s7->name, "seed_section7");
+  assert_int_equal(fig2->published.speed_count, 4);
+  assert_near(fig2->published.speeds[0].speed, 0.261, 1e-12); /* mm/s -> m/s */
+  assert_near(fig2->published.speeds[1].gain, 0.76, 1e-12);    /* percent -> fraction */
+  assert_near(fig2->published.speeds[1].free_mass, 18, 0);
+  assert_near(fig2->published.speeds[3].faster_than, 18, 0);
+  assert_near(fig2->published.tol_gain, 0.05, 1e-12);
+  assert_string_equal(s7->published.speeds[3].method, "converted_triangle");
+  assert_near(s7->published.speeds[3].speed, 0.535, 1e-12);
 }
 
 static void test_apply_combination(void **state) {
@@ -588,6 +609,60 @@ static void test_study_errors(void **state) {
                8, 18, "unknown drive 'brake' (allowed: passive, stop)");
 }
 
+/* A study of one set-up (UR10e 6.9 kg, KOLROBOT, area 25, its free 6, 12, 17, 22 kg), lines 1-7; `published:`
+ * and `companions:` follow from line 8. NAMED_SETUP names it. */
+#define NAMED_SETUP(name)                                                                          \
+  "name: " name "\ncampaigns:\n  - robot: UR10e\n    payloads_kg: [6.9]\n    devices: [KOLROBOT]\n" \
+  "    body_areas: [25]\n    speeds: {from_mm_s: 50, to_mm_s: 650, step_mm_s: 50}\n"
+#define ONE_SETUP NAMED_SETUP("t")
+
+static void test_published_errors(void **state) {
+  (void)state;
+  char path[512];
+  expect_error(load_study_file, "study.yaml", ONE_SETUP "published: {source: s, speeds: [{method: free, speed_mm_s: 5}]}\n",
+               8, 33, "'free_mass_kg' is needed for method free");
+  expect_error(load_study_file, "study.yaml",
+               ONE_SETUP "published:\n  source: s\n  speeds:\n    - {method: free, free_mass_kg: 18, speed_mm_s: 5, gain_percent: 7}\n",
+               11, 7, "give exactly one of speed_mm_s, gain_percent, faster_than_free_mass_kg");
+  expect_error(load_study_file, "study.yaml",
+               ONE_SETUP "published:\n  source: s\n  speeds:\n    - {method: converted, free_mass_kg: 7, gain_percent: 60}\n",
+               11, 7, "the study runs no free PFMD of 7 kg");
+  expect_error(load_study_file, "study.yaml",
+               ONE_SETUP "published:\n  source: s\n  speeds:\n    - {method: fixd, speed_mm_s: 261}\n",
+               11, 16, "unknown method 'fixd'; did you mean 'fixed'?");
+  expect_error(load_study_file, "study.yaml",
+               ONE_SETUP "published:\n  source: s\n  accuracy:\n    - {method: free, mean_dx_rel_percent: 13}\n",
+               11, 16, "unknown method 'free'");
+  expect_error(load_study_file, "study.yaml", ONE_SETUP "published: {source: s, tolerances: {speed: 3}}\n", 8, 37,
+               "unknown key 'speed'");
+  /* Published speeds need one set-up: the fixed PFMD they are compared with. */
+  expect_error(load_study_file, "study.yaml",
+               "name: t\ncampaigns:\n  - robot: UR10e\n    payloads_kg: [3.6, 6.9]\n    devices: [KOLROBOT]\n"
+               "    body_areas: [25]\n    speeds: {from_mm_s: 50, to_mm_s: 650, step_mm_s: 50}\n"
+               "published: {source: s, speeds: [{method: fixed, speed_mm_s: 261}]}\n",
+               8, 32, "this one has 2 set-ups");
+  /* Companions: files beside the study, one level, distinct names. */
+  write_tmp("comp.yaml", ONE_SETUP "published: {source: s, speeds: [{method: fixed, speed_mm_s: 261}]}\n", path,
+            sizeof path);
+  write_tmp("main.yaml", "name: main\ncampaigns:\n  - robot: UR3e\n    payloads_kg: [2.1]\n    devices: [KOLROBOT]\n"
+            "    body_areas: [10]\n    speeds: {from_mm_s: 50, to_mm_s: 450, step_mm_s: 50}\ncompanions: [comp.yaml]\n",
+            path, sizeof path);
+  cases_study study;
+  assert_int_equal(cases_load_study(path, &real, &study, msg, sizeof msg), CASES_OK);
+  assert_int_equal(study.companion_count, 1);
+  assert_string_equal(study.companions[0].name, "t");
+  assert_near(study.companions[0].published.speeds[0].speed, 0.261, 1e-12);
+  cases_study_free(&study);
+  expect_error(load_study_file, "study.yaml", ONE_SETUP "companions: [nowhere.yaml]\n", 8, 14,
+               "companion 'nowhere.yaml': ");
+  expect_error(load_study_file, "study.yaml", NAMED_SETUP("u") "companions: [comp.yaml, comp.yaml]\n", 8, 25,
+               "two companions are named 't'");
+  expect_error(load_study_file, "twice.yaml", ONE_SETUP "companions: [main.yaml]\n", 8, 14,
+               "companion 'main.yaml' has companions of its own; one level only");
+  expect_error(load_study_file, "study.yaml", ONE_SETUP "companions: [comp.yaml]\n", 8, 14,
+               "a study cannot be its own companion");
+}
+
 static void test_unknown_pad_link(void **state) {
   (void)state;
   char path[512];
@@ -625,6 +700,7 @@ int main(void) {
       cmocka_unit_test(test_not_yaml),             cmocka_unit_test(test_empty_file),
       cmocka_unit_test(test_missing_file),         cmocka_unit_test(test_robot_checks),
       cmocka_unit_test(test_study_errors),         cmocka_unit_test(test_unknown_pad_link),
+      cmocka_unit_test(test_published_errors),
   };
   int failures = cmocka_run_group_tests_name("cases: the real cases/", real_tests, setup_real, teardown_real);
   failures += cmocka_run_group_tests_name("cases: malformed files", malformed_tests, setup_tmp, teardown_tmp);
