@@ -1668,16 +1668,21 @@ static cases_status check_published_speed(doc_ctx *c, const yaml_node_t *n, cons
   return CASES_OK;
 }
 
+/* Reads the required key `method`, one of `choices`, into a new string *out. */
+static cases_status get_method(doc_ctx *c, const yaml_node_t *n, const char *const *choices, char **out) {
+  int i = 0;
+  TRY(get_choice(c, n, "method", choices, &i));
+  *out = strdup(choices[i]);
+  return *out ? CASES_OK : out_of_memory(c);
+}
+
 /* Reads one published speed. */
 static cases_status parse_published_speed(doc_ctx *c, const yaml_node_t *n, const cases_study *s,
                                           cases_published_speed *ps) {
-  int method = 0;
   TRY(check_mapping(c, n, "a published speed", PUBLISHED_SPEED_KEYS));
   ps->loc = loc_of(n);
   ps->speed = ps->gain = NAN;
-  TRY(get_choice(c, n, "method", SPEED_METHODS, &method));
-  ps->method = strdup(SPEED_METHODS[method]);
-  if (!ps->method) return out_of_memory(c);
+  TRY(get_method(c, n, SPEED_METHODS, &ps->method));
   TRY(get_number(c, n, "free_mass_kg", &POSITIVE, &ps->free_mass));
   TRY(get_number(c, n, "speed_mm_s", &POSITIVE, &ps->speed));
   TRY(get_number(c, n, "gain_percent", &ANY_FINITE, &ps->gain));
@@ -1690,12 +1695,9 @@ static cases_status parse_published_speed(doc_ctx *c, const yaml_node_t *n, cons
 /* Reads one published accuracy (percent -> fractions); absent figures stay NAN. */
 static cases_status parse_published_accuracy(doc_ctx *c, const yaml_node_t *n, cases_published_accuracy *pa) {
   static const range PERCENT = {0.0, 100.0, 0};
-  int method = 0;
   TRY(check_mapping(c, n, "a published accuracy", PUBLISHED_ACCURACY_KEYS));
   pa->mean_dx_rel = pa->mean_dx_abs = pa->share_conservative = NAN;
-  TRY(get_choice(c, n, "method", CONVERSION_METHODS, &method));
-  pa->method = strdup(CONVERSION_METHODS[method]);
-  if (!pa->method) return out_of_memory(c);
+  TRY(get_method(c, n, CONVERSION_METHODS, &pa->method));
   TRY(get_number(c, n, "mean_dx_rel_percent", &ANY_FINITE, &pa->mean_dx_rel));
   TRY(get_number(c, n, "mean_dx_abs_N", &ANY_FINITE, &pa->mean_dx_abs));
   TRY(get_number(c, n, "share_conservative_percent", &PERCENT, &pa->share_conservative));

@@ -147,20 +147,45 @@ static void speed_lines(vis_axes *ax, const comb_speeds *s, size_t fixed, size_t
   }
 }
 
+/* A figure titled with the set-up of cb and `what`, with one force-over-speed axes in *ax; NULL: no memory. */
+static vis_figure *force_speed_figure(const cases_combination *cb, const char *what, vis_axes **ax) {
+  char title[320];
+  snprintf(title, sizeof title, "%s %g kg, %s, %s (%d: %g N/mm, %s)%s", cb->robot->name, cb->payload->mass,
+           cb->device->name, cb->body_area->name, cb->body_area->id, cb->body_area->pfmd_spring * 1e-3,
+           cb->body_area->pfmd_pad, what);
+  vis_figure *fig = vis_figure_create(W, H);
+  if (!fig) return NULL;
+  vis_figure_set_title(fig, title);
+  *ax = axes(fig, 0, 0, NULL, "impact speed v [mm/s]", "peak force F [N]");
+  vis_axes_set_range(*ax, VIS_AXIS_X, 0, NAN);
+  vis_axes_set_range(*ax, VIS_AXIS_Y, 0, NAN);
+  return fig;
+}
+
+/* The body area's transient limit as a line, or a note that it permits no transient contact. Returns 1
+ * when there is a limit. */
+static int limit_line(vis_axes *ax, const cases_body_area *area) {
+  double limit = cases_transient_force_limit(area);
+  if (!(limit > 0)) {
+    vis_note(ax, "ISO/TS 15066 permits no transient contact\nwith this body area: no permissible speed");
+    return 0;
+  }
+  char text[64];
+  snprintf(text, sizeof text, "transient limit %.0f N", limit);
+  vis_style lim = vis_style_line(VIS_COLOR_LIMIT, VIS_LINE_SOLID, NULL);
+  vis_hline(ax, limit, text, &lim);
+  return 1;
+}
+
 static int draw_force_speed(const sweep_plan *p, const comb_speeds *speeds, size_t c, const char *path, char *msg,
                             size_t size) {
   const cases_combination *cb = &p->combs[c];
   size_t fixed = p->fixed_comb[c];
-  char title[256], free_label[64];
-  snprintf(title, sizeof title, "%s %g kg, %s, %s (%d: %g N/mm, %s), m_{H} = %g kg", cb->robot->name,
-           cb->payload->mass, cb->device->name, cb->body_area->name, cb->body_area->id, cb->body_area->pfmd_spring * 1e-3,
-           cb->body_area->pfmd_pad, cb->free_mass);
-  vis_figure *fig = vis_figure_create(W, H);
+  char what[64], free_label[64];
+  vis_axes *ax = NULL;
+  snprintf(what, sizeof what, ", m_{H} = %g kg", cb->free_mass);
+  vis_figure *fig = force_speed_figure(cb, what, &ax);
   if (!fig) return out_of_memory(msg, size);
-  vis_figure_set_title(fig, title);
-  vis_axes *ax = axes(fig, 0, 0, NULL, "impact speed v [mm/s]", "peak force F [N]");
-  vis_axes_set_range(ax, VIS_AXIS_X, 0, NAN);
-  vis_axes_set_range(ax, VIS_AXIS_Y, 0, NAN);
   vis_style s = vis_style_line(VIS_COLOR_CONVERTED, VIS_LINE_SOLID, "converted with p (seed Eq. 2.1)");
   plot_series(ax, p, c, STORE_METHOD_CONVERTED, &s);
   s = vis_style_line(VIS_COLOR_CONVERTED_TRIANGLE, VIS_LINE_DASHED, "converted with p_{app} (Eq. 6.8)");
@@ -172,15 +197,7 @@ static int draw_force_speed(const sweep_plan *p, const comb_speeds *speeds, size
   snprintf(free_label, sizeof free_label, "free PFMD, m_{H} = %g kg (simulated)", cb->free_mass);
   s = vis_style_markers(VIS_COLOR_FREE, VIS_MARKER_SQUARE, free_label);
   plot_series(ax, p, c, STORE_METHOD_FREE, &s);
-  double limit = cases_transient_force_limit(cb->body_area);
-  if (limit > 0) {
-    char text[64];
-    snprintf(text, sizeof text, "transient limit %.0f N", limit);
-    vis_style lim = vis_style_line(VIS_COLOR_LIMIT, VIS_LINE_SOLID, NULL);
-    vis_hline(ax, limit, text, &lim);
-  } else {
-    vis_note(ax, "ISO/TS 15066 permits no transient contact\nwith this body area: no permissible speed");
-  }
+  limit_line(ax, cb->body_area);
   speed_lines(ax, speeds, fixed, c);
   return save_png(fig, path, msg, size);
 }
@@ -306,18 +323,11 @@ static int draw_overview(const sweep_plan *p, const comb_speeds *speeds, size_t 
                          size_t size) {
   static const vis_marker markers[] = {VIS_MARKER_SQUARE, VIS_MARKER_DIAMOND, VIS_MARKER_TRIANGLE_UP,
                                        VIS_MARKER_TRIANGLE_DOWN, VIS_MARKER_CROSS, VIS_MARKER_PLUS};
-  const cases_combination *cb = &p->combs[f];
   size_t frees[64], nf = free_of(p, f, frees);
-  char title[256], label[96], note[1024];
-  snprintf(title, sizeof title, "%s %g kg, %s, %s (%d: %g N/mm, %s): fixed and every free mass", cb->robot->name,
-           cb->payload->mass, cb->device->name, cb->body_area->name, cb->body_area->id,
-           cb->body_area->pfmd_spring * 1e-3, cb->body_area->pfmd_pad);
-  vis_figure *fig = vis_figure_create(W, H);
+  char label[96], note[1024];
+  vis_axes *ax = NULL;
+  vis_figure *fig = force_speed_figure(&p->combs[f], ": fixed and every free mass", &ax);
   if (!fig) return out_of_memory(msg, size);
-  vis_figure_set_title(fig, title);
-  vis_axes *ax = axes(fig, 0, 0, NULL, "impact speed v [mm/s]", "peak force F [N]");
-  vis_axes_set_range(ax, VIS_AXIS_X, 0, NAN);
-  vis_axes_set_range(ax, VIS_AXIS_Y, 0, NAN);
   vis_style s = vis_style_line(VIS_COLOR_FIXED, VIS_LINE_SOLID, "fixed PFMD (simulated)");
   s.marker = VIS_MARKER_CIRCLE;
   plot_series(ax, p, f, STORE_METHOD_FIXED, &s);
@@ -331,12 +341,7 @@ static int draw_overview(const sweep_plan *p, const comb_speeds *speeds, size_t 
     s = vis_style_line(color, VIS_LINE_DASHED, label);
     plot_series(ax, p, frees[j], STORE_METHOD_CONVERTED, &s);
   }
-  double limit = cases_transient_force_limit(cb->body_area);
-  if (limit > 0) {
-    char text[64];
-    snprintf(text, sizeof text, "transient limit %.0f N", limit);
-    vis_style lim = vis_style_line(VIS_COLOR_LIMIT, VIS_LINE_SOLID, NULL);
-    vis_hline(ax, limit, text, &lim);
+  if (limit_line(ax, p->combs[f].body_area)) {
     overview_note(speeds, f, frees, nf, p, note, sizeof note);
     vis_note(ax, note);
   }

@@ -94,7 +94,11 @@ int cmd_chart(int argc, char **argv) {
   size_t charts = 0;
   rc = sweep_redraw(&study, dir, threads, &charts, msg, sizeof msg);
   if (rc) fprintf(stderr, "pfmd-explorer chart: %s\n", msg);
-  else printf("%zu charts in %s/charts/, report in %s/report.html\n", charts, dir, dir);
+  else {
+    printf("%zu charts in %s/charts/", charts, dir);
+    for (size_t i = 0; i < study.companion_count; i++) printf(" and %s/%s/charts/", dir, study.companions[i].name);
+    printf(", report in %s/report.html\n", dir);
+  }
   cases_study_free(&study);
   cases_free(&set);
   return rc;

@@ -32,7 +32,20 @@ static const char template_text[] =
     "    free: true                 # run the free PFMD at each free mass\n"
     "    free_masses_kg: [17.1]     # optional: instead of the device's carrier masses\n"
     "    masses: table              # m_L, m_D from the payload table, or `kinematics` (Khatib, at the\n"
-    "                               # robot's joint configuration; see `pfmd-explorer mass`)\n";
+    "                               # robot's joint configuration; see `pfmd-explorer mass`)\n"
+    "\n"
+    "# Optional: the published figures the study reproduces, compared in report.html and summary.json\n"
+    "# (\"seed vs pfmd-explorer\"); speeds need a study of one set-up. As this template is the seed's §7:\n"
+    "# published:\n"
+    "#   source: seed §7, Fig. 10\n"
+    "#   tolerances: {speed_percent: 3, gain_points: 5, share_points: 10, mean_rel_points: 5, mean_abs_N: 5}\n"
+    "#   speeds:                    # each: speed_mm_s, gain_percent (over the fixed PFMD) or\n"
+    "#                              # faster_than_free_mass_kg (a force curve below that mass's)\n"
+    "#     - {method: fixed, speed_mm_s: 340}\n"
+    "#     - {method: converted, free_mass_kg: 17.1, speed_mm_s: 544}\n"
+    "#   accuracy:                  # over every free scenario: mean errors and share conservative\n"
+    "#     - {method: converted, mean_dx_rel_percent: 13, mean_dx_abs_N: 12, share_conservative_percent: 90}\n"
+    "# companions: [other.yaml]     # studies beside this file, run with it into OUTPUT/NAME, shown in its report\n";
 
 int cmd_init(int argc, char **argv) {
   if (argc > 1 && (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0)) {

@@ -577,6 +577,10 @@ store_status store_close(store *s, char *msg, size_t size) {
   if (s->db && !sqlite3_get_autocommit(s->db)) st = exec_sql(s, "ROLLBACK", "roll back on close", msg, size);
   for (int i = 0; i < SQL_STATEMENT_COUNT; i++)
     if (s->stmt[i]) (void)sqlite3_finalize(s->stmt[i]); /* returns the last step's code, handled then */
+  /* Leave a self-contained file: back to a rollback journal, so that results.sqlite alone holds every
+   * result and read-only openers (sqlite3, `chart`) leave no -wal/-shm beside it. Best effort: while
+   * another connection reads, the file stays in WAL mode, which is just as correct. */
+  if (s->db && !s->read_only && st == STORE_OK) (void)sqlite3_exec(s->db, "PRAGMA journal_mode = DELETE", NULL, NULL, NULL);
   if (s->db) {
     int rc = sqlite3_close(s->db);
     if (rc != SQLITE_OK) {

@@ -262,24 +262,42 @@ static char *read_file(const char *path) {
   return buf;
 }
 
+/* The file's journal mode as a fresh connection sees it ("wal", "delete"); a static buffer. */
+static const char *journal_mode(const char *path) {
+  static char mode[16];
+  sqlite3 *db = NULL;
+  sqlite3_stmt *st = NULL;
+  assert_int_equal(sqlite3_open_v2(path, &db, SQLITE_OPEN_READWRITE, NULL), SQLITE_OK);
+  assert_int_equal(sqlite3_prepare_v2(db, "PRAGMA journal_mode", -1, &st, NULL), SQLITE_OK);
+  assert_int_equal(sqlite3_step(st), SQLITE_ROW);
+  snprintf(mode, sizeof mode, "%s", (const char *)sqlite3_column_text(st, 0));
+  assert_int_equal(sqlite3_finalize(st), SQLITE_OK);
+  assert_int_equal(sqlite3_close(db), SQLITE_OK);
+  return mode;
+}
+
 /* ---- tests ------------------------------------------------------------------------------------ */
 
 static void test_creates_schema_in_wal_and_reopens(void **state) {
   fixture *f = *state;
   store *s = open_store(f->db);
+  /* WAL while a writer has it open (readers run beside it)... */
+  assert_string_equal(journal_mode(f->db), "wal");
   close_store(s);
   assert_int_equal(raw_pragma(f->db, "PRAGMA user_version"), STORE_SCHEMA_VERSION);
   assert_int_equal(raw_pragma(f->db, "PRAGMA application_id"), STORE_APPLICATION_ID);
   assert_int_equal(raw_pragma(f->db, "SELECT count(*) FROM sqlite_master WHERE type = 'table'"), 5);
-  /* WAL is a property of the file: it persists */
-  sqlite3 *db = NULL;
-  assert_int_equal(sqlite3_open(f->db, &db), SQLITE_OK);
-  sqlite3_stmt *st = NULL;
-  assert_int_equal(sqlite3_prepare_v2(db, "PRAGMA journal_mode", -1, &st, NULL), SQLITE_OK);
-  assert_int_equal(sqlite3_step(st), SQLITE_ROW);
-  assert_string_equal((const char *)sqlite3_column_text(st, 0), "wal");
-  assert_int_equal(sqlite3_finalize(st), SQLITE_OK);
-  assert_int_equal(sqlite3_close(db), SQLITE_OK);
+  /* ...and a self-contained file once closed: no -wal or -shm left, even after a read-only open */
+  assert_string_equal(journal_mode(f->db), "delete");
+  store *ro = NULL;
+  char msg[512] = "";
+  assert_int_equal(store_open_readonly(f->db, &ro, msg, sizeof msg), STORE_OK);
+  assert_int_equal(store_close(ro, msg, sizeof msg), STORE_OK);
+  char side[600];
+  snprintf(side, sizeof side, "%s-wal", f->db);
+  assert_int_equal(access(side, F_OK), -1);
+  snprintf(side, sizeof side, "%s-shm", f->db);
+  assert_int_equal(access(side, F_OK), -1);
   s = open_store(f->db); /* reopening an existing store */
   store_counts c = counts_of(s);
   assert_int_equal(c.scenarios + c.impacts + c.conversions + c.permissible_speeds + c.runs, 0);
