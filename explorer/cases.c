@@ -1737,15 +1737,24 @@ static cases_status parse_published(doc_ctx *c, const yaml_node_t *n, cases_stud
   return CASES_OK;
 }
 
-/* Loads companion file `name` (relative to the study's folder) into *out; it may have no companions. */
+/* Loads companion file `name` (beside the study, else in cases/studies) into *out; it may have no companions. */
 static cases_status load_companion(doc_ctx *c, const yaml_node_t *n, const char *name, study_data *d,
                                    cases_study *out) {
   const char *slash = strrchr(c->path, '/');
   int dir_len = name[0] == '/' || !slash ? 0 : (int)(slash - c->path + 1);
-  size_t size = (size_t)dir_len + strlen(name) + 1;
+  size_t size = (size_t)dir_len + strlen(name) + strlen("/studies/") + (d->set->dir ? strlen(d->set->dir) : 0) + 1;
   char *path = malloc(size), why[640];
   if (!path) return out_of_memory(c);
   snprintf(path, size, "%.*s%s", dir_len, c->path, name);
+  struct stat info;
+  /* Not beside the study: one of cases/studies, as `sweep NAME` finds studies. */
+  if (stat(path, &info) != 0 && d->set->dir && name[0] != '/') {
+    snprintf(path, size, "%s/studies/%s", d->set->dir, name);
+    if (stat(path, &info) != 0) {
+      free(path);
+      return fail_node(c, n, "companion '%s': no such file beside the study nor in %s/studies", name, d->set->dir);
+    }
+  }
   cases_status st = cases_load_study(path, d->set, out, why, sizeof why);
   free(path);
   if (st != CASES_OK) return fail_node(c, n, "companion '%s': %s", name, why);
@@ -1754,7 +1763,7 @@ static cases_status load_companion(doc_ctx *c, const yaml_node_t *n, const char 
   return CASES_OK;
 }
 
-/* Reads `companions:`, a list of study files beside this one; their names must differ (output folders). */
+/* Reads `companions:`, a list of study files; their names must differ (they name the output folders). */
 static cases_status parse_companions(doc_ctx *c, const yaml_node_t *seq, study_data *d) {
   cases_study *s = d->study;
   void *mem;

@@ -225,7 +225,8 @@ typedef struct cases_study {
   size_t campaign_count;
   cases_published published;      /* published.source NULL: none */
   struct cases_study *companions; /* studies run with this one, into its output folder, whose results its
-                                     report shows (`companions:`, files beside the study); none of their own */
+                                     report shows (`companions:`, files beside the study or in
+                                     cases/studies); none of their own */
   size_t companion_count;
 } cases_study;
 

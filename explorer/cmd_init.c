@@ -45,7 +45,8 @@ static const char template_text[] =
     "#     - {method: converted, free_mass_kg: 17.1, speed_mm_s: 544}\n"
     "#   accuracy:                  # over every free scenario: mean errors and share conservative\n"
     "#     - {method: converted, mean_dx_rel_percent: 13, mean_dx_abs_N: 12, share_conservative_percent: 90}\n"
-    "# companions: [other.yaml]     # studies beside this file, run with it into OUTPUT/NAME, shown in its report\n";
+    "# companions: [seed_fig2.yaml] # studies (beside this file, else in cases/studies) run with it into\n"
+    "#                              # OUTPUT/NAME and shown in its report\n";
 
 int cmd_init(int argc, char **argv) {
   if (argc > 1 && (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0)) {

@@ -654,7 +654,12 @@ static void test_published_errors(void **state) {
   assert_near(study.companions[0].published.speeds[0].speed, 0.261, 1e-12);
   cases_study_free(&study);
   expect_error(load_study_file, "study.yaml", ONE_SETUP "companions: [nowhere.yaml]\n", 8, 14,
-               "companion 'nowhere.yaml': ");
+               "companion 'nowhere.yaml': no such file beside the study nor in ");
+  /* ...else in cases/studies, as `sweep NAME` finds studies */
+  write_tmp("main.yaml", NAMED_SETUP("m") "companions: [seed_section7.yaml]\n", path, sizeof path);
+  assert_int_equal(cases_load_study(path, &real, &study, msg, sizeof msg), CASES_OK);
+  assert_string_equal(study.companions[0].name, "seed_section7");
+  cases_study_free(&study);
   expect_error(load_study_file, "study.yaml", NAMED_SETUP("u") "companions: [comp.yaml, comp.yaml]\n", 8, 25,
                "two companions are named 't'");
   expect_error(load_study_file, "twice.yaml", ONE_SETUP "companions: [main.yaml]\n", 8, 14,
