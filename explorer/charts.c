@@ -305,18 +305,31 @@ size_t charts_free_mass_count(const sweep_plan *p, size_t fixed) {
 
 /* ---- one set-up, every free mass: fixed, free and converted (p) over speed (seed Fig. 2) ---- */
 
-/* "fixed 221 mm/s; 7 kg: free 490 (+122 %), conv. 486 (+120 %); ..." as lines of a note. */
+/* "490" or "1006*" when the speed lies above the study's fastest speed `top` [mm/s]; counts those in *above. */
+static const char *speed_text(double v, double top, char buf[24], int *above) {
+  int beyond = isfinite(v) && v > top + 0.5;
+  *above += beyond;
+  snprintf(buf, 24, "%.0f%s", v, beyond ? "*" : "");
+  return buf;
+}
+
+/* "permissible speeds: fixed 221 mm/s", then a line per free mass "7 kg: free 490 (+122 %), conv. p 486
+ * (+120 %)", with speeds above the studied range starred and explained. */
 static void overview_note(const comb_speeds *s, size_t f, const size_t *frees, size_t nf, const sweep_plan *p,
                           char *out, size_t size) {
-  double base = s[f].v[STORE_METHOD_FIXED];
-  size_t used = (size_t)snprintf(out, size, "permissible speeds: fixed %.0f mm/s", base);
+  double base = s[f].v[STORE_METHOD_FIXED], top = p->combs[f].campaign->speed_to * 1e3;
+  char a[24], b[24];
+  int above = 0;
+  size_t used = (size_t)snprintf(out, size, "permissible speeds: fixed %s mm/s", speed_text(base, top, a, &above));
   for (size_t j = 0; j < nf && used < size; j++) {
     const double *v = s[frees[j]].v;
-    used += (size_t)snprintf(out + used, size - used, "\n%g kg: free %.0f (%+.0f %%), conv. p %.0f (%+.0f %%)",
-                             p->combs[frees[j]].free_mass, v[STORE_METHOD_FREE],
-                             100 * (v[STORE_METHOD_FREE] / base - 1), v[STORE_METHOD_CONVERTED],
+    used += (size_t)snprintf(out + used, size - used, "\n%g kg: free %s (%+.0f %%), conv. p %s (%+.0f %%)",
+                             p->combs[frees[j]].free_mass, speed_text(v[STORE_METHOD_FREE], top, a, &above),
+                             100 * (v[STORE_METHOD_FREE] / base - 1), speed_text(v[STORE_METHOD_CONVERTED], top, b, &above),
                              100 * (v[STORE_METHOD_CONVERTED] / base - 1));
   }
+  if (above && used < size)
+    snprintf(out + used, size - used, "\n* above the studied %.0f mm/s (simulated there, not plotted)", top);
 }
 
 static int draw_overview(const sweep_plan *p, const comb_speeds *speeds, size_t f, const char *path, char *msg,
