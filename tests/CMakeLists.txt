@@ -58,6 +58,11 @@ add_test(NAME cli_sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_sweep.sh $<
 set_tests_properties(cli_sweep PROPERTIES TIMEOUT 600)
 
 # explorer: the results store — schema/version, resume, transactions, kill -9, reset, read-only, exports, summary
+add_executable(test_published test_published.c)
+target_include_directories(test_published PRIVATE ${CMOCKA_INCLUDE_DIR})
+target_link_libraries(test_published PRIVATE pfmd_explorer_core ${CMOCKA_LIBRARIES} ${MATH_LIBRARY})
+target_compile_definitions(test_published PRIVATE PFMD_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
+add_test(NAME published COMMAND test_published)
 add_executable(test_store test_store.c)
 target_include_directories(test_store PRIVATE ${CMOCKA_INCLUDE_DIR})
 target_link_libraries(test_store PRIVATE pfmd_explorer_core SQLite::SQLite3 ${CMOCKA_LIBRARIES} ${MATH_LIBRARY})
