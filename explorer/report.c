@@ -170,7 +170,10 @@ static void speed_cell(FILE *f, store *db, const cases_combination *c, store_met
   bool found = false;
   scenario_config_key(c, key);
   store_get_speed(db, key, m, &v, note, sizeof note, &found, NULL, 0);
-  if (found && isfinite(v)) fprintf(f, "<td class=n>%.0f</td>", v);
+  double top = c->campaign->speed_to * 1e3;
+  if (found && isfinite(v) && v > top + 0.5)
+    fprintf(f, "<td class=n title=\"above the studied speeds (up to %.0f mm/s): simulated there\">%.0f*</td>", top, v);
+  else if (found && isfinite(v)) fprintf(f, "<td class=n>%.0f</td>", v);
   else {
     fputs("<td title=\"", f);
     esc(f, found ? note : "not computed");
@@ -284,8 +287,8 @@ static void body(FILE *f, const sweep_plan *p, store *db, const cases_study *stu
   fputs("<h2>Permissible speeds</h2>\n<p class=note>The speed at which each method's peak force reaches the body "
         "area's transient limit (2 &times; the quasi-static limit of ISO/TS 15066 Table A.2), found by root "
         "finding on simulated forces to 0.5 mm/s and never above the true crossing. &mdash;: none (hover for "
-        "why). Annex A uses Table A.3's spring constant, the free mass as m<sub>H</sub> and m<sub>R</sub> = "
-        "M/2 + payload. Per set-up: the fixed PFMD with every free mass (as seed Fig. 2), then one chart per "
+        "why); *: above the study's fastest speed (simulated there, beyond the charts' data). Annex A uses "
+        "Table A.3's spring constant, the free mass as m<sub>H</sub> and m<sub>R</sub> = M/2 + payload. Per set-up: the fixed PFMD with every free mass (as seed Fig. 2), then one chart per "
         "free mass with both conversions (as seed Figs. 4 and 10).</p>\n",
         f);
   for (size_t c = 0; c < p->comb_count; c++)
