@@ -622,9 +622,10 @@ void cases_study_free(cases_study *study) {
   free(study->campaigns);
   cases_published *pub = &study->published;
   free(pub->source);
-  for (size_t i = 0; pub->speeds && i < pub->speed_count; i++) free(pub->speeds[i].method);
+  for (size_t i = 0; pub->speeds && i < pub->speed_count; i++) free(pub->speeds[i].method), free(pub->speeds[i].note);
   free(pub->speeds);
-  for (size_t i = 0; pub->accuracy && i < pub->accuracy_count; i++) free(pub->accuracy[i].method);
+  for (size_t i = 0; pub->accuracy && i < pub->accuracy_count; i++)
+    free(pub->accuracy[i].method), free(pub->accuracy[i].note);
   free(pub->accuracy);
   for (size_t i = 0; study->companions && i < study->companion_count; i++) cases_study_free(&study->companions[i]);
   free(study->companions);
@@ -1394,10 +1395,11 @@ static const key_spec TOLERANCE_KEYS[] = {{"speed_percent", 0},   {"gain_points"
                                           {"mean_rel_points", 0}, {"mean_abs_N", 0},  {NULL, 0}};
 static const key_spec PUBLISHED_SPEED_KEYS[] = {{"method", 1},       {"free_mass_kg", 0},
                                                 {"speed_mm_s", 0},   {"gain_percent", 0},
-                                                {"faster_than_free_mass_kg", 0}, {NULL, 0}};
+                                                {"faster_than_free_mass_kg", 0}, {"note", 0},
+                                                {NULL, 0}};
 static const key_spec PUBLISHED_ACCURACY_KEYS[] = {{"method", 1},        {"mean_dx_rel_percent", 0},
                                                    {"mean_dx_abs_N", 0}, {"share_conservative_percent", 0},
-                                                   {NULL, 0}};
+                                                   {"note", 0},          {NULL, 0}};
 /* The methods of a permissible speed, by their names in the results store (explorer/store.h). */
 static const char *const SPEED_METHODS[] = {"fixed", "free", "converted", "converted_triangle", "iso_annex_a", NULL};
 static const char *const CONVERSION_METHODS[] = {"converted", "converted_triangle", NULL};
@@ -1687,6 +1689,7 @@ static cases_status parse_published_speed(doc_ctx *c, const yaml_node_t *n, cons
   TRY(get_number(c, n, "speed_mm_s", &POSITIVE, &ps->speed));
   TRY(get_number(c, n, "gain_percent", &ANY_FINITE, &ps->gain));
   TRY(get_number(c, n, "faster_than_free_mass_kg", &POSITIVE, &ps->faster_than));
+  TRY(get_text(c, n, "note", &ps->note));
   ps->speed *= MM;
   ps->gain /= 100;
   return check_published_speed(c, n, s, ps);
@@ -1701,6 +1704,7 @@ static cases_status parse_published_accuracy(doc_ctx *c, const yaml_node_t *n, c
   TRY(get_number(c, n, "mean_dx_rel_percent", &ANY_FINITE, &pa->mean_dx_rel));
   TRY(get_number(c, n, "mean_dx_abs_N", &ANY_FINITE, &pa->mean_dx_abs));
   TRY(get_number(c, n, "share_conservative_percent", &PERCENT, &pa->share_conservative));
+  TRY(get_text(c, n, "note", &pa->note));
   pa->mean_dx_rel /= 100;
   pa->share_conservative /= 100;
   return CASES_OK;

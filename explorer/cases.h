@@ -190,6 +190,7 @@ typedef struct {
   double gain;           /* [-] published speed / fixed-PFMD speed - 1; NAN: not this kind */
   double faster_than;    /* [kg] the claim "faster than with this free mass" (a force curve below that
                             mass's); 0: not this kind */
+  char *note;            /* why the reproduction differs, or a remark; may be NULL */
   cases_loc loc;
 } cases_published_speed;
 
@@ -199,6 +200,7 @@ typedef struct {
   double mean_dx_rel;        /* [-] mean F_conv / F_free - 1 (seed Eq. 6.6); NAN: not published */
   double mean_dx_abs;        /* [N] mean F_conv - F_free (seed Eq. 6.7); NAN: not published */
   double share_conservative; /* [-] share with F_conv >= F_free; NAN: not published */
+  char *note;                /* why the reproduction differs, or a remark; may be NULL */
 } cases_published_accuracy;
 
 /* What a study reproduces of a publication, and how close counts as reproduced (NAN: not judged). */

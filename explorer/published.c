@@ -47,7 +47,8 @@ static void judge(published_row *r) {
 static int speed_row(const cases_study *s, store *db, const cases_combination *combs, size_t n,
                      const cases_published_speed *ps, published_row *r, char *msg, size_t size) {
   const cases_published *pub = &s->published;
-  *r = (published_row){.study = s, .method = ps->method, .free_mass = ps->free_mass, .speed = NAN, .base_speed = NAN};
+  *r = (published_row){.study = s, .method = ps->method, .note = ps->note, .free_mass = ps->free_mass,
+                       .speed = NAN, .base_speed = NAN};
   double v = NAN;
   if (stored_speed(db, combs, n, ps->free_mass, ps->method, &v, msg, size) != 0) return -1;
   if (!isnan(ps->speed)) {
@@ -80,9 +81,9 @@ static void accuracy_rows(const cases_study *s, const cases_published_accuracy *
   for (int k = 0; k < 3; k++) {
     if (isnan(figures[k].published)) continue;
     published_row *r = &rows[(*n)++];
-    *r = (published_row){.study = s, .kind = figures[k].kind, .method = pa->method, .published = figures[k].published,
-                         .reproduced = figures[k].reproduced, .tolerance = figures[k].tolerance,
-                         .speed = NAN, .base_speed = NAN};
+    *r = (published_row){.study = s, .kind = figures[k].kind, .method = pa->method, .note = pa->note,
+                         .published = figures[k].published, .reproduced = figures[k].reproduced,
+                         .tolerance = figures[k].tolerance, .speed = NAN, .base_speed = NAN};
     judge(r);
   }
 }

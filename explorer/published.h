@@ -30,6 +30,7 @@ typedef struct {
   const cases_study *study; /* whose figure it is */
   published_kind kind;
   const char *method;       /* the store's method name; points into the study */
+  const char *note;         /* the study's remark on the figure (points into it), or NULL */
   double free_mass;         /* [kg] 0: the fixed PFMD, or a figure over every free scenario */
   double other_mass;        /* [kg] PUBLISHED_FASTER: the free mass compared with; else 0 */
   double published;         /* the published figure (unit of the kind; 1 for a claim) */

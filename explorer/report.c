@@ -138,8 +138,8 @@ static void row_value(FILE *f, const published_row *r, double v) {
   else fprintf(f, "%+.1f %s", d, unit);
 }
 
-/* One table row: study, figure, seed, pfmd-explorer, deviation, tolerance, result. */
-static void comparison_row(FILE *f, const cases_study *s, const published_row *r) {
+/* One table row: source, figure, seed, pfmd-explorer, deviation, tolerance, result, remark. */
+static void comparison_row(FILE *f, const cases_study *s, const published_row *r, const char *previous_note) {
   static const char *const verdicts[] = {"not judged", "outside", "within"};
   char label[200];
   const char *dev_unit = r->kind == PUBLISHED_SPEED ? "%" : r->kind == PUBLISHED_MEAN_ABS ? "N" : "pts";
@@ -161,7 +161,9 @@ static void comparison_row(FILE *f, const cases_study *s, const published_row *r
   else fprintf(f, "<td class=n>%+.1f %s</td>", scale * r->deviation, dev_unit);
   if (isnan(r->tolerance)) fputs("<td class=n>&mdash;</td>", f);
   else fprintf(f, "<td class=n>&plusmn;%g %s</td>", scale * r->tolerance, dev_unit);
-  fprintf(f, "<td class=\"%s\">%s</td></tr>\n", verdicts[r->verdict + 1], verdicts[r->verdict + 1]);
+  fprintf(f, "<td class=\"%s\">%s</td><td class=note>", verdicts[r->verdict + 1], verdicts[r->verdict + 1]);
+  if (r->note != previous_note) esc(f, r->note); /* an entry's several figures share its remark */
+  fputs("</td></tr>\n", f);
 }
 
 static void speed_cell(FILE *f, store *db, const cases_combination *c, store_method m) {
@@ -246,8 +248,8 @@ static void comparison(FILE *f, const cases_study *study, store *db, const char 
         "parameters, how they were chosen and why some figures are out of reach: "
         "cases/calibration/README.md.</p>\n"
         "<table><tr><th>source</th><th>figure</th><th>seed</th><th>pfmd-explorer</th><th>deviation</th>"
-        "<th>tolerance</th><th>result</th></tr>\n", f);
-  for (size_t i = 0; i < n; i++) comparison_row(f, rows[i].study, &rows[i]);
+        "<th>tolerance</th><th>result</th><th>remark</th></tr>\n", f);
+  for (size_t i = 0; i < n; i++) comparison_row(f, rows[i].study, &rows[i], i ? rows[i - 1].note : NULL);
   fputs("</table>\n", f);
   free(rows);
 }

@@ -44,6 +44,7 @@ static cJSON *comparison_json(const published_row *r) {
   cli_json_number(o, "deviation", r->deviation);
   cli_json_number(o, "tolerance", r->tolerance);
   cJSON_AddStringToObject(o, "result", verdicts[r->verdict + 1]);
+  if (r->note) cJSON_AddStringToObject(o, "remark", r->note);
   return o;
 }
 

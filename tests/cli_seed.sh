@@ -152,6 +152,9 @@ try:
                abs(e["mean_dx_abs_N"] - pub_abs) <= 5)
     agrees("plan share", row("seed_test_plan", "share_conservative", "converted"), 0.90, m["share_conservative"], 0.10,
            abs(m["share_conservative"] - 0.90) <= 0.10)
+    # every figure the calibration misses says why (the study files' `note:`, README.md "Findings")
+    unexplained = [r["figure"] for r in s["seed_comparison"] if r["result"] == "outside" and not r.get("remark")]
+    check("every figure outside its tolerance has a remark", not unexplained, str(unexplained))
     html = open(os.path.join(tmp, "plan", "report.html"), encoding="utf-8").read()
     table = html[html.find("<h2>Seed vs pfmd-explorer</h2>"):]
     table = table[:table.find("</table>")]

@@ -43,4 +43,9 @@ published:                   # what this study reproduces: report.html, "seed vs
     - {method: fixed, speed_mm_s: 340}
     - {method: free, free_mass_kg: 17.1, speed_mm_s: 553}
     - {method: converted, free_mass_kg: 17.1, speed_mm_s: 544}
-    - {method: converted_triangle, free_mass_kg: 17.1, speed_mm_s: 535}
+    - method: converted_triangle
+      free_mass_kg: 17.1
+      speed_mm_s: 535
+      note: >-
+        the model's fixed trace rises like a half sine (p_app / p about 0.78); the seed's numbers imply 0.95,
+        a nearly linear rise no plausible pad gives (calibration Finding 2)
