@@ -318,6 +318,8 @@ static void test_seed_study(void **state) {
   assert_near(fig2->published.tol_gain, 0.05, 1e-12);
   assert_string_equal(s7->published.speeds[3].method, "converted_triangle");
   assert_near(s7->published.speeds[3].speed, 0.535, 1e-12);
+  assert_non_null(s7->published.speeds[3].note); /* each figure the calibration misses says why */
+  assert_null(s7->published.speeds[0].note);
 }
 
 static void test_apply_combination(void **state) {
