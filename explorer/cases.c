@@ -1416,11 +1416,15 @@ static const char *const TRACE_KINDS[] = {"simulation", "device", NULL};
 /* Where a campaign's m_L and m_D come from: the payload table of robots.yaml, or the robot's kinematics. */
 static const char *const MASS_SOURCES[] = {"table", "kinematics", NULL};
 
-/* A study being read, and the set it refers to. */
+/* A study being read, the set it refers to, and whether it is read as another study's companion. */
 typedef struct {
   cases_study *study;
   const cases_set *set;
+  int as_companion; /* 1: it may have no companions (checked before they are read: no recursion) */
 } study_data;
+
+static cases_status load_study(const char *path, const cases_set *set, int as_companion, cases_study *study,
+                               char *msg, size_t msg_size);
 
 /* Reads a study's options over the defaults already in *o. */
 static cases_status parse_options(doc_ctx *c, const yaml_node_t *n, cases_study_options *o) {
@@ -1759,10 +1763,13 @@ static cases_status load_companion(doc_ctx *c, const yaml_node_t *n, const char 
       return fail_node(c, n, "companion '%s': no such file beside the study nor in %s/studies", name, d->set->dir);
     }
   }
-  cases_status st = cases_load_study(path, d->set, out, why, sizeof why);
+  if (stat(path, &info) == 0 && !S_ISREG(info.st_mode)) { /* a device or FIFO could block the loader */
+    free(path);
+    return fail_node(c, n, "companion '%s' is not a regular file", name);
+  }
+  cases_status st = load_study(path, d->set, 1, out, why, sizeof why);
   free(path);
   if (st != CASES_OK) return fail_node(c, n, "companion '%s': %s", name, why);
-  if (out->companion_count) return fail_node(c, n, "companion '%s' has companions of its own; one level only", name);
   if (strcasecmp(out->name, d->study->name) == 0) return fail_node(c, n, "a study cannot be its own companion");
   return CASES_OK;
 }
@@ -1771,6 +1778,7 @@ static cases_status load_companion(doc_ctx *c, const yaml_node_t *n, const char 
 static cases_status parse_companions(doc_ctx *c, const yaml_node_t *seq, study_data *d) {
   cases_study *s = d->study;
   void *mem;
+  if (d->as_companion) return fail_node(c, seq, "a companion study has no companions of its own; one level only");
   TRY(need_list(c, seq, "companions"));
   TRY(alloc_items(c, list_length(seq), sizeof *s->companions, &mem));
   s->companions = mem;
@@ -1814,14 +1822,19 @@ static cases_status parse_study_file(doc_ctx *c, void *data) {
   return companions ? parse_companions(c, companions, d) : CASES_OK;
 }
 
-cases_status cases_load_study(const char *path, const cases_set *set, cases_study *study, char *msg,
-                              size_t msg_size) {
+static cases_status load_study(const char *path, const cases_set *set, int as_companion, cases_study *study,
+                               char *msg, size_t msg_size) {
   memset(study, 0, sizeof *study);
-  study_data d = {study, set};
+  study_data d = {study, set, as_companion};
   cases_status st = parse_file(path, parse_study_file, &d, msg, msg_size);
   if (st == CASES_OK) st = set_path(&study->path, path, msg, msg_size);
   if (st != CASES_OK) cases_study_free(study);
   return st;
+}
+
+cases_status cases_load_study(const char *path, const cases_set *set, cases_study *study, char *msg,
+                              size_t msg_size) {
+  return load_study(path, set, 0, study, msg, msg_size);
 }
 
 size_t cases_campaign_speed_count(const cases_campaign *cp) {

@@ -665,7 +665,14 @@ static void test_published_errors(void **state) {
   expect_error(load_study_file, "study.yaml", NAMED_SETUP("u") "companions: [comp.yaml, comp.yaml]\n", 8, 25,
                "two companions are named 't'");
   expect_error(load_study_file, "twice.yaml", ONE_SETUP "companions: [main.yaml]\n", 8, 14,
-               "companion 'main.yaml' has companions of its own; one level only");
+               "companion 'main.yaml': ");
+  assert_non_null(strstr(msg, "main.yaml:8:13: a companion study has no companions of its own; one level only"));
+  expect_error(load_study_file, "study.yaml", ONE_SETUP "companions: [/dev/stdin]\n", 8, 14,
+               "companion '/dev/stdin' is not a regular file");
+  /* A study that names itself is refused before it is read again (no endless recursion). */
+  expect_error(load_study_file, "self.yaml", NAMED_SETUP("s") "companions: [self.yaml]\n", 8, 14,
+               "companion 'self.yaml': ");
+  assert_non_null(strstr(msg, "self.yaml:8:13: a companion study has no companions of its own"));
   expect_error(load_study_file, "study.yaml", ONE_SETUP "companions: [comp.yaml]\n", 8, 14,
                "a study cannot be its own companion");
 }

@@ -34,3 +34,23 @@ campaigns:
     body_areas: [25]
     speeds: {from_mm_s: 50, to_mm_s: 650, step_mm_s: 50}
     free_masses_kg: [7, 18]  # seed Figure 2: free PFMDs of 7 kg and 18 kg
+
+published:                   # what this study reproduces: report.html, "seed vs pfmd-explorer"
+  source: seed §3, Fig. 2 (simulation)
+  tolerances: {speed_percent: 3, gain_points: 5}     # issue 9
+  speeds:
+    - method: fixed
+      speed_mm_s: 261
+      note: >-
+        Fig. 2 needs a heavier robot (m_R* 36.5 kg, against the measured §7's 26.7 kg with more payload)
+        behind softer compliances (pad 151 N/mm, joint 102 N/mm: an SH70 layer 72 mm thick, rotor inertias
+        x 8.4), and then misses §7 by up to 12.5 %; the cases follow the measured §7 (calibration Finding 1)
+    - method: free
+      free_mass_kg: 18
+      gain_percent: 76
+      note: the gain grows with m_R*; +76 % needs about 36 kg, the plausible UR10e gives less (Finding 1)
+    - method: converted
+      free_mass_kg: 18
+      gain_percent: 74
+      note: as the free gain (Finding 1); the conversion stays conservative, as in the seed
+    - {method: free, free_mass_kg: 7, faster_than_free_mass_kg: 18}   # the 7 kg free curve below the 18 kg one

@@ -8,7 +8,14 @@
 # Payload: 10.2 kg, the test plan's 102 % (seed Table 3), the payload the seed's UR10e experiments used.
 # Device: KOLROBOT, whose carrier masses (6, 12, 17, 22 kg, devices.yaml) include the 17 kg class; the
 # study sets the free mass to the seed's 17.1 kg.
-# Drive and trace: see the options below and cases/calibration/README.md.
+# Drive: passive. The experiments ran with the robot's safety stop (100 N threshold, Table 3), but with
+# the model's stop drive (`drive: stop`: 10 ms reaction, 10 m/s^2 braking, then holding) this study gives
+# a fixed-PFMD permissible speed of 290 mm/s (-14.7 % against the measured 340 mm/s) and a conversion
+# 7 % above the seed's, while the passive drive meets 340 mm/s within 0.5 %: during the impact the UR10e
+# acts as a passive two-mass robot (cases/calibration/README.md, "Findings").
+# Trace: device. The seed's numbers are measured; the study analyses the trace as the KOLROBOT records
+# it (10 kHz, 0...1000 N, no saturation below 650 mm/s here). Against the simulation's trace it moves the
+# permissible speeds by less than 0.5 %.
 # Reproduced figures and tolerances: cases/calibration/README.md; pinned by tests/cli_seed.sh.
 
 name: seed_section7
@@ -16,9 +23,9 @@ description: Seed §7 / Fig. 10 - UR10e 10.2 kg on the sternum (8), fixed and fr
 
 options:
   dt_s: auto
-  drive: passive
+  drive: passive            # see above
   onset_fraction: 0.01
-  trace: simulation
+  trace: device             # as the KOLROBOT records it (the seed's numbers are measured)
   output: output/seed_section7
 
 campaigns:
@@ -28,3 +35,17 @@ campaigns:
     body_areas: [8]
     speeds: {from_mm_s: 50, to_mm_s: 650, step_mm_s: 50}
     free_masses_kg: [17.1]   # seed §7: m_H = 17.1 kg
+
+published:                   # what this study reproduces: report.html, "seed vs pfmd-explorer"
+  source: seed §7, Fig. 10 (measured)
+  tolerances: {speed_percent: 3}                     # issue 9
+  speeds:
+    - {method: fixed, speed_mm_s: 340}
+    - {method: free, free_mass_kg: 17.1, speed_mm_s: 553}
+    - {method: converted, free_mass_kg: 17.1, speed_mm_s: 544}
+    - method: converted_triangle
+      free_mass_kg: 17.1
+      speed_mm_s: 535
+      note: >-
+        the model's fixed trace rises like a half sine (p_app / p about 0.78); the seed's numbers imply 0.95,
+        a nearly linear rise no plausible pad gives (calibration Finding 2)

@@ -34,3 +34,25 @@ campaigns:
     devices: [KOLROBOT]
     body_areas: [10, 8, 25]
     speeds: {from_mm_s: 50, to_mm_s: 650, step_mm_s: 50}     # seed Table 3
+
+published:                   # what this study reproduces: report.html, "seed vs pfmd-explorer"
+  source: seed §6.1, §6.2, Figs. 7, 9 (measured, about 1000 points)
+  tolerances: {share_points: 10, mean_rel_points: 5, mean_abs_N: 5}   # issue 9
+  accuracy:
+    - method: converted
+      mean_dx_rel_percent: 13
+      mean_dx_abs_N: 12
+      share_conservative_percent: 90
+      note: >-
+        in the model the conversion with p is nearly exact; the seed's +13 % with only 12 N points to effects
+        of the measurement at small forces, not to the impact dynamics (calibration Finding 4)
+    - method: converted_triangle
+      mean_dx_rel_percent: 15
+      mean_dx_abs_N: 13
+      note: >-
+        more conservative than p, as the seed says (the triangle underestimates p, p_app / p about 0.78), but
+        from a nearly exact p it stays below the seed's +15 % (calibration Findings 2, 4)
+
+# Run with this study, each into its own folder under this study's output, and shown in its report: the
+# seed's Fig. 2 (a simulation) and its Section 7 example (Fig. 10), which the test plan does not contain.
+companions: [seed_fig2.yaml, seed_section7.yaml]
