@@ -325,7 +325,8 @@ static void overview_note(const comb_speeds *s, size_t f, const size_t *frees, s
     const double *v = s[frees[j]].v;
     used += (size_t)snprintf(out + used, size - used, "\n%g kg: free %s (%+.0f %%), conv. p %s (%+.0f %%)",
                              p->combs[frees[j]].free_mass, speed_text(v[STORE_METHOD_FREE], top, a, &above),
-                             100 * (v[STORE_METHOD_FREE] / base - 1), speed_text(v[STORE_METHOD_CONVERTED], top, b, &above),
+                             100 * (v[STORE_METHOD_FREE] / base - 1),
+                             speed_text(v[STORE_METHOD_CONVERTED], top, b, &above),
                              100 * (v[STORE_METHOD_CONVERTED] / base - 1));
   }
   if (above && used < size)

@@ -120,13 +120,16 @@ static int load_study(const cases_set *set, const char *name, cases_study *study
   return 2;
 }
 
-/* "seed vs pfmd-explorer: 6 of 14 published figures within tolerance ..." when the study has any. */
+/* "seed vs pfmd-explorer: 5 of 13 published figures within tolerance ..." when the study has any. */
 static void print_comparison(const cases_study *study, store *db, const char *dir) {
   published_row *rows = NULL;
   size_t n = 0, within = 0, judged = 0;
   char why[512] = "";
   if (published_compare_all(study, db, dir, &rows, &n, why, sizeof why) != 0 || n == 0) return;
-  for (size_t i = 0; i < n; i++) judged += rows[i].verdict != PUBLISHED_NOT_JUDGED, within += rows[i].verdict == PUBLISHED_WITHIN;
+  for (size_t i = 0; i < n; i++) {
+    judged += rows[i].verdict != PUBLISHED_NOT_JUDGED;
+    within += rows[i].verdict == PUBLISHED_WITHIN;
+  }
   printf("seed vs pfmd-explorer: %zu of %zu published figures within tolerance", within, judged);
   if (n > judged) printf(" (%zu not judged)", n - judged);
   printf("; the table is in report.html and summary.json\n");
@@ -157,7 +160,8 @@ static void print_summary(const cases_study *study, const sweep_report *r) {
   store_close(db, NULL, 0);
   printf("results in %s/: results.sqlite, results.csv, permissible_speeds.csv, summary.json", r->output_dir);
   if (r->charts) printf(", report.html and %zu charts in charts/", r->charts);
-  for (size_t i = 0; i < study->companion_count; i++) printf("%s %s/", i ? "," : "; companion studies in", study->companions[i].name);
+  for (size_t i = 0; i < study->companion_count; i++)
+    printf("%s %s/", i ? "," : "; companion studies in", study->companions[i].name);
   printf("\n");
 }
 

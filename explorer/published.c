@@ -162,8 +162,10 @@ int published_compare_all(const cases_study *study, store *db, const char *dir, 
 
 /* "fixed PFMD", "free PFMD 18 kg", "converted (p) 18 kg", ... */
 static void method_text(const char *method, double free_mass, char *out, size_t size) {
-  static const char *const names[][2] = {{"fixed", "fixed PFMD"},           {"free", "free PFMD"},
-                                         {"converted", "converted (p)"},     {"converted_triangle", "converted (p_app)"},
+  static const char *const names[][2] = {{"fixed", "fixed PFMD"},
+                                         {"free", "free PFMD"},
+                                         {"converted", "converted (p)"},
+                                         {"converted_triangle", "converted (p_app)"},
                                          {"iso_annex_a", "ISO/TS 15066 Annex A"}};
   const char *name = method;
   for (size_t i = 0; i < sizeof names / sizeof names[0]; i++)

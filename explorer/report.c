@@ -290,8 +290,9 @@ static void body(FILE *f, const sweep_plan *p, store *db, const cases_study *stu
         "area's transient limit (2 &times; the quasi-static limit of ISO/TS 15066 Table A.2), found by root "
         "finding on simulated forces to 0.5 mm/s and never above the true crossing. &mdash;: none (hover for "
         "why); *: above the study's fastest speed (simulated there, beyond the charts' data). Annex A uses "
-        "Table A.3's spring constant, the free mass as m<sub>H</sub> and m<sub>R</sub> = M/2 + payload. Per set-up: the fixed PFMD with every free mass (as seed Fig. 2), then one chart per "
-        "free mass with both conversions (as seed Figs. 4 and 10).</p>\n",
+        "Table A.3's spring constant, the free mass as m<sub>H</sub> and m<sub>R</sub> = M/2 + payload. Per "
+        "set-up: the fixed PFMD with every free mass (as seed Fig. 2), then one chart per free mass with both "
+        "conversions (as seed Figs. 4 and 10).</p>\n",
         f);
   for (size_t c = 0; c < p->comb_count; c++)
     if (p->combs[c].free_mass == 0) setup_section(f, p, db, c, "charts");

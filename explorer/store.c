@@ -580,7 +580,8 @@ store_status store_close(store *s, char *msg, size_t size) {
   /* Leave a self-contained file: back to a rollback journal, so that results.sqlite alone holds every
    * result and read-only openers (sqlite3, `chart`) leave no -wal/-shm beside it. Best effort: while
    * another connection reads, the file stays in WAL mode, which is just as correct. */
-  if (s->db && !s->read_only && st == STORE_OK) (void)sqlite3_exec(s->db, "PRAGMA journal_mode = DELETE", NULL, NULL, NULL);
+  if (s->db && !s->read_only && st == STORE_OK)
+    (void)sqlite3_exec(s->db, "PRAGMA journal_mode = DELETE", NULL, NULL, NULL);
   if (s->db) {
     int rc = sqlite3_close(s->db);
     if (rc != SQLITE_OK) {

@@ -510,7 +510,8 @@ int sweep_run(const cases_study *study, const sweep_options *o, sweep_report *re
     companion_dir(dir, &study->companions[i], sub, sizeof sub);
     co.output_dir = sub;
     co.study_path = study->companions[i].path;
-    if (run_one(&study->companions[i], &co, &part, msg, size) != 0) return companion_failed(&study->companions[i], msg, size);
+    if (run_one(&study->companions[i], &co, &part, msg, size) != 0)
+      return companion_failed(&study->companions[i], msg, size);
     add_report(rep, &part);
   }
   if (!rep->interrupted) {

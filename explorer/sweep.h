@@ -46,13 +46,16 @@ typedef struct {
  * commits every 20 ms. */
 void sweep_options_default(sweep_options *options);
 
-/* Runs `study` (its cases set must outlive the call). Returns 0 on success (check report->interrupted)
- * or 1 on a runtime failure (store, files, engine) with one line in msg. report may be NULL. */
+/* Runs `study` (its cases set must outlive the call): first each of its companions into OUTPUT/NAME,
+ * then the study itself, whose report shows their results; the report adds up all runs. Returns 0 on
+ * success (check report->interrupted) or 1 on a runtime failure (store, files, engine) with one line in
+ * msg. report may be NULL. */
 int sweep_run(const cases_study *study, const sweep_options *options, sweep_report *report, char *msg,
               size_t msg_size);
 
-/* Draws the charts and report.html of `study` again from dir/results.sqlite without simulating (what
- * the store lacks is left out). Sets *charts (may be NULL). Returns 0, or 1 with one line in msg. */
+/* Draws the charts and report.html of `study` (and its companions, in dir/NAME) again from the stores
+ * without simulating (what a store lacks is left out). Sets *charts (may be NULL). Returns 0, or 1 with
+ * one line in msg. */
 int sweep_redraw(const cases_study *study, const char *dir, int threads, size_t *charts, char *msg,
                  size_t msg_size);
 

@@ -621,13 +621,16 @@ static void test_study_errors(void **state) {
 static void test_published_errors(void **state) {
   (void)state;
   char path[512];
-  expect_error(load_study_file, "study.yaml", ONE_SETUP "published: {source: s, speeds: [{method: free, speed_mm_s: 5}]}\n",
+  expect_error(load_study_file, "study.yaml",
+               ONE_SETUP "published: {source: s, speeds: [{method: free, speed_mm_s: 5}]}\n",
                8, 33, "'free_mass_kg' is needed for method free");
   expect_error(load_study_file, "study.yaml",
-               ONE_SETUP "published:\n  source: s\n  speeds:\n    - {method: free, free_mass_kg: 18, speed_mm_s: 5, gain_percent: 7}\n",
+               ONE_SETUP "published:\n  source: s\n  speeds:\n"
+                         "    - {method: free, free_mass_kg: 18, speed_mm_s: 5, gain_percent: 7}\n",
                11, 7, "give exactly one of speed_mm_s, gain_percent, faster_than_free_mass_kg");
   expect_error(load_study_file, "study.yaml",
-               ONE_SETUP "published:\n  source: s\n  speeds:\n    - {method: converted, free_mass_kg: 7, gain_percent: 60}\n",
+               ONE_SETUP "published:\n  source: s\n  speeds:\n"
+                         "    - {method: converted, free_mass_kg: 7, gain_percent: 60}\n",
                11, 7, "the study runs no free PFMD of 7 kg");
   expect_error(load_study_file, "study.yaml",
                ONE_SETUP "published:\n  source: s\n  speeds:\n    - {method: fixd, speed_mm_s: 261}\n",
