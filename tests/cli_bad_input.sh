@@ -4,13 +4,9 @@
 # give parseable JSON, the closed-form peak v*sqrt(k*m), and a trace file.
 set -u
 exe=${1:?usage: cli_bad_input.sh PATH/TO/pfmd-explorer}
-passed=0
-failed=0
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-
-pass() { passed=$((passed + 1)); }
-fail() { failed=$((failed + 1)); echo "FAIL: $*"; }
+source "$(dirname "$0")/lib.sh"
 
 # Bad argument sets: expected stderr fragment | arguments (split on spaces).
 bad_cases=(
@@ -136,5 +132,4 @@ if [[ $? -eq 1 ]] && grep -qF "cannot write" "$tmp/err"; then pass; else fail "u
 if run_good simulate --help && grep -qF -- "--speed SPEED [mm/s]" "$tmp/out"; then pass; else fail "simulate --help"; fi
 if run_good --version && grep -q "^pfmd-explorer [0-9]" "$tmp/out"; then pass; else fail "--version"; fi
 
-echo "$passed passed, $failed failed"
-[[ $failed -eq 0 ]]
+finish

@@ -17,13 +17,10 @@ cleanup() {
   rm -rf "$tmp"
 }
 trap cleanup EXIT
-passed=0
-failed=0
+source "$(dirname "$0")/lib.sh"
 skipped=0
 faults=0
 lost=0
-pass() { passed=$((passed + 1)); }
-fail() { failed=$((failed + 1)); echo "FAIL: $*"; }
 skip() { skipped=$((skipped + 1)); echo "SKIP: $*"; }
 
 # expect_fault NAME REGEX CMD...: one injected fault. Exit status 1 or 2, exactly one stderr line matching
@@ -49,7 +46,6 @@ expect_fault() {
     pass
   fi
 }
-check() { if eval "$2"; then pass; else fail "$1"; fi; }
 
 # The rows of the result tables (not `runs`, which records each attempt, nor the run_id each row names),
 # in key order, as one digest; read from a copy so that neither a read-only folder nor a WAL journal gets
@@ -287,5 +283,5 @@ expect_fault "sweep --fresh of another program's database" "not a pfmd-explorer 
 check "another program's database left as it was" 'cmp -s "$tmp/foreign/results.sqlite" "$tmp/foreign.bak"'
 
 echo "faults injected: $faults, stored rows lost: $lost, skipped: $skipped"
-echo "$passed passed, $failed failed"
-[[ $failed -eq 0 && $lost -eq 0 ]]
+[[ $lost -eq 0 ]] || fail "$lost stored rows lost"
+finish

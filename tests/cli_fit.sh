@@ -5,35 +5,7 @@ exe="$1"
 src="$2"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-passed=0
-failed=0
-pass() { passed=$((passed + 1)); }
-fail() { failed=$((failed + 1)); echo "FAIL: $*"; }
-
-# expect_error "fragment" args...: exit status 2 and one stderr line containing the fragment.
-expect_error() {
-  local fragment="$1"
-  shift
-  "$exe" "$@" >"$tmp/out" 2>"$tmp/err"
-  local rc=$?
-  if [[ $rc -eq 2 ]] && grep -qF -- "$fragment" "$tmp/err" && [[ $(wc -l <"$tmp/err") -eq 1 ]]; then
-    pass
-  else
-    fail "[$*] status $rc, stderr: $(cat "$tmp/err")"
-  fi
-}
-
-# check_json "python expression on d" args...: the command succeeds and its JSON satisfies the expression.
-check_json() {
-  local expr="$1"
-  shift
-  if "$exe" "$@" >"$tmp/out" 2>"$tmp/err" &&
-    python3 -c "import json,sys,math; d=json.load(open('$tmp/out')); sys.exit(0 if ($expr) else 1)"; then
-    pass
-  else
-    fail "[$*] expected $expr; got $(cat "$tmp/out") $(cat "$tmp/err")"
-  fi
-}
+source "$(dirname "$0")/lib.sh"
 
 # A PFMD with an SH70-like pad (300 N/mm, 150 N s/m) on 25 N/mm, hit by 6.5 kg.
 pfmd=(--pad-stiffness 300 --pad-damping 150 --spring 25)
@@ -141,5 +113,4 @@ expect_error "pad_exponent only applies" fit "$tmp/i200.csv" --speed 200 "${star
 expect_error "give --out" synth --speed 200
 expect_error "give one of" synth --out "$tmp/x.csv" --speed 200 --drop-height 10
 
-echo "cli_fit: $passed passed, $failed failed"
-[[ $failed -eq 0 ]]
+finish

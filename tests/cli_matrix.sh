@@ -12,10 +12,7 @@ set -u
 exe=${1:?usage: cli_matrix.sh PATH/TO/pfmd-explorer}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-passed=0
-failed=0
-pass() { passed=$((passed + 1)); }
-fail() { failed=$((failed + 1)); echo "FAIL: $*"; }
+source "$(dirname "$0")/lib.sh"
 
 # ---- malformed files ----------------------------------------------------------------------------
 T=$tmp
@@ -343,5 +340,4 @@ done
 covered=$(printf '%s\n' "${commands_seen[@]}" | sort -u | tr '\n' ' ')
 echo "commands covered: $covered"
 echo "inputs tried: ${#rows[@]} bad command lines, 10 help screens"
-echo "$passed passed, $failed failed"
-[[ $failed -eq 0 ]]
+finish

@@ -5,11 +5,7 @@ set -u
 exe="$1"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-passed=0
-failed=0
-pass() { passed=$((passed + 1)); }
-fail() { failed=$((failed + 1)); echo "FAIL: $*"; }
-check() { if eval "$2"; then pass; else fail "$1"; fi; }
+source "$(dirname "$0")/lib.sh"
 
 rows() { python3 -c "import csv,sys; print(sum(1 for _ in csv.DictReader(open(sys.argv[1]))))" "$1"; }
 # Scenarios stored so far (sqlite3's CLI starts in milliseconds, so polling with it misses little).
@@ -183,5 +179,4 @@ check "template study runs" '[[ $(rows "$tmp/mine/results.csv") -eq 26 ]]'
 (cd "$tmp" && "$exe" init mine.yaml >/dev/null 2>&1)
 check "init never overwrites" '[[ $? -eq 2 ]]'
 
-echo "$passed passed, $failed failed"
-[[ $failed -eq 0 ]]
+finish

@@ -18,8 +18,7 @@ trap 'rm -rf "$tmp"' EXIT
 vg=(valgrind --tool=memcheck --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite,indirect
     --show-leak-kinds=definite,indirect --track-origins=yes --num-callers=40)
 [[ -f $here/valgrind.supp ]] && vg+=(--suppressions="$here/valgrind.supp")
-passed=0
-failed=0
+source "$here/lib.sh"
 total_errors=0
 
 cat >"$tmp/tiny.yaml" <<EOF
@@ -46,11 +45,10 @@ run() {
   errors=$(sed -n 's/.*ERROR SUMMARY: \([0-9]*\) errors.*/\1/p' "$log" | tail -1)
   total_errors=$((total_errors + ${errors:-1}))
   if [[ $rc -eq $want && ${errors:-1} -eq 0 ]]; then
-    passed=$((passed + 1))
+    pass
     echo "$name: 0 errors, $(grep -o 'definitely lost: [0-9,]* bytes' "$log" | head -1 || echo 'no leaks')"
   else
-    failed=$((failed + 1))
-    echo "FAIL: $name: exit status $rc (expected $want), ${errors:-?} memcheck errors; $(head -c 300 "$tmp/$name.err")"
+    fail "$name: exit status $rc (expected $want), ${errors:-?} memcheck errors; $(head -c 300 "$tmp/$name.err")"
     grep -A25 -E "Invalid|uninitialised|definitely lost in|indirectly lost in|Mismatched|invalid free" "$log" | head -60
   fi
 }
@@ -58,7 +56,7 @@ run() {
 run sweep 0 sweep "$tmp/tiny.yaml" --threads 1 --quiet --no-charts
 run sweep_resume 0 sweep "$tmp/tiny.yaml" --threads 1 --quiet --no-charts
 grep -q "0 simulated now, 10 from the store" "$tmp/sweep_resume.out" ||
-  { failed=$((failed + 1)); echo "FAIL: the resumed sweep did not come from the store: $(cat "$tmp/sweep_resume.out")"; }
+  fail "the resumed sweep did not come from the store: $(cat "$tmp/sweep_resume.out")"
 run convert 0 convert "$tmp/trace.csv" --speed 300mm/s --free-mass 17.1kg --mass-uncertainty 1kg --chart "$tmp/c.png"
 run simulate 0 simulate --robot UR10e --payload 10.2kg --body-area 8 --device KOLROBOT --speed 340mm/s \
   --trace "$tmp/t.csv" --json
@@ -67,5 +65,4 @@ run sweep_bad_study 2 sweep "$tmp/bad.yaml" --quiet
 run sweep_unwritable 1 sweep "$tmp/tiny.yaml" --output "$tmp/plain/out" --threads 1 --quiet --no-charts
 
 echo "memcheck errors: $total_errors (definite and indirect leaks included)"
-echo "$passed passed, $failed failed"
-[[ $failed -eq 0 ]]
+finish
