@@ -133,20 +133,19 @@ static void row_value(FILE *f, const published_row *r, double v) {
   double d = published_row_display(r, v);
   if (isnan(v)) fputs("&mdash;", f);
   else if (r->kind == PUBLISHED_FASTER) fputs(v == 1 ? "yes" : "no", f);
-  else if (r->kind == PUBLISHED_SPEED) fprintf(f, "%.1f %s", d, unit);
-  else if (r->kind == PUBLISHED_SHARE) fprintf(f, "%.1f %s", d, unit);
+  else if (r->kind == PUBLISHED_SPEED || r->kind == PUBLISHED_SHARE) fprintf(f, "%.1f %s", d, unit);
   else fprintf(f, "%+.1f %s", d, unit);
 }
 
 /* One table row: source, figure, seed, pfmd-explorer, deviation, tolerance, result, remark. */
-static void comparison_row(FILE *f, const cases_study *s, const published_row *r, const char *previous_note) {
+static void comparison_row(FILE *f, const published_row *r, const char *previous_note) {
   static const char *const verdicts[] = {"not judged", "outside", "within"};
   char label[200];
   const char *dev_unit = r->kind == PUBLISHED_SPEED ? "%" : r->kind == PUBLISHED_MEAN_ABS ? "N" : "pts";
   double scale = r->kind == PUBLISHED_MEAN_ABS ? 1 : 100;
   published_row_label(r, label, sizeof label);
   fputs("<tr><td>", f);
-  esc(f, s->published.source);
+  esc(f, r->study->published.source);
   fputs("</td><td>", f);
   esc(f, label);
   fputs("</td><td class=n>", f);
@@ -249,7 +248,7 @@ static void comparison(FILE *f, const cases_study *study, store *db, const char 
         "cases/calibration/README.md.</p>\n"
         "<table><tr><th>source</th><th>figure</th><th>seed</th><th>pfmd-explorer</th><th>deviation</th>"
         "<th>tolerance</th><th>result</th><th>remark</th></tr>\n", f);
-  for (size_t i = 0; i < n; i++) comparison_row(f, rows[i].study, &rows[i], i ? rows[i - 1].note : NULL);
+  for (size_t i = 0; i < n; i++) comparison_row(f, &rows[i], i ? rows[i - 1].note : NULL);
   fputs("</table>\n", f);
   free(rows);
 }
