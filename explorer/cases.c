@@ -1665,7 +1665,7 @@ static cases_status check_published_speed(doc_ctx *c, const yaml_node_t *n, cons
   int kinds = !isnan(ps->speed) + !isnan(ps->gain) + (ps->faster_than > 0);
   if (kinds != 1) return fail_node(c, n, "give exactly one of speed_mm_s, gain_percent, faster_than_free_mass_kg");
   if (fixed && ps->free_mass > 0) return fail_node(c, n, "the fixed PFMD has no free mass; drop 'free_mass_kg'");
-  if (fixed && kinds == 1 && isnan(ps->speed)) return fail_node(c, n, "the fixed PFMD's figure is a speed_mm_s");
+  if (fixed && isnan(ps->speed)) return fail_node(c, n, "the fixed PFMD's figure is a speed_mm_s");
   if (!fixed && !(ps->free_mass > 0)) return fail_node(c, n, "'free_mass_kg' is needed for method %s", ps->method);
   const double mass[2] = {ps->free_mass, ps->faster_than};
   for (int i = 0; i < 2; i++)
