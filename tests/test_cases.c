@@ -633,6 +633,12 @@ static void test_published_errors(void **state) {
                          "    - {method: converted, free_mass_kg: 7, gain_percent: 60}\n",
                11, 7, "the study runs no free PFMD of 7 kg");
   expect_error(load_study_file, "study.yaml",
+               ONE_SETUP "published:\n  source: s\n  speeds:\n    - {method: fixed, gain_percent: 5}\n",
+               11, 7, "the fixed PFMD's figure is a speed_mm_s");
+  expect_error(load_study_file, "study.yaml",
+               ONE_SETUP "published:\n  source: s\n  speeds:\n    - {method: fixed, free_mass_kg: 6, speed_mm_s: 5}\n",
+               11, 7, "the fixed PFMD has no free mass");
+  expect_error(load_study_file, "study.yaml",
                ONE_SETUP "published:\n  source: s\n  speeds:\n    - {method: fixd, speed_mm_s: 261}\n",
                11, 16, "unknown method 'fixd'; did you mean 'fixed'?");
   expect_error(load_study_file, "study.yaml",
