@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "explorer/scenario.h"
+#include "explorer/sweep.h"
 
 /* The stored permissible speed [m/s] of `method` for the study's combination with `free_mass` (0: the
  * fixed PFMD); NAN when none is stored. Returns 0, or -1 with msg on a store failure. */
@@ -119,6 +120,14 @@ int published_compare(const cases_study *study, store *db, published_row **rows,
   return 0;
 }
 
+store *published_companion_store(const char *dir, const cases_study *companion) {
+  char sub[1100], path[1200];
+  store *db = NULL;
+  sweep_companion_dir(dir, companion, sub, sizeof sub);
+  snprintf(path, sizeof path, "%s/results.sqlite", sub);
+  return store_open_readonly(path, &db, NULL, 0) == STORE_OK ? db : NULL;
+}
+
 /* Appends rows[0..n) to *all (of *count), freeing rows. Returns 0 or -1 (no memory). */
 static int append_rows(published_row **all, size_t *count, published_row *rows, size_t n) {
   published_row *grown = n ? realloc(*all, (*count + n) * sizeof *grown) : *all;
@@ -143,10 +152,7 @@ int published_compare_all(const cases_study *study, store *db, const char *dir, 
   int rc = append_rows(rows, count, part, n);
   for (size_t i = 0; rc == 0 && i < study->companion_count; i++) {
     const cases_study *c = &study->companions[i];
-    char path[1400];
-    store *cdb = NULL;
-    snprintf(path, sizeof path, "%s/%s/results.sqlite", dir, c->name);
-    if (store_open_readonly(path, &cdb, NULL, 0) != STORE_OK) cdb = NULL;
+    store *cdb = published_companion_store(dir, c);
     rc = published_compare(c, cdb, &part, &n, msg, size);
     store_close(cdb, NULL, 0);
     if (rc == 0) rc = append_rows(rows, count, part, n);

@@ -52,6 +52,10 @@ int published_compare(const cases_study *study, store *db, published_row **rows,
 int published_compare_all(const cases_study *study, store *db, const char *dir, published_row **rows,
                           size_t *count, char *msg, size_t msg_size);
 
+/* The results store of `companion` beside its study's results in dir (sweep_companion_dir), opened for
+ * reading; NULL when it cannot be opened (not run yet). */
+store *published_companion_store(const char *dir, const cases_study *companion);
+
 /* A short name of the row's figure: "fixed PFMD speed", "gain, free 18 kg", ... (for tables). */
 void published_row_label(const published_row *row, char *out, size_t size);
 

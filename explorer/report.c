@@ -220,15 +220,6 @@ static void setup_section(FILE *f, const sweep_plan *p, store *db, size_t fixed,
   fputs("</div>\n</section>\n", f);
 }
 
-/* The store of companion `s` beside the study's results (dir/NAME/results.sqlite), or NULL. */
-static store *open_companion(const char *dir, const cases_study *s) {
-  char path[1400];
-  store *db = NULL;
-  snprintf(path, sizeof path, "%s/%s/results.sqlite", dir, s->name);
-  if (store_open_readonly(path, &db, NULL, 0) != STORE_OK) return NULL;
-  return db;
-}
-
 /* The table "seed vs pfmd-explorer": the study's own published figures and its companions'. */
 static void comparison(FILE *f, const cases_study *study, store *db, const char *dir) {
   published_row *rows = NULL;
@@ -269,7 +260,7 @@ static void companion_section(FILE *f, const cases_study *c, const char *dir) {
     esc(f, c->published.source);
   }
   fputs(".</p>\n", f);
-  store *db = open_companion(dir, c);
+  store *db = published_companion_store(dir, c);
   if (!db || sweep_plan_build(c, &plan, why, sizeof why) != 0) {
     fputs("<p>Not run.</p>\n", f);
   } else {

@@ -473,8 +473,7 @@ static int run_one(const cases_study *study, const sweep_options *o, sweep_repor
   return x.failed ? 1 : 0;
 }
 
-/* The output folder of a companion: DIR/NAME beside the study's own results. */
-static void companion_dir(const char *dir, const cases_study *companion, char *out, size_t size) {
+void sweep_companion_dir(const char *dir, const cases_study *companion, char *out, size_t size) {
   snprintf(out, size, "%s/%s", dir, companion->name);
 }
 
@@ -507,7 +506,7 @@ int sweep_run(const cases_study *study, const sweep_options *o, sweep_report *re
   /* Companions first: the study's report shows their results. */
   for (size_t i = 0; i < study->companion_count && !rep->interrupted; i++) {
     sweep_options co = *o;
-    companion_dir(dir, &study->companions[i], sub, sizeof sub);
+    sweep_companion_dir(dir, &study->companions[i], sub, sizeof sub);
     co.output_dir = sub;
     co.study_path = study->companions[i].path;
     if (run_one(&study->companions[i], &co, &part, msg, size) != 0)
@@ -553,7 +552,7 @@ int sweep_redraw(const cases_study *study, const char *dir, int threads, size_t 
   size_t total = 0, n = 0;
   char sub[1100];
   for (size_t i = 0; i < study->companion_count; i++) {
-    companion_dir(dir, &study->companions[i], sub, sizeof sub);
+    sweep_companion_dir(dir, &study->companions[i], sub, sizeof sub);
     if (redraw_one(&study->companions[i], sub, threads, &n, msg, size) != 0)
       return companion_failed(&study->companions[i], msg, size);
     total += n;

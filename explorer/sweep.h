@@ -53,6 +53,9 @@ void sweep_options_default(sweep_options *options);
 int sweep_run(const cases_study *study, const sweep_options *options, sweep_report *report, char *msg,
               size_t msg_size);
 
+/* The output folder of a study's companion: DIR/NAME beside the study's own results in DIR. */
+void sweep_companion_dir(const char *dir, const cases_study *companion, char *out, size_t out_size);
+
 /* Draws the charts and report.html of `study` (and its companions, in dir/NAME) again from the stores
  * without simulating (what a store lacks is left out). Sets *charts (may be NULL). Returns 0, or 1 with
  * one line in msg. */
