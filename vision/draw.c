@@ -194,13 +194,20 @@ static void emit_text(ctx *c, const vis_text_line *t, double x, double y, int ro
   op->color = color;
 }
 
-static void emit_box_fill(ctx *c, box b, vis_color color, double alpha) {
+/* The four corners of b, clockwise from the top left, in the figure's point arena; NULL: no memory. */
+static vis_point *box_corners(ctx *c, box b) {
   vis_point *p = points(c, 4);
-  if (!p) return;
+  if (!p) return NULL;
   p[0] = (vis_point){b.l, b.t};
   p[1] = (vis_point){b.r, b.t};
   p[2] = (vis_point){b.r, b.b};
   p[3] = (vis_point){b.l, b.b};
+  return p;
+}
+
+static void emit_box_fill(ctx *c, box b, vis_color color, double alpha) {
+  vis_point *p = box_corners(c, b);
+  if (!p) return;
   vis_op *op = push_op(c, VIS_OP_FILL);
   op->points = p;
   op->count = 4;
@@ -221,12 +228,8 @@ static void emit_segment(ctx *c, double x0, double y0, double x1, double y1, vis
 }
 
 static void emit_box_outline(ctx *c, box b, vis_color color, int thickness) {
-  vis_point *p = points(c, 4);
+  vis_point *p = box_corners(c, b);
   if (!p) return;
-  p[0] = (vis_point){b.l, b.t};
-  p[1] = (vis_point){b.r, b.t};
-  p[2] = (vis_point){b.r, b.b};
-  p[3] = (vis_point){b.l, b.b};
   vis_op *op = push_op(c, VIS_OP_POLYLINE);
   op->points = p;
   op->count = 4;
