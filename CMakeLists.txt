@@ -24,6 +24,8 @@ if(PFMD_SANITIZE)
 endif()
 # POSIX with XSI: erand48, M_PI, fileno, isatty, sigaction
 add_compile_definitions(_XOPEN_SOURCE=700)
+# The layers of explorer/ are shared libraries that link the static libraries below them.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 # --- dependencies: Debian packages, each found by its CMake config or pkg-config ---
 # Bullet: Debian's double-precision build. Its config file holds paths relative to BULLET_ROOT_DIR.
@@ -54,6 +56,7 @@ find_library(MATH_LIBRARY m REQUIRED)
 
 include(CTest)  # before the modules, so that vision/ can register its own tests
 
+add_subdirectory(base)
 add_subdirectory(physics)
 add_subdirectory(fit)
 add_subdirectory(vision)

@@ -1,44 +1,62 @@
 # The program pfmd-explorer: command line, files and the user (design.md §2).
+#
+# Each folder is a layer and its own shared library, linked with --no-undefined to the layers below it
+# only, so the linker refuses a call from a lower layer into a higher one (tests/check_layers.sh checks
+# the includes the same way):
+#
+#   cli, io  →  store  →  study  →  report  →  sweep  →  commands  →  main.c
+#
+# cli/ and io/ do not use each other. Every layer may use base/, physics/, vision/ and fit/ as its
+# README says.
 
-# Code the commands and tests share: units on the command line, output files, trace files, cases/.
-add_library(pfmd_explorer_core STATIC
-  cli.c
-  units.c
-  outfile.c
-  trace_csv.c
-  trace_read.c
-  cases.c
-  scenario.c
-  speed_search.c
-  store.c
-  progress.c
-  sweep_plan.c
-  sweep_output.c
-  sweep.c
-  charts.c
-  published.c
-  report.c
-  fit_forward.c)
-target_include_directories(pfmd_explorer_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(pfmd_explorer_core PUBLIC pfmd_physics pfmd_vision PRIVATE pfmd_udunits PkgConfig::YAML SQLite::SQLite3
-                      OpenMP::OpenMP_C cjson)
-# The cases/ folder of the source tree is the default; PFMD_CASES or --cases choose another.
-target_compile_definitions(pfmd_explorer_core PRIVATE PFMD_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
+function(pfmd_layer name)
+  add_library(${name} SHARED ${ARGN})
+  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_options(${name} PRIVATE LINKER:--no-undefined)
+  set_target_properties(${name} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+endfunction()
 
-add_executable(pfmd-explorer
-  main.c
-  cmd_simulate.c
-  cmd_convert.c
-  cmd_limits.c
-  cmd_sweep.c
-  cmd_chart.c
-  cmd_init.c
-  cmd_mass.c
-  cmd_fit.c
-  cmd_synth.c)
+# argv text → SI values (UDUNITS-2), usage errors, the progress line
+pfmd_layer(pfmd_cli cli/units.c cli/cli.c cli/progress.c)
+target_link_libraries(pfmd_cli PUBLIC pfmd_base PRIVATE pfmd_udunits ${MATH_LIBRARY})
+
+# atomic output files, JSON values, trace files (reading and writing)
+pfmd_layer(pfmd_io io/outfile.c io/json.c io/trace_csv.c io/trace_read.c)
 # Debian's cJSON config defines the imported target `cjson` (headers as <cjson/cJSON.h>).
-target_link_libraries(pfmd-explorer PRIVATE pfmd_explorer_core pfmd_fit pfmd_physics pfmd_udunits cjson SQLite::SQLite3
-                      ${MATH_LIBRARY})
-target_compile_definitions(pfmd-explorer PRIVATE PFMD_VERSION="${PROJECT_VERSION}")
+target_link_libraries(pfmd_io PUBLIC pfmd_base pfmd_physics cjson PRIVATE ${MATH_LIBRARY})
+
+# the SQLite results store: schema, transactions, rows, exports
+pfmd_layer(pfmd_store store/store.c)
+target_link_libraries(pfmd_store PUBLIC pfmd_io PRIVATE SQLite::SQLite3 ${MATH_LIBRARY})
+
+# cases/ files and studies, scenarios, the plan of a sweep, the fit's forward model, the output folder
+pfmd_layer(pfmd_study study/cases.c study/scenario.c study/sweep_plan.c study/fit_forward.c study/layout.c)
+target_link_libraries(pfmd_study PUBLIC pfmd_store pfmd_physics PRIVATE PkgConfig::YAML ${MATH_LIBRARY})
+# The cases/ folder of the source tree is the default; PFMD_CASES or --cases choose another.
+target_compile_definitions(pfmd_study PRIVATE PFMD_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
+
+# charts of a sweep, report.html, exports and summary.json, the comparison with published figures
+pfmd_layer(pfmd_report report/charts.c report/report.c report/published.c report/summary.c)
+target_link_libraries(pfmd_report PUBLIC pfmd_study pfmd_vision PRIVATE OpenMP::OpenMP_C ${MATH_LIBRARY})
+
+# the sweep engine: grid of impacts on all cores, speed search, companions
+pfmd_layer(pfmd_sweep sweep/sweep.c sweep/speed_search.c)
+target_link_libraries(pfmd_sweep PUBLIC pfmd_report pfmd_cli PRIVATE OpenMP::OpenMP_C ${MATH_LIBRARY})
+
+# one file per command
+pfmd_layer(pfmd_commands
+  commands/cmd_simulate.c
+  commands/cmd_convert.c
+  commands/cmd_limits.c
+  commands/cmd_sweep.c
+  commands/cmd_chart.c
+  commands/cmd_init.c
+  commands/cmd_mass.c
+  commands/cmd_fit.c
+  commands/cmd_synth.c)
+target_link_libraries(pfmd_commands PUBLIC pfmd_sweep pfmd_fit PRIVATE pfmd_udunits SQLite::SQLite3 ${MATH_LIBRARY})
+
+add_executable(pfmd-explorer main.c)
+target_link_libraries(pfmd-explorer PRIVATE pfmd_commands)
 # The binary lands at build/pfmd-explorer, where README and tests expect it.
 set_target_properties(pfmd-explorer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

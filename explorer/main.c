@@ -2,11 +2,8 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "explorer/commands.h"
-
-#ifndef PFMD_VERSION
-#define PFMD_VERSION "unknown"
-#endif
+#include "base/version.h"
+#include "explorer/commands/commands.h"
 
 /* One command: its name on the command line, its function, and the line `help` shows for it. A new
  * command is one row here and one function in commands.h. */

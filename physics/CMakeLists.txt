@@ -8,4 +8,4 @@ add_library(pfmd_physics STATIC
   robot_mass.c
   world_bullet.cpp)   # the only C++ file of physics/: the Bullet adapter
 target_include_directories(pfmd_physics PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(pfmd_physics PRIVATE pfmd_bullet PUBLIC ${MATH_LIBRARY})
+target_link_libraries(pfmd_physics PRIVATE pfmd_bullet PUBLIC pfmd_base ${MATH_LIBRARY})

@@ -1,6 +1,8 @@
 /* physics/model.c: defaults, validation and closed-form helpers of the impact model. */
 #include "physics/model.h"
 
+#include "base/error.h"
+
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -46,16 +48,6 @@ void phys_options_default(phys_options *o) {
   };
 }
 
-static phys_status fail(char *msg, size_t size, const char *fmt, ...) {
-  if (msg && size) {
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(msg, size, fmt, ap);
-    va_end(ap);
-  }
-  return PHYS_ERR_INVALID;
-}
-
 /* 1 when x is finite and inside [lo, hi] (hi may be INFINITY), with lo excluded when open_lo. */
 static int in_range(double x, double lo, double hi, int open_lo) {
   return isfinite(x) && (open_lo ? x > lo : x >= lo) && x <= hi;
@@ -63,7 +55,7 @@ static int in_range(double x, double lo, double hi, int open_lo) {
 
 #define REQUIRE(cond, ...)                       \
   do {                                           \
-    if (!(cond)) return fail(msg, size, __VA_ARGS__); \
+    if (!(cond)) return err_set(msg, size, PHYS_ERR_INVALID, __VA_ARGS__); \
   } while (0)
 
 static phys_status check_model(const phys_model *m, char *msg, size_t size) {

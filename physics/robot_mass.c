@@ -2,6 +2,8 @@
  * inverse mass matrix and Jacobian (robot_mass.h). Plain C: the Bullet part is in world_bullet.cpp. */
 #include "physics/robot_mass.h"
 
+#include "base/error.h"
+
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -16,16 +18,6 @@
 #define JACOBI_SWEEPS 60
 
 #define N_MAX PHYS_ARM_MAX_JOINTS
-
-static phys_status fail(char *msg, size_t size, phys_status status, const char *fmt, ...) {
-  if (msg && size) {
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(msg, size, fmt, ap);
-    va_end(ap);
-  }
-  return status;
-}
 
 /* ------------------------------------------------------------------------------------------------ */
 /* 3x3 matrices (row-major) and frames                                                               */
@@ -163,7 +155,7 @@ static void sym3_eigen(const double a_in[9], double values[3], double vectors[9]
 
 phys_status phys_arm_from_dh(const phys_dh_joint *dh, int count, phys_arm *arm, char *msg, size_t size) {
   if (!dh || !arm || count < 1 || count > N_MAX)
-    return fail(msg, size, PHYS_ERR_INVALID, "an arm has 1 to %d joints, not %d", N_MAX, count);
+    return err_set(msg, size, PHYS_ERR_INVALID, "an arm has 1 to %d joints, not %d", N_MAX, count);
   memset(arm, 0, sizeof *arm);
   arm->joint_count = count;
   phys_frame post_previous; /* Tz(d) Tx(a) Rx(alpha) of the joint before: where this joint's frame starts */
@@ -228,30 +220,30 @@ int phys_inertia_is_physical(const double t[6]) {
 }
 
 phys_status phys_arm_check(const phys_arm *arm, char *msg, size_t size) {
-  if (!arm) return fail(msg, size, PHYS_ERR_INVALID, "no arm");
+  if (!arm) return err_set(msg, size, PHYS_ERR_INVALID, "no arm");
   if (arm->joint_count < 1 || arm->joint_count > N_MAX)
-    return fail(msg, size, PHYS_ERR_INVALID, "an arm has 1 to %d joints, not %d", N_MAX, arm->joint_count);
+    return err_set(msg, size, PHYS_ERR_INVALID, "an arm has 1 to %d joints, not %d", N_MAX, arm->joint_count);
   for (int i = 0; i < arm->joint_count; i++) {
     const phys_arm_joint *j = &arm->joints[i];
     int n = i + 1;
     if (j->kind != PHYS_JOINT_REVOLUTE && j->kind != PHYS_JOINT_PRISMATIC)
-      return fail(msg, size, PHYS_ERR_INVALID, "joint %d: unknown kind %d", n, (int)j->kind);
+      return err_set(msg, size, PHYS_ERR_INVALID, "joint %d: unknown kind %d", n, (int)j->kind);
     if (!frame_ok(&j->joint))
-      return fail(msg, size, PHYS_ERR_INVALID, "joint %d: the joint frame is not a finite proper rotation", n);
+      return err_set(msg, size, PHYS_ERR_INVALID, "joint %d: the joint frame is not a finite proper rotation", n);
     if (!(isfinite(j->mass) && j->mass > 0))
-      return fail(msg, size, PHYS_ERR_INVALID, "joint %d: the link mass must be positive (got %g kg)", n, j->mass);
+      return err_set(msg, size, PHYS_ERR_INVALID, "joint %d: the link mass must be positive (got %g kg)", n, j->mass);
     if (!all_finite(j->com, 3))
-      return fail(msg, size, PHYS_ERR_INVALID, "joint %d: the centre of mass is not finite", n);
+      return err_set(msg, size, PHYS_ERR_INVALID, "joint %d: the centre of mass is not finite", n);
     if (!phys_inertia_is_physical(j->inertia))
-      return fail(msg, size, PHYS_ERR_INVALID,
+      return err_set(msg, size, PHYS_ERR_INVALID,
                   "joint %d: the inertia tensor is not a rigid body's (it must be positive semi-definite and "
                   "its principal moments obey the triangle inequality)", n);
     if (!(isfinite(j->rotor_inertia) && j->rotor_inertia >= 0))
-      return fail(msg, size, PHYS_ERR_INVALID, "joint %d: the rotor inertia must be >= 0 (got %g)", n,
+      return err_set(msg, size, PHYS_ERR_INVALID, "joint %d: the rotor inertia must be >= 0 (got %g)", n,
                   j->rotor_inertia);
   }
   if (!frame_ok(&arm->flange))
-    return fail(msg, size, PHYS_ERR_INVALID, "the flange frame is not a finite proper rotation");
+    return err_set(msg, size, PHYS_ERR_INVALID, "the flange frame is not a finite proper rotation");
   return PHYS_OK;
 }
 
@@ -339,15 +331,15 @@ const char *phys_mass_warning_name(int warning) {
 
 static phys_status check_query(const phys_mass_query *q, double u[3], char *msg, size_t size) {
   if (!(isfinite(q->payload_mass) && q->payload_mass >= 0))
-    return fail(msg, size, PHYS_ERR_INVALID, "the payload must be >= 0 kg (got %g)", q->payload_mass);
-  if (!all_finite(q->offset, 3)) return fail(msg, size, PHYS_ERR_INVALID, "the contact offset is not finite");
+    return err_set(msg, size, PHYS_ERR_INVALID, "the payload must be >= 0 kg (got %g)", q->payload_mass);
+  if (!all_finite(q->offset, 3)) return err_set(msg, size, PHYS_ERR_INVALID, "the contact offset is not finite");
   double norm = sqrt(q->direction[0] * q->direction[0] + q->direction[1] * q->direction[1] +
                      q->direction[2] * q->direction[2]);
   if (!all_finite(q->direction, 3) || !(norm > 0) || !isfinite(norm))
-    return fail(msg, size, PHYS_ERR_INVALID, "the direction must be a finite vector other than 0");
+    return err_set(msg, size, PHYS_ERR_INVALID, "the direction must be a finite vector other than 0");
   for (int i = 0; i < 3; i++) u[i] = q->direction[i] / norm;
   if (!(q->unbounded_ratio > 0 && q->unbounded_ratio <= q->singular_ratio && q->singular_ratio < 1))
-    return fail(msg, size, PHYS_ERR_INVALID, "need 0 < unbounded_ratio (%g) <= singular_ratio (%g) < 1",
+    return err_set(msg, size, PHYS_ERR_INVALID, "need 0 < unbounded_ratio (%g) <= singular_ratio (%g) < 1",
                 q->unbounded_ratio, q->singular_ratio);
   return PHYS_OK;
 }
@@ -359,12 +351,12 @@ static phys_status dynamics(const phys_arm *arm, const double *q, double payload
   phys_status st = phys_arm_check(arm, msg, size);
   if (st != PHYS_OK) return st;
   if (!q || !all_finite(q, arm->joint_count))
-    return fail(msg, size, PHYS_ERR_INVALID, "the joint positions are not finite");
+    return err_set(msg, size, PHYS_ERR_INVALID, "the joint positions are not finite");
   st = phys_arm_bullet_dynamics(arm, q, payload, offset, inverse_mass, jacobian, point, tool_axis, msg, size);
   if (st != PHYS_OK) return st;
   int n = arm->joint_count;
   if (!all_finite(inverse_mass, n * n) || !all_finite(jacobian, 3 * n) || !all_finite(point, 3))
-    return fail(msg, size, PHYS_ERR_ENGINE, "Bullet returned a non-finite mass matrix or Jacobian");
+    return err_set(msg, size, PHYS_ERR_ENGINE, "Bullet returned a non-finite mass matrix or Jacobian");
   return PHYS_OK;
 }
 
@@ -372,11 +364,11 @@ phys_status phys_arm_mass_matrix(const phys_arm *arm, const double *q, double pa
                                  double *mass_matrix, char *msg, size_t size) {
   double inverse[N_MAX * N_MAX], jacobian[3 * N_MAX], point[3];
   if (!(isfinite(payload_mass) && payload_mass >= 0) || !offset || !all_finite(offset, 3) || !mass_matrix)
-    return fail(msg, size, PHYS_ERR_INVALID, "the payload must be >= 0 kg at a finite offset");
+    return err_set(msg, size, PHYS_ERR_INVALID, "the payload must be >= 0 kg at a finite offset");
   phys_status st = dynamics(arm, q, payload_mass, offset, inverse, jacobian, point, NULL, msg, size);
   if (st != PHYS_OK) return st;
   if (!spd_inverse(inverse, arm->joint_count, mass_matrix))
-    return fail(msg, size, PHYS_ERR_INVALID, "the inverse mass matrix is not positive definite");
+    return err_set(msg, size, PHYS_ERR_INVALID, "the inverse mass matrix is not positive definite");
   return PHYS_OK;
 }
 
@@ -390,7 +382,7 @@ static void principal(const double values[3], const double vectors[9], double un
 phys_status phys_arm_apparent_mass(const phys_arm *arm, const double *q, const phys_mass_query *query,
                                    phys_mass_result *r, char *msg, size_t size) {
   double u[3];
-  if (!arm || !q || !query || !r) return fail(msg, size, PHYS_ERR_INVALID, "phys_arm_apparent_mass: missing argument");
+  if (!arm || !q || !query || !r) return err_set(msg, size, PHYS_ERR_INVALID, "phys_arm_apparent_mass: missing argument");
   memset(r, 0, sizeof *r);
   phys_status st = check_query(query, u, msg, size);
   if (st != PHYS_OK) return st;
@@ -405,13 +397,13 @@ phys_status phys_arm_apparent_mass(const phys_arm *arm, const double *q, const p
     for (int k = i + 1; k < n; k++)
       inverse[i * n + k] = inverse[k * n + i] = 0.5 * (inverse[i * n + k] + inverse[k * n + i]);
   if (!spd_inverse(inverse, n, r->mass_matrix))
-    return fail(msg, size, PHYS_ERR_INVALID, "the mass matrix is not positive definite (does every joint move mass?)");
+    return err_set(msg, size, PHYS_ERR_INVALID, "the mass matrix is not positive definite (does every joint move mass?)");
   /* M+ = M + diag(reflected rotor inertias): the rotors turn with their joints (gyroscopic coupling with the
    * carrying links neglected, as usual for high gear ratios). */
   memcpy(plus, r->mass_matrix, (size_t)(n * n) * sizeof plus[0]);
   for (int i = 0; query->use_rotors && i < n; i++) plus[i * n + i] += arm->joints[i].rotor_inertia;
   if (!spd_inverse(plus, n, inverse_plus))
-    return fail(msg, size, PHYS_ERR_INVALID, "the mass matrix with rotors is not positive definite");
+    return err_set(msg, size, PHYS_ERR_INVALID, "the mass matrix with rotors is not positive definite");
 
   double links[9], all[9], values[3], vectors[9];
   mobility(r->jacobian, inverse, n, links);

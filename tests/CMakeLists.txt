@@ -4,9 +4,9 @@
 add_executable(bench_impacts bench/bench_impacts.c)
 target_link_libraries(bench_impacts PRIVATE pfmd_physics)
 add_executable(bench_sweep bench/bench_sweep.c)
-target_link_libraries(bench_sweep PRIVATE pfmd_explorer_core)
+target_link_libraries(bench_sweep PRIVATE pfmd_commands)
 add_executable(bench_fit bench/bench_fit.c)
-target_link_libraries(bench_fit PRIVATE pfmd_fit pfmd_explorer_core pfmd_physics ${MATH_LIBRARY})
+target_link_libraries(bench_fit PRIVATE pfmd_fit pfmd_commands pfmd_physics ${MATH_LIBRARY})
 
 add_executable(test_conversion test_conversion.c)
 target_include_directories(test_conversion PRIVATE ${CMOCKA_INCLUDE_DIR})
@@ -16,7 +16,7 @@ add_test(NAME conversion COMMAND test_conversion)
 # explorer: units parsing (cmocka) and the simulate command line (bash)
 add_executable(test_units test_units.c)
 target_include_directories(test_units PRIVATE ${CMOCKA_INCLUDE_DIR})
-target_link_libraries(test_units PRIVATE pfmd_explorer_core ${CMOCKA_LIBRARIES})
+target_link_libraries(test_units PRIVATE pfmd_commands ${CMOCKA_LIBRARIES})
 add_test(NAME units COMMAND test_units)
 add_test(NAME cli_bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input.sh $<TARGET_FILE:pfmd-explorer>)
 
@@ -32,7 +32,7 @@ set_tests_properties(physics PROPERTIES TIMEOUT 300)
 # explorer: reading force traces as PFMD software exports them
 add_executable(test_trace_read test_trace_read.c)
 target_include_directories(test_trace_read PRIVATE ${CMOCKA_INCLUDE_DIR})
-target_link_libraries(test_trace_read PRIVATE pfmd_explorer_core ${CMOCKA_LIBRARIES})
+target_link_libraries(test_trace_read PRIVATE pfmd_commands ${CMOCKA_LIBRARIES})
 target_compile_definitions(test_trace_read PRIVATE PFMD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME trace_read COMMAND test_trace_read)
 
@@ -43,14 +43,14 @@ add_test(NAME cli_convert COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_convert.s
 # explorer: cases/ data and its loader
 add_executable(test_cases test_cases.c)
 target_include_directories(test_cases PRIVATE ${CMOCKA_INCLUDE_DIR})
-target_link_libraries(test_cases PRIVATE pfmd_explorer_core ${CMOCKA_LIBRARIES} ${MATH_LIBRARY})
+target_link_libraries(test_cases PRIVATE pfmd_commands ${CMOCKA_LIBRARIES} ${MATH_LIBRARY})
 target_compile_definitions(test_cases PRIVATE PFMD_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
 add_test(NAME cases COMMAND test_cases)
 
 # explorer: permissible-speed root finding
 add_executable(test_speed_search test_speed_search.c)
 target_include_directories(test_speed_search PRIVATE ${CMOCKA_INCLUDE_DIR})
-target_link_libraries(test_speed_search PRIVATE pfmd_explorer_core ${CMOCKA_LIBRARIES} ${MATH_LIBRARY})
+target_link_libraries(test_speed_search PRIVATE pfmd_commands ${CMOCKA_LIBRARIES} ${MATH_LIBRARY})
 add_test(NAME speed_search COMMAND test_speed_search)
 
 # explorer: the sweep end to end — counts, determinism, kill -9 and Ctrl-C resume, malformed studies
@@ -60,18 +60,18 @@ set_tests_properties(cli_sweep PROPERTIES TIMEOUT 600)
 # explorer: the results store — schema/version, resume, transactions, kill -9, reset, read-only, exports, summary
 add_executable(test_published test_published.c)
 target_include_directories(test_published PRIVATE ${CMOCKA_INCLUDE_DIR})
-target_link_libraries(test_published PRIVATE pfmd_explorer_core ${CMOCKA_LIBRARIES} ${MATH_LIBRARY})
+target_link_libraries(test_published PRIVATE pfmd_commands ${CMOCKA_LIBRARIES} ${MATH_LIBRARY})
 target_compile_definitions(test_published PRIVATE PFMD_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
 add_test(NAME published COMMAND test_published)
 add_executable(test_store test_store.c)
 target_include_directories(test_store PRIVATE ${CMOCKA_INCLUDE_DIR})
-target_link_libraries(test_store PRIVATE pfmd_explorer_core SQLite::SQLite3 ${CMOCKA_LIBRARIES} ${MATH_LIBRARY})
+target_link_libraries(test_store PRIVATE pfmd_commands SQLite::SQLite3 ${CMOCKA_LIBRARIES} ${MATH_LIBRARY})
 add_test(NAME store COMMAND test_store)
 
 # fit: identification with Ceres (recovery, coverage, joint fits, compression, identifiability) and its CLI
 add_executable(test_fit test_fit.c)
 target_include_directories(test_fit PRIVATE ${CMOCKA_INCLUDE_DIR})
-target_link_libraries(test_fit PRIVATE pfmd_fit pfmd_explorer_core pfmd_physics ${CMOCKA_LIBRARIES} ${MATH_LIBRARY})
+target_link_libraries(test_fit PRIVATE pfmd_fit pfmd_commands pfmd_physics ${CMOCKA_LIBRARIES} ${MATH_LIBRARY})
 add_test(NAME fit COMMAND test_fit)
 set_tests_properties(fit PROPERTIES TIMEOUT 300)
 add_test(NAME cli_fit COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_fit.sh $<TARGET_FILE:pfmd-explorer> ${PROJECT_SOURCE_DIR})
@@ -80,7 +80,7 @@ set_tests_properties(cli_fit PROPERTIES TIMEOUT 300)
 # physics + explorer: the robot's apparent mass (Khatib, Bullet multibody) and its robot data
 add_executable(test_robot_mass test_robot_mass.c)
 target_include_directories(test_robot_mass PRIVATE ${CMOCKA_INCLUDE_DIR})
-target_link_libraries(test_robot_mass PRIVATE pfmd_explorer_core pfmd_physics ${CMOCKA_LIBRARIES} ${MATH_LIBRARY})
+target_link_libraries(test_robot_mass PRIVATE pfmd_commands pfmd_physics ${CMOCKA_LIBRARIES} ${MATH_LIBRARY})
 target_compile_definitions(test_robot_mass PRIVATE PFMD_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
 add_test(NAME robot_mass COMMAND test_robot_mass)
 

@@ -1,4 +1,4 @@
-/* tests/test_cases.c: the data in cases/ and its loader (explorer/cases.c).
+/* tests/test_cases.c: the data in cases/ and its loader (explorer/study/cases.c).
  *
  * Part 1 loads the real cases/ (PFMD_CASES_DIR, set by the build) and checks it against the facts of
  * design.md §5, typed in again here as an independent oracle. Part 2 writes malformed files into a
@@ -15,8 +15,8 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "explorer/cases.h"
-#include "explorer/scenario.h"
+#include "explorer/study/cases.h"
+#include "explorer/study/scenario.h"
 
 #ifndef PFMD_CASES_DIR
 #error "PFMD_CASES_DIR must name the source tree's cases/ directory"

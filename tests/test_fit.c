@@ -14,7 +14,7 @@
 
 #include <cmocka.h>
 
-#include "explorer/fit_forward.h"
+#include "explorer/study/fit_forward.h"
 #include "fit/fit.h"
 #include "physics/simulate.h"
 

@@ -1,5 +1,5 @@
 /* tests/test_published.c: a study's stored permissible speeds against its published figures
- * (explorer/published.h): deviations, gains, the "faster than" claim, tolerance edges, no results. */
+ * (explorer/report/published.h): deviations, gains, the "faster than" claim, tolerance edges, no results. */
 #include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
@@ -11,10 +11,10 @@
 
 #include <cmocka.h>
 
-#include "explorer/cases.h"
-#include "explorer/published.h"
-#include "explorer/scenario.h"
-#include "explorer/store.h"
+#include "explorer/study/cases.h"
+#include "explorer/report/published.h"
+#include "explorer/study/scenario.h"
+#include "explorer/store/store.h"
 
 static cases_set set;
 static const cases_study *fig2; /* cases/studies/seed_fig2.yaml: fixed 261 mm/s, gains 76 / 74 %, 7 < 18 kg */

@@ -1,5 +1,5 @@
 /* tests/test_robot_mass.c: the robot's apparent mass (physics/robot_mass.h, Bullet's btMultiBody in
- * physics/world_bullet.cpp) and the robot data it is built from (cases/robots.yaml via explorer/cases.c).
+ * physics/world_bullet.cpp) and the robot data it is built from (cases/robots.yaml via explorer/study/cases.c).
  *
  * Oracles, all independent of Bullet: the closed-form operational-space inertia of a planar two-link arm;
  * a single prismatic joint (the apparent mass is the moved mass, divided by cos^2 of the angle to the
@@ -19,7 +19,7 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "explorer/cases.h"
+#include "explorer/study/cases.h"
 #include "physics/robot_mass.h"
 
 #ifndef PFMD_CASES_DIR

@@ -7,7 +7,7 @@
 
 #include <cmocka.h>
 
-#include "explorer/speed_search.h"
+#include "explorer/sweep/speed_search.h"
 #include "physics/simulate.h"
 
 /* F = a v^q: the crossing of L is (L/a)^(1/q). */

@@ -1,4 +1,4 @@
-/* tests/test_store.c: the results store (explorer/store.h): schema and version, inserts and read-back,
+/* tests/test_store.c: the results store (explorer/store/store.h): schema and version, inserts and read-back,
  * resume semantics (done keys, no duplicates), transactions (rollback, kill -9 mid-transaction), reset
  * (--fresh), read-only and failing opens, the CSV exports parsed back, and the summary figures. */
 #include <errno.h>
@@ -20,7 +20,7 @@
 #include <cmocka.h>
 #include <sqlite3.h>
 
-#include "explorer/store.h"
+#include "explorer/store/store.h"
 
 /* Per-test state: a fresh temporary folder and the database path in it. */
 typedef struct {
@@ -74,7 +74,7 @@ static void close_store(store *s) {
   CHECK(store_close(s, msg, sizeof msg));
 }
 
-/* A scenario row and the keys it is stored under (built like explorer/scenario.c, but any text works). */
+/* A scenario row and the keys it is stored under (built like explorer/study/scenario.c, but any text works). */
 typedef struct {
   char key[512], config_key[192];
   store_scenario_row row;

@@ -1,4 +1,4 @@
-/* tests/test_trace_read.c: reading force traces (explorer/trace_read.h) from fixture files written to a
+/* tests/test_trace_read.c: reading force traces (explorer/io/trace_read.h) from fixture files written to a
  * temporary directory: every accepted layout gives the right times [s] and forces [N], every bad file its
  * status and a one-line "FILE:LINE: problem" message, and nothing partial is left in the trace. */
 #include <setjmp.h>
@@ -17,7 +17,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "explorer/trace_read.h"
+#include "explorer/io/trace_read.h"
 
 static char tmp_dir[512];
 

@@ -1,4 +1,4 @@
-/* tests/test_units.c: units_parse and units_convert (explorer/units.h) against hand-computed SI values,
+/* tests/test_units.c: units_parse and units_convert (explorer/cli/units.h) against hand-computed SI values,
  * and the inputs they must reject. */
 #include <math.h>
 #include <setjmp.h>
@@ -10,7 +10,7 @@
 
 #include <cmocka.h>
 
-#include "explorer/units.h"
+#include "explorer/cli/units.h"
 
 /* One accepted input: text, SI unit, bare-number unit, expected SI value. */
 typedef struct {

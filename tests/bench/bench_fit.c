@@ -11,7 +11,7 @@
 #include <string.h>
 #include <time.h>
 
-#include "explorer/fit_forward.h"
+#include "explorer/study/fit_forward.h"
 #include "fit/fit.h"
 #include "physics/simulate.h"
 

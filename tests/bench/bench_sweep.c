@@ -9,8 +9,8 @@
 #include <time.h>
 #include <unistd.h>
 
-#include "explorer/cases.h"
-#include "explorer/sweep.h"
+#include "explorer/study/cases.h"
+#include "explorer/sweep/sweep.h"
 
 static double now(void) {
   struct timespec ts;

@@ -19,13 +19,13 @@ set(PFMD_FUZZ_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=unde
 
 # The code the harnesses reach, instrumented for libFuzzer's coverage feedback.
 add_library(pfmd_fuzz_code STATIC
-  ${PROJECT_SOURCE_DIR}/explorer/trace_read.c
-  ${PROJECT_SOURCE_DIR}/explorer/cases.c
-  ${PROJECT_SOURCE_DIR}/explorer/units.c
+  ${PROJECT_SOURCE_DIR}/explorer/io/trace_read.c
+  ${PROJECT_SOURCE_DIR}/explorer/study/cases.c
+  ${PROJECT_SOURCE_DIR}/explorer/cli/units.c
   ${PROJECT_SOURCE_DIR}/physics/trace.c
   ${PROJECT_SOURCE_DIR}/physics/model.c
   ${PROJECT_SOURCE_DIR}/physics/robot_mass.c)
-target_include_directories(pfmd_fuzz_code PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(pfmd_fuzz_code PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 target_compile_options(pfmd_fuzz_code PRIVATE -fsanitize=fuzzer-no-link ${PFMD_FUZZ_SANITIZERS})
 target_compile_definitions(pfmd_fuzz_code PRIVATE PFMD_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
 # pfmd_physics (not instrumented) supplies the Bullet adapter robot_mass.c calls.

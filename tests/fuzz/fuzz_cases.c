@@ -1,4 +1,4 @@
-/* tests/fuzz/fuzz_cases.c: libFuzzer harness for the cases/ and study loaders (explorer/cases.h).
+/* tests/fuzz/fuzz_cases.c: libFuzzer harness for the cases/ and study loaders (explorer/study/cases.h).
  *
  * Each input is written to a temporary file and loaded
  *   - as a study, against the real cases set (PFMD_CASES, else the source tree's cases/, loaded once),
@@ -16,7 +16,7 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "explorer/cases.h"
+#include "explorer/study/cases.h"
 
 #define CHECK(cond)                                                                  \
   do {                                                                               \

@@ -1,4 +1,4 @@
-/* tests/fuzz/fuzz_trace_read.c: libFuzzer harness for the trace reader (explorer/trace_read.h).
+/* tests/fuzz/fuzz_trace_read.c: libFuzzer harness for the trace reader (explorer/io/trace_read.h).
  *
  * Each input is a file's bytes, read by trace_read_stream through fmemopen: once with the defaults
  * (columns from the header), once with the columns and units given as options (headerless files). The
@@ -14,7 +14,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "explorer/trace_read.h"
+#include "explorer/io/trace_read.h"
 #include "physics/trace.h"
 
 #define CHECK(cond)                                                                  \

@@ -1,4 +1,4 @@
-/* tests/fuzz/fuzz_units.c: libFuzzer harness for the unit parser (explorer/units.h).
+/* tests/fuzz/fuzz_units.c: libFuzzer harness for the unit parser (explorer/cli/units.h).
  *
  * Each input is one command-line value ("300mm/s", "25 N/mm"; cut at the first NUL), parsed as every
  * kind of quantity the commands ask for, each with the bare unit the command line documents. Checked:
@@ -10,7 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "explorer/units.h"
+#include "explorer/cli/units.h"
 
 #define CHECK(cond)                                                                  \
   do {                                                                               \

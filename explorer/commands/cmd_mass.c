@@ -1,0 +1,407 @@
+/* explorer/commands/cmd_mass.c: `pfmd-explorer mass`, a robot's apparent mass at the contact point.
+ *
+ * Khatib's operational-space inertia (physics/robot_mass.h) from the robot's kinematics and mass
+ * properties in cases/robots.yaml: m_R with the reflected rotor inertias, m_L without them (links and
+ * payload), m_D = m_R - m_L, beside ISO/TS 15066 Annex A's M/2 + m_L (M: the robot's moving mass, m_L: the
+ * payload). Lists on the command line ("-90,-120,-126,67,90,0deg") share the unit written after the last
+ * value; a value may carry its own.
+ */
+#include <ctype.h>
+#include <getopt.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+
+#include <cjson/cJSON.h>
+
+#include "explorer/cli/cli.h"
+#include "explorer/study/cases.h"
+#include "explorer/commands/commands.h"
+#include "explorer/cli/units.h"
+#include "explorer/io/json.h"
+#include "physics/conversion.h"
+#include "physics/robot_mass.h"
+
+#define PROG "pfmd-explorer mass"
+#define HINT "see '" PROG " --help'"
+#define ERR_SIZE CLI_ERR_SIZE
+#define ITEM_SIZE 64
+#define RAD_TO_DEG (180.0 / 3.14159265358979323846)
+
+typedef struct {
+  const char *robot;
+  const char *joints;    /* text of --joints; NULL: the robot's Table 2 configuration */
+  const char *payload;   /* text of --payload */
+  const char *direction; /* text of --direction; NULL or "tool": the tool axis at the pose */
+  const char *offset;    /* text of --offset; NULL: the robot's tool_offset_m, else the flange */
+  const char *cases_dir;
+  int json;
+} mass_args;
+
+/* What the command computes with, after reading the options against the robot. */
+typedef struct {
+  const cases_robot *robot;
+  phys_arm arm;
+  double joints[CASES_JOINTS]; /* [rad] */
+  double payload;              /* [kg] */
+  double offset[3];            /* [m] flange frame */
+  const char *offset_basis;    /* the robot file's basis of the default offset; NULL when given or none */
+  int tool_direction;          /* 1: the direction is the tool axis at the pose */
+  double direction[3];         /* the given direction (tool_direction 0) */
+} mass_setup;
+
+enum { OPT_ROBOT = 256, OPT_JOINTS, OPT_PAYLOAD, OPT_DIRECTION, OPT_OFFSET, OPT_CASES, OPT_JSON, OPT_HELP };
+
+static const struct option long_options[] = {
+    {"robot", required_argument, NULL, OPT_ROBOT},         {"joints", required_argument, NULL, OPT_JOINTS},
+    {"payload", required_argument, NULL, OPT_PAYLOAD},     {"direction", required_argument, NULL, OPT_DIRECTION},
+    {"offset", required_argument, NULL, OPT_OFFSET},       {"cases", required_argument, NULL, OPT_CASES},
+    {"json", no_argument, NULL, OPT_JSON},                 {"help", no_argument, NULL, OPT_HELP},
+    {NULL, 0, NULL, 0},
+};
+
+/* What each warning bit means for the user, in bit order (robot_mass.h). */
+static const char *const warning_meanings[PHYS_MASS_WARN_COUNT] = {
+    "the pose is near a singularity: along its heaviest principal direction the apparent mass is 100 times "
+    "the lightest or more, and grows without bound as the pose approaches the singularity",
+    "the direction is close to the pose's singular direction: the apparent mass along it is 100 times the "
+    "lightest principal mass or more and grows without bound nearer the singularity",
+    "the arm cannot move the contact point along this direction at this pose: the apparent mass along it is "
+    "unbounded (reported as such, not as a number)",
+};
+
+static void print_help(void) {
+  printf("Usage: " PROG " --robot NAME --payload MASS [--joints LIST] [--direction X,Y,Z | tool]\n"
+         "       [--offset X,Y,Z] [--cases DIR] [--json]\n"
+         "Prints the robot's apparent mass at the contact point along the direction of motion, by Khatib's\n"
+         "operational-space method m = 1 / (u^T J M^-1 J^T u) with the mass matrix M and the Jacobian J of\n"
+         "Bullet's multibody model of the robot (cases/robots.yaml: DH or URDF joints, link masses, centres\n"
+         "of mass, inertias):\n"
+         "  m_R  links, payload and the joints' reflected rotor inertias (assumed values: see robots.yaml)\n"
+         "  m_L  links and payload only (the link side of the two-mass model)\n"
+         "  m_D  m_R - m_L, the drive side\n"
+         "beside ISO/TS 15066 Annex A's M/2 + m_L (M: the robot's moving mass, m_L: the payload).\n\n"
+         "  --robot NAME        a robot of cases/robots.yaml (UR3e, UR10e, M0607)\n"
+         "  --payload MASS      payload with impactor [kg], a point mass at the contact point\n"
+         "  --joints LIST       the joint positions [deg], e.g. -90,-120,-126,67,90,0deg or ...rad;\n"
+         "                      default: the robot's impact configuration (seed Table 2)\n"
+         "  --direction X,Y,Z   the direction of motion at contact in the robot's base frame (normalised,\n"
+         "                      its sign does not matter), or 'tool' for the tool (flange z) axis at the\n"
+         "                      pose, the impactor's axis; default tool\n"
+         "  --offset X,Y,Z      the contact point (and payload) in the flange frame [m], e.g. 0,0,50mm;\n"
+         "                      default: the robot's tool_offset_m in robots.yaml, else the flange\n"
+         "  --cases DIR         the cases/ folder (default: $PFMD_CASES, else the installed cases)\n"
+         "  --json              print the result as JSON\n"
+         "  --help              show this text\n\n"
+         "A list's unit follows its last value and applies to every value without its own.\n"
+         "Exit status: 0 success (warnings are printed), 1 runtime failure, 2 bad option or value, or a\n"
+         "robot without the kinematic data the computation needs.\n");
+}
+
+
+static int collect(int argc, char **argv, mass_args *a, char *err) {
+  opterr = 0;
+  optind = 1;
+  int code;
+  while ((code = getopt_long(argc, argv, ":", long_options, NULL)) != -1) {
+    switch (code) {
+      case OPT_ROBOT: a->robot = optarg; break;
+      case OPT_JOINTS: a->joints = optarg; break;
+      case OPT_PAYLOAD: a->payload = optarg; break;
+      case OPT_DIRECTION: a->direction = optarg; break;
+      case OPT_OFFSET: a->offset = optarg; break;
+      case OPT_CASES: a->cases_dir = optarg; break;
+      case OPT_JSON: a->json = 1; break;
+      case OPT_HELP: print_help(); return -1;
+      case ':': return cli_fail(err, "%s: missing value", argv[optind - 1]);
+      default: return cli_fail(err, "unknown option '%s'", argv[optind - 1]);
+    }
+  }
+  if (optind < argc) return cli_fail(err, "unexpected argument '%s'", argv[optind]);
+  if (!a->robot) return cli_fail(err, "--robot is required (a robot of cases/robots.yaml)");
+  if (!a->payload) return cli_fail(err, "--payload is required (payload with impactor, kg)");
+  return 0;
+}
+
+/* ---- lists with units ---- */
+
+/* Length of the decimal number at the start of s ([+-] digits [. digits] [e [+-] digits]); 0: none. */
+static size_t number_length(const char *s) {
+  size_t i = 0, digits = 0;
+  if (s[i] == '+' || s[i] == '-') i++;
+  while (isdigit((unsigned char)s[i])) i++, digits++;
+  if (s[i] == '.') {
+    i++;
+    while (isdigit((unsigned char)s[i])) i++, digits++;
+  }
+  if (!digits) return 0;
+  if (s[i] == 'e' || s[i] == 'E') {
+    size_t j = i + 1;
+    if (s[j] == '+' || s[j] == '-') j++;
+    if (isdigit((unsigned char)s[j])) {
+      while (isdigit((unsigned char)s[j])) j++;
+      i = j;
+    }
+  }
+  return i;
+}
+
+/* Copies item (leading and trailing blanks removed) into out; returns its unit part (after the number). */
+static const char *trim_item(const char *item, size_t length, char *out) {
+  while (length && isspace((unsigned char)*item)) item++, length--;
+  while (length && isspace((unsigned char)item[length - 1])) length--;
+  memcpy(out, item, length);
+  out[length] = '\0';
+  const char *unit = out + number_length(out);
+  while (isspace((unsigned char)*unit)) unit++;
+  return unit;
+}
+
+/* The quantity text of one list value: its number with its own unit, else the shared one (none: the bare
+ * number). UDUNITS-2 spells the degree "degree" or "arcdeg", not "deg": "90deg" -> "90 degree". */
+static void with_unit(const char *number_and_unit, const char *shared_unit, char *out, size_t size) {
+  char text[ITEM_SIZE];
+  size_t n = number_length(number_and_unit);
+  const char *own = number_and_unit + n;
+  while (isspace((unsigned char)*own)) own++;
+  const char *unit = *own ? own : shared_unit;
+  snprintf(text, sizeof text, "%.*s", (int)n, number_and_unit);
+  if (strcmp(unit, "deg") == 0) unit = "degree";
+  if (n == 0) snprintf(out, size, "%s", number_and_unit); /* not a number: units_parse says so */
+  else snprintf(out, size, "%s%s%s", text, *unit ? " " : "", unit);
+}
+
+/* Reads `count` comma-separated quantities of option `option` into out[] (SI: si_unit; a value without
+ * a unit takes the one after the last value, else bare_unit). `what` names a value for messages. */
+static int parse_list(const units_system *sys, const char *option, const char *text, int count, const char *si_unit,
+                      const char *bare_unit, const char *what, const char *example, double *out, char *err) {
+  char items[PHYS_ARM_MAX_JOINTS][ITEM_SIZE], shared[ITEM_SIZE] = "";
+  const char *units[PHYS_ARM_MAX_JOINTS];
+  int n = 0;
+  for (const char *p = text;; n++) {
+    const char *comma = strchr(p, ',');
+    size_t length = comma ? (size_t)(comma - p) : strlen(p);
+    if (n >= count || length >= ITEM_SIZE)
+      return cli_fail(err, "--%s: expected %d comma-separated %s such as %s, not '%s'", option, count, what, example, text);
+    units[n] = trim_item(p, length, items[n]);
+    if (!items[n][0])
+      return cli_fail(err, "--%s: an empty value in '%s' (expected %d %s such as %s)", option, text, count, what, example);
+    if (!comma) break;
+    p = comma + 1;
+  }
+  if (++n != count)
+    return cli_fail(err, "--%s: expected %d comma-separated %s such as %s, got %d in '%s'", option, count, what, example, n,
+                text);
+  snprintf(shared, sizeof shared, "%s", units[n - 1]);
+  for (int i = 0; i < n; i++) {
+    char quantity[2 * ITEM_SIZE], why[256];
+    with_unit(items[i], shared, quantity, sizeof quantity);
+    if (units_parse(sys, quantity, si_unit, bare_unit, &out[i], why, sizeof why) != UNITS_OK)
+      return cli_fail(err, "--%s: value %d '%s' does not fit: expected %d %s such as %s", option, i + 1, quantity, count,
+                  what, example);
+  }
+  return 0;
+}
+
+/* ---- setup ---- */
+
+static int read_payload(const units_system *sys, const char *text, double *out, char *err) {
+  char why[256];
+  if (units_parse(sys, text, "kg", "kg", out, why, sizeof why) != UNITS_OK) return cli_fail(err, "--payload: %s", why);
+  if (!(*out >= 0)) return cli_fail(err, "--payload: must be >= 0, not '%s'", text);
+  return 0;
+}
+
+static int read_direction(const units_system *sys, const char *text, mass_setup *s, char *err) {
+  s->tool_direction = !text || strcasecmp(text, "tool") == 0;
+  if (s->tool_direction) return 0;
+  if (parse_list(sys, "direction", text, 3, "1", "1", "numbers (a direction)", "0,0,-1 or tool", s->direction, err))
+    return 2;
+  if (s->direction[0] == 0 && s->direction[1] == 0 && s->direction[2] == 0)
+    return cli_fail(err, "--direction: the zero vector has no direction (give e.g. 0,0,-1 or tool)");
+  return 0;
+}
+
+/* The robot of --robot with its arm; a robot without the data says what it lacks (exit 2). */
+static int read_robot(const cases_set *set, const char *name, mass_setup *s, char *err) {
+  s->robot = cases_find_robot(set, name);
+  if (!s->robot) return cli_fail(err, "--robot: no robot '%s' in %s", name, set->robots_path);
+  char why[ERR_SIZE - 64];
+  if (cases_robot_arm(s->robot, &s->arm, why, sizeof why) != CASES_OK)
+    return cli_fail(err, "--robot %s: %s: its apparent mass cannot be computed", name, why);
+  return 0;
+}
+
+static int build_setup(const units_system *sys, const cases_set *set, const mass_args *a, mass_setup *s, char *err) {
+  memset(s, 0, sizeof *s);
+  if (read_payload(sys, a->payload, &s->payload, err)) return 2;
+  if (read_direction(sys, a->direction, s, err)) return 2;
+  if (a->offset && parse_list(sys, "offset", a->offset, 3, "m", "m", "lengths", "0,0,50mm", s->offset, err)) return 2;
+  if (read_robot(set, a->robot, s, err)) return 2;
+  const cases_kinematics *k = &s->robot->kinematics;
+  if (!a->offset && k->has_tool_offset) {
+    memcpy(s->offset, k->tool_offset, sizeof s->offset);
+    s->offset_basis = k->tool_offset_basis;
+  }
+  memcpy(s->joints, s->robot->joint_configuration, sizeof s->joints);
+  if (a->joints && parse_list(sys, "joints", a->joints, CASES_JOINTS, "rad", "arcdeg", "joint angles",
+                              "-90,-120,-126,67,90,0deg", s->joints, err))
+    return 2;
+  return 0;
+}
+
+/* Computes the masses; the direction 'tool' is the tool axis at the pose, from a first pass. */
+static int compute(const mass_setup *s, phys_mass_result *r, char *err) {
+  phys_mass_query q;
+  phys_mass_query_default(&q);
+  q.payload_mass = s->payload;
+  memcpy(q.offset, s->offset, sizeof q.offset);
+  if (!s->tool_direction) memcpy(q.direction, s->direction, sizeof q.direction);
+  char why[ERR_SIZE - 32];
+  phys_status st = phys_arm_apparent_mass(&s->arm, s->joints, &q, r, why, sizeof why);
+  if (st == PHYS_OK && s->tool_direction) {
+    memcpy(q.direction, r->tool_axis, sizeof q.direction);
+    st = phys_arm_apparent_mass(&s->arm, s->joints, &q, r, why, sizeof why);
+  }
+  if (st == PHYS_OK) return 0;
+  snprintf(err, ERR_SIZE, "%s", why);
+  return st == PHYS_ERR_INVALID ? 2 : 1;
+}
+
+/* ---- output ---- */
+
+
+static void json_numbers(cJSON *o, const char *key, const double *x, int n, double scale) {
+  cJSON *list = cJSON_AddArrayToObject(o, key);
+  for (int i = 0; list && i < n; i++)
+    cJSON_AddItemToArray(list, isfinite(x[i]) ? cJSON_CreateNumber(x[i] * scale) : cJSON_CreateNull());
+}
+
+static int print_json(const mass_setup *s, const phys_mass_result *r, double iso) {
+  const cases_robot *robot = s->robot;
+  const cases_kinematics *k = &robot->kinematics;
+  cJSON *o = cJSON_CreateObject();
+  cJSON_AddStringToObject(o, "robot", robot->name);
+  cJSON_AddStringToObject(o, "kinematics_model", k->model);
+  json_numbers(o, "joints_deg", s->joints, CASES_JOINTS, RAD_TO_DEG);
+  json_number(o, "payload_kg", s->payload);
+  json_numbers(o, "offset_m", s->offset, 3, 1.0);
+  json_numbers(o, "contact_point_m", r->contact_point, 3, 1.0);
+  json_numbers(o, "direction", r->direction, 3, 1.0);
+  cJSON_AddBoolToObject(o, "direction_is_tool_axis", s->tool_direction);
+  json_numbers(o, "tool_axis", r->tool_axis, 3, 1.0);
+  json_number(o, "apparent_mass_kg", r->apparent_mass);
+  json_number(o, "link_mass_kg", r->link_mass);
+  json_number(o, "drive_mass_kg", r->drive_mass);
+  cJSON_AddBoolToObject(o, "unbounded", (r->warnings & PHYS_MASS_WARN_UNBOUNDED) != 0);
+  json_number(o, "iso_robot_mass_kg", iso);
+  json_number(o, "moving_mass_kg", robot->moving_mass);
+  json_numbers(o, "principal_masses_kg", r->principal_masses, 3, 1.0);
+  double rotors[CASES_JOINTS];
+  for (int i = 0; i < CASES_JOINTS; i++) rotors[i] = s->arm.joints[i].rotor_inertia;
+  json_numbers(o, "rotor_inertias_kg_m2", rotors, CASES_JOINTS, 1.0);
+  if (k->has_rotor_inertias) cJSON_AddStringToObject(o, "rotor_inertia_basis", k->rotor_inertia_basis);
+  else cJSON_AddNullToObject(o, "rotor_inertia_basis");
+  cJSON *warnings = cJSON_AddArrayToObject(o, "warnings");
+  for (int i = 0; warnings && i < PHYS_MASS_WARN_COUNT; i++)
+    if (r->warnings & (1 << i)) cJSON_AddItemToArray(warnings, cJSON_CreateString(phys_mass_warning_name(1 << i)));
+  char *text = cJSON_PrintUnformatted(o);
+  int ok = text && printf("%s\n", text) > 0;
+  free(text);
+  cJSON_Delete(o);
+  return ok ? 0 : 1;
+}
+
+static void print_vector(const char *label, const double v[3], const char *unit, const char *note) {
+  printf("  %-22s (%.4g, %.4g, %.4g)%s%s%s\n", label, fabs(v[0]) < 5e-13 ? 0.0 : v[0], fabs(v[1]) < 5e-13 ? 0.0 : v[1],
+         fabs(v[2]) < 5e-13 ? 0.0 : v[2], unit, note ? " " : "", note ? note : "");
+}
+
+static void print_mass(const char *symbol, const char *meaning, double m) {
+  if (isfinite(m)) printf("  %-4s %-36s %9.3f kg\n", symbol, meaning, m);
+  else printf("  %-4s %-36s %9s\n", symbol, meaning, "unbounded");
+}
+
+static void print_table(const mass_setup *s, const phys_mass_result *r, double iso) {
+  const cases_robot *robot = s->robot;
+  const cases_kinematics *k = &robot->kinematics;
+  printf("%s: apparent mass at the contact point, m = 1 / (u^T J M^-1 J^T u)\n", robot->name);
+  if (strcasecmp(k->model, robot->name) != 0)
+    printf("  (stand-in: the public data of the %s, see robots.yaml)\n", k->model);
+  printf("  %-22s", "joints [deg]");
+  for (int i = 0; i < CASES_JOINTS; i++) printf("%s%.4g", i ? ", " : " ", s->joints[i] * RAD_TO_DEG);
+  printf("\n  %-22s %.4g kg (%.0f %% of the rated %.4g kg), a point mass at the contact point\n", "payload", s->payload,
+         100.0 * s->payload / robot->rated_payload, robot->rated_payload);
+  print_vector("contact offset", s->offset, " m in the flange frame",
+               s->offset_basis ? "(robots.yaml, assumed)" : NULL);
+  print_vector("contact point", r->contact_point, " m in the base frame", NULL);
+  print_vector("direction u", r->direction, "", s->tool_direction ? "= the tool (flange z) axis at this pose" : NULL);
+  printf("\n");
+  print_mass("m_R", "links, payload, reflected rotors", r->apparent_mass);
+  print_mass("m_L", "links and payload", r->link_mass);
+  print_mass("m_D", "drive side, m_R - m_L", r->drive_mass);
+  printf("  %-41s %9.3f kg  (ISO/TS 15066 Annex A: M = %.4g kg, m_L = the payload)\n", "M/2 + m_L", iso,
+         robot->moving_mass);
+  printf("\n  %-22s", "principal masses [kg]");
+  for (int i = 0; i < 3; i++) {
+    if (isfinite(r->principal_masses[i])) printf("%s%.4g", i ? ", " : " ", r->principal_masses[i]);
+    else printf("%sunbounded", i ? ", " : " ");
+  }
+  printf(" (m_R along the principal directions, lightest first)\n  %-22s", "rotor inertias");
+  for (int i = 0; i < CASES_JOINTS; i++) printf("%s%.4g", i ? ", " : " ", s->arm.joints[i].rotor_inertia);
+  printf(" kg m^2 %s\n", k->has_rotor_inertias ? "(robots.yaml: assumed, not public)" : "(none given: m_D = 0)");
+  if (!r->warnings) printf("  %-22s none\n", "warnings");
+  for (int i = 0; i < PHYS_MASS_WARN_COUNT; i++)
+    if (r->warnings & (1 << i))
+      printf("  %-22s %s: %s\n", "warning", phys_mass_warning_name(1 << i), warning_meanings[i]);
+}
+
+/* ---- the command ---- */
+
+static int run(const units_system *sys, const mass_args *a, char *err) {
+  cases_set set = {0};
+  char why[ERR_SIZE - 16];
+  if (cases_load_all(cases_dir(a->cases_dir), &set, why, sizeof why) != CASES_OK) {
+    snprintf(err, ERR_SIZE, "cases: %s", why);
+    return 1;
+  }
+  mass_setup s;
+  phys_mass_result r;
+  int rc = build_setup(sys, &set, a, &s, err);
+  if (!rc) rc = compute(&s, &r, err);
+  if (!rc) {
+    double iso = phys_iso_robot_mass(s.robot->moving_mass, s.payload);
+    if (a->json) rc = print_json(&s, &r, iso);
+    else print_table(&s, &r, iso);
+    for (int i = 0; a->json && i < PHYS_MASS_WARN_COUNT; i++)
+      if (r.warnings & (1 << i))
+        fprintf(stderr, PROG ": warning: %s: %s\n", phys_mass_warning_name(1 << i), warning_meanings[i]);
+    if (!rc && (fflush(stdout) != 0 || ferror(stdout))) rc = 1, snprintf(err, ERR_SIZE, "cannot write the output");
+  }
+  cases_free(&set);
+  return rc;
+}
+
+int cmd_mass(int argc, char **argv) {
+  char err[ERR_SIZE] = "";
+  mass_args a = {0};
+  int rc = collect(argc, argv, &a, err);
+  if (rc < 0) return 0;
+  if (rc) {
+    fprintf(stderr, PROG ": %s; " HINT "\n", err);
+    return rc;
+  }
+  units_system *sys = units_create(err, sizeof err);
+  if (!sys) {
+    fprintf(stderr, PROG ": %s\n", err);
+    return 1;
+  }
+  rc = run(sys, &a, err);
+  if (rc == 2) fprintf(stderr, PROG ": %s; " HINT "\n", err);
+  else if (rc) fprintf(stderr, PROG ": %s\n", err);
+  units_free(sys);
+  return rc;
+}

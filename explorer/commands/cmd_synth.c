@@ -1,0 +1,448 @@
+/* explorer/commands/cmd_synth.c: `pfmd-explorer synth`, a synthetic drop-, impact- or compression-test trace with
+ * known parameters, so that users can rehearse a fit and tests have data with a known truth.
+ *
+ *   pfmd-explorer synth --out FILE.csv (--speed V | --drop-height H | --drop-speed V | --compression E)
+ *                       [--robot-mass M] [pad, spring, bumper options] [--device NAME] [--noise F|P%] ...
+ *
+ * Impact and drop tests run the physics scenario (phys_simulate) at a fine fixed step and record it as
+ * the device would (sampling rate, range, noise: physics/device.h); the file is time_s,force_N
+ * (explorer/io/trace_csv.h). A compression test writes displacement_m,force_N of the static force law.
+ */
+#include <getopt.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+
+#include <cjson/cJSON.h>
+
+#include "explorer/cli/cli.h"
+#include "explorer/study/cases.h"
+#include "explorer/commands/commands.h"
+#include "explorer/study/fit_forward.h"
+#include "explorer/io/outfile.h"
+#include "explorer/io/trace_csv.h"
+#include "explorer/cli/units.h"
+#include "physics/device.h"
+#include "physics/simulate.h"
+
+#define PROG "pfmd-explorer synth"
+#define ERR_SIZE CLI_ERR_SIZE
+
+enum { OPT_OUT = 256, OPT_SPEED, OPT_DROP_HEIGHT, OPT_DROP_SPEED, OPT_COMPRESSION, OPT_ROBOT_MASS, OPT_PAD_MODEL,
+       OPT_PAD_STIFFNESS, OPT_PAD_DAMPING, OPT_PAD_EXPONENT, OPT_SPRING, OPT_BUMPER_MASS, OPT_DEVICE,
+       OPT_SAMPLE_RATE, OPT_RANGE, OPT_NOISE, OPT_SEED, OPT_DT, OPT_DURATION, OPT_TIME_SHIFT, OPT_MAX_DISP,
+       OPT_POINTS, OPT_CASES, OPT_JSON, OPT_HELP };
+
+static const struct option long_options[] = {
+    {"out", required_argument, NULL, OPT_OUT},
+    {"speed", required_argument, NULL, OPT_SPEED},
+    {"drop-height", required_argument, NULL, OPT_DROP_HEIGHT},
+    {"drop-speed", required_argument, NULL, OPT_DROP_SPEED},
+    {"compression", required_argument, NULL, OPT_COMPRESSION},
+    {"robot-mass", required_argument, NULL, OPT_ROBOT_MASS},
+    {"impactor-mass", required_argument, NULL, OPT_ROBOT_MASS},
+    {"pad-model", required_argument, NULL, OPT_PAD_MODEL},
+    {"pad-stiffness", required_argument, NULL, OPT_PAD_STIFFNESS},
+    {"pad-damping", required_argument, NULL, OPT_PAD_DAMPING},
+    {"pad-exponent", required_argument, NULL, OPT_PAD_EXPONENT},
+    {"spring", required_argument, NULL, OPT_SPRING},
+    {"bumper-mass", required_argument, NULL, OPT_BUMPER_MASS},
+    {"device", required_argument, NULL, OPT_DEVICE},
+    {"sample-rate", required_argument, NULL, OPT_SAMPLE_RATE},
+    {"range", required_argument, NULL, OPT_RANGE},
+    {"noise", required_argument, NULL, OPT_NOISE},
+    {"seed", required_argument, NULL, OPT_SEED},
+    {"dt", required_argument, NULL, OPT_DT},
+    {"duration", required_argument, NULL, OPT_DURATION},
+    {"time-shift", required_argument, NULL, OPT_TIME_SHIFT},
+    {"max-displacement", required_argument, NULL, OPT_MAX_DISP},
+    {"points", required_argument, NULL, OPT_POINTS},
+    {"cases", required_argument, NULL, OPT_CASES},
+    {"json", no_argument, NULL, OPT_JSON},
+    {"help", no_argument, NULL, OPT_HELP},
+    {NULL, 0, NULL, 0},
+};
+
+/* The command line, interpreted. */
+typedef struct {
+  const char *out;
+  forward_kind kind;
+  int kind_given;
+  forward_element element;
+  double speed;            /* [m/s] at contact; NAN until given */
+  double drop_height;      /* [m]; NAN unless given */
+  phys_model model;
+  phys_device device;
+  const char *device_name;
+  char device_label[64];
+  double noise;            /* [N], or NAN when given in percent */
+  double noise_percent;    /* of the peak force; NAN unless given */
+  double dt;               /* [s]; 0 = automatic (fine) */
+  double duration;         /* [s]; 0 = automatic */
+  double time_shift;       /* [s] added to every written time */
+  double max_displacement; /* [m] compression tests */
+  long points;
+  const char *cases_dir;
+  int json;
+  const char *given_pad_stiffness, *given_pad_damping;
+} synth_args;
+
+
+
+/* A bare SI number (Hunt-Crossley coefficients, whose units UDUNITS-2 cannot write). */
+static int bare_number(const char *option, const char *text, double *out, char *err) {
+  char *end;
+  double x = strtod(text, &end);
+  if (end == text || *end != '\0' || !isfinite(x) || x < 0)
+    return cli_fail(err, "--%s: with --pad-model hunt-crossley give a bare SI number, not '%s'", option, text);
+  *out = x;
+  return 0;
+}
+
+static void print_help(void) {
+  printf(
+      "Usage: " PROG " --out FILE.csv (--speed V | --drop-height H | --drop-speed V | --compression ELEMENT)\n"
+      "       [options]\n"
+      "Writes a synthetic test trace with known parameters: an impact (horizontal, at --speed) or a drop\n"
+      "test (vertical, gravity acting throughout) on a fixed PFMD, recorded as a device records it, or a\n"
+      "quasi-static compression test. Rehearse a fit with it: 'pfmd-explorer fit FILE.csv --speed V ...'.\n\n"
+      "Test:\n"
+      "  --speed V               impact test at V [mm/s]\n"
+      "  --drop-height H         drop test from H [mm]: arrives at sqrt(2 g H), g = 9.80665 m/s^2\n"
+      "  --drop-speed V          drop test arriving at V [mm/s]\n"
+      "  --compression ELEMENT   compression test of pad, spring or stack (pad on spring in series)\n"
+      "  --max-displacement D    compression: largest displacement [mm] (default 5 mm)\n"
+      "  --points N              compression: number of points (default 200)\n"
+      "Scenario (defaults: those of 'pfmd-explorer simulate'):\n"
+      "  --robot-mass M          moving mass: robot apparent mass or drop impactor [kg] (--impactor-mass)\n"
+      "  --pad-model LAW         kelvin-voigt (default) or hunt-crossley\n"
+      "  --pad-stiffness C       c_D [N/mm]; hunt-crossley: bare N/m^n\n"
+      "  --pad-damping D         d_D [N s/m]; hunt-crossley: bare N s/m^(n+1)\n"
+      "  --pad-exponent N        n of hunt-crossley, in [1, 3]\n"
+      "  --spring C              c_S [N/mm]\n"
+      "  --bumper-mass M         m_B [kg]\n"
+      "Recording:\n"
+      "  --device NAME           a device of cases/devices.yaml (KOLROBOT, PRMS): rate, range, bumper mass\n"
+      "  --sample-rate R         [Hz] (default 10000, or the device's)\n"
+      "  --range F               measuring range [N]: readings above are clipped (default: the device's)\n"
+      "  --noise F               Gaussian noise: a force [N] or a percentage of the peak force ('1%%')\n"
+      "  --seed N                seed of the noise (default 1)\n"
+      "  --time-shift T          added to every written time [s] (the model's contact is at 1 ms)\n"
+      "Run:\n"
+      "  --dt STEP               simulation step [s] (default: a fine fixed step, 500 per fastest period)\n"
+      "  --duration T            longest run [s] (default 2 s impact, 0.3 s drop: it comes to rest)\n"
+      "  --cases DIR             the cases/ folder (default: $PFMD_CASES, else the installed cases)\n"
+      "  --out FILE.csv          where to write the trace (required)\n"
+      "  --json                  print a summary as JSON\n"
+      "  --help                  show this text\n"
+      "Exit status: 0 success, 1 runtime failure, 2 bad option or value.\n");
+}
+
+static int set_kind(synth_args *a, forward_kind kind, char *err) {
+  if (a->kind_given) return cli_fail(err, "give one of --speed, --drop-height, --drop-speed and --compression");
+  a->kind = kind;
+  a->kind_given = 1;
+  return 0;
+}
+
+static int parse_noise(const units_system *sys, const char *text, synth_args *a, char *err) {
+  size_t n = strlen(text);
+  if (n > 1 && text[n - 1] == '%') {
+    char *end;
+    double x = strtod(text, &end);
+    if (end != text + n - 1 || !(x >= 0 && x <= 100))
+      return cli_fail(err, "--noise: expected a force such as 0.5N or a percentage such as 1%%, not '%s'", text);
+    a->noise_percent = x;
+    return 0;
+  }
+  return cli_quantity(sys, "noise", text, "N", "N", 1, &a->noise, err);
+}
+
+/* Handles one option; returns 0, 2 (bad usage) or -1 (help printed). Model values that depend on the pad
+ * law are kept as text and read afterwards. */
+static int apply_option(const units_system *sys, int code, const char *arg, synth_args *a, char *err) {
+  switch (code) {
+    case OPT_OUT: a->out = arg; return 0;
+    case OPT_SPEED:
+      if (set_kind(a, FORWARD_IMPACT, err)) return 2;
+      return cli_quantity(sys, "speed", arg, "m/s", "mm/s", 0, &a->speed, err);
+    case OPT_DROP_HEIGHT:
+      if (set_kind(a, FORWARD_DROP, err)) return 2;
+      if (cli_quantity(sys, "drop-height", arg, "m", "mm", 0, &a->drop_height, err)) return 2;
+      a->speed = sqrt(2 * FORWARD_GRAVITY * a->drop_height);
+      return 0;
+    case OPT_DROP_SPEED:
+      if (set_kind(a, FORWARD_DROP, err)) return 2;
+      return cli_quantity(sys, "drop-speed", arg, "m/s", "mm/s", 0, &a->speed, err);
+    case OPT_COMPRESSION:
+      if (set_kind(a, FORWARD_COMPRESSION, err)) return 2;
+      if (strcasecmp(arg, "pad") == 0) a->element = FORWARD_ELEMENT_PAD;
+      else if (strcasecmp(arg, "spring") == 0) a->element = FORWARD_ELEMENT_SPRING;
+      else if (strcasecmp(arg, "stack") == 0) a->element = FORWARD_ELEMENT_STACK;
+      else return cli_fail(err, "--compression: expected pad, spring or stack, not '%s'", arg);
+      return 0;
+    case OPT_ROBOT_MASS: return cli_quantity(sys, "robot-mass", arg, "kg", "kg", 0, &a->model.link_mass, err);
+    case OPT_PAD_MODEL:
+      if (strcasecmp(arg, "kelvin-voigt") == 0) a->model.pad_law = PHYS_PAD_KELVIN_VOIGT;
+      else if (strcasecmp(arg, "hunt-crossley") == 0) a->model.pad_law = PHYS_PAD_HUNT_CROSSLEY;
+      else return cli_fail(err, "--pad-model: expected kelvin-voigt or hunt-crossley, not '%s'", arg);
+      return 0;
+    case OPT_PAD_STIFFNESS: a->given_pad_stiffness = arg; return 0;
+    case OPT_PAD_DAMPING: a->given_pad_damping = arg; return 0;
+    case OPT_PAD_EXPONENT:
+      if (bare_number("pad-exponent", arg, &a->model.pad_exponent, err)) return 2;
+      return a->model.pad_exponent >= 1 && a->model.pad_exponent <= 3
+                 ? 0 : cli_fail(err, "--pad-exponent: must lie in [1, 3], not '%s'", arg);
+    case OPT_SPRING: return cli_quantity(sys, "spring", arg, "N/m", "N/mm", 0, &a->model.spring_stiffness, err);
+    case OPT_BUMPER_MASS: return cli_quantity(sys, "bumper-mass", arg, "kg", "kg", 0, &a->model.bumper_mass, err);
+    case OPT_DEVICE: a->device_name = arg; return 0;
+    case OPT_SAMPLE_RATE: return cli_quantity(sys, "sample-rate", arg, "Hz", "Hz", 0, &a->device.sample_rate, err);
+    case OPT_RANGE: return cli_quantity(sys, "range", arg, "N", "N", 0, &a->device.range_max, err);
+    case OPT_NOISE: return parse_noise(sys, arg, a, err);
+    case OPT_SEED: {
+      char *end;
+      unsigned long s = strtoul(arg, &end, 10);
+      if (end == arg || *end != '\0') return cli_fail(err, "--seed: expected a whole number, not '%s'", arg);
+      a->device.seed = s;
+      return 0;
+    }
+    case OPT_DT: return cli_quantity(sys, "dt", arg, "s", "s", 0, &a->dt, err);
+    case OPT_DURATION: return cli_quantity(sys, "duration", arg, "s", "s", 0, &a->duration, err);
+    case OPT_TIME_SHIFT: {
+      char why[256];
+      if (units_parse(sys, arg, "s", "s", &a->time_shift, why, sizeof why) != UNITS_OK)
+        return cli_fail(err, "--time-shift: %s", why);
+      return 0;
+    }
+    case OPT_MAX_DISP: return cli_quantity(sys, "max-displacement", arg, "m", "mm", 0, &a->max_displacement, err);
+    case OPT_POINTS: {
+      char *end;
+      long n = strtol(arg, &end, 10);
+      if (end == arg || *end != '\0' || n < 2 || n > 10000000)
+        return cli_fail(err, "--points: expected a whole number from 2 to 1e7, not '%s'", arg);
+      a->points = n;
+      return 0;
+    }
+    case OPT_CASES: a->cases_dir = arg; return 0;
+    case OPT_JSON: a->json = 1; return 0;
+    case OPT_HELP: print_help(); return -1;
+    default: return cli_fail(err, "unknown option '%s' (run '" PROG " --help')", arg ? arg : "?");
+  }
+}
+
+static int collect(const units_system *sys, int argc, char **argv, synth_args *a, char *err) {
+  opterr = 0;
+  optind = 1;
+  int code;
+  while ((code = getopt_long(argc, argv, "-:", long_options, NULL)) != -1) {
+    if (code == 1) return cli_fail(err, "unexpected argument '%s' (the output file goes with --out)", optarg);
+    if (code == ':') return cli_fail(err, "%s: missing value", argv[optind - 1]);
+    if (code == '?') return cli_fail(err, "unknown option '%s' (run '" PROG " --help')", argv[optind - 1]);
+    if (code != OPT_JSON && code != OPT_HELP && optarg && strncmp(optarg, "--", 2) == 0)
+      return cli_fail(err, "%s: missing value (found '%s')", argv[optind - 2], optarg);
+    int rc = apply_option(sys, code, optarg, a, err);
+    if (rc) return rc;
+  }
+  return 0;
+}
+
+/* The pad coefficients, read in the units of the pad law. */
+static int apply_pad(const units_system *sys, synth_args *a, char *err) {
+  int hc = a->model.pad_law == PHYS_PAD_HUNT_CROSSLEY;
+  if (hc && (!a->given_pad_stiffness || !a->given_pad_damping))
+    return cli_fail(err, "--pad-model hunt-crossley needs --pad-stiffness [N/m^n] and --pad-damping [N s/m^(n+1)] "
+                "as bare SI numbers");
+  if (a->given_pad_stiffness &&
+      (hc ? bare_number("pad-stiffness", a->given_pad_stiffness, &a->model.pad_stiffness, err)
+          : cli_quantity(sys, "pad-stiffness", a->given_pad_stiffness, "N/m", "N/mm", 0, &a->model.pad_stiffness, err)))
+    return 2;
+  if (a->given_pad_damping &&
+      (hc ? bare_number("pad-damping", a->given_pad_damping, &a->model.pad_damping, err)
+          : cli_quantity(sys, "pad-damping", a->given_pad_damping, "N s/m", "N s/m", 1, &a->model.pad_damping, err)))
+    return 2;
+  return 0;
+}
+
+/* --device: its rate, range and bumper mass (explicit options given after override). */
+static int apply_device(synth_args *a, const phys_device *given, double bumper_given, char *err) {
+  if (!a->device_name) return 0;
+  cases_set set = {0};
+  char why[ERR_SIZE - 64];
+  if (cases_load_all(cases_dir(a->cases_dir), &set, why, sizeof why) != CASES_OK) {
+    snprintf(err, ERR_SIZE, "cases: %s", why);
+    return 1;
+  }
+  const cases_device *d = cases_find_device(&set, a->device_name);
+  int rc = 0;
+  if (!d) {
+    rc = cli_fail(err, "--device: no device '%s' in %s (try KOLROBOT or PRMS)", a->device_name, set.devices_path);
+  } else {
+    snprintf(a->device_label, sizeof a->device_label, "%s", d->name);
+    a->device_name = a->device_label;
+    if (given->sample_rate == 0) a->device.sample_rate = d->sample_rate;
+    if (given->range_max == 0) a->device.range_max = d->range_max;
+    if (bumper_given == 0) a->model.bumper_mass = d->bumper_mass;
+  }
+  cases_free(&set);
+  return rc;
+}
+
+/* One standard normal deviate (Box-Muller) from erand48. */
+static double gaussian(unsigned short state[3]) {
+  double u1 = erand48(state), u2 = erand48(state);
+  if (u1 < 1e-300) u1 = 1e-300;
+  return sqrt(-2.0 * log(u1)) * cos(2.0 * M_PI * u2);
+}
+
+/* Writes a compression test: displacement_m,force_N. Returns 0, 1 (file) or 2 (values). */
+static int write_compression(const synth_args *a, double *peak, size_t *count, char *err) {
+  double dmax = a->max_displacement > 0 ? a->max_displacement : 5e-3;
+  long n = a->points > 0 ? a->points : 200;
+  unsigned short state[3] = {0x330E, (unsigned short)(a->device.seed & 0xFFFF),
+                             (unsigned short)((a->device.seed >> 16) & 0xFFFF)};
+  *peak = forward_compression_force(&a->model, a->element, dmax);
+  double noise = isnan(a->noise_percent) ? a->noise : 0.01 * a->noise_percent * *peak;
+  outfile f;
+  char why[ERR_SIZE - 64];
+  if (outfile_open(&f, a->out, why, sizeof why) != 0) return snprintf(err, ERR_SIZE, "%s", why), 1;
+  fprintf(f.fp, "displacement_m,force_N\n");
+  for (long i = 0; i < n; i++) {
+    double d = dmax * (double)(i + 1) / (double)n;
+    double force = forward_compression_force(&a->model, a->element, d);
+    if (noise > 0) force += noise * gaussian(state);
+    fprintf(f.fp, "%.17g,%.17g\n", d, force);
+  }
+  if (outfile_commit(&f, why, sizeof why) != 0) return snprintf(err, ERR_SIZE, "%s", why), 1;
+  *count = (size_t)n;
+  return 0;
+}
+
+/* Runs and records an impact or drop test and writes it. Returns 0, 1 or 2. */
+static int write_impact(synth_args *a, phys_result *r, char *err) {
+  phys_options o;
+  phys_options_default(&o);
+  phys_model *m = &a->model;
+  m->speed = a->speed;
+  m->gravity = a->kind == FORWARD_DROP ? FORWARD_GRAVITY : 0.0;
+  o.dt = a->dt > 0 ? a->dt : forward_fit_step(m, &o, 0) / 10;
+  if (a->dt == 0) o.dt = o.approach_time / ceil(o.approach_time / o.dt - 1e-9);
+  o.approach_time = forward_contact_approach(&o);
+  o.max_duration = a->duration > 0 ? a->duration : a->kind == FORWARD_DROP ? 0.3 : 2.0;
+  char why[ERR_SIZE - 64] = "";
+  if (phys_model_check(m, &o, why, sizeof why) != PHYS_OK) return cli_fail(err, "%s", why);
+  phys_device dev = a->device;
+  dev.noise_std = 0;
+  phys_world *w = phys_world_create(why, sizeof why);
+  if (!w) return snprintf(err, ERR_SIZE, "cannot create the physics world: %s", why), 1;
+  phys_status st = phys_simulate(w, m, &o, &dev, r, why, sizeof why);
+  if (st == PHYS_OK && (!isnan(a->noise_percent) || a->noise > 0)) {
+    /* the noise level may depend on the peak: record again with it */
+    dev.noise_std = isnan(a->noise_percent) ? a->noise : 0.01 * a->noise_percent * r->features.peak_force;
+    int saturated = 0;
+    st = phys_device_record(&dev, &r->load_cell, &r->recorded, &saturated);
+    if (saturated) r->warnings |= PHYS_WARN_SATURATED;
+  }
+  phys_world_free(w);
+  if (st != PHYS_OK) return snprintf(err, ERR_SIZE, "simulation failed: %s", why), st == PHYS_ERR_INVALID ? 2 : 1;
+  for (size_t i = 0; i < r->recorded.n; i++) r->recorded.time[i] += a->time_shift;
+  if (explorer_write_trace_csv(a->out, &r->recorded, err, ERR_SIZE) != 0) return 1;
+  a->dt = o.dt;
+  return 0;
+}
+
+static const char *kind_name(forward_kind k) {
+  return k == FORWARD_DROP ? "drop" : k == FORWARD_COMPRESSION ? "compression" : "impact";
+}
+
+static void print_summary(const synth_args *a, const phys_result *r, double peak, size_t count) {
+  const phys_model *m = &a->model;
+  if (a->json) {
+    cJSON *o = cJSON_CreateObject();
+    cJSON_AddStringToObject(o, "file", a->out);
+    cJSON_AddStringToObject(o, "test", kind_name(a->kind));
+    if (a->kind != FORWARD_COMPRESSION) cJSON_AddNumberToObject(o, "speed_m_s", a->speed);
+    cJSON_AddNumberToObject(o, "samples", (double)count);
+    cJSON_AddNumberToObject(o, "peak_force_N", peak);
+    cJSON_AddNumberToObject(o, "pad_stiffness", m->pad_stiffness);
+    cJSON_AddNumberToObject(o, "pad_damping", m->pad_damping);
+    cJSON_AddNumberToObject(o, "spring", m->spring_stiffness);
+    cJSON_AddNumberToObject(o, "bumper_mass", m->bumper_mass);
+    if (m->pad_law == PHYS_PAD_HUNT_CROSSLEY) cJSON_AddNumberToObject(o, "pad_exponent", m->pad_exponent);
+    if (a->kind != FORWARD_COMPRESSION) cJSON_AddNumberToObject(o, "dt_s", a->dt);
+    cJSON *warnings = cJSON_AddArrayToObject(o, "warnings");
+    for (unsigned i = 0; r && i < PHYS_WARN_COUNT; i++)
+      if (r->warnings & (1u << i)) cJSON_AddItemToArray(warnings, cJSON_CreateString(phys_warning_name(1u << i)));
+    char *text = cJSON_PrintUnformatted(o);
+    if (text) printf("%s\n", text);
+    cJSON_free(text);
+    cJSON_Delete(o);
+    return;
+  }
+  printf("%s test written to %s: %zu samples, peak %.6g N\n", kind_name(a->kind), a->out, count, peak);
+  if (a->kind != FORWARD_COMPRESSION)
+    printf("  speed at contact %.6g mm/s%s, moving mass %g kg, step %.3g s\n", a->speed * 1e3,
+           a->kind == FORWARD_DROP ? " (gravity on)" : "", m->link_mass, a->dt);
+  printf("  pad %s c_D %.6g %s, d_D %.6g %s", m->pad_law == PHYS_PAD_HUNT_CROSSLEY ? "hunt-crossley" : "kelvin-voigt",
+         m->pad_law == PHYS_PAD_HUNT_CROSSLEY ? m->pad_stiffness : m->pad_stiffness * 1e-3,
+         m->pad_law == PHYS_PAD_HUNT_CROSSLEY ? "N/m^n" : "N/mm", m->pad_damping,
+         m->pad_law == PHYS_PAD_HUNT_CROSSLEY ? "N s/m^(n+1)" : "N s/m");
+  if (m->pad_law == PHYS_PAD_HUNT_CROSSLEY) printf(", n %g", m->pad_exponent);
+  printf("; spring %.6g N/mm; bumper %g kg\n", m->spring_stiffness * 1e-3, m->bumper_mass);
+  /* a drop test at rest hits the time limit and never separates: that is expected, not a warning */
+  unsigned expected = a->kind == FORWARD_DROP ? (PHYS_WARN_TIME_LIMIT | PHYS_WARN_NO_SEPARATION) : 0;
+  for (unsigned i = 0; r && i < PHYS_WARN_COUNT; i++)
+    if ((r->warnings & ~expected) & (1u << i)) fprintf(stderr, PROG ": warning: %s\n", phys_warning_name(1u << i));
+}
+
+static int run(const units_system *sys, int argc, char **argv, synth_args *a, char *err) {
+  phys_device given = {0};
+  int rc = collect(sys, argc, argv, a, err);
+  if (rc) return rc;
+  given = a->device;
+  if (!a->out || !a->out[0]) return cli_fail(err, "give --out FILE.csv");
+  if (!a->kind_given) return cli_fail(err, "give the test: --speed, --drop-height, --drop-speed or --compression");
+  if ((rc = apply_pad(sys, a, err))) return rc;
+  double bumper_given = a->model.bumper_mass;
+  if ((rc = apply_device(a, &given, bumper_given == 0 ? 0 : bumper_given, err))) return rc;
+  if (a->device.sample_rate == 0) a->device.sample_rate = 10e3;
+  if (a->device.range_max == 0) a->device.range_max = 1e9;
+  if (a->model.bumper_mass == 0) a->model.bumper_mass = 0.1;
+  phys_result r = {0};
+  double peak = 0;
+  size_t count = 0;
+  if (a->kind == FORWARD_COMPRESSION) {
+    rc = write_compression(a, &peak, &count, err);
+  } else {
+    rc = write_impact(a, &r, err);
+    count = r.recorded.n;
+    for (size_t i = 0; i < r.recorded.n; i++) peak = fmax(peak, r.recorded.force[i]);
+  }
+  if (!rc) print_summary(a, a->kind == FORWARD_COMPRESSION ? NULL : &r, peak, count);
+  phys_result_free(&r);
+  return rc;
+}
+
+int cmd_synth(int argc, char **argv) {
+  char err[ERR_SIZE] = "";
+  units_system *sys = units_create(err, sizeof err);
+  if (!sys) {
+    fprintf(stderr, PROG ": %s\n", err);
+    return 1;
+  }
+  synth_args a;
+  memset(&a, 0, sizeof a);
+  phys_model_default(&a.model);
+  a.model.bumper_mass = 0; /* 0 until given or taken from the device; then the physics default */
+  phys_device_default(&a.device);
+  a.device.sample_rate = 0;
+  a.device.range_max = 0;
+  a.speed = a.drop_height = a.noise_percent = NAN;
+  int rc = run(sys, argc, argv, &a, err);
+  if (rc > 0) fprintf(stderr, PROG ": %s\n", err);
+  units_free(sys);
+  if (rc == 0 && (fflush(stdout) != 0 || ferror(stdout))) return 1;
+  return rc < 0 ? 0 : rc;
+}

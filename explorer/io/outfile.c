@@ -1,0 +1,100 @@
+/* explorer/io/outfile.c: atomic output files (temporary name, fsync, rename). */
+#include "explorer/io/outfile.h"
+
+#include <errno.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+static void release(outfile *f) {
+  free(f->path);
+  free(f->tmp);
+  *f = (outfile){0};
+}
+
+static int fail(outfile *f, const char *path, int err, char *msg, size_t size) {
+  if (msg && size) snprintf(msg, size, "cannot write %s: %s", path, strerror(err));
+  outfile_abort(f);
+  return -1;
+}
+
+int outfile_make_dirs(const char *dir) {
+  char *buf = strdup(dir);
+  if (!buf) return -1;
+  int rc = 0;
+  for (char *p = buf + 1; rc == 0; p++) {
+    if (*p != '/' && *p != '\0') continue;
+    char saved = *p;
+    *p = '\0';
+    if (mkdir(buf, 0777) != 0 && errno != EEXIST) rc = -1;
+    *p = saved;
+    if (saved == '\0') break;
+  }
+  free(buf);
+  return rc;
+}
+
+/* Creates the folder that will hold `path`, if the path names one. */
+static int make_parent(const char *path) {
+  const char *slash = strrchr(path, '/');
+  if (!slash || slash == path) return 0;
+  char *dir = strndup(path, (size_t)(slash - path));
+  if (!dir) return -1;
+  int rc = outfile_make_dirs(dir);
+  free(dir);
+  return rc;
+}
+
+int outfile_open(outfile *f, const char *path, char *msg, size_t size) {
+  *f = (outfile){0};
+  struct stat st;
+  if (stat(path, &st) == 0 && !S_ISREG(st.st_mode)) {
+    /* A device, FIFO or socket (/dev/full, /dev/stdout to a pipe) is written in place: renaming a
+     * temporary file over it would replace the device node itself. A directory fails here. */
+    f->path = strdup(path);
+    if (!f->path) return fail(f, path, ENOMEM, msg, size);
+    if (S_ISDIR(st.st_mode)) return fail(f, path, EISDIR, msg, size);
+    f->fp = fopen(path, "w");
+    if (!f->fp) return fail(f, path, errno, msg, size);
+    return 0;
+  }
+  /* A symbolic link to a file: the file is replaced, not the link. */
+  char *real = NULL;
+  struct stat lst;
+  if (lstat(path, &lst) == 0 && S_ISLNK(lst.st_mode)) real = realpath(path, NULL);
+  const char *target = real ? real : path;
+  size_t n = strlen(target) + 32;
+  f->path = strdup(target);
+  free(real);
+  f->tmp = malloc(n);
+  if (!f->path || !f->tmp) return fail(f, path, ENOMEM, msg, size);
+  snprintf(f->tmp, n, "%s.tmp.%ld", f->path, (long)getpid());
+  if (make_parent(path) != 0) return fail(f, path, errno, msg, size);
+  f->fp = fopen(f->tmp, "w");
+  if (!f->fp) return fail(f, path, errno, msg, size);
+  return 0;
+}
+
+int outfile_commit(outfile *f, char *msg, size_t size) {
+  int err = 0;
+  /* written in place (no temporary): a device or FIFO, which need not support fsync */
+  if (fflush(f->fp) != 0 || (f->tmp && fsync(fileno(f->fp)) != 0)) err = errno;
+  if (fclose(f->fp) != 0 && !err) err = errno;
+  f->fp = NULL;
+  if (!err && f->tmp && rename(f->tmp, f->path) != 0) err = errno;
+  if (err) {
+    char *path = strdup(f->path ? f->path : "?");
+    fail(f, path ? path : "?", err, msg, size);
+    free(path);
+    return -1;
+  }
+  release(f);
+  return 0;
+}
+
+void outfile_abort(outfile *f) {
+  if (f->fp) fclose(f->fp);
+  if (f->tmp) remove(f->tmp);
+  release(f);
+}

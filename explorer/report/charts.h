@@ -1,0 +1,50 @@
+/* explorer/report/charts.h: what the explorer draws (vision/ draws it) and where the PNG files go.
+ *
+ * A sweep writes into DIR/charts/: one force–speed chart per free configuration (seed Figs. 4, 10), one
+ * overview per PFMD set-up with every free mass (Fig. 2), the error histograms of the study (Figs. 7, 9),
+ * one conservativeness map per set-up with two or more free masses (Δx_rel over speed x free mass, from
+ * the simulations), and the sensitivity maps of the formula (Figs. 5, 6). Files
+ * are written whole or not at all.
+ */
+#ifndef EXPLORER_CHARTS_H
+#define EXPLORER_CHARTS_H
+
+#include <stddef.h>
+
+#include "explorer/store/store.h"
+#include "explorer/study/sweep_plan.h"
+#include "physics/trace.h"
+
+/* Longest chart file name (without folder), with its NUL. */
+#define CHARTS_NAME_SIZE 160
+
+/* File name (in charts/) of the force–speed chart of combination c. */
+void charts_force_speed_name(const cases_combination *c, char name[CHARTS_NAME_SIZE]);
+
+/* File name (in charts/) of the overview of the set-up of fixed combination c: the fixed PFMD, and the
+ * free PFMD and its conversion with p for every free mass (seed Fig. 2). */
+void charts_overview_name(const cases_combination *c, char name[CHARTS_NAME_SIZE]);
+
+/* Number of free combinations of fixed combination `fixed` (a map needs 2, an overview 1). */
+size_t charts_free_mass_count(const sweep_plan *plan, size_t fixed);
+
+/* File name (in charts/) of the conservativeness map of the set-up of fixed combination c. */
+void charts_map_name(const cases_combination *c, char name[CHARTS_NAME_SIZE]);
+
+/* Draws every chart of a sweep into dir/charts/ (the permissible speeds read from db), on `threads`
+ * threads. Sets *written (may be NULL). Returns 0, or -1 with one line in msg. */
+int charts_write_sweep(const sweep_plan *plan, store *db, const char *dir, int threads, size_t *written,
+                       char *msg, size_t msg_size);
+
+/* Draws the sensitivity maps of the conversion (seed Figs. 5 and 6) into dir/sensitivity_factor.png and
+ * dir/sensitivity_apparent_mass.png over m_H in [m_h_min, m_h_max] x m_R* in [m_r_min, m_r_max] [kg] and
+ * v in [v_min, v_max] [m/s] x p in [p_min, p_max] [N s]. Returns 0, or -1 with msg. */
+int charts_write_sensitivity(const char *dir, const double m_h[2], const double m_r[2], const double v[2],
+                             const double p[2], char *msg, size_t msg_size);
+
+/* Draws one impact trace (seed Fig. 8): force over time, t0 and t_max, the area p shaded and the triangle
+ * p_app, into `path` (PNG). Returns 0, or -1 with msg. */
+int charts_write_trace(const char *path, const char *title, const phys_trace *trace,
+                       const phys_trace_features *features, char *msg, size_t msg_size);
+
+#endif

@@ -1,0 +1,317 @@
+/* explorer/report/report.c: report.html of a sweep (plain HTML and CSS, images from charts/, prints to A4). */
+#include "explorer/report/report.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "explorer/report/charts.h"
+#include "explorer/io/outfile.h"
+#include "explorer/report/published.h"
+#include "explorer/study/layout.h"
+
+static const char *const method_title[STORE_METHOD_COUNT] = {"fixed PFMD", "free PFMD (simulated)", "converted (p)",
+                                                              "converted (p<sub>app</sub>)", "ISO/TS 15066 Annex A"};
+
+/* Writes text with &, <, >, " escaped. */
+static void esc(FILE *f, const char *text) {
+  for (const char *c = text ? text : ""; *c; c++) {
+    if (*c == '&') fputs("&amp;", f);
+    else if (*c == '<') fputs("&lt;", f);
+    else if (*c == '>') fputs("&gt;", f);
+    else if (*c == '"') fputs("&quot;", f);
+    else fputc(*c, f);
+  }
+}
+
+static void head(FILE *f, const char *study) {
+  fputs("<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>pfmd-explorer: ", f);
+  esc(f, study);
+  fputs("</title>\n<style>\n"
+        "body{font-family:'DejaVu Sans',Arial,sans-serif;max-width:1180px;margin:24px auto;color:#111;line-height:1.4}\n"
+        "h1{font-size:26px}h2{font-size:21px;border-bottom:2px solid #0072B2;margin-top:34px}h3{font-size:17px}\n"
+        "table{border-collapse:collapse;margin:8px 0 14px}td,th{border:1px solid #999;padding:4px 9px}\n"
+        "td.n{text-align:right;font-variant-numeric:tabular-nums}th{background:#eef3f8}\n"
+        "img{max-width:100%;border:1px solid #ddd;margin:6px 0}.pair{display:flex;gap:10px;flex-wrap:wrap}\n"
+        ".pair img{width:calc(50% - 8px)}.note{color:#444;font-size:14px}\n"
+        "td.within{color:#006400}td.outside{color:#b00000;font-weight:bold}td.not{color:#666}\n"
+        "@media print{body{margin:0;max-width:none}section{break-inside:avoid}h2{break-before:page}}\n"
+        "</style></head><body>\n",
+        f);
+}
+
+static void metadata(FILE *f, store *db) {
+  store_run_row run;
+  bool found = false;
+  store_last_run(db, &run, &found, NULL, 0);
+  fputs("<h1>pfmd-explorer report: ", f);
+  esc(f, found ? run.study_name : "?");
+  fputs("</h1>\n<table>\n", f);
+  if (!found) {
+    fputs("<tr><td>no run recorded</td></tr></table>\n", f);
+    return;
+  }
+  const char *rows[][2] = {{"study file", run.study_path},     {"study file hash", run.study_hash},
+                           {"program version", run.program_version}, {"started (UTC)", run.started_utc},
+                           {"finished (UTC)", run.finished_utc}, {"status", store_run_status_name(run.status)}};
+  for (size_t i = 0; i < sizeof rows / sizeof rows[0]; i++) {
+    fprintf(f, "<tr><th>%s</th><td>", rows[i][0]);
+    esc(f, rows[i][1]);
+    fputs("</td></tr>\n", f);
+  }
+  fprintf(f, "<tr><th>threads</th><td>%d</td></tr>\n</table>\n", run.threads);
+}
+
+/* The study's published accuracy of `method`, or NULL. */
+static const cases_published_accuracy *published_accuracy(const cases_study *study, const char *method) {
+  for (size_t i = 0; i < study->published.accuracy_count; i++)
+    if (strcmp(study->published.accuracy[i].method, method) == 0) return &study->published.accuracy[i];
+  return NULL;
+}
+
+/* A number cell "%+.1f unit", or a dash for NAN. */
+static void number_cell(FILE *f, const char *fmt, double v) {
+  if (isnan(v)) fputs("<td class=n>&mdash;</td>", f);
+  else {
+    fputs("<td class=n>", f);
+    fprintf(f, fmt, v);
+    fputs("</td>", f);
+  }
+}
+
+static void summary_row(FILE *f, const char *name, const store_error_summary *e, const cases_published_accuracy *pub,
+                        int with_published) {
+  fprintf(f, "<tr><th>%s</th>", name);
+  number_cell(f, "%+.1f %%", 100 * e->mean_dx_rel);
+  number_cell(f, "%+.1f N", e->mean_dx_abs_N);
+  number_cell(f, "%.0f %%", 100 * e->share_conservative);
+  fprintf(f, "<td class=n>%zu</td>", e->count);
+  if (with_published) {
+    number_cell(f, "%+.0f %%", pub ? 100 * pub->mean_dx_rel : NAN);
+    number_cell(f, "%+.0f N", pub ? pub->mean_dx_abs : NAN);
+    number_cell(f, "%.0f %%", pub ? 100 * pub->share_conservative : NAN);
+  }
+  fputs("</tr>\n", f);
+}
+
+static void summary(FILE *f, const cases_study *study, store *db) {
+  store_summary s;
+  int with_published = study->published.accuracy_count > 0;
+  fputs("<h2>Accuracy of the conversion</h2>\n", f);
+  if (store_summary_compute(db, NULL, &s, NULL, 0) != STORE_OK || s.conversions == 0) {
+    fputs("<p>No conversions stored.</p>\n", f);
+    return;
+  }
+  fputs("<p>Each free scenario's converted peak against the free PFMD simulated at the same speed: "
+        "&Delta;x<sub>rel</sub> = F<sub>conv</sub>/F<sub>free</sub> &minus; 1, &Delta;x<sub>abs</sub> = "
+        "F<sub>conv</sub> &minus; F<sub>free</sub> (seed Eqs. 6.6, 6.7); &Delta;x &ge; 0 is conservative (the "
+        "safe side).",
+        f);
+  if (with_published) {
+    fputs(" Published: ", f);
+    esc(f, study->published.source);
+    fputs(".", f);
+  }
+  fputs("</p>\n<table><tr><th></th><th>mean &Delta;x<sub>rel</sub></th><th>mean &Delta;x<sub>abs</sub></th>"
+        "<th>conservative</th><th>scenarios</th>", f);
+  if (with_published)
+    fputs("<th>seed mean &Delta;x<sub>rel</sub></th><th>seed mean &Delta;x<sub>abs</sub></th>"
+          "<th>seed conservative</th>", f);
+  fputs("</tr>\n", f);
+  summary_row(f, "with p", &s.momentum, published_accuracy(study, "converted"), with_published);
+  summary_row(f, "with p<sub>app</sub>", &s.triangle, published_accuracy(study, "converted_triangle"), with_published);
+  fputs("</table>\n<p class=note>The histograms correspond to seed Fig. 7 (with p) and Fig. 9 (with "
+        "p<sub>app</sub>).</p>\n<img src=\"charts/error_histograms.png\" alt=\"error histograms\">\n", f);
+}
+
+/* ---- seed vs pfmd-explorer ---- */
+
+/* A value of a row in its table unit: "261 mm/s", "+76 %", "12 N", "yes". */
+static void row_value(FILE *f, const published_row *r, double v) {
+  const char *unit = published_row_unit(r);
+  double d = published_row_display(r, v);
+  if (isnan(v)) fputs("&mdash;", f);
+  else if (r->kind == PUBLISHED_FASTER) fputs(v == 1 ? "yes" : "no", f);
+  else if (r->kind == PUBLISHED_SPEED || r->kind == PUBLISHED_SHARE) fprintf(f, "%.1f %s", d, unit);
+  else fprintf(f, "%+.1f %s", d, unit);
+}
+
+/* One table row: source, figure, seed, pfmd-explorer, deviation, tolerance, result, remark. */
+static void comparison_row(FILE *f, const published_row *r, const char *previous_note) {
+  static const char *const verdicts[] = {"not judged", "outside", "within"};
+  char label[200];
+  const char *dev_unit = r->kind == PUBLISHED_SPEED ? "%" : r->kind == PUBLISHED_MEAN_ABS ? "N" : "pts";
+  double scale = r->kind == PUBLISHED_MEAN_ABS ? 1 : 100;
+  published_row_label(r, label, sizeof label);
+  fputs("<tr><td>", f);
+  esc(f, r->study->published.source);
+  fputs("</td><td>", f);
+  esc(f, label);
+  fputs("</td><td class=n>", f);
+  row_value(f, r, r->published);
+  fputs("</td><td class=n>", f);
+  row_value(f, r, r->reproduced);
+  if (r->kind == PUBLISHED_GAIN && isfinite(r->speed)) fprintf(f, " (%.1f mm/s)", 1e3 * r->speed);
+  if (r->kind == PUBLISHED_FASTER && isfinite(r->speed) && isfinite(r->base_speed))
+    fprintf(f, " (%.1f vs %.1f mm/s)", 1e3 * r->speed, 1e3 * r->base_speed);
+  fputs("</td>", f);
+  if (isnan(r->deviation)) fputs("<td class=n>&mdash;</td>", f);
+  else fprintf(f, "<td class=n>%+.1f %s</td>", scale * r->deviation, dev_unit);
+  if (isnan(r->tolerance)) fputs("<td class=n>&mdash;</td>", f);
+  else fprintf(f, "<td class=n>&plusmn;%g %s</td>", scale * r->tolerance, dev_unit);
+  fprintf(f, "<td class=\"%s\">%s</td><td class=note>", verdicts[r->verdict + 1], verdicts[r->verdict + 1]);
+  if (r->note != previous_note) esc(f, r->note); /* an entry's several figures share its remark */
+  fputs("</td></tr>\n", f);
+}
+
+static void speed_cell(FILE *f, store *db, const cases_combination *c, store_method m) {
+  char key[SCENARIO_KEY_SIZE], note[256] = "";
+  double v = NAN;
+  bool found = false;
+  scenario_config_key(c, key);
+  store_get_speed(db, key, m, &v, note, sizeof note, &found, NULL, 0);
+  double top = c->campaign->speed_to * 1e3;
+  if (found && isfinite(v) && v > top + 0.5)
+    fprintf(f, "<td class=n title=\"above the studied speeds (up to %.0f mm/s): simulated there\">%.0f*</td>", top, v);
+  else if (found && isfinite(v)) fprintf(f, "<td class=n>%.0f</td>", v);
+  else {
+    fputs("<td title=\"", f);
+    esc(f, found ? note : "not computed");
+    fputs("\">&mdash;</td>", f);
+  }
+}
+
+/* One PFMD set-up: the table of permissible speeds by free mass and method, the overview, the map and the
+ * charts; `charts` is the folder of its PNG files ("charts" or a companion's "NAME/charts"). */
+static void setup_section(FILE *f, const sweep_plan *p, store *db, size_t fixed, const char *charts) {
+  const cases_combination *c = &p->combs[fixed];
+  fputs("<section>\n<h3>", f);
+  esc(f, c->robot->name);
+  fprintf(f, " %g kg, ", c->payload->mass);
+  esc(f, c->device->name);
+  fputs(", ", f);
+  esc(f, c->body_area->name);
+  fprintf(f, " (area %d: %g N/mm + ", c->body_area->id, c->body_area->pfmd_spring * 1e-3);
+  esc(f, c->body_area->pfmd_pad);
+  fputs(")</h3>\n<table><tr><th>free mass m<sub>H</sub></th>", f);
+  for (int m = 0; m < STORE_METHOD_COUNT; m++) fprintf(f, "<th>%s [mm/s]</th>", method_title[m]);
+  fputs("</tr>\n", f);
+  for (size_t k = 0; k < p->comb_count; k++) {
+    if (p->fixed_comb[k] != fixed || p->combs[k].free_mass == 0) continue;
+    fprintf(f, "<tr><th>%g kg</th>", p->combs[k].free_mass);
+    speed_cell(f, db, c, STORE_METHOD_FIXED);
+    for (int m = 1; m < STORE_METHOD_COUNT; m++) speed_cell(f, db, &p->combs[k], (store_method)m);
+    fputs("</tr>\n", f);
+  }
+  fputs("</table>\n", f);
+  char name[CHARTS_NAME_SIZE];
+  size_t frees = charts_free_mass_count(p, fixed);
+  charts_overview_name(c, name);
+  if (frees > 0) fprintf(f, "<img src=\"%s/%s\" alt=\"force over speed, every free mass\">\n", charts, name);
+  charts_map_name(c, name);
+  if (frees > 1) fprintf(f, "<img src=\"%s/%s\" alt=\"conservativeness map\">\n", charts, name);
+  fputs("<div class=pair>\n", f);
+  for (size_t k = 0; k < p->comb_count; k++)
+    if (p->fixed_comb[k] == fixed && p->combs[k].free_mass > 0) {
+      charts_force_speed_name(&p->combs[k], name);
+      fprintf(f, "<img src=\"%s/%s\" alt=\"force over speed\">\n", charts, name);
+    }
+  fputs("</div>\n</section>\n", f);
+}
+
+/* The table "seed vs pfmd-explorer": the study's own published figures and its companions'. */
+static void comparison(FILE *f, const cases_study *study, store *db, const char *dir) {
+  published_row *rows = NULL;
+  size_t n = 0;
+  char why[512] = "";
+  if (published_compare_all(study, db, dir, &rows, &n, why, sizeof why) != 0) {
+    fputs("<h2>Seed vs pfmd-explorer</h2>\n<p>Not compared: ", f);
+    esc(f, why);
+    fputs("</p>\n", f);
+    return;
+  }
+  if (n == 0) return;
+  fputs("<h2>Seed vs pfmd-explorer</h2>\n<p class=note>Each published figure against this run's. Deviation: "
+        "relative for speeds, in percentage points (pts) for gains, mean relative errors and shares, in N for "
+        "mean absolute errors; judged against the study's tolerance (&mdash;: no result). The model's "
+        "parameters, how they were chosen and why some figures are out of reach: "
+        "cases/calibration/README.md.</p>\n"
+        "<table><tr><th>source</th><th>figure</th><th>seed</th><th>pfmd-explorer</th><th>deviation</th>"
+        "<th>tolerance</th><th>result</th><th>remark</th></tr>\n", f);
+  for (size_t i = 0; i < n; i++) comparison_row(f, &rows[i], i ? rows[i - 1].note : NULL);
+  fputs("</table>\n", f);
+  free(rows);
+}
+
+/* A companion's set-ups with their charts (under dir/NAME/charts). */
+static void companion_section(FILE *f, const cases_study *c, const char *dir) {
+  sweep_plan plan = {0};
+  char charts[256], why[512];
+  fputs("<h2>", f);
+  esc(f, c->description ? c->description : c->name);
+  fputs("</h2>\n<p class=note>Companion study ", f);
+  esc(f, c->name);
+  fputs(" (its own results, exports and report in ", f);
+  esc(f, c->name);
+  fputs("/)", f);
+  if (c->published.source) {
+    fputs("; compare with ", f);
+    esc(f, c->published.source);
+  }
+  fputs(".</p>\n", f);
+  store *db = published_companion_store(dir, c);
+  if (!db || sweep_plan_build(c, &plan, why, sizeof why) != 0) {
+    fputs("<p>Not run.</p>\n", f);
+  } else {
+    snprintf(charts, sizeof charts, "%s/charts", c->name);
+    for (size_t k = 0; k < plan.comb_count; k++)
+      if (plan.combs[k].free_mass == 0) setup_section(f, &plan, db, k, charts);
+  }
+  sweep_plan_free(&plan);
+  store_close(db, NULL, 0);
+}
+
+static void body(FILE *f, const sweep_plan *p, store *db, const cases_study *study, const char *dir) {
+  metadata(f, db);
+  comparison(f, study, db, dir);
+  summary(f, study, db);
+  fputs("<h2>Permissible speeds</h2>\n<p class=note>The speed at which each method's peak force reaches the body "
+        "area's transient limit (2 &times; the quasi-static limit of ISO/TS 15066 Table A.2), found by root "
+        "finding on simulated forces to 0.5 mm/s and never above the true crossing. &mdash;: none (hover for "
+        "why); *: above the study's fastest speed (simulated there, beyond the charts' data). Annex A uses "
+        "Table A.3's spring constant, the free mass as m<sub>H</sub> and m<sub>R</sub> = M/2 + payload. Per "
+        "set-up: the fixed PFMD with every free mass (as seed Fig. 2), then one chart per free mass with both "
+        "conversions (as seed Figs. 4 and 10).</p>\n",
+        f);
+  for (size_t c = 0; c < p->comb_count; c++)
+    if (p->combs[c].free_mass == 0) setup_section(f, p, db, c, "charts");
+  for (size_t i = 0; i < study->companion_count; i++) companion_section(f, &study->companions[i], dir);
+  fputs("<h2>Sensitivity of the conversion</h2>\n<p class=note>As seed Fig. 5 (the factor c over m<sub>H</sub> "
+        "and m<sub>R</sub>*) and Fig. 6 (m<sub>R</sub>* over v and p).</p>\n"
+        "<img src=\"charts/sensitivity_factor.png\" alt=\"sensitivity of c\">\n"
+        "<img src=\"charts/sensitivity_apparent_mass.png\" alt=\"sensitivity of m_R*\">\n"
+        "<h2>Conventions</h2>\n<ul class=note><li>m<sub>R</sub>* = p / v (seed Eq. 2.2); the seed's Eq. 7.1 prints "
+        "v / p, a typo.</li><li>The robots' two-mass parameters and the pad parameters of cases/ are not "
+        "published: they are calibrated against the seed's measurements where it gives some, and set by the "
+        "same reasoning elsewhere (cases/calibration/README.md; each value's basis in cases/).</li><li>All "
+        "results are simulations of the model of design.md &sect;3, not measurements.</li></ul>\n</body></html>\n",
+        f);
+}
+
+int report_write(const sweep_plan *p, store *db, const cases_study *study, const char *dir, char *msg, size_t size) {
+  char path[1200];
+  layout_path(dir, LAYOUT_REPORT, path, sizeof path);
+  outfile f;
+  if (outfile_open(&f, path, msg, size) != 0) return -1;
+  head(f.fp, study->name);
+  body(f.fp, p, db, study, dir);
+  if (ferror(f.fp)) {
+    int err = errno;
+    outfile_abort(&f);
+    snprintf(msg, size, "cannot write %s: %s", path, strerror(err));
+    return -1;
+  }
+  return outfile_commit(&f, msg, size);
+}

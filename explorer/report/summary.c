@@ -1,0 +1,110 @@
+/* explorer/report/summary.c: exports, the summary figures (seed §6.1) and the comparison with the published ones. */
+#include "explorer/report/summary.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cjson/cJSON.h>
+
+#include "explorer/io/outfile.h"
+#include "explorer/report/published.h"
+#include "explorer/io/json.h"
+#include "explorer/study/layout.h"
+
+
+static cJSON *errors_json(const store_error_summary *e) {
+  cJSON *o = cJSON_CreateObject();
+  cJSON_AddNumberToObject(o, "count", (double)e->count);
+  json_number(o, "mean_dx_rel", e->mean_dx_rel);
+  json_number(o, "mean_dx_abs_N", e->mean_dx_abs_N);
+  json_number(o, "share_conservative", e->share_conservative);
+  return o;
+}
+
+/* One comparison with a published figure, in the units of permissible_speeds.csv and of the errors above
+ * (speeds mm/s, gains, relative errors and shares as fractions, absolute errors N). */
+static cJSON *comparison_json(const published_row *r) {
+  static const char *const kinds[] = {"speed_mm_s", "gain", "faster_than", "mean_dx_rel", "mean_dx_abs_N",
+                                      "share_conservative"};
+  static const char *const verdicts[] = {"not judged", "outside", "within"};
+  double scale = r->kind == PUBLISHED_SPEED ? 1e3 : 1;
+  char label[200];
+  published_row_label(r, label, sizeof label);
+  cJSON *o = cJSON_CreateObject();
+  cJSON_AddStringToObject(o, "study", r->study->name);
+  cJSON_AddStringToObject(o, "source", r->study->published.source);
+  cJSON_AddStringToObject(o, "figure", label);
+  cJSON_AddStringToObject(o, "quantity", kinds[r->kind]);
+  cJSON_AddStringToObject(o, "method", r->method);
+  if (r->free_mass > 0) cJSON_AddNumberToObject(o, "free_mass_kg", r->free_mass);
+  json_number(o, "published", scale * r->published);
+  json_number(o, "reproduced", scale * r->reproduced);
+  json_number(o, "deviation", r->deviation);
+  json_number(o, "tolerance", r->tolerance);
+  cJSON_AddStringToObject(o, "result", verdicts[r->verdict + 1]);
+  if (r->note) cJSON_AddStringToObject(o, "remark", r->note);
+  return o;
+}
+
+/* The study's and its companions' published figures against this run's (published.h). */
+static int comparisons_json(store *db, const cases_study *study, const char *dir, cJSON *root, char *msg,
+                            size_t size) {
+  published_row *rows = NULL;
+  size_t n = 0;
+  if (published_compare_all(study, db, dir, &rows, &n, msg, size) != 0) return -1;
+  if (n == 0) return 0;
+  cJSON *list = cJSON_AddArrayToObject(root, "seed_comparison");
+  for (size_t i = 0; i < n; i++) cJSON_AddItemToArray(list, comparison_json(&rows[i]));
+  cJSON_AddStringToObject(root, "seed_comparison_definitions",
+                          "deviation: reproduced / published - 1 for speeds, reproduced - published otherwise; "
+                          "result: within or outside the tolerance of the deviation, not judged without one");
+  free(rows);
+  return 0;
+}
+
+static int write_summary(store *db, const cases_study *study, const char *dir, const char *path, char *msg,
+                         size_t size) {
+  store_summary s;
+  if (store_summary_compute(db, NULL, &s, msg, size) != STORE_OK) return -1;
+  cJSON *root = cJSON_CreateObject();
+  cJSON_AddStringToObject(root, "study", study->name);
+  cJSON_AddNumberToObject(root, "conversions", (double)s.conversions);
+  cJSON_AddItemToObject(root, "momentum", errors_json(&s.momentum));
+  cJSON_AddItemToObject(root, "triangle", errors_json(&s.triangle));
+  cJSON_AddStringToObject(root, "definitions",
+                          "dx_rel = F_conv / F_free - 1, dx_abs = F_conv - F_free (seed Eqs. 6.6, 6.7), against "
+                          "the free PFMD simulated; conservative: dx_abs >= 0");
+  if (comparisons_json(db, study, dir, root, msg, size) != 0) {
+    cJSON_Delete(root);
+    return -1;
+  }
+  char *text = cJSON_Print(root);
+  cJSON_Delete(root);
+  outfile f;
+  int rc = -1;
+  if (!text) snprintf(msg, size, "out of memory writing %s", path);
+  else if (outfile_open(&f, path, msg, size) == 0) {
+    if (fputs(text, f.fp) >= 0 && fputc('\n', f.fp) != EOF) {
+      rc = outfile_commit(&f, msg, size);
+    } else {
+      int err = errno;
+      outfile_abort(&f);
+      snprintf(msg, size, "cannot write %s: %s", path, strerror(err));
+    }
+  }
+  free(text);
+  return rc;
+}
+
+int summary_write(store *db, const cases_study *study, const char *dir, char *msg, size_t size) {
+  char path[2048];
+  layout_path(dir, LAYOUT_RESULTS_CSV, path, sizeof path);
+  if (store_export_results_csv(db, path, msg, size) != STORE_OK) return -1;
+  layout_path(dir, LAYOUT_SPEEDS_CSV, path, sizeof path);
+  if (store_export_permissible_speeds_csv(db, path, msg, size) != STORE_OK) return -1;
+  layout_path(dir, LAYOUT_SUMMARY, path, sizeof path);
+  return write_summary(db, study, dir, path, msg, size);
+}

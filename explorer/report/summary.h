@@ -1,0 +1,14 @@
+/* explorer/report/summary.h: the exports and summary.json a sweep writes from its results store. */
+#ifndef EXPLORER_SUMMARY_H
+#define EXPLORER_SUMMARY_H
+
+#include <stddef.h>
+
+#include "explorer/study/cases.h"
+#include "explorer/store/store.h"
+
+/* Writes results.csv, permissible_speeds.csv and summary.json into `dir`, each whole or not at all.
+ * Returns 0, or -1 with one line in msg. */
+int summary_write(store *db, const cases_study *study, const char *dir, char *msg, size_t msg_size);
+
+#endif

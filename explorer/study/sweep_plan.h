@@ -1,0 +1,59 @@
+/* explorer/study/sweep_plan.h: a study expanded into the scenarios a sweep runs (internal to the sweep). */
+#ifndef EXPLORER_SWEEP_PLAN_H
+#define EXPLORER_SWEEP_PLAN_H
+
+#include <stddef.h>
+
+#include "explorer/study/cases.h"
+#include "explorer/study/scenario.h"
+#include "explorer/store/store.h"
+
+#define SWEEP_NONE ((size_t)-1)
+
+/* One scenario: a combination at one speed, and its impact once known. */
+typedef struct {
+  size_t comb;          /* index into the plan's combinations */
+  size_t fixed_point;   /* the fixed-PFMD scenario at the same speed (itself when fixed; SWEEP_NONE) */
+  double speed;         /* [m/s] */
+  char key[SCENARIO_KEY_SIZE];
+  int done;             /* 1 once the impact is known (simulated now or read from the store) */
+  store_impact_row impact;
+} sweep_point;
+
+/* The study expanded: combinations, and for each its points in speed order. */
+typedef struct {
+  cases_combination *combs;
+  size_t comb_count;
+  size_t *fixed_comb;    /* per combination: its fixed-PFMD combination (itself when fixed; SWEEP_NONE) */
+  size_t *first_point;   /* per combination: index of its first point */
+  size_t *point_count;   /* per combination: number of points (speeds) */
+  double *link_mass;     /* per combination: m_L [kg] from the kinematics, NAN for the payload table's */
+  double *drive_mass;    /* per combination: m_D [kg] likewise */
+  sweep_point *points;
+  size_t point_count_total;
+} sweep_plan;
+
+/* Expands `study` into *plan (zero-initialised), with the kinematic masses of campaigns that ask for them.
+ * Returns 0, or -1 with one line in msg. */
+int sweep_plan_build(const cases_study *study, sweep_plan *plan, char *msg, size_t msg_size);
+
+/* The model and device of combination c at speed v (scenario_model with the plan's kinematic masses). */
+void sweep_plan_model(const sweep_plan *plan, size_t c, double speed, phys_drive_mode drive, phys_model *model,
+                      phys_device *device);
+
+/* Frees what a plan holds; NULL is allowed. */
+void sweep_plan_free(sweep_plan *plan);
+
+/* The store's scenario row of point i; its strings point into the plan, the cases set and `config`,
+ * which receives the configuration key. */
+store_scenario_row sweep_plan_scenario_row(const sweep_plan *plan, size_t i, char config[SCENARIO_KEY_SIZE]);
+
+/* The conversion of free point i from the fixed point at its speed (seed Eqs. 2.1, 6.6, 6.7). Returns 0,
+ * or -1 when i is not a free point or an impact is missing or not convertible. */
+int sweep_plan_conversion(const sweep_plan *plan, size_t i, store_conversion_row *row);
+
+/* The peak force [N] of `method` at point i: its simulated peak (fixed, free) or its conversion (the two
+ * converted methods); NAN when unknown. */
+double sweep_plan_force(const sweep_plan *plan, size_t i, store_method method);
+
+#endif

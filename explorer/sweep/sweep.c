@@ -1,0 +1,560 @@
+/* explorer/sweep/sweep.c: running a study — grid of impacts, conversions, permissible speeds, exports. */
+#include "explorer/sweep/sweep.h"
+
+#include <errno.h>
+#include <math.h>
+#include <omp.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "explorer/report/charts.h"
+#include "explorer/io/outfile.h"
+#include "explorer/report/report.h"
+#include "explorer/cli/progress.h"
+#include "explorer/study/layout.h"
+#include "explorer/sweep/speed_search.h"
+#include "explorer/store/store.h"
+#include "explorer/report/summary.h"
+#include "explorer/study/sweep_plan.h"
+#include "physics/conversion.h"
+#include "physics/simulate.h"
+
+#define ERR 512
+
+typedef struct {
+  const cases_study *study;
+  const sweep_options *opt;
+  sweep_plan plan;
+  store *db;
+  phys_options physics;  /* step and onset rule of the study */
+  int threads;
+  int failed;            /* set once; workers then stop taking new work */
+  char error[ERR];
+  size_t computed, rejected, simulations;
+  size_t *pending;       /* finished points not yet committed */
+  size_t pending_count;
+  double last_commit;    /* [s] monotonic time of the last commit */
+  progress bar;
+} sweep_ctx;
+
+void sweep_options_default(sweep_options *o) {
+  *o = (sweep_options){.threads = 0, .commit_interval = 0.02, .program_version = "unknown"};
+}
+
+static int stop_requested(const sweep_ctx *x) { return x->failed || (x->opt->stop && *x->opt->stop); }
+
+/* Records the first failure (call inside a critical section or before the workers start). */
+static void set_error(sweep_ctx *x, const char *fmt, const char *detail) {
+  if (x->failed) return;
+  x->failed = 1;
+  snprintf(x->error, ERR, fmt, detail);
+}
+
+/* ---- one simulation ---- */
+
+/* The warning names of a result, comma-separated. */
+static void warning_names(unsigned bits, char *out, size_t size) {
+  out[0] = '\0';
+  for (unsigned b = 1; b < (1u << PHYS_WARN_COUNT); b <<= 1)
+    if (bits & b) snprintf(out + strlen(out), size - strlen(out), "%s%s", out[0] ? "," : "", phys_warning_name(b));
+}
+
+/* The impact row of a result: the features of the analysed trace (the simulation's, or the device's
+ * with `trace: device`), and the device's peak beside them. */
+static store_impact_row impact_row(const phys_result *r, int device_trace) {
+  const phys_trace_features *f = device_trace ? &r->recorded_features : &r->features;
+  store_impact_row row = {
+      .peak_force_N = f->peak_force,
+      .peak_time_s = f->peak_time,
+      .contact_start_s = f->contact_start,
+      .momentum_Ns = f->momentum,
+      .momentum_triangle_Ns = f->momentum_triangle,
+      .contact_duration_s = f->contact_duration,
+      .energy_error = r->energy_error,
+      .sampled_peak_force_N = r->recorded_features.peak_force,
+      .dt_s = r->dt,
+      .steps = r->steps,
+  };
+  warning_names(r->warnings, row.warnings, sizeof row.warnings);
+  return row;
+}
+
+/* Simulates combination c at speed v in world w into *r. Returns the physics status, with msg. */
+static phys_status simulate(const sweep_ctx *x, phys_world *w, const cases_combination *c, double v,
+                            phys_result *r, char *msg, size_t size) {
+  phys_model model;
+  phys_device device;
+  sweep_plan_model(&x->plan, (size_t)(c - x->plan.combs), v, x->study->options.drive, &model, &device);
+  return phys_simulate(w, &model, &x->physics, &device, r, msg, size);
+}
+
+/* The impact row of a scenario the physics rejects (e.g. a study's dt too coarse for its stiffness):
+ * stored with the reason, so the sweep goes on and the report shows it. */
+static store_impact_row rejected_row(const char *why) {
+  store_impact_row row = {NAN, NAN, NAN, NAN, NAN, NAN, NAN, NAN, "", NAN, 0};
+  snprintf(row.warnings, sizeof row.warnings, "rejected: %.100s", why);
+  return row;
+}
+
+/* ---- the grid: every scenario, one transaction each ---- */
+
+/* Stores the finished points x->pending[0..n) (scenario and impact rows) in one transaction and marks
+ * them done. Returns 0 or -1 with x->error. */
+static int flush_points(sweep_ctx *x) {
+  char msg[ERR - 64] = "", config[SCENARIO_KEY_SIZE];
+  int ok = x->pending_count == 0 || store_begin(x->db, msg, sizeof msg) == STORE_OK;
+  for (size_t k = 0; ok && k < x->pending_count; k++) {
+    size_t i = x->pending[k];
+    store_scenario_row scenario = sweep_plan_scenario_row(&x->plan, i, config);
+    ok = store_insert_scenario(x->db, &scenario, NULL, msg, sizeof msg) == STORE_OK &&
+         store_insert_impact(x->db, x->plan.points[i].key, &x->plan.points[i].impact, NULL, msg, sizeof msg) ==
+             STORE_OK;
+  }
+  if (ok && x->pending_count) ok = store_commit(x->db, msg, sizeof msg) == STORE_OK;
+  if (!ok) {
+    store_rollback(x->db, NULL, 0);
+    set_error(x, "results store: %s", msg);
+    return -1;
+  }
+  for (size_t k = 0; k < x->pending_count; k++) x->plan.points[x->pending[k]].done = 1;
+  x->computed += x->pending_count;
+  x->pending_count = 0;
+  x->last_commit = progress_now();
+  return 0;
+}
+
+/* Marks the points the store holds already as done (resume). Returns the number of points to run. */
+static size_t resume(sweep_ctx *x, size_t *todo) {
+  store_key_set keys = {0};
+  char msg[ERR - 64];
+  if (store_load_done_keys(x->db, &keys, msg, sizeof msg) != STORE_OK) set_error(x, "results store: %s", msg);
+  size_t n = 0;
+  for (size_t i = 0; i < x->plan.point_count_total; i++) {
+    sweep_point *pt = &x->plan.points[i];
+    bool found = false;
+    if (!x->failed && store_key_set_contains(&keys, pt->key) &&
+        store_get_impact(x->db, pt->key, &pt->impact, &found, msg, sizeof msg) == STORE_OK && found)
+      pt->done = 1;
+    else
+      todo[n++] = i;
+  }
+  store_key_set_free(&keys);
+  return n;
+}
+
+static void run_grid(sweep_ctx *x, const size_t *todo, size_t n) {
+  progress_start(&x->bar, "impacts", n, x->opt->progress);
+#pragma omp parallel num_threads(x->threads)
+  {
+    char msg[ERR - 64];
+    phys_world *w = phys_world_create(msg, sizeof msg);
+    phys_result r = {0};
+    if (!w) {
+#pragma omp critical(sweep_store)
+      set_error(x, "cannot create a physics world: %s", msg);
+    }
+#pragma omp for schedule(dynamic, 1)
+    for (long k = 0; k < (long)n; k++) {
+      if (stop_requested(x) || !w) continue;
+      sweep_point *pt = &x->plan.points[todo[k]];
+      phys_status st = simulate(x, w, &x->plan.combs[pt->comb], pt->speed, &r, msg, sizeof msg);
+#pragma omp critical(sweep_store)
+      {
+        if (st != PHYS_OK && st != PHYS_ERR_INVALID) set_error(x, "simulation failed: %s", msg);
+        if (!x->failed) {
+          pt->impact = st == PHYS_OK ? impact_row(&r, x->study->options.device_trace) : rejected_row(msg);
+          x->pending[x->pending_count++] = todo[k];
+          if (progress_now() - x->last_commit >= x->opt->commit_interval) flush_points(x);
+          x->rejected += st != PHYS_OK;
+          x->simulations++;
+          progress_step(&x->bar, 1);
+        }
+      }
+    }
+    phys_result_free(&r);
+    phys_world_free(w);
+  }
+  flush_points(x); /* what finished before a stop request or the end */
+  progress_end(&x->bar);
+}
+
+/* ---- conversions of free scenarios (seed Eqs. 2.1, 6.6, 6.7) ---- */
+
+static void store_conversions(sweep_ctx *x) {
+  char msg[ERR - 64];
+  if (store_begin(x->db, msg, sizeof msg) != STORE_OK) {
+    set_error(x, "results store: %s", msg);
+    return;
+  }
+  for (size_t i = 0; i < x->plan.point_count_total && !x->failed; i++) {
+    const sweep_point *pt = &x->plan.points[i];
+    store_conversion_row row;
+    if (sweep_plan_conversion(&x->plan, i, &row) != 0) continue;
+    if (store_insert_conversion(x->db, pt->key, x->plan.points[pt->fixed_point].key, &row, NULL, msg, sizeof msg) !=
+        STORE_OK)
+      set_error(x, "results store: %s", msg);
+  }
+  if (x->failed || store_commit(x->db, msg, sizeof msg) != STORE_OK) {
+    store_rollback(x->db, NULL, 0);
+    set_error(x, "results store: %s", msg);
+  }
+}
+
+/* ---- permissible speeds ---- */
+
+typedef struct {
+  size_t comb;
+  store_method method;
+  double speed;          /* [m/s] NAN: none */
+  const char *note;
+  int solved;            /* 1 once speed and note hold the answer */
+} speed_task;
+
+typedef struct {
+  sweep_ctx *x;
+  phys_world *world;
+  phys_result result;
+  const cases_combination *sim;  /* the combination simulated: the fixed one for conversions */
+  store_method method;
+  double human_mass;             /* m_H of the conversions [kg] */
+  long simulations;
+} speed_eval;
+
+static double eval_force(void *context, double v, int *ok) {
+  speed_eval *e = context;
+  e->simulations++;
+  *ok = simulate(e->x, e->world, e->sim, v, &e->result, NULL, 0) == PHYS_OK;
+  const phys_trace_features *f =
+      e->x->study->options.device_trace ? &e->result.recorded_features : &e->result.features;
+  if (!*ok || e->method == STORE_METHOD_FIXED || e->method == STORE_METHOD_FREE) return f->peak_force;
+  phys_conversion c;
+  *ok = phys_convert(f->peak_force, f->momentum, f->momentum_triangle, v, e->human_mass, NULL, &c, NULL, 0) ==
+        PHYS_OK;
+  return e->method == STORE_METHOD_CONVERTED ? c.free_peak_force : c.free_peak_force_triangle;
+}
+
+/* Annex A (A.6) with the body region's K, the free mass as m_H and m_R = M/2 + payload. */
+static double iso_speed(const cases_combination *c, double limit) {
+  double m_r = phys_iso_robot_mass(c->robot->moving_mass, c->payload->mass);
+  return phys_iso_speed_for_force(limit, c->body_area->region->spring_stiffness, c->free_mass, m_r);
+}
+
+static void solve_task(speed_eval *e, speed_task *t) {
+  const sweep_plan *p = &e->x->plan;
+  const cases_combination *c = &p->combs[t->comb];
+  double limit = cases_transient_force_limit(c->body_area);
+  t->speed = NAN;
+  t->note = NULL;
+  t->solved = 1;
+  if (!(limit > 0)) {
+    t->note = "ISO/TS 15066 permits no transient contact with this body area";
+    return;
+  }
+  if (t->method == STORE_METHOD_ISO_ANNEX_A) {
+    t->speed = iso_speed(c, limit);
+    return;
+  }
+  size_t grid_comb = t->method == STORE_METHOD_FIXED || t->method == STORE_METHOD_FREE ? t->comb : p->fixed_comb[t->comb];
+  size_t n = p->point_count[t->comb], first = p->first_point[t->comb], m = 0;
+  double *vs = malloc(n * sizeof *vs), *fs = malloc(n * sizeof *fs);
+  for (size_t k = 0; vs && fs && k < n; k++) {
+    double f = sweep_plan_force(p, first + k, t->method);
+    if (isfinite(f)) vs[m] = p->points[first + k].speed, fs[m++] = f;
+  }
+  e->sim = &p->combs[grid_comb];
+  e->method = t->method;
+  e->human_mass = c->free_mass;
+  speed_search_options o;
+  speed_search_options_default(&o);
+  double v;
+  speed_search_status st = speed_search(eval_force, e, limit, vs, fs, m, &o, &v, NULL);
+  if (st == SPEED_FOUND) t->speed = v;
+  else t->note = st == SPEED_ABOVE_MAX ? "the force stays below the limit up to 5 m/s" : "the root finding failed";
+  free(vs);
+  free(fs);
+}
+
+/* The tasks: per fixed combination its fixed speed; per free one free, both conversions and Annex A. */
+static size_t list_tasks(const sweep_plan *p, speed_task *tasks) {
+  size_t n = 0;
+  for (size_t c = 0; c < p->comb_count; c++) {
+    if (p->combs[c].free_mass == 0) {
+      tasks[n++] = (speed_task){c, STORE_METHOD_FIXED, NAN, NULL, 0};
+      continue;
+    }
+    tasks[n++] = (speed_task){c, STORE_METHOD_FREE, NAN, NULL, 0};
+    if (p->fixed_comb[c] != SWEEP_NONE) {
+      tasks[n++] = (speed_task){c, STORE_METHOD_CONVERTED, NAN, NULL, 0};
+      tasks[n++] = (speed_task){c, STORE_METHOD_CONVERTED_TRIANGLE, NAN, NULL, 0};
+    }
+    tasks[n++] = (speed_task){c, STORE_METHOD_ISO_ANNEX_A, NAN, NULL, 0};
+  }
+  return n;
+}
+
+static void store_speed(sweep_ctx *x, const speed_task *t) {
+  const cases_combination *c = &x->plan.combs[t->comb];
+  char config[SCENARIO_KEY_SIZE], msg[ERR - 64];
+  scenario_config_key(c, config);
+  store_speed_row row = {config, c->robot->name, c->payload->mass, c->device->name, c->body_area->id,
+                         c->free_mass, t->method, t->speed * 1e3, t->note};
+  if (store_put_speed(x->db, &row, NULL, msg, sizeof msg) != STORE_OK) set_error(x, "results store: %s", msg);
+}
+
+/* Stores the solved tasks' speeds in one transaction (derived values: a lost batch is recomputed). */
+static void store_speeds(sweep_ctx *x, const speed_task *tasks, size_t n) {
+  char msg[ERR - 64];
+  if (store_begin(x->db, msg, sizeof msg) != STORE_OK) {
+    set_error(x, "results store: %s", msg);
+    return;
+  }
+  for (size_t i = 0; i < n && !x->failed; i++)
+    if (tasks[i].solved) store_speed(x, &tasks[i]);
+  if (x->failed || store_commit(x->db, msg, sizeof msg) != STORE_OK) {
+    store_rollback(x->db, NULL, 0);
+    set_error(x, "results store: %s", msg);
+  }
+}
+
+/* 1 when the store has this task's speed already (a resumed run). */
+static int speed_stored(sweep_ctx *x, const speed_task *t) {
+  char config[SCENARIO_KEY_SIZE];
+  scenario_config_key(&x->plan.combs[t->comb], config);
+  double v;
+  bool found = false;
+  store_get_speed(x->db, config, t->method, &v, NULL, 0, &found, NULL, 0);
+  return found;
+}
+
+static void run_speeds(sweep_ctx *x) {
+  speed_task *tasks = malloc((4 * x->plan.comb_count + 1) * sizeof *tasks);
+  if (!tasks) {
+    set_error(x, "%s", "out of memory");
+    return;
+  }
+  size_t n = list_tasks(&x->plan, tasks), m = 0;
+  for (size_t i = 0; i < n; i++)
+    if (!speed_stored(x, &tasks[i])) tasks[m++] = tasks[i];
+  progress_start(&x->bar, "permissible speeds", m, x->opt->progress);
+#pragma omp parallel num_threads(x->threads)
+  {
+    speed_eval e = {.x = x, .world = phys_world_create(NULL, 0)};
+#pragma omp for schedule(dynamic, 1)
+    for (long k = 0; k < (long)m; k++) {
+      if (stop_requested(x) || !e.world) continue;
+      solve_task(&e, &tasks[k]);
+#pragma omp critical(sweep_store)
+      progress_step(&x->bar, 1);
+    }
+#pragma omp critical(sweep_store)
+    x->simulations += (size_t)e.simulations;
+    phys_result_free(&e.result);
+    phys_world_free(e.world);
+  }
+  progress_end(&x->bar);
+  if (!x->failed) store_speeds(x, tasks, m);
+  free(tasks);
+}
+
+/* ---- the run ---- */
+
+/* FNV-1a 64 of the study file: identifies the study a store was filled from (not a security hash). */
+static void study_hash(const char *path, char out[32]) {
+  FILE *f = path ? fopen(path, "rb") : NULL;
+  unsigned long long h = 1469598103934665603ull;
+  int ch;
+  while (f && (ch = fgetc(f)) != EOF) h = (h ^ (unsigned char)ch) * 1099511628211ull;
+  if (f) fclose(f);
+  snprintf(out, 32, "fnv1a64:%016llx", h);
+}
+
+/* Opens (or starts afresh) the store in the output folder and records the run. */
+static int open_store(sweep_ctx *x, const char *dir, int64_t *run_id) {
+  char path[1200], msg[ERR - 64], hash[32];
+  if (outfile_make_dirs(dir) != 0) {
+    snprintf(msg, sizeof msg, "cannot create the output folder %s: %s", dir, strerror(errno));
+    set_error(x, "%s", msg);
+    return -1;
+  }
+  /* the store, its journal and the exports all go there: say so now, not as an SQLite open error */
+  if (access(dir, W_OK) != 0) {
+    snprintf(msg, sizeof msg, "cannot write in the output folder %s: %s", dir, strerror(errno));
+    set_error(x, "%s", msg);
+    return -1;
+  }
+  layout_path(dir, LAYOUT_STORE, path, sizeof path);
+  if (store_open(path, &x->db, msg, sizeof msg) != STORE_OK) {
+    set_error(x, "%s", msg);
+    return -1;
+  }
+  study_hash(x->opt->study_path, hash);
+  store_run_info info = {x->study->name, x->opt->study_path ? x->opt->study_path : "", hash,
+                         x->opt->program_version, x->threads};
+  if ((x->opt->fresh && store_reset(x->db, msg, sizeof msg) != STORE_OK) ||
+      store_run_start(x->db, &info, run_id, msg, sizeof msg) != STORE_OK) {
+    set_error(x, "results store: %s", msg);
+    return -1;
+  }
+  return 0;
+}
+
+static void setup_physics(sweep_ctx *x) {
+  phys_options_default(&x->physics);
+  x->physics.dt = x->study->options.dt;
+  x->physics.onset_fraction = x->study->options.onset_fraction;
+}
+
+static void draw(sweep_ctx *x, const char *dir, sweep_report *rep);
+
+/* Grid, conversions, speeds, exports and charts; stops early on an error or a stop request. */
+static void run_phases(sweep_ctx *x, const char *dir, sweep_report *rep) {
+  size_t *todo = malloc((x->plan.point_count_total + 1) * sizeof *todo);
+  if (!todo) {
+    set_error(x, "%s", "out of memory");
+    return;
+  }
+  size_t n = resume(x, todo);
+  x->pending = malloc((n + 1) * sizeof *x->pending);
+  x->last_commit = progress_now();
+  if (!x->pending) set_error(x, "%s", "out of memory");
+  rep->resumed = x->plan.point_count_total - n;
+  if (!x->failed) run_grid(x, todo, n);
+  free(todo);
+  free(x->pending);
+  rep->interrupted = x->opt->stop && *x->opt->stop;
+  if (!x->failed) store_conversions(x);
+  if (stop_requested(x)) return;
+  run_speeds(x);
+  rep->interrupted = x->opt->stop && *x->opt->stop;
+  char msg[ERR - 64];
+  if (!stop_requested(x) && summary_write(x->db, x->study, dir, msg, sizeof msg) != 0)
+    set_error(x, "%s", msg);
+  if (!stop_requested(x) && !x->opt->no_charts) draw(x, dir, rep);
+}
+
+/* The charts (charts/) and report.html of the finished sweep. */
+static void draw(sweep_ctx *x, const char *dir, sweep_report *rep) {
+  static const double m_h[2] = {1, 80}, m_r[2] = {1, 60}, v[2] = {0.05, 0.65}, p[2] = {0.5, 20};
+  char msg[ERR - 64], charts[1100];
+  snprintf(charts, sizeof charts, "%s/charts", dir);
+  if (charts_write_sweep(&x->plan, x->db, dir, x->threads, &rep->charts, msg, sizeof msg) != 0 ||
+      charts_write_sensitivity(charts, m_h, m_r, v, p, msg, sizeof msg) != 0 ||
+      report_write(&x->plan, x->db, x->study, dir, msg, sizeof msg) != 0)
+    set_error(x, "%s", msg);
+  else
+    rep->charts += 2; /* the sensitivity maps */
+}
+
+/* Runs one study (not its companions) into its folder. */
+static int run_one(const cases_study *study, const sweep_options *o, sweep_report *rep, char *msg, size_t size) {
+  memset(rep, 0, sizeof *rep);
+  double start = progress_now();
+  sweep_ctx x = {.study = study, .opt = o, .threads = o->threads > 0 ? o->threads : omp_get_num_procs()};
+  setup_physics(&x);
+  const char *dir = o->output_dir ? o->output_dir : study->options.output;
+  snprintf(rep->output_dir, sizeof rep->output_dir, "%s", dir);
+  if (sweep_plan_build(study, &x.plan, msg, size) != 0) return 1;
+  rep->scenarios = x.plan.point_count_total;
+  int64_t run_id = 0;
+  if (open_store(&x, dir, &run_id) == 0) run_phases(&x, dir, rep);
+  if (x.db) {
+    store_run_status status = x.failed ? STORE_RUN_FAILED : rep->interrupted ? STORE_RUN_INTERRUPTED : STORE_RUN_FINISHED;
+    store_run_finish(x.db, run_id, status, NULL, 0);
+    store_close(x.db, NULL, 0);
+  }
+  rep->computed = x.computed;
+  rep->rejected = x.rejected;
+  rep->simulations = x.simulations;
+  rep->seconds = progress_now() - start;
+  sweep_plan_free(&x.plan);
+  if (x.failed) snprintf(msg, size, "%s", x.error);
+  return x.failed ? 1 : 0;
+}
+
+/* Prefixes msg with the companion's name; returns 1. */
+static int companion_failed(const cases_study *companion, char *msg, size_t size) {
+  char why[ERR];
+  snprintf(why, sizeof why, "%s", msg);
+  snprintf(msg, size, "companion study %s: %s", companion->name, why);
+  return 1;
+}
+
+/* Adds what one run did to the totals. */
+static void add_report(sweep_report *total, const sweep_report *part) {
+  total->scenarios += part->scenarios;
+  total->computed += part->computed;
+  total->resumed += part->resumed;
+  total->rejected += part->rejected;
+  total->simulations += part->simulations;
+  total->charts += part->charts;
+  total->interrupted |= part->interrupted;
+}
+
+int sweep_run(const cases_study *study, const sweep_options *o, sweep_report *report, char *msg, size_t size) {
+  sweep_report local, part;
+  sweep_report *rep = report ? report : &local;
+  double start = progress_now();
+  const char *dir = o->output_dir ? o->output_dir : study->options.output;
+  char sub[1100];
+  memset(rep, 0, sizeof *rep);
+  /* Companions first: the study's report shows their results. */
+  for (size_t i = 0; i < study->companion_count && !rep->interrupted; i++) {
+    sweep_options co = *o;
+    layout_companion_dir(dir, &study->companions[i], sub, sizeof sub);
+    co.output_dir = sub;
+    co.study_path = study->companions[i].path;
+    if (run_one(&study->companions[i], &co, &part, msg, size) != 0)
+      return companion_failed(&study->companions[i], msg, size);
+    add_report(rep, &part);
+  }
+  if (!rep->interrupted) {
+    if (run_one(study, o, &part, msg, size) != 0) return 1;
+    add_report(rep, &part);
+  }
+  snprintf(rep->output_dir, sizeof rep->output_dir, "%s", dir);
+  rep->seconds = progress_now() - start;
+  return 0;
+}
+
+static int redraw_one(const cases_study *study, const char *dir, int threads, size_t *charts, char *msg, size_t size) {
+  sweep_options o;
+  sweep_options_default(&o);
+  sweep_ctx x = {.study = study, .opt = &o, .threads = threads > 0 ? threads : omp_get_num_procs()};
+  sweep_report rep = {0};
+  char path[1200], why[ERR - 64];
+  layout_path(dir, LAYOUT_STORE, path, sizeof path);
+  size_t *todo = NULL;
+  if (sweep_plan_build(study, &x.plan, why, sizeof why) != 0) {
+    set_error(&x, "%s", why);
+  } else if (!(todo = malloc((x.plan.point_count_total + 1) * sizeof *todo))) {
+    set_error(&x, "%s", "out of memory");
+  } else if (store_open_readonly(path, &x.db, why, sizeof why) != STORE_OK) {
+    set_error(&x, "%s", why);
+  } else {
+    resume(&x, todo);
+    if (!x.failed) draw(&x, dir, &rep);
+  }
+  free(todo);
+  store_close(x.db, NULL, 0);
+  sweep_plan_free(&x.plan);
+  if (charts) *charts = rep.charts;
+  if (x.failed) snprintf(msg, size, "%s", x.error);
+  return x.failed ? 1 : 0;
+}
+
+int sweep_redraw(const cases_study *study, const char *dir, int threads, size_t *charts, char *msg, size_t size) {
+  size_t total = 0, n = 0;
+  char sub[1100];
+  for (size_t i = 0; i < study->companion_count; i++) {
+    layout_companion_dir(dir, &study->companions[i], sub, sizeof sub);
+    if (redraw_one(&study->companions[i], sub, threads, &n, msg, size) != 0)
+      return companion_failed(&study->companions[i], msg, size);
+    total += n;
+  }
+  int rc = redraw_one(study, dir, threads, &n, msg, size);
+  if (charts) *charts = total + n;
+  return rc;
+}

@@ -1,0 +1,62 @@
+/* explorer/sweep/sweep.h: the main job — every fixed and free impact of a study, their conversions and the
+ * permissible speeds, kept in a resumable results store.
+ *
+ * Data flow (design.md §2): study → combinations × speeds (scenarios) → physics per scenario (OpenMP,
+ * one Bullet world per thread) → results store, one transaction per finished scenario → conversions of
+ * each free scenario from the fixed one at the same speed → permissible speed per configuration and
+ * method by root finding on simulated forces → exports (results.csv, permissible_speeds.csv,
+ * summary.json, charts/, report.html). Every number depends only on its scenario, so 1 and N threads give the same results.
+ */
+#ifndef EXPLORER_SWEEP_H
+#define EXPLORER_SWEEP_H
+
+#include <signal.h>
+#include <stddef.h>
+
+#include "explorer/study/cases.h"
+
+/* How to run a sweep. Fill with sweep_options_default(). */
+typedef struct {
+  int threads;                      /* worker threads; 0: all cores                                  */
+  int fresh;                        /* 1: discard stored results and start over                      */
+  int progress;                     /* 1: draw a progress bar on stderr                              */
+  int no_charts;                    /* 1: skip the charts and report.html                             */
+  double commit_interval;           /* [s] finished scenarios are committed at least this often; a kill -9
+                                       loses at most those of the last interval and those in flight     */
+  const char *output_dir;           /* where results go; NULL: the study's output option             */
+  const char *study_path;           /* the study file (for the run's metadata and hash)             */
+  const char *program_version;
+  volatile sig_atomic_t *stop;      /* set (e.g. by SIGINT) to stop after storing what has finished; may be NULL */
+} sweep_options;
+
+/* What a sweep did. */
+typedef struct {
+  size_t scenarios;      /* in the study */
+  size_t computed;       /* simulated by this run */
+  size_t resumed;        /* found in the store */
+  size_t rejected;       /* simulated now but rejected by the physics checks (stored with the reason) */
+  size_t simulations;    /* all simulations, the root finding's included */
+  size_t charts;         /* PNG charts written */
+  int interrupted;       /* 1: stopped by *stop before the end */
+  double seconds;        /* wall time */
+  char output_dir[1024];
+} sweep_report;
+
+/* Fills *options with the defaults: all cores, resume, no progress bar, the study's output folder,
+ * commits every 20 ms. */
+void sweep_options_default(sweep_options *options);
+
+/* Runs `study` (its cases set must outlive the call): first each of its companions into OUTPUT/NAME,
+ * then the study itself, whose report shows their results; the report adds up all runs. Returns 0 on
+ * success (check report->interrupted) or 1 on a runtime failure (store, files, engine) with one line in
+ * msg. report may be NULL. */
+int sweep_run(const cases_study *study, const sweep_options *options, sweep_report *report, char *msg,
+              size_t msg_size);
+
+/* Draws the charts and report.html of `study` (and its companions, in dir/NAME) again from the stores
+ * without simulating (what a store lacks is left out). Sets *charts (may be NULL). Returns 0, or 1 with
+ * one line in msg. */
+int sweep_redraw(const cases_study *study, const char *dir, int threads, size_t *charts, char *msg,
+                 size_t msg_size);
+
+#endif
