@@ -17,10 +17,18 @@
 #define ERR_PRINTF_LIKE(f, a)
 #endif
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* Writes the formatted text into msg (size bytes; msg may be NULL) as one line; returns `status`. */
 int err_set(char *msg, size_t size, int status, const char *fmt, ...) ERR_PRINTF_LIKE(4, 5);
 
 /* err_set with a va_list. */
 int err_vset(char *msg, size_t size, int status, const char *fmt, va_list ap);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -3,4 +3,4 @@ add_library(pfmd_fit STATIC
   fit.c
   fit_ceres.cpp)   # the only C++ file of fit/: the Ceres adapter
 target_include_directories(pfmd_fit PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(pfmd_fit PRIVATE Ceres::ceres PUBLIC ${MATH_LIBRARY})
+target_link_libraries(pfmd_fit PRIVATE Ceres::ceres PUBLIC pfmd_base ${MATH_LIBRARY})

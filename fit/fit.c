@@ -6,17 +6,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/error.h"
 #include "fit/fit_internal.h"
-
-fit_status fit_fail(fit_status status, char *msg, size_t size, const char *fmt, ...) {
-  if (msg && size) {
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(msg, size, fmt, ap);
-    va_end(ap);
-  }
-  return status;
-}
 
 void fit_options_default(fit_options *o) {
   *o = (fit_options){
@@ -45,12 +36,12 @@ void fit_trace_default(fit_trace *t) {
 
 fit_problem *fit_create(fit_model_fn model, void *user, char *msg, size_t size) {
   if (!model) {
-    fit_fail(FIT_ERR_INVALID, msg, size, "fit_create: no forward model");
+    err_set(msg, size, FIT_ERR_INVALID, "fit_create: no forward model");
     return NULL;
   }
   fit_problem *p = calloc(1, sizeof *p);
   if (!p) {
-    fit_fail(FIT_ERR_NOMEM, msg, size, "out of memory creating the fit problem");
+    err_set(msg, size, FIT_ERR_NOMEM, "out of memory creating the fit problem");
     return NULL;
   }
   p->model = model;
@@ -91,23 +82,23 @@ static int bounded(double value, double lower, double upper) {
 }
 
 fit_status fit_add_parameter(fit_problem *p, const fit_parameter *in, char *msg, size_t size) {
-  if (!p || !in) return fit_fail(FIT_ERR_INVALID, msg, size, "fit_add_parameter: NULL argument");
+  if (!p || !in) return err_set(msg, size, FIT_ERR_INVALID, "fit_add_parameter: NULL argument");
   if (!in->name || !in->name[0] || strlen(in->name) >= sizeof(((fit_estimate *)0)->name) - 16)
-    return fit_fail(FIT_ERR_INVALID, msg, size, "a parameter needs a name of 1 to 47 characters");
+    return err_set(msg, size, FIT_ERR_INVALID, "a parameter needs a name of 1 to 47 characters");
   for (size_t i = 0; i < p->param_count; i++)
     if (strcmp(p->params[i].name, in->name) == 0)
-      return fit_fail(FIT_ERR_INVALID, msg, size, "parameter '%s' is given twice", in->name);
+      return err_set(msg, size, FIT_ERR_INVALID, "parameter '%s' is given twice", in->name);
   if (!bounded(in->value, in->lower, in->upper))
-    return fit_fail(FIT_ERR_INVALID, msg, size,
+    return err_set(msg, size, FIT_ERR_INVALID,
                     "parameter '%s': the value %g must be finite and lie within its bounds [%g, %g]", in->name,
                     in->value, in->lower, in->upper);
   if (!(isfinite(in->scale) && in->scale >= 0) || !(isfinite(in->step) && in->step >= 0))
-    return fit_fail(FIT_ERR_INVALID, msg, size, "parameter '%s': scale and step must be finite and >= 0",
+    return err_set(msg, size, FIT_ERR_INVALID, "parameter '%s': scale and step must be finite and >= 0",
                     in->name);
   if (p->param_count == p->param_capacity) {
     size_t cap = p->param_capacity ? 2 * p->param_capacity : 8;
     fit_param_rec *grown = realloc(p->params, cap * sizeof *grown);
-    if (!grown) return fit_fail(FIT_ERR_NOMEM, msg, size, "out of memory");
+    if (!grown) return err_set(msg, size, FIT_ERR_NOMEM, "out of memory");
     p->params = grown;
     p->param_capacity = cap;
   }
@@ -117,7 +108,7 @@ fit_status fit_add_parameter(fit_problem *p, const fit_parameter *in, char *msg,
   if (!r.name || !r.unit) {
     free(r.name);
     free(r.unit);
-    return fit_fail(FIT_ERR_NOMEM, msg, size, "out of memory");
+    return err_set(msg, size, FIT_ERR_NOMEM, "out of memory");
   }
   p->params[p->param_count++] = r;
   return FIT_OK;
@@ -140,32 +131,32 @@ static double median_interval(const double *x, size_t n) {
 }
 
 fit_status fit_add_trace(fit_problem *p, const fit_trace *in, char *msg, size_t size) {
-  if (!p || !in) return fit_fail(FIT_ERR_INVALID, msg, size, "fit_add_trace: NULL argument");
+  if (!p || !in) return err_set(msg, size, FIT_ERR_INVALID, "fit_add_trace: NULL argument");
   const char *name = in->name ? in->name : "trace";
   if (in->kind != FIT_TRACE_TIME && in->kind != FIT_TRACE_DISPLACEMENT)
-    return fit_fail(FIT_ERR_INVALID, msg, size, "%s: unknown trace kind", name);
+    return err_set(msg, size, FIT_ERR_INVALID, "%s: unknown trace kind", name);
   if (in->n < 2 || !in->x || !in->force)
-    return fit_fail(FIT_ERR_INVALID, msg, size, "%s: a trace needs at least 2 samples", name);
+    return err_set(msg, size, FIT_ERR_INVALID, "%s: a trace needs at least 2 samples", name);
   for (size_t i = 0; i < in->n; i++) {
     if (!isfinite(in->x[i]) || !isfinite(in->force[i]))
-      return fit_fail(FIT_ERR_INVALID, msg, size, "%s: sample %zu is not finite", name, i + 1);
+      return err_set(msg, size, FIT_ERR_INVALID, "%s: sample %zu is not finite", name, i + 1);
     if (i > 0 && !(in->x[i] > in->x[i - 1]))
-      return fit_fail(FIT_ERR_INVALID, msg, size, "%s: %s must increase strictly (sample %zu)", name,
+      return err_set(msg, size, FIT_ERR_INVALID, "%s: %s must increase strictly (sample %zu)", name,
                       in->kind == FIT_TRACE_TIME ? "time" : "displacement", i + 1);
   }
   if (!(isfinite(in->weight) && in->weight > 0))
-    return fit_fail(FIT_ERR_INVALID, msg, size, "%s: the weight must be positive (got %g)", name, in->weight);
+    return err_set(msg, size, FIT_ERR_INVALID, "%s: the weight must be positive (got %g)", name, in->weight);
   if (in->kind == FIT_TRACE_DISPLACEMENT && (in->fit_offset || in->offset != 0))
-    return fit_fail(FIT_ERR_INVALID, msg, size, "%s: a compression test has no time offset", name);
+    return err_set(msg, size, FIT_ERR_INVALID, "%s: a compression test has no time offset", name);
   if (!bounded(in->offset, in->offset_lower, in->offset_upper))
-    return fit_fail(FIT_ERR_INVALID, msg, size, "%s: the time offset %g s must be finite and lie within [%g, %g] s",
+    return err_set(msg, size, FIT_ERR_INVALID, "%s: the time offset %g s must be finite and lie within [%g, %g] s",
                     name, in->offset, in->offset_lower, in->offset_upper);
   if (!(isfinite(in->offset_scale) && in->offset_scale >= 0) || !(isfinite(in->offset_step) && in->offset_step >= 0))
-    return fit_fail(FIT_ERR_INVALID, msg, size, "%s: offset scale and step must be finite and >= 0", name);
+    return err_set(msg, size, FIT_ERR_INVALID, "%s: offset scale and step must be finite and >= 0", name);
   if (p->trace_count == p->trace_capacity) {
     size_t cap = p->trace_capacity ? 2 * p->trace_capacity : 4;
     fit_trace_rec *grown = realloc(p->traces, cap * sizeof *grown);
-    if (!grown) return fit_fail(FIT_ERR_NOMEM, msg, size, "out of memory");
+    if (!grown) return err_set(msg, size, FIT_ERR_NOMEM, "out of memory");
     p->traces = grown;
     p->trace_capacity = cap;
   }
@@ -181,7 +172,7 @@ fit_status fit_add_trace(fit_problem *p, const fit_trace *in, char *msg, size_t 
     free(r.x);
     free(r.force);
     free(r.shifted);
-    return fit_fail(FIT_ERR_NOMEM, msg, size, "out of memory");
+    return err_set(msg, size, FIT_ERR_NOMEM, "out of memory");
   }
   memcpy(r.x, in->x, in->n * sizeof *r.x);
   memcpy(r.force, in->force, in->n * sizeof *r.force);
@@ -192,30 +183,30 @@ fit_status fit_add_trace(fit_problem *p, const fit_trace *in, char *msg, size_t 
 }
 
 fit_status fit_set_options(fit_problem *p, const fit_options *o, char *msg, size_t size) {
-  if (!p || !o) return fit_fail(FIT_ERR_INVALID, msg, size, "fit_set_options: NULL argument");
+  if (!p || !o) return err_set(msg, size, FIT_ERR_INVALID, "fit_set_options: NULL argument");
   if (o->loss != FIT_LOSS_NONE && o->loss != FIT_LOSS_HUBER && o->loss != FIT_LOSS_CAUCHY)
-    return fit_fail(FIT_ERR_INVALID, msg, size, "unknown loss");
+    return err_set(msg, size, FIT_ERR_INVALID, "unknown loss");
   if (o->loss != FIT_LOSS_NONE && !(isfinite(o->loss_scale) && o->loss_scale > 0))
-    return fit_fail(FIT_ERR_INVALID, msg, size, "the loss scale must be a positive force (got %g N)", o->loss_scale);
+    return err_set(msg, size, FIT_ERR_INVALID, "the loss scale must be a positive force (got %g N)", o->loss_scale);
   if (o->difference != FIT_DIFF_CENTRAL && o->difference != FIT_DIFF_FORWARD)
-    return fit_fail(FIT_ERR_INVALID, msg, size, "unknown difference scheme");
+    return err_set(msg, size, FIT_ERR_INVALID, "unknown difference scheme");
   if (!(o->relative_step >= 1e-12 && o->relative_step <= 0.1))
-    return fit_fail(FIT_ERR_INVALID, msg, size, "the relative step must lie in [1e-12, 0.1] (got %g)",
+    return err_set(msg, size, FIT_ERR_INVALID, "the relative step must lie in [1e-12, 0.1] (got %g)",
                     o->relative_step);
   if (!(o->covariance_step >= 1e-12 && o->covariance_step <= 0.1))
-    return fit_fail(FIT_ERR_INVALID, msg, size, "the covariance step must lie in [1e-12, 0.1] (got %g)",
+    return err_set(msg, size, FIT_ERR_INVALID, "the covariance step must lie in [1e-12, 0.1] (got %g)",
                     o->covariance_step);
   if (o->max_iterations < 1 || o->max_iterations > 100000)
-    return fit_fail(FIT_ERR_INVALID, msg, size, "the iteration limit must lie in [1, 100000] (got %d)",
+    return err_set(msg, size, FIT_ERR_INVALID, "the iteration limit must lie in [1, 100000] (got %d)",
                     o->max_iterations);
   if (!(o->function_tolerance >= 0 && o->function_tolerance < 1) ||
       !(o->gradient_tolerance >= 0 && o->gradient_tolerance < 1) ||
       !(o->parameter_tolerance >= 0 && o->parameter_tolerance < 1))
-    return fit_fail(FIT_ERR_INVALID, msg, size, "tolerances must lie in [0, 1)");
+    return err_set(msg, size, FIT_ERR_INVALID, "tolerances must lie in [0, 1)");
   if (!(o->rank_tolerance > 0 && o->rank_tolerance < 1))
-    return fit_fail(FIT_ERR_INVALID, msg, size, "the rank tolerance must lie in (0, 1) (got %g)", o->rank_tolerance);
+    return err_set(msg, size, FIT_ERR_INVALID, "the rank tolerance must lie in (0, 1) (got %g)", o->rank_tolerance);
   if (!(o->correlation_limit > 0 && o->correlation_limit <= 1))
-    return fit_fail(FIT_ERR_INVALID, msg, size, "the correlation limit must lie in (0, 1] (got %g)",
+    return err_set(msg, size, FIT_ERR_INVALID, "the correlation limit must lie in (0, 1] (got %g)",
                     o->correlation_limit);
   p->options = *o;
   return FIT_OK;
@@ -252,14 +243,14 @@ int fit_call_model(fit_problem *p, size_t k, const double *values, double tau, d
 }
 
 fit_status fit_evaluate_trace(fit_problem *p, size_t k, double *out, char *msg, size_t size) {
-  if (!p || !out || k >= p->trace_count) return fit_fail(FIT_ERR_INVALID, msg, size, "fit_evaluate_trace: bad argument");
+  if (!p || !out || k >= p->trace_count) return err_set(msg, size, FIT_ERR_INVALID, "fit_evaluate_trace: bad argument");
   double *values = malloc((p->param_count ? p->param_count : 1) * sizeof *values);
-  if (!values) return fit_fail(FIT_ERR_NOMEM, msg, size, "out of memory");
+  if (!values) return err_set(msg, size, FIT_ERR_NOMEM, "out of memory");
   for (size_t j = 0; j < p->param_count; j++) values[j] = p->params[j].value;
   char why[256] = "";
   int rc = fit_call_model(p, k, values, p->traces[k].offset, out, why, sizeof why);
   free(values);
-  if (rc) return fit_fail(FIT_ERR_MODEL, msg, size, "%s: %s", p->traces[k].name, why[0] ? why : "the model failed");
+  if (rc) return err_set(msg, size, FIT_ERR_MODEL, "%s: %s", p->traces[k].name, why[0] ? why : "the model failed");
   return FIT_OK;
 }
 

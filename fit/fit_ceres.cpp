@@ -30,9 +30,16 @@
 #include <string>
 #include <vector>
 
+#include "base/error.h"
 #include "fit/fit_internal.h"
 
 namespace {
+
+// base/error.h's err_set with the status kept as fit_status (C++ does not convert an int to an enum).
+template <typename... Args>
+fit_status Fail(char *msg, size_t size, fit_status status, const char *fmt, Args... args) {
+  return static_cast<fit_status>(err_set(msg, size, status, fmt, args...));
+}
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
@@ -377,21 +384,9 @@ fit_status Allocate(const fit_problem *p, size_t nv, fit_result *r) {
   return FIT_OK;
 }
 
-fit_status Solve(fit_problem *p, fit_result *r, char *msg, size_t size) {
-  auto started = std::chrono::steady_clock::now();
-  const long calls_before = p->model_calls;
-  std::vector<Var> vars = CollectVars(p);
-  const size_t nv = vars.size();
-  size_t n_all = 0;
-  for (size_t k = 0; k < p->trace_count; k++) n_all += p->traces[k].n;
-  if (p->trace_count == 0) return fit_fail(FIT_ERR_INVALID, msg, size, "no trace to fit");
-  if (nv == 0) return fit_fail(FIT_ERR_INVALID, msg, size, "no parameter to fit: mark at least one as fitted");
-  if (n_all <= nv)
-    return fit_fail(FIT_ERR_INVALID, msg, size, "%zu samples cannot determine %zu parameters", n_all, nv);
-  if (Allocate(p, nv, r) != FIT_OK) return fit_fail(FIT_ERR_NOMEM, msg, size, "out of memory");
-
-  Shared sh(p, vars);
-  for (size_t v = 0; v < nv; v++) {
+// The solver's start point and the estimates' names, units and initial values.
+void StartEstimates(fit_problem *p, const std::vector<Var> &vars, Shared &sh, fit_result *r) {
+  for (size_t v = 0; v < vars.size(); v++) {
     const Var &var = vars[v];
     sh.x[v] = (var.offset ? p->traces[var.index].offset : p->params[var.index].value) / var.scale;
     fit_estimate &e = r->estimates[v];
@@ -406,19 +401,12 @@ fit_status Solve(fit_problem *p, fit_result *r, char *msg, size_t size) {
     e.trace_index = var.offset ? static_cast<int>(var.index) : -1;
     e.initial = sh.Value(v);
   }
-  if (!sh.Evaluate(false)) {
-    fit_result_free(r);
-    return fit_fail(FIT_ERR_MODEL, msg, size, "the model fails at the initial values: %s", sh.error().c_str());
-  }
+}
 
-  ceres::Problem::Options po;
-  po.evaluation_callback = &sh;
-  po.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
-  ceres::Problem problem(po);
-  std::unique_ptr<ceres::LossFunction> loss;
-  if (p->options.loss == FIT_LOSS_HUBER) loss = std::make_unique<ceres::HuberLoss>(p->options.loss_scale);
-  if (p->options.loss == FIT_LOSS_CAUCHY) loss = std::make_unique<ceres::CauchyLoss>(p->options.loss_scale);
-  for (size_t v = 0; v < nv; v++) {
+// The bounded variables and one residual block per trace (per sample under a robust loss).
+void AddBlocks(fit_problem *p, const std::vector<Var> &vars, Shared &sh, ceres::LossFunction *loss,
+               ceres::Problem &problem) {
+  for (size_t v = 0; v < vars.size(); v++) {
     problem.AddParameterBlock(&sh.x[v], 1);
     if (std::isfinite(vars[v].lower)) problem.SetParameterLowerBound(&sh.x[v], 0, vars[v].lower);
     if (std::isfinite(vars[v].upper)) problem.SetParameterUpperBound(&sh.x[v], 0, vars[v].upper);
@@ -430,9 +418,12 @@ fit_status Solve(fit_problem *p, fit_result *r, char *msg, size_t size) {
     const fit_trace_rec *t = &p->traces[k];
     size_t chunk = loss ? 1 : t->n;
     for (size_t b = 0; b < t->n; b += chunk)
-      problem.AddResidualBlock(new ChunkCost(&sh, t, k, b, std::min(b + chunk, t->n)), loss.get(), blocks);
+      problem.AddResidualBlock(new ChunkCost(&sh, t, k, b, std::min(b + chunk, t->n)), loss, blocks);
   }
+}
 
+// Levenberg-Marquardt with the problem's tolerances, silent, on one thread (sweeps parallelise outside).
+ceres::Solver::Options SolverOptions(const fit_problem *p) {
   ceres::Solver::Options so;
   so.minimizer_type = ceres::TRUST_REGION;
   so.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
@@ -444,10 +435,60 @@ fit_status Solve(fit_problem *p, fit_result *r, char *msg, size_t size) {
   so.logging_type = ceres::SILENT;
   so.minimizer_progress_to_stdout = false;
   so.num_threads = 1;
+  return so;
+}
+
+// Writes the solution back into the problem and the result, marking estimates at a bound; then the
+// statistics of the fit.
+void StoreSolution(fit_problem *p, const std::vector<Var> &vars, Shared &sh, fit_result *r) {
+  for (size_t v = 0; v < vars.size(); v++) {
+    const Var &var = vars[v];
+    double value = sh.Value(v);
+    if (var.offset) p->traces[var.index].offset = value;
+    else p->params[var.index].value = value;
+    fit_estimate &e = r->estimates[v];
+    e.value = value;
+    double tol = 1e-9 * std::max(1.0, std::fabs(sh.x[v]));
+    e.at_bound = sh.x[v] <= var.lower + tol ? -1 : sh.x[v] >= var.upper - tol ? 1 : 0;
+  }
+  for (size_t j = 0; j < p->param_count; j++) r->values[j] = p->params[j].value;
+  Statistics(p, sh, vars.size(), r);
+}
+
+fit_status Solve(fit_problem *p, fit_result *r, char *msg, size_t size) {
+  auto started = std::chrono::steady_clock::now();
+  const long calls_before = p->model_calls;
+  std::vector<Var> vars = CollectVars(p);
+  const size_t nv = vars.size();
+  size_t n_all = 0;
+  for (size_t k = 0; k < p->trace_count; k++) n_all += p->traces[k].n;
+  if (p->trace_count == 0) return Fail(msg, size, FIT_ERR_INVALID, "no trace to fit");
+  if (nv == 0) return Fail(msg, size, FIT_ERR_INVALID, "no parameter to fit: mark at least one as fitted");
+  if (n_all <= nv)
+    return Fail(msg, size, FIT_ERR_INVALID, "%zu samples cannot determine %zu parameters", n_all, nv);
+  if (Allocate(p, nv, r) != FIT_OK) return Fail(msg, size, FIT_ERR_NOMEM, "out of memory");
+
+  Shared sh(p, vars);
+  StartEstimates(p, vars, sh, r);
+  if (!sh.Evaluate(false)) {
+    fit_result_free(r);
+    return Fail(msg, size, FIT_ERR_MODEL, "the model fails at the initial values: %s", sh.error().c_str());
+  }
+
+  ceres::Problem::Options po;
+  po.evaluation_callback = &sh;
+  po.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  ceres::Problem problem(po);
+  std::unique_ptr<ceres::LossFunction> loss;
+  if (p->options.loss == FIT_LOSS_HUBER) loss = std::make_unique<ceres::HuberLoss>(p->options.loss_scale);
+  if (p->options.loss == FIT_LOSS_CAUCHY) loss = std::make_unique<ceres::CauchyLoss>(p->options.loss_scale);
+  AddBlocks(p, vars, sh, loss.get(), problem);
+
+  ceres::Solver::Options so = SolverOptions(p);
   std::string why;
   if (!so.IsValid(&why)) {
     fit_result_free(r);
-    return fit_fail(FIT_ERR_INVALID, msg, size, "solver options: %s", why.c_str());
+    return Fail(msg, size, FIT_ERR_INVALID, "solver options: %s", why.c_str());
   }
   ceres::Solver::Summary summary;
   ceres::Solve(so, &problem, &summary);
@@ -461,20 +502,9 @@ fit_status Solve(fit_problem *p, fit_result *r, char *msg, size_t size) {
   sh.UseFinalSteps();
   if (!sh.Evaluate(true)) {
     fit_result_free(r);
-    return fit_fail(FIT_ERR_SOLVER, msg, size, "the model fails at the solution: %s", sh.error().c_str());
+    return Fail(msg, size, FIT_ERR_SOLVER, "the model fails at the solution: %s", sh.error().c_str());
   }
-  for (size_t v = 0; v < nv; v++) {
-    const Var &var = vars[v];
-    double value = sh.Value(v);
-    if (var.offset) p->traces[var.index].offset = value;
-    else p->params[var.index].value = value;
-    fit_estimate &e = r->estimates[v];
-    e.value = value;
-    double tol = 1e-9 * std::max(1.0, std::fabs(sh.x[v]));
-    e.at_bound = sh.x[v] <= var.lower + tol ? -1 : sh.x[v] >= var.upper - tol ? 1 : 0;
-  }
-  for (size_t j = 0; j < p->param_count; j++) r->values[j] = p->params[j].value;
-  Statistics(p, sh, nv, r);
+  StoreSolution(p, vars, sh, r);
   std::vector<int> identifiable;
   int nulls = NullSpace(p, sh, nv, p->options.rank_tolerance, r, identifiable);
   for (size_t v = 0; v < nv; v++) r->estimates[v].identifiable = identifiable[v];
@@ -486,11 +516,10 @@ fit_status Solve(fit_problem *p, fit_result *r, char *msg, size_t size) {
   r->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return FIT_OK;
 }
-
 }  // namespace
 
 extern "C" fit_status fit_solve(fit_problem *p, fit_result *r, char *msg, size_t size) {
-  if (!p || !r) return fit_fail(FIT_ERR_INVALID, msg, size, "fit_solve: NULL argument");
+  if (!p || !r) return Fail(msg, size, FIT_ERR_INVALID, "fit_solve: NULL argument");
   try {
     return Solve(p, r, msg, size);
   } catch (const std::bad_alloc &) {

@@ -48,9 +48,6 @@ int fit_call_model(fit_problem *p, size_t k, const double *values, double tau, d
 double fit_param_scale(const fit_param_rec *param);
 double fit_offset_scale(const fit_trace_rec *trace);
 
-/* Writes a formatted message into msg (may be NULL) and returns status. */
-fit_status fit_fail(fit_status status, char *msg, size_t msg_size, const char *fmt, ...);
-
 #ifdef __cplusplus
 }
 #endif

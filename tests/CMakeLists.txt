@@ -8,6 +8,11 @@ target_link_libraries(bench_sweep PRIVATE pfmd_commands)
 add_executable(bench_fit bench/bench_fit.c)
 target_link_libraries(bench_fit PRIVATE pfmd_fit pfmd_commands pfmd_physics ${MATH_LIBRARY})
 
+# layers: no include cycle between units, no include from a lower layer into a higher one (and the checker
+# catches both in a tree made to break them)
+add_test(NAME check_layers COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.py ${PROJECT_SOURCE_DIR})
+add_test(NAME check_layers_self_test COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.py --self-test)
+
 add_executable(test_conversion test_conversion.c)
 target_include_directories(test_conversion PRIVATE ${CMOCKA_INCLUDE_DIR})
 target_link_libraries(test_conversion PRIVATE pfmd_physics ${CMOCKA_LIBRARIES})
