@@ -1,0 +1,187 @@
+/* explorer/store/store_export.c: the CSV exports of a store and its summary figures (store.h). */
+#include "explorer/store/store_internal.h"
+
+#include "base/error.h"
+
+#include "explorer/io/outfile.h"
+
+#include <errno.h>
+#include <locale.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* ---- exports ------------------------------------------------------------------------------------ */
+
+/* Writes x in the shortest %g form that reads back to the same double (C locale in effect). */
+static void format_real(char *buf, size_t size, double x) {
+  for (int digits = 15; digits <= 17; digits++) {
+    snprintf(buf, size, "%.*g", digits, x);
+    if (strtod(buf, NULL) == x) return;
+  }
+}
+
+/* Writes a text cell, quoted (RFC 4180) when it holds a delimiter, quote, line break or edge space. */
+static int write_text_cell(FILE *out, const char *text) {
+  size_t n = strlen(text);
+  bool quote = strpbrk(text, ",\"\r\n") != NULL || (n > 0 && (text[0] == ' ' || text[n - 1] == ' '));
+  if (!quote) return fputs(text, out) < 0 ? -1 : 0;
+  if (fputc('"', out) == EOF) return -1;
+  for (const char *p = text; *p; p++) {
+    if (*p == '"' && fputc('"', out) == EOF) return -1;
+    if (fputc(*p, out) == EOF) return -1;
+  }
+  return fputc('"', out) == EOF ? -1 : 0;
+}
+
+/* Outcome of writing the rows of an export. */
+typedef struct {
+  int sql_rc;    /* SQLITE_DONE when every row was read */
+  int write_err; /* errno of a failed write, 0 when none */
+} export_result;
+
+/* Writes the header (column names) and the rows of the query `st` as CSV. */
+static export_result write_query_csv(FILE *out, sqlite3_stmt *st) {
+  export_result r = {SQLITE_DONE, 0};
+  int columns = sqlite3_column_count(st);
+  for (int i = 0; i < columns && !r.write_err; i++) {
+    const char *name = sqlite3_column_name(st, i);
+    if (!name) {
+      r.sql_rc = SQLITE_NOMEM;
+      return r;
+    }
+    if ((i > 0 && fputc(',', out) == EOF) || write_text_cell(out, name) != 0) r.write_err = errno ? errno : EIO;
+  }
+  if (!r.write_err && fputc('\n', out) == EOF) r.write_err = errno ? errno : EIO;
+  int rc = SQLITE_DONE;
+  while (!r.write_err && (rc = sqlite3_step(st)) == SQLITE_ROW) {
+    for (int i = 0; i < columns && !r.write_err; i++) {
+      int fail = i > 0 && fputc(',', out) == EOF;
+      char number[40];
+      switch (sqlite3_column_type(st, i)) {
+        case SQLITE_NULL: break; /* an empty cell */
+        case SQLITE_INTEGER:
+          fail = fail || fprintf(out, "%lld", (long long)sqlite3_column_int64(st, i)) < 0;
+          break;
+        case SQLITE_FLOAT:
+          format_real(number, sizeof number, sqlite3_column_double(st, i));
+          fail = fail || fputs(number, out) < 0;
+          break;
+        default: {
+          const unsigned char *text = sqlite3_column_text(st, i);
+          if (!text) {
+            r.sql_rc = SQLITE_NOMEM;
+            return r;
+          }
+          fail = fail || write_text_cell(out, (const char *)text) != 0;
+        }
+      }
+      if (fail) r.write_err = errno ? errno : EIO;
+    }
+    if (!r.write_err && fputc('\n', out) == EOF) r.write_err = errno ? errno : EIO;
+  }
+  if (!r.write_err) r.sql_rc = rc;
+  return r;
+}
+
+/* Exports the rows of statement `id` to `path` through an outfile. */
+static store_status export_csv(store *s, int id, const char *path, const char *what, char *msg, size_t size) {
+  if (!s || !store_text_given(path)) return store_invalid(s, "export: no store or no path", msg, size);
+  sqlite3_stmt *st;
+  store_status status = store_statement(s, id, &st, msg, size);
+  if (status != STORE_OK) return status;
+  locale_t c_locale = newlocale(LC_ALL_MASK, "C", (locale_t)0);
+  if (c_locale == (locale_t)0) {
+    err_set(msg, size, 0, "cannot write %s: no C locale: %s", path, strerror(errno));
+    return STORE_ERR_NOMEM;
+  }
+  outfile out;
+  if (outfile_open(&out, path, msg, size) != 0) {
+    freelocale(c_locale);
+    return STORE_ERR_IO;
+  }
+  errno = 0;
+  locale_t previous = uselocale(c_locale);
+  export_result r = write_query_csv(out.fp, st);
+  uselocale(previous);
+  freelocale(c_locale);
+  if (r.sql_rc != SQLITE_DONE) {
+    if (r.sql_rc == SQLITE_NOMEM) {
+      err_set(msg, size, 0, "%s: %s: out of memory", s->path, what);
+      status = STORE_ERR_NOMEM;
+    } else {
+      status = store_sql_fail(s, r.sql_rc, what, msg, size);
+    }
+  } else if (r.write_err) {
+    err_set(msg, size, 0, "cannot write %s: %s", path, strerror(r.write_err));
+    status = STORE_ERR_IO;
+  }
+  store_release_statement(st);
+  if (status != STORE_OK) {
+    outfile_abort(&out);
+    return status;
+  }
+  return outfile_commit(&out, msg, size) == 0 ? STORE_OK : STORE_ERR_IO;
+}
+
+store_status store_export_results_csv(store *s, const char *path, char *msg, size_t size) {
+  return export_csv(s, SQL_EXPORT_RESULTS, path, "export results", msg, size);
+}
+
+store_status store_export_permissible_speeds_csv(store *s, const char *path, char *msg, size_t size) {
+  return export_csv(s, SQL_EXPORT_SPEEDS, path, "export permissible speeds", msg, size);
+}
+
+/* ---- summary ------------------------------------------------------------------------------------ */
+
+/* Running sums of one conversion's errors. */
+typedef struct {
+  size_t count, conservative;
+  double sum_rel, sum_abs;
+} error_sums;
+
+static void add_errors(error_sums *e, sqlite3_stmt *st, int rel_column, int abs_column) {
+  if (sqlite3_column_type(st, rel_column) == SQLITE_NULL || sqlite3_column_type(st, abs_column) == SQLITE_NULL)
+    return;
+  double rel = sqlite3_column_double(st, rel_column), abs = sqlite3_column_double(st, abs_column);
+  e->count++;
+  e->sum_rel += rel;
+  e->sum_abs += abs;
+  if (abs >= 0) e->conservative++;
+}
+
+static store_error_summary finish_errors(const error_sums *e) {
+  if (e->count == 0) return (store_error_summary){0, NAN, NAN, NAN};
+  double n = (double)e->count;
+  return (store_error_summary){e->count, e->sum_rel / n, e->sum_abs / n, (double)e->conservative / n};
+}
+
+store_status store_summary_compute(store *s, const store_summary_filter *filter, store_summary *summary,
+                                   char *msg, size_t size) {
+  if (!s || !summary) return store_invalid(s, "summary: missing argument", msg, size);
+  store_summary_filter f = filter ? *filter : (store_summary_filter){0};
+  sqlite3_stmt *st;
+  store_status status = store_statement(s, SQL_SUMMARY, &st, msg, size);
+  if (status != STORE_OK) return status;
+  store_binder b = {st, SQLITE_OK};
+  store_bind_text(&b, 1, f.robot);
+  store_bind_text(&b, 2, f.device);
+  store_bind_int(&b, 3, f.body_area);
+  error_sums with_p = {0}, with_triangle = {0};
+  size_t rows = 0;
+  int rc = b.rc;
+  while (rc == SQLITE_OK || rc == SQLITE_ROW) {
+    rc = sqlite3_step(st);
+    if (rc != SQLITE_ROW) break;
+    rows++;
+    add_errors(&with_p, st, 0, 1);
+    add_errors(&with_triangle, st, 2, 3);
+  }
+  if (rc == SQLITE_DONE)
+    *summary = (store_summary){rows, finish_errors(&with_p), finish_errors(&with_triangle)};
+  else
+    status = store_sql_fail(s, rc, "compute summary", msg, size);
+  store_release_statement(st);
+  return status;
+}

@@ -1,0 +1,388 @@
+/* explorer/store/store_rows.c: writing and reading the rows of a store: runs, scenarios, impacts,
+ * conversions and permissible speeds (store.h). */
+#include "explorer/store/store_internal.h"
+
+#include "base/error.h"
+
+#include <math.h>
+#include <string.h>
+
+static const char *const METHOD_NAMES[STORE_METHOD_COUNT] = {"fixed", "free", "converted",
+                                                             "converted_triangle", "iso_annex_a"};
+static const char *const RUN_STATUS_NAMES[] = {"running", "finished", "interrupted", "failed"};
+#define RUN_STATUS_COUNT (sizeof RUN_STATUS_NAMES / sizeof RUN_STATUS_NAMES[0])
+
+const char *store_method_name(store_method method) {
+  return (unsigned)method < STORE_METHOD_COUNT ? METHOD_NAMES[method] : NULL;
+}
+
+bool store_method_from_name(const char *name, store_method *method) {
+  for (unsigned i = 0; name && i < STORE_METHOD_COUNT; i++)
+    if (strcmp(name, METHOD_NAMES[i]) == 0) {
+      if (method) *method = (store_method)i;
+      return true;
+    }
+  return false;
+}
+
+const char *store_run_status_name(store_run_status status) {
+  return (unsigned)status < RUN_STATUS_COUNT ? RUN_STATUS_NAMES[status] : NULL;
+}
+
+/* Sets *id to the scenario id of `key` and *found. */
+static store_status scenario_id(store *s, const char *key, int64_t *id, bool *found, char *msg, size_t size) {
+  sqlite3_stmt *st;
+  store_status status = store_statement(s, SQL_SCENARIO_ID, &st, msg, size);
+  if (status != STORE_OK) return status;
+  store_binder b = {st, SQLITE_OK};
+  store_bind_text(&b, 1, key);
+  int rc = b.rc == SQLITE_OK ? sqlite3_step(st) : b.rc;
+  *found = rc == SQLITE_ROW;
+  if (rc == SQLITE_ROW)
+    *id = sqlite3_column_int64(st, 0);
+  else if (rc != SQLITE_DONE)
+    status = store_sql_fail(s, rc, "look up scenario", msg, size);
+  store_release_statement(st);
+  return status;
+}
+
+/* ---- runs --------------------------------------------------------------------------------------- */
+
+store_status store_run_start(store *s, const store_run_info *info, int64_t *run_id, char *msg, size_t size) {
+  if (!s || !info || !info->study_name || !info->study_path || !info->study_hash || !info->program_version)
+    return store_invalid(s, "run start: missing run information", msg, size);
+  if (info->threads < 1) return store_invalid(s, "run start: threads must be >= 1", msg, size);
+  sqlite3_stmt *st;
+  store_status status = store_statement(s, SQL_RUN_START, &st, msg, size);
+  if (status != STORE_OK) return status;
+  store_binder b = {st, SQLITE_OK};
+  /* empty strings are stored as such (the columns are NOT NULL) */
+  if (b.rc == SQLITE_OK) b.rc = sqlite3_bind_text(st, 1, info->study_name, -1, SQLITE_TRANSIENT);
+  if (b.rc == SQLITE_OK) b.rc = sqlite3_bind_text(st, 2, info->study_path, -1, SQLITE_TRANSIENT);
+  if (b.rc == SQLITE_OK) b.rc = sqlite3_bind_text(st, 3, info->study_hash, -1, SQLITE_TRANSIENT);
+  if (b.rc == SQLITE_OK) b.rc = sqlite3_bind_text(st, 4, info->program_version, -1, SQLITE_TRANSIENT);
+  store_bind_int(&b, 5, info->threads);
+  status = store_run_write(s, &b, "record the run start", msg, size);
+  if (status != STORE_OK) return status;
+  s->run_id = (int64_t)sqlite3_last_insert_rowid(s->db);
+  if (run_id) *run_id = s->run_id;
+  return STORE_OK;
+}
+
+store_status store_run_finish(store *s, int64_t run_id, store_run_status status_value, char *msg,
+                              size_t size) {
+  const char *name = store_run_status_name(status_value);
+  if (!s || !name) return store_invalid(s, "run finish: unknown run status", msg, size);
+  sqlite3_stmt *st;
+  store_status status = store_statement(s, SQL_RUN_FINISH, &st, msg, size);
+  if (status != STORE_OK) return status;
+  store_binder b = {st, SQLITE_OK};
+  store_bind_int(&b, 1, run_id);
+  store_bind_text(&b, 2, name);
+  status = store_run_write(s, &b, "record the run end", msg, size);
+  if (status != STORE_OK) return status;
+  if (sqlite3_changes(s->db) == 0) {
+    err_set(msg, size, 0, "%s: run finish: no run %lld", s->path, (long long)run_id);
+    return STORE_ERR_NOT_FOUND;
+  }
+  if (s->run_id == run_id) s->run_id = 0;
+  return STORE_OK;
+}
+
+store_status store_last_run(store *s, store_run_row *row, bool *found, char *msg, size_t size) {
+  if (!s || !row || !found) return store_invalid(s, "last run: missing argument", msg, size);
+  *found = false;
+  sqlite3_stmt *st;
+  store_status status = store_statement(s, SQL_RUN_LAST, &st, msg, size);
+  if (status != STORE_OK) return status;
+  int rc = sqlite3_step(st);
+  if (rc == SQLITE_ROW) {
+    store_run_row r = {0};
+    r.id = sqlite3_column_int64(st, 0);
+    bool ok = store_column_text(s, st, 1, r.study_name, sizeof r.study_name) &&
+              store_column_text(s, st, 2, r.study_path, sizeof r.study_path) &&
+              store_column_text(s, st, 3, r.study_hash, sizeof r.study_hash) &&
+              store_column_text(s, st, 4, r.program_version, sizeof r.program_version) &&
+              store_column_text(s, st, 5, r.started_utc, sizeof r.started_utc) &&
+              store_column_text(s, st, 6, r.finished_utc, sizeof r.finished_utc);
+    r.threads = sqlite3_column_int(st, 7);
+    char name[32] = "";
+    ok = ok && store_column_text(s, st, 8, name, sizeof name);
+    bool known = false;
+    for (unsigned i = 0; i < RUN_STATUS_COUNT; i++)
+      if (strcmp(name, RUN_STATUS_NAMES[i]) == 0) r.status = (store_run_status)i, known = true;
+    if (!ok) {
+      err_set(msg, size, 0, "%s: last run: out of memory", s->path);
+      status = STORE_ERR_NOMEM;
+    } else if (!known) {
+      err_set(msg, size, 0, "%s: last run: unknown status '%s'", s->path, name);
+      status = STORE_ERR_CORRUPT;
+    } else {
+      *row = r;
+      *found = true;
+    }
+  } else if (rc != SQLITE_DONE) {
+    status = store_sql_fail(s, rc, "read the last run", msg, size);
+  }
+  store_release_statement(st);
+  return status;
+}
+
+/* ---- inserts ------------------------------------------------------------------------------------ */
+
+store_status store_insert_scenario(store *s, const store_scenario_row *row, bool *existed, char *msg,
+                                   size_t size) {
+  if (existed) *existed = false;
+  if (!s || !row) return store_invalid(s, "insert scenario: no store or no row", msg, size);
+  if (!store_text_given(row->key) || !store_text_given(row->config_key) || !store_text_given(row->robot) ||
+      !store_text_given(row->device))
+    return store_invalid(s, "insert scenario: key, config_key, robot and device must not be empty", msg, size);
+  if (!isfinite(row->payload_kg) || !isfinite(row->free_mass_kg) || !isfinite(row->speed_mm_s)) {
+    err_set(msg, size, 0, "%s: insert scenario %s: payload, free mass and speed must be finite", s->path, row->key);
+    return STORE_ERR_INVALID;
+  }
+  sqlite3_stmt *st;
+  store_status status = store_statement(s, SQL_SCENARIO_INSERT, &st, msg, size);
+  if (status != STORE_OK) return status;
+  store_binder b = {st, SQLITE_OK};
+  store_bind_text(&b, 1, row->key);
+  store_bind_text(&b, 2, row->config_key);
+  store_bind_text(&b, 3, row->robot);
+  store_bind_real(&b, 4, row->payload_kg);
+  store_bind_text(&b, 5, row->device);
+  store_bind_int(&b, 6, row->body_area);
+  store_bind_real(&b, 7, row->free_mass_kg);
+  store_bind_real(&b, 8, row->speed_mm_s);
+  status = store_run_write(s, &b, "insert scenario", msg, size);
+  if (status == STORE_OK && existed) *existed = sqlite3_changes(s->db) == 0;
+  return status;
+}
+
+/* Reports a scenario key that is not stored. */
+static store_status not_found(store *s, const char *what, const char *key, char *msg, size_t size) {
+  err_set(msg, size, 0, "%s: %s: no scenario %s", s->path, what, key);
+  return STORE_ERR_NOT_FOUND;
+}
+
+store_status store_insert_impact(store *s, const char *key, const store_impact_row *row, bool *existed,
+                                 char *msg, size_t size) {
+  if (existed) *existed = false;
+  if (!s || !store_text_given(key) || !row) return store_invalid(s, "insert impact: missing key or row", msg, size);
+  if (!memchr(row->warnings, '\0', sizeof row->warnings))
+    return store_invalid(s, "insert impact: warnings text is not terminated", msg, size);
+  int64_t id = 0;
+  bool found = false;
+  store_status status = scenario_id(s, key, &id, &found, msg, size);
+  if (status != STORE_OK) return status;
+  if (!found) return not_found(s, "insert impact", key, msg, size);
+  sqlite3_stmt *st;
+  if ((status = store_statement(s, SQL_IMPACT_INSERT, &st, msg, size)) != STORE_OK) return status;
+  store_binder b = {st, SQLITE_OK};
+  store_bind_int(&b, 1, id);
+  store_bind_run(&b, 2, s->run_id);
+  store_bind_real(&b, 3, row->peak_force_N);
+  store_bind_real(&b, 4, row->peak_time_s);
+  store_bind_real(&b, 5, row->contact_start_s);
+  store_bind_real(&b, 6, row->momentum_Ns);
+  store_bind_real(&b, 7, row->momentum_triangle_Ns);
+  store_bind_real(&b, 8, row->contact_duration_s);
+  store_bind_real(&b, 9, row->energy_error);
+  store_bind_real(&b, 10, row->sampled_peak_force_N);
+  if (b.rc == SQLITE_OK) b.rc = sqlite3_bind_text(st, 11, row->warnings, -1, SQLITE_TRANSIENT);
+  store_bind_real(&b, 12, row->dt_s);
+  store_bind_int(&b, 13, row->steps);
+  status = store_run_write(s, &b, "insert impact", msg, size);
+  if (status == STORE_OK && existed) *existed = sqlite3_changes(s->db) == 0;
+  return status;
+}
+
+store_status store_insert_conversion(store *s, const char *free_key, const char *fixed_key,
+                                     const store_conversion_row *row, bool *existed, char *msg, size_t size) {
+  if (existed) *existed = false;
+  if (!s || !store_text_given(free_key) || !store_text_given(fixed_key) || !row)
+    return store_invalid(s, "insert conversion: missing key or row", msg, size);
+  int64_t free_id = 0, fixed_id = 0;
+  bool found = false;
+  store_status status = scenario_id(s, free_key, &free_id, &found, msg, size);
+  if (status != STORE_OK) return status;
+  if (!found) return not_found(s, "insert conversion", free_key, msg, size);
+  if ((status = scenario_id(s, fixed_key, &fixed_id, &found, msg, size)) != STORE_OK) return status;
+  if (!found) return not_found(s, "insert conversion", fixed_key, msg, size);
+  sqlite3_stmt *st;
+  if ((status = store_statement(s, SQL_CONVERSION_INSERT, &st, msg, size)) != STORE_OK) return status;
+  store_binder b = {st, SQLITE_OK};
+  store_bind_int(&b, 1, free_id);
+  store_bind_int(&b, 2, fixed_id);
+  store_bind_run(&b, 3, s->run_id);
+  store_bind_real(&b, 4, row->apparent_mass_kg);
+  store_bind_real(&b, 5, row->apparent_mass_triangle_kg);
+  store_bind_real(&b, 6, row->factor);
+  store_bind_real(&b, 7, row->factor_triangle);
+  store_bind_real(&b, 8, row->converted_force_N);
+  store_bind_real(&b, 9, row->converted_force_triangle_N);
+  store_bind_real(&b, 10, row->free_force_N);
+  store_bind_real(&b, 11, row->dx_rel);
+  store_bind_real(&b, 12, row->dx_abs_N);
+  store_bind_real(&b, 13, row->dx_rel_triangle);
+  store_bind_real(&b, 14, row->dx_abs_triangle_N);
+  status = store_run_write(s, &b, "insert conversion", msg, size);
+  if (status == STORE_OK && existed) *existed = sqlite3_changes(s->db) == 0;
+  return status;
+}
+
+/* Sets *yes to whether a one-row query with parameters (text ?1, optional text ?2) returns a row. */
+static store_status exists_query(store *s, int id, const char *p1, const char *p2, bool *yes, const char *what,
+                                 char *msg, size_t size) {
+  sqlite3_stmt *st;
+  store_status status = store_statement(s, id, &st, msg, size);
+  if (status != STORE_OK) return status;
+  store_binder b = {st, SQLITE_OK};
+  store_bind_text(&b, 1, p1);
+  if (p2) store_bind_text(&b, 2, p2);
+  int rc = b.rc == SQLITE_OK ? sqlite3_step(st) : b.rc;
+  *yes = rc == SQLITE_ROW;
+  if (rc != SQLITE_ROW && rc != SQLITE_DONE) status = store_sql_fail(s, rc, what, msg, size);
+  store_release_statement(st);
+  return status;
+}
+
+store_status store_put_speed(store *s, const store_speed_row *row, bool *existed, char *msg, size_t size) {
+  if (existed) *existed = false;
+  if (!s || !row) return store_invalid(s, "put permissible speed: no store or no row", msg, size);
+  const char *method = store_method_name(row->method);
+  if (!method) return store_invalid(s, "put permissible speed: unknown method", msg, size);
+  if (!store_text_given(row->config_key) || !store_text_given(row->robot) || !store_text_given(row->device))
+    return store_invalid(s, "put permissible speed: config_key, robot and device must not be empty", msg, size);
+  if (!isfinite(row->payload_kg) || !isfinite(row->free_mass_kg))
+    return store_invalid(s, "put permissible speed: payload and free mass must be finite", msg, size);
+  bool was = false;
+  store_status status =
+      exists_query(s, SQL_SPEED_EXISTS, row->config_key, method, &was, "look up permissible speed", msg, size);
+  if (status != STORE_OK) return status;
+  sqlite3_stmt *st;
+  if ((status = store_statement(s, SQL_SPEED_UPSERT, &st, msg, size)) != STORE_OK) return status;
+  store_binder b = {st, SQLITE_OK};
+  store_bind_text(&b, 1, row->config_key);
+  store_bind_text(&b, 2, row->robot);
+  store_bind_real(&b, 3, row->payload_kg);
+  store_bind_text(&b, 4, row->device);
+  store_bind_int(&b, 5, row->body_area);
+  store_bind_real(&b, 6, row->free_mass_kg);
+  store_bind_text(&b, 7, method);
+  store_bind_real(&b, 8, row->permissible_speed_mm_s);
+  store_bind_text(&b, 9, row->note); /* NULL or "" -> NULL */
+  store_bind_run(&b, 10, s->run_id);
+  status = store_run_write(s, &b, "store permissible speed", msg, size);
+  if (status == STORE_OK && existed) *existed = was;
+  return status;
+}
+
+/* ---- reads -------------------------------------------------------------------------------------- */
+
+store_status store_has_impact(store *s, const char *key, bool *yes, char *msg, size_t size) {
+  if (!s || !store_text_given(key) || !yes) return store_invalid(s, "has impact: missing argument", msg, size);
+  return exists_query(s, SQL_IMPACT_HAS, key, NULL, yes, "look up impact", msg, size);
+}
+
+store_status store_get_impact(store *s, const char *key, store_impact_row *row, bool *found, char *msg,
+                              size_t size) {
+  if (!s || !store_text_given(key) || !row || !found) return store_invalid(s, "get impact: missing argument", msg, size);
+  *found = false;
+  sqlite3_stmt *st;
+  store_status status = store_statement(s, SQL_IMPACT_GET, &st, msg, size);
+  if (status != STORE_OK) return status;
+  store_binder b = {st, SQLITE_OK};
+  store_bind_text(&b, 1, key);
+  int rc = b.rc == SQLITE_OK ? sqlite3_step(st) : b.rc;
+  if (rc == SQLITE_ROW) {
+    store_impact_row r = {0};
+    r.peak_force_N = store_column_real(st, 0);
+    r.peak_time_s = store_column_real(st, 1);
+    r.contact_start_s = store_column_real(st, 2);
+    r.momentum_Ns = store_column_real(st, 3);
+    r.momentum_triangle_Ns = store_column_real(st, 4);
+    r.contact_duration_s = store_column_real(st, 5);
+    r.energy_error = store_column_real(st, 6);
+    r.sampled_peak_force_N = store_column_real(st, 7);
+    bool ok = store_column_text(s, st, 8, r.warnings, sizeof r.warnings);
+    r.dt_s = store_column_real(st, 9);
+    r.steps = sqlite3_column_int64(st, 10);
+    if (ok) {
+      *row = r;
+      *found = true;
+    } else {
+      err_set(msg, size, 0, "%s: get impact: out of memory", s->path);
+      status = STORE_ERR_NOMEM;
+    }
+  } else if (rc != SQLITE_DONE) {
+    status = store_sql_fail(s, rc, "read impact", msg, size);
+  }
+  store_release_statement(st);
+  return status;
+}
+
+store_status store_get_conversion(store *s, const char *free_key, store_conversion_row *row, char *fixed_key,
+                                  size_t fixed_key_size, bool *found, char *msg, size_t size) {
+  if (!s || !store_text_given(free_key) || !row || !found)
+    return store_invalid(s, "get conversion: missing argument", msg, size);
+  *found = false;
+  sqlite3_stmt *st;
+  store_status status = store_statement(s, SQL_CONVERSION_GET, &st, msg, size);
+  if (status != STORE_OK) return status;
+  store_binder b = {st, SQLITE_OK};
+  store_bind_text(&b, 1, free_key);
+  int rc = b.rc == SQLITE_OK ? sqlite3_step(st) : b.rc;
+  if (rc == SQLITE_ROW) {
+    store_conversion_row r;
+    r.apparent_mass_kg = store_column_real(st, 0);
+    r.apparent_mass_triangle_kg = store_column_real(st, 1);
+    r.factor = store_column_real(st, 2);
+    r.factor_triangle = store_column_real(st, 3);
+    r.converted_force_N = store_column_real(st, 4);
+    r.converted_force_triangle_N = store_column_real(st, 5);
+    r.free_force_N = store_column_real(st, 6);
+    r.dx_rel = store_column_real(st, 7);
+    r.dx_abs_N = store_column_real(st, 8);
+    r.dx_rel_triangle = store_column_real(st, 9);
+    r.dx_abs_triangle_N = store_column_real(st, 10);
+    if (store_column_text(s, st, 11, fixed_key, fixed_key_size)) {
+      *row = r;
+      *found = true;
+    } else {
+      err_set(msg, size, 0, "%s: get conversion: out of memory", s->path);
+      status = STORE_ERR_NOMEM;
+    }
+  } else if (rc != SQLITE_DONE) {
+    status = store_sql_fail(s, rc, "read conversion", msg, size);
+  }
+  store_release_statement(st);
+  return status;
+}
+
+store_status store_get_speed(store *s, const char *config_key, store_method method, double *speed_mm_s,
+                             char *note, size_t note_size, bool *found, char *msg, size_t size) {
+  const char *name = store_method_name(method);
+  if (!s || !store_text_given(config_key) || !name || !speed_mm_s || !found)
+    return store_invalid(s, "get permissible speed: missing argument or unknown method", msg, size);
+  *found = false;
+  sqlite3_stmt *st;
+  store_status status = store_statement(s, SQL_SPEED_GET, &st, msg, size);
+  if (status != STORE_OK) return status;
+  store_binder b = {st, SQLITE_OK};
+  store_bind_text(&b, 1, config_key);
+  store_bind_text(&b, 2, name);
+  int rc = b.rc == SQLITE_OK ? sqlite3_step(st) : b.rc;
+  if (rc == SQLITE_ROW) {
+    if (store_column_text(s, st, 1, note, note_size)) {
+      *speed_mm_s = store_column_real(st, 0);
+      *found = true;
+    } else {
+      err_set(msg, size, 0, "%s: get permissible speed: out of memory", s->path);
+      status = STORE_ERR_NOMEM;
+    }
+  } else if (rc != SQLITE_DONE) {
+    status = store_sql_fail(s, rc, "read permissible speed", msg, size);
+  }
+  store_release_statement(st);
+  return status;
+}
