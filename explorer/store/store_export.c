@@ -93,8 +93,7 @@ static store_status export_csv(store *s, int id, const char *path, const char *w
   if (status != STORE_OK) return status;
   locale_t c_locale = newlocale(LC_ALL_MASK, "C", (locale_t)0);
   if (c_locale == (locale_t)0) {
-    err_set(msg, size, 0, "cannot write %s: no C locale: %s", path, strerror(errno));
-    return STORE_ERR_NOMEM;
+    return err_set(msg, size, STORE_ERR_NOMEM, "cannot write %s: no C locale: %s", path, strerror(errno));
   }
   outfile out;
   if (outfile_open(&out, path, msg, size) != 0) {
@@ -108,14 +107,12 @@ static store_status export_csv(store *s, int id, const char *path, const char *w
   freelocale(c_locale);
   if (r.sql_rc != SQLITE_DONE) {
     if (r.sql_rc == SQLITE_NOMEM) {
-      err_set(msg, size, 0, "%s: %s: out of memory", s->path, what);
-      status = STORE_ERR_NOMEM;
+      status = store_no_memory(s, what, msg, size);
     } else {
       status = store_sql_fail(s, r.sql_rc, what, msg, size);
     }
   } else if (r.write_err) {
-    err_set(msg, size, 0, "cannot write %s: %s", path, strerror(r.write_err));
-    status = STORE_ERR_IO;
+    status = err_set(msg, size, STORE_ERR_IO, "cannot write %s: %s", path, strerror(r.write_err));
   }
   store_release_statement(st);
   if (status != STORE_OK) {

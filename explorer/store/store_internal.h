@@ -70,6 +70,9 @@ store_status store_sql_fail(store *s, int rc, const char *what, char *msg, size_
 /* Reports a bad argument ("PATH: what"; s may be NULL); returns STORE_ERR_INVALID. */
 store_status store_invalid(const store *s, const char *what, char *msg, size_t size);
 
+/* Reports that memory ran out while doing `what` ("PATH: what: out of memory"); returns STORE_ERR_NOMEM. */
+store_status store_no_memory(const store *s, const char *what, char *msg, size_t size);
+
 /* ---- statements ---- */
 
 /* Sets *out to the prepared statement `id`, preparing it on first use. */

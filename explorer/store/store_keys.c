@@ -60,8 +60,7 @@ store_status store_load_done_keys(store *s, store_key_set *set, char *msg, size_
   }
   if (rc != SQLITE_DONE) {
     if (rc == SQLITE_NOMEM) {
-      err_set(msg, size, 0, "%s: load done keys: out of memory", s->path);
-      status = STORE_ERR_NOMEM;
+      status = store_no_memory(s, "load done keys", msg, size);
     } else {
       status = store_sql_fail(s, rc, "load done keys", msg, size);
     }

@@ -82,8 +82,7 @@ store_status store_run_finish(store *s, int64_t run_id, store_run_status status_
   status = store_run_write(s, &b, "record the run end", msg, size);
   if (status != STORE_OK) return status;
   if (sqlite3_changes(s->db) == 0) {
-    err_set(msg, size, 0, "%s: run finish: no run %lld", s->path, (long long)run_id);
-    return STORE_ERR_NOT_FOUND;
+    return err_set(msg, size, STORE_ERR_NOT_FOUND, "%s: run finish: no run %lld", s->path, (long long)run_id);
   }
   if (s->run_id == run_id) s->run_id = 0;
   return STORE_OK;
@@ -112,11 +111,9 @@ store_status store_last_run(store *s, store_run_row *row, bool *found, char *msg
     for (unsigned i = 0; i < RUN_STATUS_COUNT; i++)
       if (strcmp(name, RUN_STATUS_NAMES[i]) == 0) r.status = (store_run_status)i, known = true;
     if (!ok) {
-      err_set(msg, size, 0, "%s: last run: out of memory", s->path);
-      status = STORE_ERR_NOMEM;
+      status = store_no_memory(s, "last run", msg, size);
     } else if (!known) {
-      err_set(msg, size, 0, "%s: last run: unknown status '%s'", s->path, name);
-      status = STORE_ERR_CORRUPT;
+      status = err_set(msg, size, STORE_ERR_CORRUPT, "%s: last run: unknown status '%s'", s->path, name);
     } else {
       *row = r;
       *found = true;
@@ -138,8 +135,8 @@ store_status store_insert_scenario(store *s, const store_scenario_row *row, bool
       !store_text_given(row->device))
     return store_invalid(s, "insert scenario: key, config_key, robot and device must not be empty", msg, size);
   if (!isfinite(row->payload_kg) || !isfinite(row->free_mass_kg) || !isfinite(row->speed_mm_s)) {
-    err_set(msg, size, 0, "%s: insert scenario %s: payload, free mass and speed must be finite", s->path, row->key);
-    return STORE_ERR_INVALID;
+    return err_set(msg, size, STORE_ERR_INVALID, "%s: insert scenario %s: payload, free mass and speed must be finite",
+                   s->path, row->key);
   }
   sqlite3_stmt *st;
   store_status status = store_statement(s, SQL_SCENARIO_INSERT, &st, msg, size);
@@ -160,8 +157,7 @@ store_status store_insert_scenario(store *s, const store_scenario_row *row, bool
 
 /* Reports a scenario key that is not stored. */
 static store_status not_found(store *s, const char *what, const char *key, char *msg, size_t size) {
-  err_set(msg, size, 0, "%s: %s: no scenario %s", s->path, what, key);
-  return STORE_ERR_NOT_FOUND;
+  return err_set(msg, size, STORE_ERR_NOT_FOUND, "%s: %s: no scenario %s", s->path, what, key);
 }
 
 store_status store_insert_impact(store *s, const char *key, const store_impact_row *row, bool *existed,
@@ -311,8 +307,7 @@ store_status store_get_impact(store *s, const char *key, store_impact_row *row, 
       *row = r;
       *found = true;
     } else {
-      err_set(msg, size, 0, "%s: get impact: out of memory", s->path);
-      status = STORE_ERR_NOMEM;
+      status = store_no_memory(s, "get impact", msg, size);
     }
   } else if (rc != SQLITE_DONE) {
     status = store_sql_fail(s, rc, "read impact", msg, size);
@@ -349,8 +344,7 @@ store_status store_get_conversion(store *s, const char *free_key, store_conversi
       *row = r;
       *found = true;
     } else {
-      err_set(msg, size, 0, "%s: get conversion: out of memory", s->path);
-      status = STORE_ERR_NOMEM;
+      status = store_no_memory(s, "get conversion", msg, size);
     }
   } else if (rc != SQLITE_DONE) {
     status = store_sql_fail(s, rc, "read conversion", msg, size);
@@ -377,8 +371,7 @@ store_status store_get_speed(store *s, const char *config_key, store_method meth
       *speed_mm_s = store_column_real(st, 0);
       *found = true;
     } else {
-      err_set(msg, size, 0, "%s: get permissible speed: out of memory", s->path);
-      status = STORE_ERR_NOMEM;
+      status = store_no_memory(s, "get permissible speed", msg, size);
     }
   } else if (rc != SQLITE_DONE) {
     status = store_sql_fail(s, rc, "read permissible speed", msg, size);

@@ -107,17 +107,16 @@ static store_status read_header(store *s, db_header *h, char *msg, size_t size) 
 /* Checks that an existing database is a results store of our version. */
 static store_status check_header(store *s, const db_header *h, char *msg, size_t size) {
   if (h->application_id != STORE_APPLICATION_ID) {
-    err_set(msg, size, 0, "%s: an SQLite database, but not a pfmd-explorer results store (application_id %lld)",
-            s->path, (long long)h->application_id);
-    return STORE_ERR_NOT_STORE;
+    return err_set(msg, size, STORE_ERR_NOT_STORE,
+                   "%s: an SQLite database, but not a pfmd-explorer results store (application_id %lld)", s->path,
+                   (long long)h->application_id);
   }
   if (h->user_version != STORE_SCHEMA_VERSION) {
-    err_set(msg, size, 0,
-            "%s: results store of schema version %lld, this program reads version %d%s; use the matching "
-            "pfmd-explorer, or another output folder",
-            s->path, (long long)h->user_version, STORE_SCHEMA_VERSION,
-            h->user_version > STORE_SCHEMA_VERSION ? " (written by a newer program)" : " (unknown version)");
-    return STORE_ERR_VERSION;
+    return err_set(msg, size, STORE_ERR_VERSION,
+                   "%s: results store of schema version %lld, this program reads version %d%s; use the matching "
+                   "pfmd-explorer, or another output folder",
+                   s->path, (long long)h->user_version, STORE_SCHEMA_VERSION,
+                   h->user_version > STORE_SCHEMA_VERSION ? " (written by a newer program)" : " (unknown version)");
   }
   for (size_t i = 0; i < sizeof TABLES / sizeof TABLES[0]; i++) {
     char sql[160];
@@ -127,8 +126,8 @@ static store_status check_header(store *s, const db_header *h, char *msg, size_t
     store_status st = store_query_int(s, sql, &n, msg, size);
     if (st != STORE_OK) return st;
     if (n != 1) {
-      err_set(msg, size, 0, "%s: damaged results store: table %s is missing", s->path, TABLES[i]);
-      return STORE_ERR_CORRUPT;
+      return err_set(msg, size, STORE_ERR_CORRUPT, "%s: damaged results store: table %s is missing", s->path,
+                     TABLES[i]);
     }
   }
   return STORE_OK;
@@ -178,15 +177,13 @@ store_status store_open_options(const char *path, const store_options *options, 
     store_options_default(&opt);
   if (opt.busy_timeout_ms < 0) return store_invalid(NULL, "store_open: negative busy timeout", msg, size);
   if (sqlite3_libversion_number() < STORE_MIN_SQLITE) {
-    err_set(msg, size, 0, "%s: SQLite %s is too old: the results store needs 3.24 or newer", path,
-            sqlite3_libversion());
-    return STORE_ERR_SQL;
+    return err_set(msg, size, STORE_ERR_SQL, "%s: SQLite %s is too old: the results store needs 3.24 or newer",
+                   path, sqlite3_libversion());
   }
   store *s = calloc(1, sizeof *s);
   if (!s || !(s->path = strdup(path))) {
     free(s);
-    err_set(msg, size, 0, "%s: out of memory", path);
-    return STORE_ERR_NOMEM;
+    return err_set(msg, size, STORE_ERR_NOMEM, "%s: out of memory", path);
   }
   s->read_only = opt.read_only;
   int flags = opt.read_only ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
@@ -194,13 +191,12 @@ store_status store_open_options(const char *path, const store_options *options, 
   store_status st = STORE_OK;
   if (rc != SQLITE_OK) {
     if (!s->db) {
-      err_set(msg, size, 0, "%s: out of memory", path);
-      st = STORE_ERR_NOMEM;
+      st = err_set(msg, size, STORE_ERR_NOMEM, "%s: out of memory", path);
     } else {
       int err = sqlite3_system_errno(s->db);
-      err_set(msg, size, 0, "cannot open %s: %s%s%s", path, sqlite3_errmsg(s->db), err ? ": " : "",
-              err ? strerror(err) : "");
       st = store_sql_status(rc) == STORE_ERR_NOMEM ? STORE_ERR_NOMEM : STORE_ERR_OPEN;
+      st = err_set(msg, size, st, "cannot open %s: %s%s%s", path, sqlite3_errmsg(s->db), err ? ": " : "",
+                   err ? strerror(err) : "");
     }
   }
   if (st == STORE_OK && (rc = sqlite3_extended_result_codes(s->db, 1)) != SQLITE_OK)
@@ -210,11 +206,10 @@ store_status store_open_options(const char *path, const store_options *options, 
   db_header h = {0};
   if (st == STORE_OK) st = read_header(s, &h, msg, size);
   if (st == STORE_ERR_NOT_STORE)
-    err_set(msg, size, 0, "%s: not an SQLite database (so not a results store)", path);
+    st = err_set(msg, size, STORE_ERR_NOT_STORE, "%s: not an SQLite database (so not a results store)", path);
   bool fresh = st == STORE_OK && h.objects == 0 && h.user_version == 0 && h.application_id == 0;
   if (st == STORE_OK && fresh && opt.read_only) {
-    err_set(msg, size, 0, "%s: empty database: no results stored", path);
-    st = STORE_ERR_NOT_STORE;
+    st = err_set(msg, size, STORE_ERR_NOT_STORE, "%s: empty database: no results stored", path);
   }
   /* refuse a foreign or newer database before changing anything in it (even its journal mode) */
   if (st == STORE_OK && !fresh) st = check_header(s, &h, msg, size);
@@ -281,8 +276,7 @@ store_status store_begin(store *s, char *msg, size_t size) {
   if (!s) return store_invalid(NULL, "store_begin: no store", msg, size);
   if (store_in_transaction(s)) return store_invalid(s, "begin: a transaction is already open", msg, size);
   if (s->read_only) {
-    err_set(msg, size, 0, "%s: begin a transaction: the store is open read-only", s->path);
-    return STORE_ERR_READONLY;
+    return err_set(msg, size, STORE_ERR_READONLY, "%s: begin a transaction: the store is open read-only", s->path);
   }
   return run_simple(s, SQL_BEGIN, "begin a transaction", msg, size);
 }

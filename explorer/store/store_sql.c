@@ -127,13 +127,15 @@ store_status store_sql_fail(store *s, int rc, const char *what, char *msg, size_
   store_status st = store_sql_status(rc);
   if (st == STORE_OK) st = STORE_ERR_SQL; /* a step that returned an unexpected ROW or DONE */
   const char *detail = (rc == SQLITE_ROW || rc == SQLITE_DONE) ? "unexpected result" : sqlite3_errmsg(s->db);
-  err_set(msg, size, 0, "%s: %s: %s", s->path, what, detail);
-  return st;
+  return err_set(msg, size, st, "%s: %s: %s", s->path, what, detail);
 }
 
 store_status store_invalid(const store *s, const char *what, char *msg, size_t size) {
-  err_set(msg, size, 0, "%s: %s", s ? s->path : "results store", what);
-  return STORE_ERR_INVALID;
+  return err_set(msg, size, STORE_ERR_INVALID, "%s: %s", s ? s->path : "results store", what);
+}
+
+store_status store_no_memory(const store *s, const char *what, char *msg, size_t size) {
+  return err_set(msg, size, STORE_ERR_NOMEM, "%s: %s: out of memory", s->path, what);
 }
 
 const char *store_status_name(store_status status) {
@@ -226,7 +228,7 @@ store_status store_exec(store *s, const char *sql, const char *what, char *msg, 
   if (rc == SQLITE_OK) return STORE_OK;
   store_status st = store_sql_status(rc);
   if (st == STORE_OK) st = STORE_ERR_SQL;
-  err_set(msg, size, 0, "%s: %s: %s", s->path, what, error ? error : sqlite3_errstr(rc));
+  st = err_set(msg, size, st, "%s: %s: %s", s->path, what, error ? error : sqlite3_errstr(rc));
   sqlite3_free(error);
   return st;
 }
