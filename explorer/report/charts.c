@@ -8,17 +8,13 @@
 #include <string.h>
 
 #include "explorer/io/outfile.h"
+#include "explorer/store/method.h"
 #include "explorer/study/layout.h"
 #include "physics/conversion.h"
 #include "vision/chart.h"
 
 #define W 1600
 #define H 1000
-
-static const char *const method_label[STORE_METHOD_COUNT] = {"fixed", "free", "conv. p", "conv. p_{app}",
-                                                              "ISO Annex A"};
-static const vis_color method_color[STORE_METHOD_COUNT] = {VIS_COLOR_FIXED, VIS_COLOR_FREE, VIS_COLOR_CONVERTED,
-                                                           VIS_COLOR_CONVERTED_TRIANGLE, VIS_COLOR_ISO};
 
 /* Says "out of memory" in msg; returns -1. */
 static int out_of_memory(char *msg, size_t size) {
@@ -140,9 +136,10 @@ static void speed_lines(vis_axes *ax, const comb_speeds *s, size_t fixed, size_t
   for (int m = 0; m < STORE_METHOD_COUNT; m++) {
     double v = m == STORE_METHOD_FIXED ? (fixed == SWEEP_NONE ? NAN : s[fixed].v[m]) : s[c].v[m];
     if (!isfinite(v)) continue;
+    const store_method_info *info = store_method_info_of((store_method)m);
     char text[64];
-    snprintf(text, sizeof text, "%s %.0f mm/s", method_label[m], v);
-    vis_style st = vis_style_line(method_color[m], VIS_LINE_DOTTED, NULL);
+    snprintf(text, sizeof text, "%s %.0f mm/s", info->chart_label, v);
+    vis_style st = vis_style_line(info->color, VIS_LINE_DOTTED, NULL);
     st.line_width = 2.0;
     vis_vline(ax, v, text, &st);
   }

@@ -6,20 +6,17 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "explorer/study/scenario.h"
+#include "base/error.h"
+#include "explorer/store/method.h"
 #include "explorer/study/layout.h"
+#include "explorer/study/scenario.h"
 
-/* The stored permissible speed [m/s] of `method` for the study's combination with `free_mass` (0: the
+/* The stored permissible speed [m/s] of method m for the study's combination with `free_mass` (0: the
  * fixed PFMD); NAN when none is stored. Returns 0, or -1 with msg on a store failure. */
-static int stored_speed(store *db, const cases_combination *combs, size_t n, double free_mass, const char *method,
+static int stored_speed(store *db, const cases_combination *combs, size_t n, double free_mass, store_method m,
                         double *speed, char *msg, size_t size) {
-  store_method m;
   *speed = NAN;
   if (!db) return 0;
-  if (!store_method_from_name(method, &m)) {
-    snprintf(msg, size, "unknown method '%s'", method);
-    return -1;
-  }
   for (size_t i = 0; i < n; i++) {
     if (fabs(combs[i].free_mass - free_mass) > 1e-9) continue;
     char key[SCENARIO_KEY_SIZE];
@@ -51,15 +48,17 @@ static int speed_row(const cases_study *s, store *db, const cases_combination *c
   *r = (published_row){.study = s, .method = ps->method, .note = ps->note, .free_mass = ps->free_mass,
                        .speed = NAN, .base_speed = NAN};
   double v = NAN;
-  if (stored_speed(db, combs, n, ps->free_mass, ps->method, &v, msg, size) != 0) return -1;
+  store_method m = STORE_METHOD_FIXED;
+  if (db && !store_method_from_name(ps->method, &m)) return err_set(msg, size, -1, "unknown method '%s'", ps->method);
+  if (stored_speed(db, combs, n, ps->free_mass, m, &v, msg, size) != 0) return -1;
   if (!isnan(ps->speed)) {
     r->kind = PUBLISHED_SPEED, r->published = ps->speed, r->reproduced = v, r->tolerance = pub->tol_speed;
   } else if (!isnan(ps->gain)) {
-    if (stored_speed(db, combs, n, 0, "fixed", &r->base_speed, msg, size) != 0) return -1;
+    if (stored_speed(db, combs, n, 0, STORE_METHOD_FIXED, &r->base_speed, msg, size) != 0) return -1;
     r->kind = PUBLISHED_GAIN, r->published = ps->gain, r->speed = v, r->tolerance = pub->tol_gain;
     r->reproduced = v / r->base_speed - 1;
   } else {
-    if (stored_speed(db, combs, n, ps->faster_than, ps->method, &r->base_speed, msg, size) != 0) return -1;
+    if (stored_speed(db, combs, n, ps->faster_than, m, &r->base_speed, msg, size) != 0) return -1;
     r->kind = PUBLISHED_FASTER, r->other_mass = ps->faster_than, r->published = 1, r->speed = v;
     r->tolerance = NAN;
     r->reproduced = isnan(v) || isnan(r->base_speed) ? NAN : v > r->base_speed;
@@ -72,7 +71,8 @@ static int speed_row(const cases_study *s, store *db, const cases_combination *c
 static void accuracy_rows(const cases_study *s, const cases_published_accuracy *pa, const store_summary *sum,
                           published_row *rows, size_t *n) {
   const cases_published *pub = &s->published;
-  const store_error_summary *e = strcmp(pa->method, "converted") == 0 ? &sum->momentum : &sum->triangle;
+  bool with_p = strcmp(pa->method, store_method_name(STORE_METHOD_CONVERTED)) == 0;
+  const store_error_summary *e = with_p ? &sum->momentum : &sum->triangle;
   const struct {
     published_kind kind;
     double published, reproduced, tolerance;
@@ -166,16 +166,10 @@ int published_compare_all(const cases_study *study, store *db, const char *dir, 
   return rc;
 }
 
-/* "fixed PFMD", "free PFMD 18 kg", "converted (p) 18 kg", ... */
+/* "fixed PFMD", "free PFMD 18 kg", "converted (p) 18 kg", ...; an unknown method by its name. */
 static void method_text(const char *method, double free_mass, char *out, size_t size) {
-  static const char *const names[][2] = {{"fixed", "fixed PFMD"},
-                                         {"free", "free PFMD"},
-                                         {"converted", "converted (p)"},
-                                         {"converted_triangle", "converted (p_app)"},
-                                         {"iso_annex_a", "ISO/TS 15066 Annex A"}};
-  const char *name = method;
-  for (size_t i = 0; i < sizeof names / sizeof names[0]; i++)
-    if (strcmp(names[i][0], method) == 0) name = names[i][1];
+  store_method m;
+  const char *name = store_method_from_name(method, &m) ? store_method_info_of(m)->text : method;
   if (free_mass > 0) snprintf(out, size, "%s %g kg", name, free_mass);
   else snprintf(out, size, "%s", name);
 }

@@ -10,10 +10,8 @@
 #include "explorer/report/charts.h"
 #include "explorer/io/outfile.h"
 #include "explorer/report/published.h"
+#include "explorer/store/method.h"
 #include "explorer/study/layout.h"
-
-static const char *const method_title[STORE_METHOD_COUNT] = {"fixed PFMD", "free PFMD (simulated)", "converted (p)",
-                                                              "converted (p<sub>app</sub>)", "ISO/TS 15066 Annex A"};
 
 /* Writes text with &, <, >, " escaped. */
 static void esc(FILE *f, const char *text) {
@@ -65,9 +63,10 @@ static void metadata(FILE *f, store *db) {
 }
 
 /* The study's published accuracy of `method`, or NULL. */
-static const cases_published_accuracy *published_accuracy(const cases_study *study, const char *method) {
+static const cases_published_accuracy *published_accuracy(const cases_study *study, store_method method) {
+  const char *name = store_method_name(method);
   for (size_t i = 0; i < study->published.accuracy_count; i++)
-    if (strcmp(study->published.accuracy[i].method, method) == 0) return &study->published.accuracy[i];
+    if (strcmp(study->published.accuracy[i].method, name) == 0) return &study->published.accuracy[i];
   return NULL;
 }
 
@@ -120,8 +119,9 @@ static void summary(FILE *f, const cases_study *study, store *db) {
     fputs("<th>seed mean &Delta;x<sub>rel</sub></th><th>seed mean &Delta;x<sub>abs</sub></th>"
           "<th>seed conservative</th>", f);
   fputs("</tr>\n", f);
-  summary_row(f, "with p", &s.momentum, published_accuracy(study, "converted"), with_published);
-  summary_row(f, "with p<sub>app</sub>", &s.triangle, published_accuracy(study, "converted_triangle"), with_published);
+  summary_row(f, "with p", &s.momentum, published_accuracy(study, STORE_METHOD_CONVERTED), with_published);
+  summary_row(f, "with p<sub>app</sub>", &s.triangle, published_accuracy(study, STORE_METHOD_CONVERTED_TRIANGLE),
+              with_published);
   fputs("</table>\n<p class=note>The histograms correspond to seed Fig. 7 (with p) and Fig. 9 (with "
         "p<sub>app</sub>).</p>\n<img src=\"charts/error_histograms.png\" alt=\"error histograms\">\n", f);
 }
@@ -196,7 +196,8 @@ static void setup_section(FILE *f, const sweep_plan *p, store *db, size_t fixed,
   fprintf(f, " (area %d: %g N/mm + ", c->body_area->id, c->body_area->pfmd_spring * 1e-3);
   esc(f, c->body_area->pfmd_pad);
   fputs(")</h3>\n<table><tr><th>free mass m<sub>H</sub></th>", f);
-  for (int m = 0; m < STORE_METHOD_COUNT; m++) fprintf(f, "<th>%s [mm/s]</th>", method_title[m]);
+  for (int m = 0; m < STORE_METHOD_COUNT; m++)
+    fprintf(f, "<th>%s [mm/s]</th>", store_method_info_of((store_method)m)->html_title);
   fputs("</tr>\n", f);
   for (size_t k = 0; k < p->comb_count; k++) {
     if (p->fixed_comb[k] != fixed || p->combs[k].free_mass == 0) continue;

@@ -103,4 +103,8 @@ store_status store_exec(store *s, const char *sql, const char *what, char *msg, 
 /* Reads the single integer that `sql` (a one-off query) returns. */
 store_status store_query_int(store *s, const char *sql, int64_t *value, char *msg, size_t size);
 
+/* Registers on the connection the SQL functions the statements use: pfmd_method_rank(name), the
+ * method's store_method value (STORE_METHOD_COUNT for another text), by which the exports sort. */
+store_status store_register_functions(store *s, char *msg, size_t size);
+
 #endif

@@ -7,23 +7,8 @@
 #include <math.h>
 #include <string.h>
 
-static const char *const METHOD_NAMES[STORE_METHOD_COUNT] = {"fixed", "free", "converted",
-                                                             "converted_triangle", "iso_annex_a"};
 static const char *const RUN_STATUS_NAMES[] = {"running", "finished", "interrupted", "failed"};
 #define RUN_STATUS_COUNT (sizeof RUN_STATUS_NAMES / sizeof RUN_STATUS_NAMES[0])
-
-const char *store_method_name(store_method method) {
-  return (unsigned)method < STORE_METHOD_COUNT ? METHOD_NAMES[method] : NULL;
-}
-
-bool store_method_from_name(const char *name, store_method *method) {
-  for (unsigned i = 0; name && i < STORE_METHOD_COUNT; i++)
-    if (strcmp(name, METHOD_NAMES[i]) == 0) {
-      if (method) *method = (store_method)i;
-      return true;
-    }
-  return false;
-}
 
 const char *store_run_status_name(store_run_status status) {
   return (unsigned)status < RUN_STATUS_COUNT ? RUN_STATUS_NAMES[status] : NULL;

@@ -11,7 +11,9 @@
 /* UPSERT (ON CONFLICT ... DO NOTHING / DO UPDATE) needs 3.24. */
 #define STORE_MIN_SQLITE 3024000
 
-/* The schema of version 1 (store.h describes it). Created in one transaction with the version. */
+/* The schema of version 1 (store.h describes it). Created in one transaction with the version. Its
+ * text is part of every store written (sqlite_master keeps it), so the method names of the CHECK are
+ * written out, as method.c's table has them: a new method is a new schema version. */
 static const char SCHEMA_SQL[] =
     "CREATE TABLE runs (\n"
     "  id INTEGER PRIMARY KEY,\n"
@@ -203,6 +205,7 @@ store_status store_open_options(const char *path, const store_options *options, 
     st = store_sql_fail(s, rc, "enable extended result codes", msg, size);
   if (st == STORE_OK && (rc = sqlite3_busy_timeout(s->db, opt.busy_timeout_ms)) != SQLITE_OK)
     st = store_sql_fail(s, rc, "set busy timeout", msg, size);
+  if (st == STORE_OK) st = store_register_functions(s, msg, size);
   db_header h = {0};
   if (st == STORE_OK) st = read_header(s, &h, msg, size);
   if (st == STORE_ERR_NOT_STORE)

@@ -8,11 +8,6 @@
 #include <stdio.h>
 #include <string.h>
 
-/* Method order of the exports, as an SQL expression on permissible_speeds.method. */
-#define METHOD_ORDER                                                                                      \
-  "CASE method WHEN 'fixed' THEN 0 WHEN 'free' THEN 1 WHEN 'converted' THEN 2 "                          \
-  "WHEN 'converted_triangle' THEN 3 WHEN 'iso_annex_a' THEN 4 ELSE 5 END"
-
 #define UTC_NOW "strftime('%Y-%m-%dT%H:%M:%fZ', 'now')"
 
 static const char *const STATEMENT_SQL[SQL_STATEMENT_COUNT] = {
@@ -95,7 +90,7 @@ static const char *const STATEMENT_SQL[SQL_STATEMENT_COUNT] = {
         "SELECT robot AS robot, payload_kg AS payload_kg, device AS device, body_area AS body_area, "
         "free_mass_kg AS free_mass_kg, method AS method, permissible_speed_mm_s AS permissible_speed_mm_s "
         "FROM permissible_speeds ORDER BY robot, payload_kg, device, body_area, free_mass_kg, "
-        METHOD_ORDER ", config_key",
+        "pfmd_method_rank(method), config_key",
 };
 
 /* ---- messages and status ---------------------------------------------------------------------- */
@@ -154,6 +149,27 @@ const char *store_status_name(store_status status) {
     case STORE_ERR_SQL: return "SQLite error";
   }
   return "unknown status";
+}
+
+/* ---- SQL functions ---------------------------------------------------------------------------- */
+
+/* pfmd_method_rank(name): the method's store_method value, so that the exports list the methods in the
+ * order of the enum (and of method.c's table); STORE_METHOD_COUNT for NULL or another text. */
+static void method_rank(sqlite3_context *ctx, int argc, sqlite3_value **argv) {
+  (void)argc;
+  const char *name = (const char *)sqlite3_value_text(argv[0]);
+  if (!name && sqlite3_value_type(argv[0]) != SQLITE_NULL) {
+    sqlite3_result_error_nomem(ctx);
+    return;
+  }
+  store_method m;
+  sqlite3_result_int(ctx, store_method_from_name(name, &m) ? (int)m : STORE_METHOD_COUNT);
+}
+
+store_status store_register_functions(store *s, char *msg, size_t size) {
+  int rc = sqlite3_create_function_v2(s->db, "pfmd_method_rank", 1, SQLITE_UTF8 | SQLITE_DETERMINISTIC, NULL,
+                                      method_rank, NULL, NULL, NULL);
+  return rc == SQLITE_OK ? STORE_OK : store_sql_fail(s, rc, "register SQL functions", msg, size);
 }
 
 /* ---- statements, binding and columns ---------------------------------------------------------- */
