@@ -1,6 +1,8 @@
 /* explorer/io/outfile.c: atomic output files (temporary name, fsync, rename). */
 #include "explorer/io/outfile.h"
 
+#include "base/error.h"
+
 #include <errno.h>
 #include <stdlib.h>
 #include <string.h>
@@ -14,7 +16,7 @@ static void release(outfile *f) {
 }
 
 static int fail(outfile *f, const char *path, int err, char *msg, size_t size) {
-  if (msg && size) snprintf(msg, size, "cannot write %s: %s", path, strerror(err));
+  err_set(msg, size, -1, "cannot write %s: %s", path, strerror(err));
   outfile_abort(f);
   return -1;
 }
@@ -97,4 +99,38 @@ void outfile_abort(outfile *f) {
   if (f->fp) fclose(f->fp);
   if (f->tmp) remove(f->tmp);
   release(f);
+}
+
+int outfile_write(const char *path, outfile_writer write, void *data, char *msg, size_t size) {
+  outfile f;
+  if (outfile_open(&f, path, msg, size) != 0) return -1;
+  errno = 0;
+  int rc = write(f.fp, data, msg, size);
+  if (rc > 0) {
+    outfile_abort(&f); /* the writer said why */
+    return -1;
+  }
+  if (rc != 0 || ferror(f.fp)) {
+    int err = errno ? errno : EIO;
+    outfile_abort(&f);
+    return err_set(msg, size, -1, "cannot write %s: %s", path, strerror(err));
+  }
+  return outfile_commit(&f, msg, size);
+}
+
+/* The bytes of outfile_write_bytes. */
+typedef struct {
+  const void *bytes;
+  size_t n;
+} byte_span;
+
+static int write_span(FILE *out, void *data, char *msg, size_t size) {
+  (void)msg, (void)size;
+  const byte_span *b = data;
+  return fwrite(b->bytes, 1, b->n, out) == b->n ? 0 : -1;
+}
+
+int outfile_write_bytes(const char *path, const void *bytes, size_t n, char *msg, size_t size) {
+  byte_span b = {bytes, n};
+  return outfile_write(path, write_span, &b, msg, size);
 }

@@ -4,6 +4,9 @@
  * disk and renamed into place on commit, so an interrupted run never leaves half a file. Missing parent
  * folders are created. A path that names a device, FIFO or socket (/dev/full, /dev/stdout on a pipe) is
  * written in place instead (tmp stays NULL), and a symbolic link to a file replaces the file, not the link.
+ *
+ * outfile_write and outfile_write_bytes do the whole of it (open, write, check, commit or abort) and
+ * say "cannot write PATH: reason" on a failure; outfile_open / _commit / _abort are the steps.
  */
 #ifndef EXPLORER_OUTFILE_H
 #define EXPLORER_OUTFILE_H
@@ -27,6 +30,18 @@ int outfile_commit(outfile *file, char *msg, size_t msg_size);
 
 /* Closes and removes the temporary file and releases *file; safe on a file never opened. */
 void outfile_abort(outfile *file);
+
+/* Writes a file's content to `out`. Returns 0; -1 when writing to the stream failed, with errno set; or
+ * 1 when it failed for a reason of its own, having written the message into msg (may be NULL). */
+typedef int (*outfile_writer)(FILE *out, void *data, char *msg, size_t msg_size);
+
+/* Writes `path` whole or not at all with `write` (called once with `data`), creating missing parent
+ * folders. Returns 0, or -1 with one line in msg (may be NULL): the writer's own, or "cannot write PATH:
+ * reason" when the file cannot be opened, the writer or the stream reports an error, or the commit fails. */
+int outfile_write(const char *path, outfile_writer write, void *data, char *msg, size_t msg_size);
+
+/* Writes the n bytes at `bytes` as the file `path`, as outfile_write does. Returns 0, or -1 with msg. */
+int outfile_write_bytes(const char *path, const void *bytes, size_t n, char *msg, size_t msg_size);
 
 /* Creates the folder `dir` and its missing parents (like mkdir -p). Returns 0 or -1 with errno set. */
 int outfile_make_dirs(const char *dir);

@@ -3,14 +3,14 @@
 
 #include "explorer/io/outfile.h"
 
-#include <errno.h>
 #include <locale.h>
 #include <stdio.h>
-#include <string.h>
 
-/* Writes the header and rows to an open stream in the C locale (a '.' decimal point, whatever the
- * user's locale, so every reader can parse it). Returns 0, or -1 with errno set. */
-static int write_rows(FILE *out, const phys_trace *trace) {
+/* Writes the header and rows of the trace `data` to an open stream in the C locale (a '.' decimal point,
+ * whatever the user's locale, so every reader can parse it). Returns 0, or -1 with errno set. */
+static int write_rows(FILE *out, void *data, char *msg, size_t size) {
+  (void)msg, (void)size;
+  const phys_trace *trace = data;
   locale_t c_locale = newlocale(LC_ALL_MASK, "C", (locale_t)0);
   if (c_locale == (locale_t)0) return -1;
   locale_t previous = uselocale(c_locale);
@@ -24,12 +24,5 @@ static int write_rows(FILE *out, const phys_trace *trace) {
 }
 
 int explorer_write_trace_csv(const char *path, const phys_trace *trace, char *msg, size_t msg_size) {
-  outfile out;
-  if (outfile_open(&out, path, msg, msg_size) != 0) return -1;
-  if (write_rows(out.fp, trace) != 0) {
-    if (msg && msg_size) snprintf(msg, msg_size, "cannot write %s: %s", path, strerror(errno));
-    outfile_abort(&out);
-    return -1;
-  }
-  return outfile_commit(&out, msg, msg_size);
+  return outfile_write(path, write_rows, (void *)trace, msg, msg_size);
 }

@@ -1,7 +1,6 @@
 /* explorer/report/charts.c: the charts of a sweep, of the conversion's sensitivity and of one trace. */
 #include "explorer/report/charts.h"
 
-#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -33,16 +32,7 @@ static int save_png(vis_figure *fig, const char *path, char *msg, size_t size) {
     snprintf(msg, size, "%s: %s: %s", path, vis_status_text(st), why);
     return -1;
   }
-  outfile f;
-  int rc = outfile_open(&f, path, msg, size);
-  if (rc == 0 && fwrite(png, 1, n, f.fp) != n) {
-    int err = errno;
-    outfile_abort(&f);
-    snprintf(msg, size, "cannot write %s: %s", path, strerror(err));
-    rc = -1;
-  } else if (rc == 0) {
-    rc = outfile_commit(&f, msg, size);
-  }
+  int rc = outfile_write_bytes(path, png, n, msg, size);
   vis_free(png);
   return rc;
 }

@@ -1,7 +1,6 @@
 /* explorer/report/report.c: report.html of a sweep (plain HTML and CSS, images from charts/, prints to A4). */
 #include "explorer/report/report.h"
 
-#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -301,18 +300,26 @@ static void body(FILE *f, const sweep_plan *p, store *db, const cases_study *stu
         f);
 }
 
+/* What report.html is written from. */
+typedef struct {
+  const sweep_plan *plan;
+  store *db;
+  const cases_study *study;
+  const char *dir;
+} report_input;
+
+/* The page; a failed write shows in the stream's error flag, which outfile_write checks. */
+static int write_page(FILE *f, void *data, char *msg, size_t size) {
+  (void)msg, (void)size;
+  const report_input *in = data;
+  head(f, in->study->name);
+  body(f, in->plan, in->db, in->study, in->dir);
+  return 0;
+}
+
 int report_write(const sweep_plan *p, store *db, const cases_study *study, const char *dir, char *msg, size_t size) {
   char path[1200];
   layout_path(dir, LAYOUT_REPORT, path, sizeof path);
-  outfile f;
-  if (outfile_open(&f, path, msg, size) != 0) return -1;
-  head(f.fp, study->name);
-  body(f.fp, p, db, study, dir);
-  if (ferror(f.fp)) {
-    int err = errno;
-    outfile_abort(&f);
-    snprintf(msg, size, "cannot write %s: %s", path, strerror(err));
-    return -1;
-  }
-  return outfile_commit(&f, msg, size);
+  report_input in = {p, db, study, dir};
+  return outfile_write(path, write_page, &in, msg, size);
 }

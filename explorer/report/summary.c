@@ -1,7 +1,6 @@
 /* explorer/report/summary.c: exports, the summary figures (seed §6.1) and the comparison with the published ones. */
 #include "explorer/report/summary.h"
 
-#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -9,6 +8,7 @@
 
 #include <cjson/cJSON.h>
 
+#include "base/error.h"
 #include "explorer/io/outfile.h"
 #include "explorer/report/published.h"
 #include "explorer/io/json.h"
@@ -65,6 +65,12 @@ static int comparisons_json(store *db, const cases_study *study, const char *dir
   return 0;
 }
 
+/* Writes the text `data` and a line break. */
+static int write_text_line(FILE *out, void *data, char *msg, size_t size) {
+  (void)msg, (void)size;
+  return fputs(data, out) >= 0 && fputc('\n', out) != EOF ? 0 : -1;
+}
+
 static int write_summary(store *db, const cases_study *study, const char *dir, const char *path, char *msg,
                          size_t size) {
   store_summary s;
@@ -83,18 +89,8 @@ static int write_summary(store *db, const cases_study *study, const char *dir, c
   }
   char *text = cJSON_Print(root);
   cJSON_Delete(root);
-  outfile f;
-  int rc = -1;
-  if (!text) snprintf(msg, size, "out of memory writing %s", path);
-  else if (outfile_open(&f, path, msg, size) == 0) {
-    if (fputs(text, f.fp) >= 0 && fputc('\n', f.fp) != EOF) {
-      rc = outfile_commit(&f, msg, size);
-    } else {
-      int err = errno;
-      outfile_abort(&f);
-      snprintf(msg, size, "cannot write %s: %s", path, strerror(err));
-    }
-  }
+  if (!text) return err_set(msg, size, -1, "out of memory writing %s", path);
+  int rc = outfile_write(path, write_text_line, text, msg, size);
   free(text);
   return rc;
 }

@@ -85,41 +85,44 @@ static export_result write_query_csv(FILE *out, sqlite3_stmt *st) {
   return r;
 }
 
-/* Exports the rows of statement `id` to `path` through an outfile. */
+/* What the writer of an export needs, and what it found. */
+typedef struct {
+  store *s;
+  sqlite3_stmt *st;
+  locale_t c_locale;
+  const char *what;    /* the export, for messages */
+  store_status status; /* of a failed read of the rows; STORE_OK while none */
+} export_job;
+
+/* Writes the rows of the export in the C locale (an outfile_writer). A failed read of the rows is the
+ * store's to report (status and message); a failed write is outfile_write's. */
+static int write_export(FILE *out, void *data, char *msg, size_t size) {
+  export_job *job = data;
+  locale_t previous = uselocale(job->c_locale);
+  export_result r = write_query_csv(out, job->st);
+  uselocale(previous);
+  if (r.sql_rc == SQLITE_NOMEM) job->status = store_no_memory(job->s, job->what, msg, size);
+  else if (r.sql_rc != SQLITE_DONE) job->status = store_sql_fail(job->s, r.sql_rc, job->what, msg, size);
+  if (job->status != STORE_OK) return 1;
+  errno = r.write_err;
+  return r.write_err ? -1 : 0;
+}
+
+/* Exports the rows of statement `id` to `path`, whole or not at all. */
 static store_status export_csv(store *s, int id, const char *path, const char *what, char *msg, size_t size) {
   if (!s || !store_text_given(path)) return store_invalid(s, "export: no store or no path", msg, size);
   sqlite3_stmt *st;
   store_status status = store_statement(s, id, &st, msg, size);
   if (status != STORE_OK) return status;
   locale_t c_locale = newlocale(LC_ALL_MASK, "C", (locale_t)0);
-  if (c_locale == (locale_t)0) {
+  if (c_locale == (locale_t)0)
     return err_set(msg, size, STORE_ERR_NOMEM, "cannot write %s: no C locale: %s", path, strerror(errno));
-  }
-  outfile out;
-  if (outfile_open(&out, path, msg, size) != 0) {
-    freelocale(c_locale);
-    return STORE_ERR_IO;
-  }
-  errno = 0;
-  locale_t previous = uselocale(c_locale);
-  export_result r = write_query_csv(out.fp, st);
-  uselocale(previous);
+  export_job job = {s, st, c_locale, what, STORE_OK};
+  int rc = outfile_write(path, write_export, &job, msg, size);
   freelocale(c_locale);
-  if (r.sql_rc != SQLITE_DONE) {
-    if (r.sql_rc == SQLITE_NOMEM) {
-      status = store_no_memory(s, what, msg, size);
-    } else {
-      status = store_sql_fail(s, r.sql_rc, what, msg, size);
-    }
-  } else if (r.write_err) {
-    status = err_set(msg, size, STORE_ERR_IO, "cannot write %s: %s", path, strerror(r.write_err));
-  }
   store_release_statement(st);
-  if (status != STORE_OK) {
-    outfile_abort(&out);
-    return status;
-  }
-  return outfile_commit(&out, msg, size) == 0 ? STORE_OK : STORE_ERR_IO;
+  if (rc == 0) return STORE_OK;
+  return job.status != STORE_OK ? job.status : STORE_ERR_IO;
 }
 
 store_status store_export_results_csv(store *s, const char *path, char *msg, size_t size) {
