@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/error.h"
 #include "explorer/io/outfile.h"
 #include "explorer/store/method.h"
 #include "explorer/study/layout.h"
@@ -16,10 +17,7 @@
 #define H 1000
 
 /* Says "out of memory" in msg; returns -1. */
-static int out_of_memory(char *msg, size_t size) {
-  snprintf(msg, size, "out of memory drawing a chart");
-  return -1;
-}
+static int out_of_memory(char *msg, size_t size) { return err_set(msg, size, -1, "out of memory drawing a chart"); }
 
 /* Encodes fig and writes it to path whole or not at all; frees fig. Returns 0 or -1 with msg. */
 static int save_png(vis_figure *fig, const char *path, char *msg, size_t size) {
@@ -28,10 +26,7 @@ static int save_png(vis_figure *fig, const char *path, char *msg, size_t size) {
   char why[512] = "";
   vis_status st = vis_figure_png(fig, &png, &n, why, sizeof why);
   vis_figure_free(fig);
-  if (st != VIS_OK) {
-    snprintf(msg, size, "%s: %s: %s", path, vis_status_text(st), why);
-    return -1;
-  }
+  if (st != VIS_OK) return err_set(msg, size, -1, "%s: %s: %s", path, vis_status_text(st), why);
   int rc = outfile_write_bytes(path, png, n, msg, size);
   vis_free(png);
   return rc;
@@ -451,7 +446,7 @@ int charts_write_sweep(const sweep_plan *p, store *db, const char *dir, int thre
       int rc = failed ? 1 : draw_task(p, speeds, dir, &tasks[k], why, sizeof why);
 #pragma omp critical(charts)
       {
-        if (rc < 0 && !failed) failed = 1, snprintf(msg, size, "%s", why);
+        if (rc < 0 && !failed) failed = 1, err_set(msg, size, -1, "%s", why);
         count += rc == 0;
       }
     }

@@ -100,8 +100,7 @@ int published_compare(const cases_study *study, store *db, published_row **rows,
   published_row *out = calloc(max, sizeof *out);
   if (!out || cases_study_expand(study, &combs, &ncomb) != CASES_OK) {
     free(out);
-    snprintf(msg, size, "out of memory comparing with the published figures");
-    return -1;
+    return err_set(msg, size, -1, "out of memory comparing with the published figures");
   }
   int rc = 0;
   for (size_t i = 0; rc == 0 && i < pub->speed_count; i++)
@@ -158,7 +157,7 @@ int published_compare_all(const cases_study *study, store *db, const char *dir, 
     if (rc == 0) rc = append_rows(rows, count, part, n);
   }
   if (rc != 0) {
-    if (!msg[0]) snprintf(msg, size, "out of memory comparing with the published figures");
+    if (!msg[0]) err_set(msg, size, -1, "out of memory comparing with the published figures");
     free(*rows);
     *rows = NULL;
     *count = 0;

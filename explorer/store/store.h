@@ -83,7 +83,8 @@ typedef enum {
   STORE_ERR_SQL = 11       /* any other SQLite failure (the message says which)                          */
 } store_status;
 
-/* A method of finding a permissible speed (design.md §4), in the order exports list them. */
+/* A method of finding a permissible speed (design.md §4), in the order exports list them; method.h holds
+ * the table of what else a method has (texts, colour, whether it converts). */
 typedef enum {
   STORE_METHOD_FIXED = 0,              /* "fixed": the fixed PFMD's simulated peak                      */
   STORE_METHOD_FREE = 1,               /* "free": the free PFMD's simulated peak                        */
