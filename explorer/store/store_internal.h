@@ -94,6 +94,12 @@ double store_column_real(sqlite3_stmt *st, int i);
  * out of memory converting the value. */
 bool store_column_text(store *s, sqlite3_stmt *st, int i, char *buf, size_t size);
 
+/* Runs the query `id` with the text parameters p1 and p2 (NULL: not bound) for one row. When there is
+ * one, *row is the statement on it: read its columns, then store_release_statement(*row). Otherwise
+ * *row is NULL (no row, or an error while doing `what`) and the statement is released. */
+store_status store_query_row(store *s, int id, const char *p1, const char *p2, sqlite3_stmt **row,
+                             const char *what, char *msg, size_t size);
+
 /* Runs a bound statement that returns no rows and releases it. */
 store_status store_run_write(store *s, store_binder *b, const char *what, char *msg, size_t size);
 

@@ -14,23 +14,6 @@ const char *store_run_status_name(store_run_status status) {
   return (unsigned)status < RUN_STATUS_COUNT ? RUN_STATUS_NAMES[status] : NULL;
 }
 
-/* Sets *id to the scenario id of `key` and *found. */
-static store_status scenario_id(store *s, const char *key, int64_t *id, bool *found, char *msg, size_t size) {
-  sqlite3_stmt *st;
-  store_status status = store_statement(s, SQL_SCENARIO_ID, &st, msg, size);
-  if (status != STORE_OK) return status;
-  store_binder b = {st, SQLITE_OK};
-  store_bind_text(&b, 1, key);
-  int rc = b.rc == SQLITE_OK ? sqlite3_step(st) : b.rc;
-  *found = rc == SQLITE_ROW;
-  if (rc == SQLITE_ROW)
-    *id = sqlite3_column_int64(st, 0);
-  else if (rc != SQLITE_DONE)
-    status = store_sql_fail(s, rc, "look up scenario", msg, size);
-  store_release_statement(st);
-  return status;
-}
-
 /* ---- runs --------------------------------------------------------------------------------------- */
 
 store_status store_run_start(store *s, const store_run_info *info, int64_t *run_id, char *msg, size_t size) {
@@ -77,34 +60,29 @@ store_status store_last_run(store *s, store_run_row *row, bool *found, char *msg
   if (!s || !row || !found) return store_invalid(s, "last run: missing argument", msg, size);
   *found = false;
   sqlite3_stmt *st;
-  store_status status = store_statement(s, SQL_RUN_LAST, &st, msg, size);
-  if (status != STORE_OK) return status;
-  int rc = sqlite3_step(st);
-  if (rc == SQLITE_ROW) {
-    store_run_row r = {0};
-    r.id = sqlite3_column_int64(st, 0);
-    bool ok = store_column_text(s, st, 1, r.study_name, sizeof r.study_name) &&
-              store_column_text(s, st, 2, r.study_path, sizeof r.study_path) &&
-              store_column_text(s, st, 3, r.study_hash, sizeof r.study_hash) &&
-              store_column_text(s, st, 4, r.program_version, sizeof r.program_version) &&
-              store_column_text(s, st, 5, r.started_utc, sizeof r.started_utc) &&
-              store_column_text(s, st, 6, r.finished_utc, sizeof r.finished_utc);
-    r.threads = sqlite3_column_int(st, 7);
-    char name[32] = "";
-    ok = ok && store_column_text(s, st, 8, name, sizeof name);
-    bool known = false;
-    for (unsigned i = 0; i < RUN_STATUS_COUNT; i++)
-      if (strcmp(name, RUN_STATUS_NAMES[i]) == 0) r.status = (store_run_status)i, known = true;
-    if (!ok) {
-      status = store_no_memory(s, "last run", msg, size);
-    } else if (!known) {
-      status = err_set(msg, size, STORE_ERR_CORRUPT, "%s: last run: unknown status '%s'", s->path, name);
-    } else {
-      *row = r;
-      *found = true;
-    }
-  } else if (rc != SQLITE_DONE) {
-    status = store_sql_fail(s, rc, "read the last run", msg, size);
+  store_status status = store_query_row(s, SQL_RUN_LAST, NULL, NULL, &st, "read the last run", msg, size);
+  if (!st) return status;
+  store_run_row r = {0};
+  r.id = sqlite3_column_int64(st, 0);
+  bool ok = store_column_text(s, st, 1, r.study_name, sizeof r.study_name) &&
+            store_column_text(s, st, 2, r.study_path, sizeof r.study_path) &&
+            store_column_text(s, st, 3, r.study_hash, sizeof r.study_hash) &&
+            store_column_text(s, st, 4, r.program_version, sizeof r.program_version) &&
+            store_column_text(s, st, 5, r.started_utc, sizeof r.started_utc) &&
+            store_column_text(s, st, 6, r.finished_utc, sizeof r.finished_utc);
+  r.threads = sqlite3_column_int(st, 7);
+  char name[32] = "";
+  ok = ok && store_column_text(s, st, 8, name, sizeof name);
+  bool known = false;
+  for (unsigned i = 0; i < RUN_STATUS_COUNT; i++)
+    if (strcmp(name, RUN_STATUS_NAMES[i]) == 0) r.status = (store_run_status)i, known = true;
+  if (!ok) {
+    status = store_no_memory(s, "last run", msg, size);
+  } else if (!known) {
+    status = err_set(msg, size, STORE_ERR_CORRUPT, "%s: last run: unknown status '%s'", s->path, name);
+  } else {
+    *row = r;
+    *found = true;
   }
   store_release_statement(st);
   return status;
@@ -140,9 +118,17 @@ store_status store_insert_scenario(store *s, const store_scenario_row *row, bool
   return status;
 }
 
-/* Reports a scenario key that is not stored. */
-static store_status not_found(store *s, const char *what, const char *key, char *msg, size_t size) {
-  return err_set(msg, size, STORE_ERR_NOT_FOUND, "%s: %s: no scenario %s", s->path, what, key);
+/* Sets *id to the id of the stored scenario `key`; STORE_ERR_NOT_FOUND ("PATH: what: no scenario KEY")
+ * when it is not stored. */
+static store_status stored_scenario(store *s, const char *key, const char *what, int64_t *id, char *msg,
+                                    size_t size) {
+  sqlite3_stmt *st;
+  store_status status = store_query_row(s, SQL_SCENARIO_ID, key, NULL, &st, "look up scenario", msg, size);
+  if (status != STORE_OK) return status;
+  if (!st) return err_set(msg, size, STORE_ERR_NOT_FOUND, "%s: %s: no scenario %s", s->path, what, key);
+  *id = sqlite3_column_int64(st, 0);
+  store_release_statement(st);
+  return STORE_OK;
 }
 
 store_status store_insert_impact(store *s, const char *key, const store_impact_row *row, bool *existed,
@@ -152,10 +138,8 @@ store_status store_insert_impact(store *s, const char *key, const store_impact_r
   if (!memchr(row->warnings, '\0', sizeof row->warnings))
     return store_invalid(s, "insert impact: warnings text is not terminated", msg, size);
   int64_t id = 0;
-  bool found = false;
-  store_status status = scenario_id(s, key, &id, &found, msg, size);
+  store_status status = stored_scenario(s, key, "insert impact", &id, msg, size);
   if (status != STORE_OK) return status;
-  if (!found) return not_found(s, "insert impact", key, msg, size);
   sqlite3_stmt *st;
   if ((status = store_statement(s, SQL_IMPACT_INSERT, &st, msg, size)) != STORE_OK) return status;
   store_binder b = {st, SQLITE_OK};
@@ -183,12 +167,9 @@ store_status store_insert_conversion(store *s, const char *free_key, const char 
   if (!s || !store_text_given(free_key) || !store_text_given(fixed_key) || !row)
     return store_invalid(s, "insert conversion: missing key or row", msg, size);
   int64_t free_id = 0, fixed_id = 0;
-  bool found = false;
-  store_status status = scenario_id(s, free_key, &free_id, &found, msg, size);
+  store_status status = stored_scenario(s, free_key, "insert conversion", &free_id, msg, size);
+  if (status == STORE_OK) status = stored_scenario(s, fixed_key, "insert conversion", &fixed_id, msg, size);
   if (status != STORE_OK) return status;
-  if (!found) return not_found(s, "insert conversion", free_key, msg, size);
-  if ((status = scenario_id(s, fixed_key, &fixed_id, &found, msg, size)) != STORE_OK) return status;
-  if (!found) return not_found(s, "insert conversion", fixed_key, msg, size);
   sqlite3_stmt *st;
   if ((status = store_statement(s, SQL_CONVERSION_INSERT, &st, msg, size)) != STORE_OK) return status;
   store_binder b = {st, SQLITE_OK};
@@ -215,15 +196,9 @@ store_status store_insert_conversion(store *s, const char *free_key, const char 
 static store_status exists_query(store *s, int id, const char *p1, const char *p2, bool *yes, const char *what,
                                  char *msg, size_t size) {
   sqlite3_stmt *st;
-  store_status status = store_statement(s, id, &st, msg, size);
-  if (status != STORE_OK) return status;
-  store_binder b = {st, SQLITE_OK};
-  store_bind_text(&b, 1, p1);
-  if (p2) store_bind_text(&b, 2, p2);
-  int rc = b.rc == SQLITE_OK ? sqlite3_step(st) : b.rc;
-  *yes = rc == SQLITE_ROW;
-  if (rc != SQLITE_ROW && rc != SQLITE_DONE) status = store_sql_fail(s, rc, what, msg, size);
-  store_release_statement(st);
+  store_status status = store_query_row(s, id, p1, p2, &st, what, msg, size);
+  *yes = st != NULL;
+  if (st) store_release_statement(st);
   return status;
 }
 
@@ -267,35 +242,29 @@ store_status store_has_impact(store *s, const char *key, bool *yes, char *msg, s
 
 store_status store_get_impact(store *s, const char *key, store_impact_row *row, bool *found, char *msg,
                               size_t size) {
-  if (!s || !store_text_given(key) || !row || !found) return store_invalid(s, "get impact: missing argument", msg, size);
+  if (!s || !store_text_given(key) || !row || !found)
+    return store_invalid(s, "get impact: missing argument", msg, size);
   *found = false;
   sqlite3_stmt *st;
-  store_status status = store_statement(s, SQL_IMPACT_GET, &st, msg, size);
-  if (status != STORE_OK) return status;
-  store_binder b = {st, SQLITE_OK};
-  store_bind_text(&b, 1, key);
-  int rc = b.rc == SQLITE_OK ? sqlite3_step(st) : b.rc;
-  if (rc == SQLITE_ROW) {
-    store_impact_row r = {0};
-    r.peak_force_N = store_column_real(st, 0);
-    r.peak_time_s = store_column_real(st, 1);
-    r.contact_start_s = store_column_real(st, 2);
-    r.momentum_Ns = store_column_real(st, 3);
-    r.momentum_triangle_Ns = store_column_real(st, 4);
-    r.contact_duration_s = store_column_real(st, 5);
-    r.energy_error = store_column_real(st, 6);
-    r.sampled_peak_force_N = store_column_real(st, 7);
-    bool ok = store_column_text(s, st, 8, r.warnings, sizeof r.warnings);
-    r.dt_s = store_column_real(st, 9);
-    r.steps = sqlite3_column_int64(st, 10);
-    if (ok) {
-      *row = r;
-      *found = true;
-    } else {
-      status = store_no_memory(s, "get impact", msg, size);
-    }
-  } else if (rc != SQLITE_DONE) {
-    status = store_sql_fail(s, rc, "read impact", msg, size);
+  store_status status = store_query_row(s, SQL_IMPACT_GET, key, NULL, &st, "read impact", msg, size);
+  if (!st) return status;
+  store_impact_row r = {0};
+  r.peak_force_N = store_column_real(st, 0);
+  r.peak_time_s = store_column_real(st, 1);
+  r.contact_start_s = store_column_real(st, 2);
+  r.momentum_Ns = store_column_real(st, 3);
+  r.momentum_triangle_Ns = store_column_real(st, 4);
+  r.contact_duration_s = store_column_real(st, 5);
+  r.energy_error = store_column_real(st, 6);
+  r.sampled_peak_force_N = store_column_real(st, 7);
+  bool ok = store_column_text(s, st, 8, r.warnings, sizeof r.warnings);
+  r.dt_s = store_column_real(st, 9);
+  r.steps = sqlite3_column_int64(st, 10);
+  if (ok) {
+    *row = r;
+    *found = true;
+  } else {
+    status = store_no_memory(s, "get impact", msg, size);
   }
   store_release_statement(st);
   return status;
@@ -307,32 +276,25 @@ store_status store_get_conversion(store *s, const char *free_key, store_conversi
     return store_invalid(s, "get conversion: missing argument", msg, size);
   *found = false;
   sqlite3_stmt *st;
-  store_status status = store_statement(s, SQL_CONVERSION_GET, &st, msg, size);
-  if (status != STORE_OK) return status;
-  store_binder b = {st, SQLITE_OK};
-  store_bind_text(&b, 1, free_key);
-  int rc = b.rc == SQLITE_OK ? sqlite3_step(st) : b.rc;
-  if (rc == SQLITE_ROW) {
-    store_conversion_row r;
-    r.apparent_mass_kg = store_column_real(st, 0);
-    r.apparent_mass_triangle_kg = store_column_real(st, 1);
-    r.factor = store_column_real(st, 2);
-    r.factor_triangle = store_column_real(st, 3);
-    r.converted_force_N = store_column_real(st, 4);
-    r.converted_force_triangle_N = store_column_real(st, 5);
-    r.free_force_N = store_column_real(st, 6);
-    r.dx_rel = store_column_real(st, 7);
-    r.dx_abs_N = store_column_real(st, 8);
-    r.dx_rel_triangle = store_column_real(st, 9);
-    r.dx_abs_triangle_N = store_column_real(st, 10);
-    if (store_column_text(s, st, 11, fixed_key, fixed_key_size)) {
-      *row = r;
-      *found = true;
-    } else {
-      status = store_no_memory(s, "get conversion", msg, size);
-    }
-  } else if (rc != SQLITE_DONE) {
-    status = store_sql_fail(s, rc, "read conversion", msg, size);
+  store_status status = store_query_row(s, SQL_CONVERSION_GET, free_key, NULL, &st, "read conversion", msg, size);
+  if (!st) return status;
+  store_conversion_row r;
+  r.apparent_mass_kg = store_column_real(st, 0);
+  r.apparent_mass_triangle_kg = store_column_real(st, 1);
+  r.factor = store_column_real(st, 2);
+  r.factor_triangle = store_column_real(st, 3);
+  r.converted_force_N = store_column_real(st, 4);
+  r.converted_force_triangle_N = store_column_real(st, 5);
+  r.free_force_N = store_column_real(st, 6);
+  r.dx_rel = store_column_real(st, 7);
+  r.dx_abs_N = store_column_real(st, 8);
+  r.dx_rel_triangle = store_column_real(st, 9);
+  r.dx_abs_triangle_N = store_column_real(st, 10);
+  if (store_column_text(s, st, 11, fixed_key, fixed_key_size)) {
+    *row = r;
+    *found = true;
+  } else {
+    status = store_no_memory(s, "get conversion", msg, size);
   }
   store_release_statement(st);
   return status;
@@ -345,21 +307,13 @@ store_status store_get_speed(store *s, const char *config_key, store_method meth
     return store_invalid(s, "get permissible speed: missing argument or unknown method", msg, size);
   *found = false;
   sqlite3_stmt *st;
-  store_status status = store_statement(s, SQL_SPEED_GET, &st, msg, size);
-  if (status != STORE_OK) return status;
-  store_binder b = {st, SQLITE_OK};
-  store_bind_text(&b, 1, config_key);
-  store_bind_text(&b, 2, name);
-  int rc = b.rc == SQLITE_OK ? sqlite3_step(st) : b.rc;
-  if (rc == SQLITE_ROW) {
-    if (store_column_text(s, st, 1, note, note_size)) {
-      *speed_mm_s = store_column_real(st, 0);
-      *found = true;
-    } else {
-      status = store_no_memory(s, "get permissible speed", msg, size);
-    }
-  } else if (rc != SQLITE_DONE) {
-    status = store_sql_fail(s, rc, "read permissible speed", msg, size);
+  store_status status = store_query_row(s, SQL_SPEED_GET, config_key, name, &st, "read permissible speed", msg, size);
+  if (!st) return status;
+  if (store_column_text(s, st, 1, note, note_size)) {
+    *speed_mm_s = store_column_real(st, 0);
+    *found = true;
+  } else {
+    status = store_no_memory(s, "get permissible speed", msg, size);
   }
   store_release_statement(st);
   return status;

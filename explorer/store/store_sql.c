@@ -229,6 +229,25 @@ bool store_column_text(store *s, sqlite3_stmt *st, int i, char *buf, size_t size
   return true;
 }
 
+store_status store_query_row(store *s, int id, const char *p1, const char *p2, sqlite3_stmt **row,
+                             const char *what, char *msg, size_t size) {
+  *row = NULL;
+  sqlite3_stmt *st;
+  store_status status = store_statement(s, id, &st, msg, size);
+  if (status != STORE_OK) return status;
+  store_binder b = {st, SQLITE_OK};
+  if (p1) store_bind_text(&b, 1, p1);
+  if (p2) store_bind_text(&b, 2, p2);
+  int rc = b.rc == SQLITE_OK ? sqlite3_step(st) : b.rc;
+  if (rc == SQLITE_ROW) {
+    *row = st;
+    return STORE_OK;
+  }
+  if (rc != SQLITE_DONE) status = store_sql_fail(s, rc, what, msg, size);
+  store_release_statement(st);
+  return status;
+}
+
 /* Runs a statement that returns no rows (bindings already made, rc of binding in b). */
 store_status store_run_write(store *s, store_binder *b, const char *what, char *msg, size_t size) {
   int rc = b->rc == SQLITE_OK ? sqlite3_step(b->st) : b->rc;
