@@ -14,6 +14,7 @@
 #include "explorer/study/cases.h"
 #include "explorer/report/published.h"
 #include "explorer/study/scenario.h"
+#include "explorer/store/method.h"
 #include "explorer/store/store.h"
 
 static cases_set set;
@@ -132,11 +133,36 @@ static void test_labels_and_units(void **state) {
   free(r);
 }
 
+/* The method table (explorer/store/method.h) the labels above come from: a row per method, and the name
+ * lists cases/ validates against. */
+static void test_method_table(void **state) {
+  (void)state;
+  const char *const *names = store_method_names();
+  for (int i = 0; i < STORE_METHOD_COUNT; i++) {
+    const store_method_info *info = store_method_info_of((store_method)i);
+    assert_non_null(info);
+    assert_string_equal(names[i], store_method_name((store_method)i));
+    assert_ptr_equal(info->name, names[i]);
+    assert_true(info->text && info->html_title && info->chart_label);
+  }
+  assert_null(names[STORE_METHOD_COUNT]);
+  assert_null(store_method_info_of((store_method)STORE_METHOD_COUNT));
+  const char *const *conversions = store_method_conversion_names();
+  assert_string_equal(conversions[0], "converted");
+  assert_string_equal(conversions[1], "converted_triangle");
+  assert_null(conversions[2]);
+  assert_true(store_method_info_of(STORE_METHOD_CONVERTED_TRIANGLE)->conversion);
+  assert_false(store_method_info_of(STORE_METHOD_ISO_ANNEX_A)->conversion);
+  assert_string_equal(store_method_info_of(STORE_METHOD_FREE)->text, "free PFMD");
+  assert_string_equal(store_method_info_of(STORE_METHOD_FREE)->html_title, "free PFMD (simulated)");
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_no_results_are_not_judged),
       cmocka_unit_test(test_deviations_and_verdicts),
       cmocka_unit_test(test_labels_and_units),
+      cmocka_unit_test(test_method_table),
   };
   return cmocka_run_group_tests_name("published", tests, setup, teardown);
 }

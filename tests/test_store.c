@@ -20,7 +20,6 @@
 #include <cmocka.h>
 #include <sqlite3.h>
 
-#include "explorer/store/method.h"
 #include "explorer/store/store.h"
 
 /* Per-test state: a fresh temporary folder and the database path in it. */
@@ -967,29 +966,6 @@ static void test_names(void **state) {
   assert_string_equal(store_status_name(STORE_ERR_VERSION), "unknown schema version");
 }
 
-/* The method table: the name lists cases/ validates against, and a row per method. */
-static void test_method_table(void **state) {
-  (void)state;
-  const char *const *names = store_method_names();
-  for (int i = 0; i < STORE_METHOD_COUNT; i++) {
-    const store_method_info *info = store_method_info_of((store_method)i);
-    assert_non_null(info);
-    assert_string_equal(names[i], store_method_name((store_method)i));
-    assert_ptr_equal(info->name, names[i]);
-    assert_true(info->text && info->html_title && info->chart_label);
-  }
-  assert_null(names[STORE_METHOD_COUNT]);
-  assert_null(store_method_info_of((store_method)STORE_METHOD_COUNT));
-  const char *const *conversions = store_method_conversion_names();
-  assert_string_equal(conversions[0], "converted");
-  assert_string_equal(conversions[1], "converted_triangle");
-  assert_null(conversions[2]);
-  assert_true(store_method_info_of(STORE_METHOD_CONVERTED_TRIANGLE)->conversion);
-  assert_false(store_method_info_of(STORE_METHOD_ISO_ANNEX_A)->conversion);
-  assert_string_equal(store_method_info_of(STORE_METHOD_FREE)->text, "free PFMD");
-  assert_string_equal(store_method_info_of(STORE_METHOD_FREE)->html_title, "free PFMD (simulated)");
-}
-
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test_setup_teardown(test_creates_schema_in_wal_and_reopens, setup, teardown),
@@ -1008,7 +984,6 @@ int main(void) {
       cmocka_unit_test_setup_teardown(test_summary_figures, setup, teardown),
       cmocka_unit_test_setup_teardown(test_export_locale_and_failure, setup, teardown),
       cmocka_unit_test(test_names),
-      cmocka_unit_test(test_method_table),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
