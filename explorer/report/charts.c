@@ -1,13 +1,14 @@
 /* explorer/report/charts.c: the charts of a sweep, of the conversion's sensitivity and of one trace. */
 #include "explorer/report/charts.h"
 
-#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/error.h"
 #include "explorer/io/outfile.h"
+#include "explorer/store/method.h"
 #include "explorer/study/layout.h"
 #include "physics/conversion.h"
 #include "vision/chart.h"
@@ -15,16 +16,8 @@
 #define W 1600
 #define H 1000
 
-static const char *const method_label[STORE_METHOD_COUNT] = {"fixed", "free", "conv. p", "conv. p_{app}",
-                                                              "ISO Annex A"};
-static const vis_color method_color[STORE_METHOD_COUNT] = {VIS_COLOR_FIXED, VIS_COLOR_FREE, VIS_COLOR_CONVERTED,
-                                                           VIS_COLOR_CONVERTED_TRIANGLE, VIS_COLOR_ISO};
-
 /* Says "out of memory" in msg; returns -1. */
-static int out_of_memory(char *msg, size_t size) {
-  snprintf(msg, size, "out of memory drawing a chart");
-  return -1;
-}
+static int out_of_memory(char *msg, size_t size) { return err_set(msg, size, -1, "out of memory drawing a chart"); }
 
 /* Encodes fig and writes it to path whole or not at all; frees fig. Returns 0 or -1 with msg. */
 static int save_png(vis_figure *fig, const char *path, char *msg, size_t size) {
@@ -33,20 +26,8 @@ static int save_png(vis_figure *fig, const char *path, char *msg, size_t size) {
   char why[512] = "";
   vis_status st = vis_figure_png(fig, &png, &n, why, sizeof why);
   vis_figure_free(fig);
-  if (st != VIS_OK) {
-    snprintf(msg, size, "%s: %s: %s", path, vis_status_text(st), why);
-    return -1;
-  }
-  outfile f;
-  int rc = outfile_open(&f, path, msg, size);
-  if (rc == 0 && fwrite(png, 1, n, f.fp) != n) {
-    int err = errno;
-    outfile_abort(&f);
-    snprintf(msg, size, "cannot write %s: %s", path, strerror(err));
-    rc = -1;
-  } else if (rc == 0) {
-    rc = outfile_commit(&f, msg, size);
-  }
+  if (st != VIS_OK) return err_set(msg, size, -1, "%s: %s: %s", path, vis_status_text(st), why);
+  int rc = outfile_write_bytes(path, png, n, msg, size);
   vis_free(png);
   return rc;
 }
@@ -140,9 +121,10 @@ static void speed_lines(vis_axes *ax, const comb_speeds *s, size_t fixed, size_t
   for (int m = 0; m < STORE_METHOD_COUNT; m++) {
     double v = m == STORE_METHOD_FIXED ? (fixed == SWEEP_NONE ? NAN : s[fixed].v[m]) : s[c].v[m];
     if (!isfinite(v)) continue;
+    const store_method_info *info = store_method_info_of((store_method)m);
     char text[64];
-    snprintf(text, sizeof text, "%s %.0f mm/s", method_label[m], v);
-    vis_style st = vis_style_line(method_color[m], VIS_LINE_DOTTED, NULL);
+    snprintf(text, sizeof text, "%s %.0f mm/s", info->chart_label, v);
+    vis_style st = vis_style_line(info->color, VIS_LINE_DOTTED, NULL);
     st.line_width = 2.0;
     vis_vline(ax, v, text, &st);
   }
@@ -464,7 +446,7 @@ int charts_write_sweep(const sweep_plan *p, store *db, const char *dir, int thre
       int rc = failed ? 1 : draw_task(p, speeds, dir, &tasks[k], why, sizeof why);
 #pragma omp critical(charts)
       {
-        if (rc < 0 && !failed) failed = 1, snprintf(msg, size, "%s", why);
+        if (rc < 0 && !failed) failed = 1, err_set(msg, size, -1, "%s", why);
         count += rc == 0;
       }
     }
