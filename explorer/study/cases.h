@@ -10,6 +10,7 @@
 
 #include <stddef.h>
 
+#include "explorer/study/cases_status.h"
 #include "physics/model.h"
 #include "physics/robot_mass.h"
 
@@ -17,22 +18,8 @@
 extern "C" {
 #endif
 
-/* Status of the cases calls; 0 is success. */
-typedef enum {
-  CASES_OK = 0,
-  CASES_ERR_INVALID = 1, /* a file is not valid YAML or breaks the schema; msg is FILE:LINE:COLUMN: ... */
-  CASES_ERR_IO = 2,      /* a file or directory cannot be opened or read; msg names it and the reason */
-  CASES_ERR_NOMEM = 3    /* an allocation failed */
-} cases_status;
-
 /* Number of joints of every robot in cases/ (all are 6-axis arms). */
 #define CASES_JOINTS 6
-
-/* Where a value was written: 1-based line and column in its file. */
-typedef struct {
-  int line;
-  int column;
-} cases_loc;
 
 /* A body region of ISO/TS 15066 Table A.3. */
 typedef struct {

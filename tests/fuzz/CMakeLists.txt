@@ -20,6 +20,7 @@ set(PFMD_FUZZ_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=unde
 # The code the harnesses reach, instrumented for libFuzzer's coverage feedback.
 add_library(pfmd_fuzz_code STATIC
   ${PROJECT_SOURCE_DIR}/explorer/io/trace_read.c
+  ${PROJECT_SOURCE_DIR}/explorer/study/yaml_doc.c
   ${PROJECT_SOURCE_DIR}/explorer/study/cases.c
   ${PROJECT_SOURCE_DIR}/explorer/cli/units.c
   ${PROJECT_SOURCE_DIR}/physics/trace.c
