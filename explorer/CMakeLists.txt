@@ -29,8 +29,22 @@ target_link_libraries(pfmd_io PUBLIC pfmd_base pfmd_physics cjson PRIVATE ${MATH
 pfmd_layer(pfmd_store store/store.c)
 target_link_libraries(pfmd_store PUBLIC pfmd_io PRIVATE SQLite::SQLite3 ${MATH_LIBRARY})
 
-# cases/ files and studies, scenarios, the plan of a sweep, the fit's forward model, the output folder
-pfmd_layer(pfmd_study study/yaml_doc.c study/cases.c study/scenario.c study/sweep_plan.c study/fit_forward.c study/layout.c)
+# cases/ files and studies (study/README.md), scenarios, the plan of a sweep, the fit's forward model, the
+# output folder
+pfmd_layer(pfmd_study
+  study/yaml_doc.c
+  study/case_file.c
+  study/cases_body.c
+  study/cases_device.c
+  study/cases_robot.c
+  study/study.c
+  study/study_published.c
+  study/study_expand.c
+  study/cases.c
+  study/scenario.c
+  study/sweep_plan.c
+  study/fit_forward.c
+  study/layout.c)
 target_link_libraries(pfmd_study PUBLIC pfmd_store pfmd_physics PRIVATE PkgConfig::YAML ${MATH_LIBRARY})
 # The cases/ folder of the source tree is the default; PFMD_CASES or --cases choose another.
 target_compile_definitions(pfmd_study PRIVATE PFMD_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")

@@ -21,6 +21,13 @@ set(PFMD_FUZZ_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=unde
 add_library(pfmd_fuzz_code STATIC
   ${PROJECT_SOURCE_DIR}/explorer/io/trace_read.c
   ${PROJECT_SOURCE_DIR}/explorer/study/yaml_doc.c
+  ${PROJECT_SOURCE_DIR}/explorer/study/case_file.c
+  ${PROJECT_SOURCE_DIR}/explorer/study/cases_body.c
+  ${PROJECT_SOURCE_DIR}/explorer/study/cases_device.c
+  ${PROJECT_SOURCE_DIR}/explorer/study/cases_robot.c
+  ${PROJECT_SOURCE_DIR}/explorer/study/study.c
+  ${PROJECT_SOURCE_DIR}/explorer/study/study_published.c
+  ${PROJECT_SOURCE_DIR}/explorer/study/study_expand.c
   ${PROJECT_SOURCE_DIR}/explorer/study/cases.c
   ${PROJECT_SOURCE_DIR}/explorer/cli/units.c
   ${PROJECT_SOURCE_DIR}/physics/trace.c

@@ -1,0 +1,106 @@
+/* explorer/study/cases_device.c: devices.yaml - the impactor and the PFMDs. */
+#include "explorer/study/cases_device.h"
+
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+
+#include "explorer/study/case_file.h"
+
+static const ydoc_key DEVICE_FILE_KEYS[] = {{"impactor", 1}, {"devices", 1}, {NULL, 0}};
+static const ydoc_key IMPACTOR_KEYS[] = {{"shape", 1}, {"diameter_mm", 1}, {NULL, 0}};
+static const ydoc_key DEVICE_KEYS[] = {{"name", 1},           {"maker", 1},          {"range_min_N", 1},
+                                       {"range_max_N", 1},    {"sample_rate_Hz", 1}, {"free_masses_kg", 1},
+                                       {"bumper_mass_kg", 1}, {"bumper_mass_basis", 1},
+                                       {"guide_friction_N", 1}, {"noise_std_N", 0},  {NULL, 0}};
+static const char *const IMPACTOR_SHAPES[] = {"cylinder", NULL};
+
+/* Reads the impactor mapping of devices.yaml. */
+static cases_status parse_impactor(ydoc *c, const yaml_node_t *n, cases_impactor *imp) {
+  int shape = 0;
+  YDOC_TRY(ydoc_check_mapping(c, n, "the impactor", IMPACTOR_KEYS));
+  YDOC_TRY(ydoc_get_choice(c, n, "shape", IMPACTOR_SHAPES, &shape));
+  YDOC_TRY(ydoc_get_number(c, n, "diameter_mm", &YDOC_POSITIVE, &imp->diameter));
+  imp->diameter *= MM;
+  imp->shape = strdup(IMPACTOR_SHAPES[shape]);
+  return imp->shape ? CASES_OK : ydoc_no_memory(c);
+}
+
+/* Checks what relates several of a device's values: range order, free masses above the bumper mass. */
+static cases_status check_device(ydoc *c, const yaml_node_t *n, const cases_device *dev) {
+  if (dev->range_max <= dev->range_min)
+    return ydoc_fail(c, ydoc_find(c, n, "range_max_N"), "'range_max_N' (%g) must exceed range_min_N (%g)",
+                     dev->range_max, dev->range_min);
+  const yaml_node_t *masses = ydoc_find(c, n, "free_masses_kg");
+  for (size_t i = 0; i < dev->free_mass_count; i++)
+    if (dev->free_masses[i] <= dev->bumper_mass)
+      return ydoc_fail(c, ydoc_list_item(c, masses, i), "free mass %g kg must exceed the bumper mass %g kg",
+                       dev->free_masses[i], dev->bumper_mass);
+  return CASES_OK;
+}
+
+/* Reads devices[i], a PFMD, and rejects a repeated name. */
+static cases_status parse_device(ydoc *c, const yaml_node_t *n, cases_set *set, size_t i) {
+  cases_device *dev = &set->devices[i];
+  YDOC_TRY(ydoc_check_mapping(c, n, "a device", DEVICE_KEYS));
+  dev->loc = ydoc_loc(n);
+  YDOC_TRY(ydoc_get_text(c, n, "name", &dev->name));
+  YDOC_TRY(ydoc_get_text(c, n, "maker", &dev->maker));
+  YDOC_TRY(ydoc_get_number(c, n, "range_min_N", &YDOC_NON_NEGATIVE, &dev->range_min));
+  YDOC_TRY(ydoc_get_number(c, n, "range_max_N", &YDOC_POSITIVE, &dev->range_max));
+  YDOC_TRY(ydoc_get_number(c, n, "sample_rate_Hz", &YDOC_POSITIVE, &dev->sample_rate));
+  YDOC_TRY(ydoc_get_number_list(c, n, "free_masses_kg", &YDOC_POSITIVE, &dev->free_masses, &dev->free_mass_count));
+  YDOC_TRY(ydoc_get_number(c, n, "bumper_mass_kg", &YDOC_POSITIVE, &dev->bumper_mass));
+  YDOC_TRY(ydoc_get_text(c, n, "bumper_mass_basis", &dev->bumper_mass_basis));
+  YDOC_TRY(ydoc_get_number(c, n, "guide_friction_N", &YDOC_NON_NEGATIVE, &dev->guide_friction));
+  YDOC_TRY(ydoc_get_number(c, n, "noise_std_N", &YDOC_NON_NEGATIVE, &dev->noise_std));
+  YDOC_TRY(check_device(c, n, dev));
+  for (size_t j = 0; j < i; j++)
+    if (strcasecmp(set->devices[j].name, dev->name) == 0)
+      return ydoc_fail(c, ydoc_find(c, n, "name"), "duplicate device '%s' (first at line %d)", dev->name,
+                       set->devices[j].loc.line);
+  return CASES_OK;
+}
+
+/* Reads devices.yaml. */
+static cases_status parse_device_file(ydoc *c, void *data) {
+  cases_set *set = data;
+  yaml_node_t *root = ydoc_root(c), *seq;
+  void *mem;
+  YDOC_TRY(ydoc_check_mapping(c, root, "the devices file", DEVICE_FILE_KEYS));
+  YDOC_TRY(parse_impactor(c, ydoc_find(c, root, "impactor"), &set->impactor));
+  seq = ydoc_find(c, root, "devices");
+  YDOC_TRY(ydoc_alloc_list(c, seq, "devices", sizeof *set->devices, &mem, &set->device_count));
+  set->devices = mem;
+  for (size_t i = 0; i < set->device_count; i++) YDOC_TRY(parse_device(c, ydoc_list_item(c, seq, i), set, i));
+  return CASES_OK;
+}
+
+void cases_free_devices(cases_set *set) {
+  for (size_t i = 0; set->devices && i < set->device_count; i++) {
+    free(set->devices[i].name);
+    free(set->devices[i].maker);
+    free(set->devices[i].free_masses);
+    free(set->devices[i].bumper_mass_basis);
+  }
+  free(set->devices);
+  free(set->impactor.shape);
+  free(set->devices_path);
+  set->devices = NULL, set->device_count = 0;
+  set->impactor = (cases_impactor){0};
+  set->devices_path = NULL;
+}
+
+static const case_file DEVICES_FILE = {
+    parse_device_file, cases_free_devices, CASE_FILE_SLOT(devices_path),
+    {CASE_FILE_SLOT(impactor), CASE_FILE_SLOT(devices), CASE_FILE_SLOT(device_count)}};
+
+cases_status cases_load_devices(const char *path, cases_set *set, char *msg, size_t msg_size) {
+  return case_file_load(path, &DEVICES_FILE, set, msg, msg_size);
+}
+
+const cases_device *cases_find_device(const cases_set *set, const char *name) {
+  for (size_t i = 0; name && i < set->device_count; i++)
+    if (strcasecmp(set->devices[i].name, name) == 0) return &set->devices[i];
+  return NULL;
+}

@@ -1,0 +1,169 @@
+/* explorer/study/cases_types.h: the data of the four case files - body areas (ISO/TS 15066), pad
+ * materials, PFMD devices, robots - as C structs, and the set that holds them with the studies.
+ *
+ * Files say the unit in every key (`force_N`, `spring_N_per_mm`, ...); the structs hold SI (N, Pa, N/m,
+ * kg, m, m/s, rad, Hz, s), converted on loading. Types only: cases_body.h, cases_device.h, cases_robot.h
+ * and cases.h have the functions. */
+#ifndef EXPLORER_CASES_TYPES_H
+#define EXPLORER_CASES_TYPES_H
+
+#include <stddef.h>
+
+#include "explorer/study/cases_status.h"
+#include "physics/model.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Number of joints of every robot in cases/ (all are 6-axis arms). */
+#define CASES_JOINTS 6
+
+/* A body region of ISO/TS 15066 Table A.3. */
+typedef struct {
+  char *name;              /* "chest" */
+  double spring_stiffness; /* K [N/m], effective spring constant */
+  double effective_mass;   /* m_H [kg], effective mass */
+  cases_loc loc;
+} cases_region;
+
+struct cases_material;
+
+/* A body area of ISO/TS 15066 Table A.2 with the PFMD set-up that mimics it. */
+typedef struct {
+  int id;                     /* 1..29 */
+  char *name;                 /* "sternum" */
+  const cases_region *region; /* its Table A.3 region (in the same set) */
+  double pressure_limit;      /* quasi-static pressure limit [Pa] */
+  double force_limit;         /* quasi-static force limit [N] */
+  double transient_factor;    /* transient limit = factor x quasi-static; 0: transient contact not permitted */
+  double pfmd_spring;         /* c_S [N/m], the PFMD spring for this area */
+  char *pfmd_pad;             /* the pad's material name, e.g. "SH70" */
+  const struct cases_material *pfmd_material; /* resolved by cases_link(); NULL before */
+  char *pfmd_basis;           /* how the spring/pad was chosen ("seed Table 3", "nearest practice spring") */
+  cases_loc loc;              /* of the entry */
+  cases_loc pad_loc;          /* of the pad name, for cross-file errors */
+} cases_body_area;
+
+/* A PFMD damping pad. */
+typedef struct cases_material {
+  char *name;               /* "SH70" */
+  double shore_a;           /* nominal hardness [Shore A] */
+  double shore_a_tolerance; /* +- [Shore A] */
+  phys_pad_law pad_law;     /* only Kelvin-Voigt in files for now */
+  double stiffness;         /* c_D [N/m] */
+  double damping;           /* d_D [N s/m] */
+  int illustrative;         /* 1: placeholder values, not identified from measurements */
+  cases_loc loc;
+} cases_material;
+
+/* The impactor (tool simulant) the robot carries. */
+typedef struct {
+  char *shape;     /* "cylinder" */
+  double diameter; /* [m] */
+} cases_impactor;
+
+/* A pressure and force measurement device (PFMD). */
+typedef struct {
+  char *name;               /* "KOLROBOT" */
+  char *maker;              /* "IFA" */
+  double range_min;         /* [N] */
+  double range_max;         /* [N] readings above are clipped */
+  double sample_rate;       /* [Hz] */
+  double *free_masses;      /* [kg] total masses of the free carrier (m_H of free tests) */
+  size_t free_mass_count;
+  double bumper_mass;       /* m_B [kg] */
+  char *bumper_mass_basis;  /* how m_B was chosen */
+  double guide_friction;    /* [N] Coulomb friction of the free carrier on its guide */
+  double noise_std;         /* [N] recording noise; 0 unless the file gives noise_std_N */
+  cases_loc loc;
+} cases_device;
+
+/* One payload of a robot with the two-mass parameters at the contact point. */
+typedef struct {
+  double mass;            /* payload [kg] */
+  double percent_of_rated; /* payload as % of the rated payload */
+  double link_mass;       /* m_L [kg], link-side apparent mass incl. payload and impactor */
+  double drive_mass;      /* m_D [kg], reflected drive inertia; 0 for a rigid robot */
+  double joint_stiffness; /* c_T [N/m] */
+  char *basis;            /* how m_L, m_D, c_T were chosen */
+  cases_loc loc;
+} cases_payload;
+
+/* Public kinematic data of a robot (or of a stand-in model). The joints are described either by standard
+ * DH parameters (has_dh; centres of mass and inertias then in DH frame i, at the link's far end, as
+ * Universal Robots publish them) or by URDF joint origins (has_urdf; each joint turns about the z axis of
+ * its origin frame; centres of mass and inertias in the URDF link frames), never both. */
+typedef struct {
+  char *model;                        /* the robot the data belongs to ("M0609" for a stand-in) */
+  char *source;                       /* where it comes from */
+  int has_dh;                         /* 1 when the DH arrays below are given */
+  double dh_d[CASES_JOINTS];          /* [m] */
+  double dh_a[CASES_JOINTS];          /* [m] */
+  double dh_alpha[CASES_JOINTS];      /* [rad] */
+  double dh_theta_offset[CASES_JOINTS]; /* [rad] theta at joint position 0; 0 unless the file gives them */
+  int has_urdf;                       /* 1 when the URDF joint origins below are given */
+  double urdf_xyz[CASES_JOINTS][3];   /* [m] joint origin in the previous link's frame */
+  double urdf_rpy[CASES_JOINTS][3];   /* [rad] its roll, pitch, yaw */
+  double link_masses[CASES_JOINTS];   /* [kg] */
+  int has_mass_properties;            /* 1 when centres of mass and inertias are given */
+  double centres_of_mass[CASES_JOINTS][3]; /* [m] in the frame the joint description implies (above) */
+  double inertias[CASES_JOINTS][6];   /* [kg m^2] about the centre of mass: xx, yy, zz, xy, xz, yz */
+  char *mass_properties_source;       /* where centres of mass and inertias come from */
+  int has_rotor_inertias;             /* 1 when reflected rotor inertias are given */
+  double rotor_inertias[CASES_JOINTS]; /* [kg m^2] reflected (gear ratio^2 x rotor) at each joint */
+  char *rotor_inertia_basis;          /* how they were chosen (not public: assumed values say so) */
+  int has_tool_offset;                /* 1 when a default contact point is given */
+  double tool_offset[3];              /* [m] contact point and payload in the flange frame */
+  char *tool_offset_basis;            /* how it was chosen */
+} cases_kinematics;
+
+/* A robot of the test plan. */
+typedef struct {
+  char *name;                               /* "UR10e" */
+  char **aliases;                           /* other names it is found by (may be none) */
+  size_t alias_count;
+  char *maker;
+  double rated_payload;                     /* [kg] */
+  double force_threshold;                   /* [N] contact force that trips the safety stop */
+  double speed_min, speed_max;              /* [m/s] speed range of the tests */
+  double joint_configuration[CASES_JOINTS]; /* [rad] at the impact position */
+  double moving_mass;                       /* M [kg] for ISO/TS 15066 Annex A */
+  char *moving_mass_basis;
+  cases_payload *payloads;
+  size_t payload_count;
+  int has_kinematics;
+  cases_kinematics kinematics;
+  cases_loc loc;
+} cases_robot;
+
+/* Everything in a cases/ directory. Zero-initialise before the first load; free with cases_free().
+ * The structs point into each other (body area -> region, material; study -> robot, device, ...), so
+ * replacing one part with a cases_load_*() call leaves studies loaded against the set pointing at freed
+ * memory: reload them (cases_load_all() does everything in order). */
+typedef struct {
+  char *dir;                       /* the directory loaded by cases_load_all(); NULL otherwise */
+  char *body_areas_path;           /* the files each part came from (for cross-file messages) */
+  char *materials_path;
+  char *devices_path;
+  char *robots_path;
+  cases_region *regions;
+  size_t region_count;
+  cases_body_area *body_areas;
+  size_t body_area_count;
+  cases_material *materials;
+  size_t material_count;
+  cases_impactor impactor;
+  cases_device *devices;
+  size_t device_count;
+  cases_robot *robots;
+  size_t robot_count;
+  struct cases_study *studies;     /* cases/studies/ *.yaml, in file-name order (study_types.h) */
+  size_t study_count;
+} cases_set;
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif
