@@ -1,7 +1,7 @@
 # The program pfmd-explorer: command line, files and the user (design.md §2).
 #
 # Each folder is a layer and its own shared library, linked with --no-undefined to the layers below it
-# only, so the linker refuses a call from a lower layer into a higher one (tests/check_layers.sh checks
+# only, so the linker refuses a call from a lower layer into a higher one (tests/check_layers.py checks
 # the includes the same way):
 #
 #   cli, io  →  store  →  study  →  report  →  sweep  →  commands  →  main.c

@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "explorer/store/method.h"
 #include "explorer/study/case_file.h"
 #include "explorer/study/study_expand.h"
 
@@ -19,9 +20,6 @@ static const ydoc_key PUBLISHED_SPEED_KEYS[] = {{"method", 1},       {"free_mass
 static const ydoc_key PUBLISHED_ACCURACY_KEYS[] = {{"method", 1},        {"mean_dx_rel_percent", 0},
                                                    {"mean_dx_abs_N", 0}, {"share_conservative_percent", 0},
                                                    {"note", 0},          {NULL, 0}};
-/* The methods of a permissible speed, by their names in the results store (explorer/store/store.h). */
-static const char *const SPEED_METHODS[] = {"fixed", "free", "converted", "converted_triangle", "iso_annex_a", NULL};
-static const char *const CONVERSION_METHODS[] = {"converted", "converted_triangle", NULL};
 
 /* Number of set-ups (robot, payload, device, body area) a study runs. */
 static size_t setup_count(const cases_study *s) {
@@ -85,7 +83,7 @@ static cases_status parse_published_speed(ydoc *c, const yaml_node_t *n, const c
   YDOC_TRY(ydoc_check_mapping(c, n, "a published speed", PUBLISHED_SPEED_KEYS));
   ps->loc = ydoc_loc(n);
   ps->speed = ps->gain = NAN;
-  YDOC_TRY(get_method(c, n, SPEED_METHODS, &ps->method));
+  YDOC_TRY(get_method(c, n, store_method_names(), &ps->method));
   YDOC_TRY(ydoc_get_number(c, n, "free_mass_kg", &YDOC_POSITIVE, &ps->free_mass));
   YDOC_TRY(ydoc_get_number(c, n, "speed_mm_s", &YDOC_POSITIVE, &ps->speed));
   YDOC_TRY(ydoc_get_number(c, n, "gain_percent", &YDOC_ANY_FINITE, &ps->gain));
@@ -101,7 +99,7 @@ static cases_status parse_published_accuracy(ydoc *c, const yaml_node_t *n, case
   static const ydoc_range PERCENT = {0.0, 100.0, 0};
   YDOC_TRY(ydoc_check_mapping(c, n, "a published accuracy", PUBLISHED_ACCURACY_KEYS));
   pa->mean_dx_rel = pa->mean_dx_abs = pa->share_conservative = NAN;
-  YDOC_TRY(get_method(c, n, CONVERSION_METHODS, &pa->method));
+  YDOC_TRY(get_method(c, n, store_method_conversion_names(), &pa->method));
   YDOC_TRY(ydoc_get_number(c, n, "mean_dx_rel_percent", &YDOC_ANY_FINITE, &pa->mean_dx_rel));
   YDOC_TRY(ydoc_get_number(c, n, "mean_dx_abs_N", &YDOC_ANY_FINITE, &pa->mean_dx_abs));
   YDOC_TRY(ydoc_get_number(c, n, "share_conservative_percent", &PERCENT, &pa->share_conservative));
