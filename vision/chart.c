@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "vision/chart.h"
 #include "vision/figure.h"
 #include "vision/ticks.h"
 

@@ -21,6 +21,10 @@
  * axis are left out when drawing, and a series with nothing drawable returns VIS_ERR_NO_DATA and is not
  * added. An axes that ends up with nothing to draw says "no data" in its plot area.
  *
+ * The plain types this header uses (vis_status, vis_color and the Okabe-Ito palette, vis_style, vis_theme,
+ * vis_scale, vis_legend_position, vis_heatmap_options, vis_anchor ...) are in vision/types.h, which it
+ * includes. This is the one public header of vision/: include it, not the internal headers beside it.
+ *
  * Text is UTF-8 with a small markup: "x^{2}" superscript, "m_{H}" subscript (a "_" or "^" not followed by
  * "{" is literal). Printable ASCII is drawn with a Hershey font; these other characters are drawn too:
  * Δ δ ∂ μ σ τ · ± × ° ≤ ≥ ≈ ≠ √ ∞ → − – ² ³, and ½ ¼ ¾ as 1/2 1/4 3/4 (anything else shows as "?").
@@ -29,41 +33,14 @@
 #define VIS_CHART_H
 
 #include <stddef.h>
-#include <stdint.h>
+
+#include "vision/types.h"
 
 #ifdef __cplusplus
 extern "C" {
 #endif
 
-/* ---- status ---- */
-
-typedef enum {
-  VIS_OK = 0,
-  VIS_ERR_INVALID = 1,     /* an argument is wrong (NULL data, size out of range, unsorted grid, ...) */
-  VIS_ERR_NO_DATA = 2,     /* nothing finite to draw (empty, all NaN, nothing positive on a log axis) */
-  VIS_ERR_LOG_DOMAIN = 3,  /* a range or value given for a log axis is not positive */
-  VIS_ERR_NOMEM = 4,       /* an allocation failed */
-  VIS_ERR_BACKEND = 5      /* OpenCV raised an error (caught in the adapter); the message says which */
-} vis_status;
-
-/* A short English name of a status ("ok", "invalid argument", ...); never NULL. */
-const char *vis_status_text(vis_status status);
-
-/* ---- colours: 0xRRGGBB ---- */
-
-typedef uint32_t vis_color;
-
-/* The Okabe-Ito palette, safe for the common colour-vision deficiencies. */
-#define VIS_OKABE_BLACK 0x000000u
-#define VIS_OKABE_ORANGE 0xE69F00u
-#define VIS_OKABE_SKY_BLUE 0x56B4E9u
-#define VIS_OKABE_BLUISH_GREEN 0x009E73u
-#define VIS_OKABE_YELLOW 0xF0E442u
-#define VIS_OKABE_BLUE 0x0072B2u
-#define VIS_OKABE_VERMILLION 0xD55E00u
-#define VIS_OKABE_REDDISH_PURPLE 0xCC79A7u
-#define VIS_COLOR_GREY 0x6E6E6Eu
-#define VIS_COLOR_WHITE 0xFFFFFFu
+/* ---- colours: 0xRRGGBB (vis_color and the Okabe-Ito palette are in vision/types.h) ---- */
 
 /* One colour per method, the same in every chart. */
 #define VIS_COLOR_FIXED VIS_OKABE_BLUE                      /* fixed (clamped) PFMD */
@@ -79,31 +56,6 @@ vis_color vis_palette(int i);
 
 /* ---- styles ---- */
 
-typedef enum { VIS_LINE_SOLID = 0, VIS_LINE_DASHED = 1, VIS_LINE_DOTTED = 2, VIS_LINE_DASH_DOT = 3 } vis_line_style;
-
-typedef enum {
-  VIS_MARKER_NONE = 0,
-  VIS_MARKER_CIRCLE = 1,
-  VIS_MARKER_SQUARE = 2,
-  VIS_MARKER_DIAMOND = 3,
-  VIS_MARKER_TRIANGLE_UP = 4,
-  VIS_MARKER_TRIANGLE_DOWN = 5,
-  VIS_MARKER_CROSS = 6, /* x */
-  VIS_MARKER_PLUS = 7
-} vis_marker;
-
-/* How a series looks. Fill with vis_style_default() or one of the vis_style_* helpers. */
-typedef struct {
-  vis_color color;
-  double line_width;         /* [px]; 0: no line (markers only) */
-  vis_line_style line_style;
-  vis_marker marker;         /* VIS_MARKER_NONE: no markers */
-  double marker_size;        /* [px] width of a marker */
-  int marker_filled;         /* 1: filled in the colour with a white rim; 0: white inside, coloured rim */
-  double fill_alpha;         /* opacity 0..1 of areas, bars and polygon interiors (0: not filled) */
-  const char *label;         /* legend entry (copied); NULL or "": not in the legend */
-} vis_style;
-
 /* Fills *style: palette colour 0, 3 px solid line, no marker, 14 px markers when set, fill alpha 0.3. */
 void vis_style_default(vis_style *style);
 /* A line of colour c and style ls (3 px; 2.5 px when dashed or dotted), no markers. */
@@ -112,29 +64,6 @@ vis_style vis_style_line(vis_color c, vis_line_style ls, const char *label);
 vis_style vis_style_markers(vis_color c, vis_marker m, const char *label);
 
 /* ---- theme: sizes and colours of the frame and the text, all in pixels ---- */
-
-typedef enum { VIS_FONT_SANS = 0, VIS_FONT_SANS_DOUBLE = 1, VIS_FONT_SERIF = 2 } vis_font;
-
-typedef struct {
-  vis_color background, text, frame, grid, tick_text, no_data;
-  vis_font font;
-  double title_size;         /* cap height [px] of the figure title */
-  double axes_title_size;    /* of an axes' title */
-  double label_size;         /* of axis labels */
-  double tick_size;          /* of tick labels */
-  double legend_size;        /* of legend entries */
-  double annotation_size;    /* of notes, reference-line and contour labels, text annotations */
-  int title_thickness;       /* stroke width [px] of titles (1 or 2) */
-  int text_thickness;        /* stroke width [px] of all other text */
-  double frame_width, grid_width, tick_length;
-  double margin;             /* around the figure and between grid cells */
-  double data_padding;       /* share of the data span added at both ends of an automatic range */
-  double label_halo_alpha;   /* opacity of the white box behind labels drawn over data */
-  double colorbar_width;     /* [px] */
-  double legend_crowding;    /* data covered (score per 4 x 4 px cell: 30 data or reference line, 40
-                                marker, 15 contour, 1 filled area) above which a VIS_LEGEND_BEST
-                                legend, or a note, moves below the plot */
-} vis_theme;
 
 /* Fills *theme for a 1600 x 1000 px figure: 17 px tick labels, 19 px axis labels, 25 px title. */
 void vis_theme_default(vis_theme *theme);
@@ -145,8 +74,6 @@ void vis_theme_scale(vis_theme *theme, double factor);
 
 /* ---- figure ---- */
 
-typedef struct vis_figure vis_figure;
-typedef struct vis_axes vis_axes; /* owned by its figure */
 
 /* A white figure of width x height px (each 100..8000) with the default theme scaled to its size (see
  * vis_theme_scale). Returns NULL on a bad size or no memory. */
@@ -164,21 +91,6 @@ vis_status vis_figure_set_theme(vis_figure *fig, const vis_theme *theme);
 const char *vis_figure_message(const vis_figure *fig);
 
 /* ---- axes ---- */
-
-typedef enum { VIS_AXIS_X = 0, VIS_AXIS_Y = 1 } vis_axis;
-typedef enum { VIS_SCALE_LINEAR = 0, VIS_SCALE_LOG = 1 } vis_scale;
-typedef enum {
-  VIS_LEGEND_BEST = 0,      /* the inside spot that covers the fewest data; below the plot (as
-                               VIS_LEGEND_BELOW) when every inside spot would cover more than
-                               theme.legend_crowding */
-  VIS_LEGEND_NONE = 1,
-  VIS_LEGEND_UPPER_LEFT = 2,
-  VIS_LEGEND_UPPER_RIGHT = 3,
-  VIS_LEGEND_LOWER_LEFT = 4,
-  VIS_LEGEND_LOWER_RIGHT = 5,
-  VIS_LEGEND_OUTSIDE_RIGHT = 6, /* right of the plot, one column; the plot narrows */
-  VIS_LEGEND_BELOW = 7          /* under the x-axis label, in columns; the plot shortens */
-} vis_legend_position;
 
 typedef struct {
   int row, col;                 /* cell of the figure grid, from 0 */
@@ -253,22 +165,6 @@ vis_status vis_vline(vis_axes *ax, double x, const char *text, const vis_style *
 
 /* ---- heat maps and contours: z[j * nx + i] is the value at (x[i], y[j]); x, y strictly increasing ---- */
 
-typedef enum {
-  VIS_COLORMAP_SEQUENTIAL = 0, /* viridis: dark blue (low) to yellow (high) */
-  VIS_COLORMAP_DIVERGING = 1   /* vermillion (below centre), white (centre), blue (above) */
-} vis_colormap;
-
-typedef struct {
-  vis_colormap colormap;
-  double center;                /* diverging: the value drawn white (e.g. 0) */
-  double z_min, z_max;          /* colour range; NaN: from the data (diverging: symmetric about center) */
-  int smooth;                   /* 1: bilinear between grid points (the map spans the grid); 0: one flat
-                                   cell centred on each point (the map reaches half a cell further) */
-  int reverse;                  /* 1: the colour map runs the other way */
-  int colorbar;                 /* 1: a colour bar right of the plot */
-  const char *colorbar_label;   /* with unit; NULL: none */
-} vis_heatmap_options;
-
 /* Fills *options: sequential, centre 0, automatic range, smooth, colour bar without label. */
 void vis_heatmap_options_default(vis_heatmap_options *options);
 
@@ -283,12 +179,6 @@ vis_status vis_contour(vis_axes *ax, const double *x, size_t nx, const double *y
                        const double *levels, size_t level_count, const vis_style *style, int label_levels);
 
 /* ---- text ---- */
-
-typedef enum {
-  VIS_ANCHOR_TOP_LEFT = 0, VIS_ANCHOR_TOP = 1, VIS_ANCHOR_TOP_RIGHT = 2,
-  VIS_ANCHOR_LEFT = 3, VIS_ANCHOR_CENTER = 4, VIS_ANCHOR_RIGHT = 5,
-  VIS_ANCHOR_BOTTOM_LEFT = 6, VIS_ANCHOR_BOTTOM = 7, VIS_ANCHOR_BOTTOM_RIGHT = 8
-} vis_anchor;
 
 /* Text at data point (x, y); `anchor` names the point of the text box placed there. Not drawn when the
  * point is outside the axes' range. */

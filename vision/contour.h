@@ -10,7 +10,7 @@
 
 #include <stddef.h>
 
-#include "vision/chart.h"
+#include "vision/types.h"
 
 #ifdef __cplusplus
 extern "C" {

@@ -5,7 +5,7 @@
 
 #include <stddef.h>
 
-#include "vision/chart.h"
+#include "vision/types.h"
 #include "vision/contour.h"
 #include "vision/ticks.h"
 

@@ -8,7 +8,7 @@
 
 #include <stddef.h>
 
-#include "vision/chart.h"
+#include "vision/types.h"
 
 #ifdef __cplusplus
 extern "C" {
