@@ -2,6 +2,7 @@
 # C11 everywhere except chart_opencv.cpp, the one OpenCV adapter.
 add_library(pfmd_vision STATIC
   chart.c          # figure state and the public calls of chart.h
+  figure.c         # the figure model: statuses, messages, owned copies
   draw.c           # layout and display list
   ticks.c          # round-number ticks and axis transforms
   contour.c        # marching squares

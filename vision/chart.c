@@ -7,37 +7,12 @@
 #include <string.h>
 
 #include "vision/chart.h"
+#include "vision/draw.h"
 #include "vision/figure.h"
 #include "vision/ticks.h"
 
 enum { MAX_POINTS = 50000000, MAX_LEVELS = 64, MAX_BINS = 10000 };
 
-const char *vis_status_text(vis_status status) {
-  switch (status) {
-    case VIS_OK: return "ok";
-    case VIS_ERR_INVALID: return "invalid argument";
-    case VIS_ERR_NO_DATA: return "no data";
-    case VIS_ERR_LOG_DOMAIN: return "not positive on a log axis";
-    case VIS_ERR_NOMEM: return "out of memory";
-    case VIS_ERR_BACKEND: return "drawing failed";
-  }
-  return "unknown status";
-}
-
-vis_status vis_fail(vis_figure *fig, vis_status status, const char *fmt, ...) {
-  if (fig) {
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(fig->message, sizeof fig->message, fmt, ap);
-    va_end(ap);
-  }
-  return status;
-}
-
-static vis_status ok(vis_figure *fig) {
-  if (fig) fig->message[0] = '\0';
-  return VIS_OK;
-}
 
 void vis_free(void *p) { free(p); }
 
@@ -152,68 +127,15 @@ void vis_heatmap_options_default(vis_heatmap_options *o) {
   o->colorbar_label = NULL;
 }
 
-/* ---- helpers ---- */
-
-static char *dup_text(const char *s, int *failed) {
-  if (!s || !s[0]) return NULL;
-  size_t n = strlen(s);
-  if (n > 4000) n = 4000;
-  char *p = malloc(n + 1);
-  if (!p) {
-    *failed = 1;
-    return NULL;
-  }
-  memcpy(p, s, n);
-  p[n] = '\0';
-  return p;
-}
-
-static double *dup_array(const double *a, size_t n, int *failed) {
-  if (!a || !n) return NULL;
-  double *p = malloc(n * sizeof *p);
-  if (!p) {
-    *failed = 1;
-    return NULL;
-  }
-  memcpy(p, a, n * sizeof *p);
-  return p;
-}
-
-static void free_series(vis_series *s) {
-  free(s->label);
-  free(s->x);
-  free(s->y);
-  free(s->low);
-  free(s->high);
-  free(s->edges);
-  free(s->counts);
-  free(s->gx);
-  free(s->gy);
-  free(s->z);
-  if (s->levels)
-    for (size_t k = 0; k < s->level_count; k++) vis_contour_set_free(&s->levels[k]);
-  free(s->levels);
-  free(s->text);
-}
-
-static void free_axes(vis_axes *ax) {
-  if (!ax) return;
-  for (size_t k = 0; k < ax->series_count; k++) free_series(&ax->series[k]);
-  free(ax->series);
-  free(ax->title);
-  free(ax->label[0]);
-  free(ax->label[1]);
-  free(ax);
-}
 
 /* Replaces *slot with a copy of text. */
 static vis_status set_text(vis_figure *fig, char **slot, const char *text) {
   int failed = 0;
-  char *copy = dup_text(text, &failed);
+  char *copy = vis_copy_text(text, &failed);
   if (failed) return vis_fail(fig, VIS_ERR_NOMEM, "out of memory");
   free(*slot);
   *slot = copy;
-  return ok(fig);
+  return vis_succeed(fig);
 }
 
 /* ---- figure ---- */
@@ -233,7 +155,7 @@ vis_figure *vis_figure_create(int width_px, int height_px) {
 
 void vis_figure_free(vis_figure *fig) {
   if (!fig) return;
-  for (size_t k = 0; k < fig->axes_count; k++) free_axes(fig->axes[k]);
+  for (size_t k = 0; k < fig->axes_count; k++) vis_axes_free(fig->axes[k]);
   free(fig->axes);
   free(fig->title);
   free(fig);
@@ -253,26 +175,24 @@ vis_status vis_figure_set_grid(vis_figure *fig, int rows, int cols) {
       return vis_fail(fig, VIS_ERR_INVALID, "grid: %d x %d leaves out existing axes", rows, cols);
   fig->rows = rows;
   fig->cols = cols;
-  return ok(fig);
+  return vis_succeed(fig);
 }
-
-static int size_ok(double v, double lo, double hi) { return isfinite(v) && v >= lo && v <= hi; }
 
 vis_status vis_figure_set_theme(vis_figure *fig, const vis_theme *t) {
   if (!fig) return VIS_ERR_INVALID;
   if (!t) return vis_fail(fig, VIS_ERR_INVALID, "theme: NULL");
-  if (!size_ok(t->title_size, 4, 200) || !size_ok(t->axes_title_size, 4, 200) || !size_ok(t->label_size, 4, 200) ||
-      !size_ok(t->tick_size, 4, 200) || !size_ok(t->legend_size, 4, 200) || !size_ok(t->annotation_size, 4, 200))
+  if (!vis_within(t->title_size, 4, 200) || !vis_within(t->axes_title_size, 4, 200) || !vis_within(t->label_size, 4, 200) ||
+      !vis_within(t->tick_size, 4, 200) || !vis_within(t->legend_size, 4, 200) || !vis_within(t->annotation_size, 4, 200))
     return vis_fail(fig, VIS_ERR_INVALID, "theme: text sizes must be 4..200 px");
   if (t->title_thickness < 1 || t->title_thickness > 10 || t->text_thickness < 1 || t->text_thickness > 10)
     return vis_fail(fig, VIS_ERR_INVALID, "theme: text thickness must be 1..10 px");
-  if (!size_ok(t->frame_width, 0, 20) || !size_ok(t->grid_width, 0, 20) || !size_ok(t->tick_length, 0, 100) ||
-      !size_ok(t->margin, 0, 500) || !size_ok(t->data_padding, 0, 1) || !size_ok(t->label_halo_alpha, 0, 1) ||
-      !size_ok(t->colorbar_width, 4, 500) || !size_ok(t->legend_crowding, 0, 1e9))
+  if (!vis_within(t->frame_width, 0, 20) || !vis_within(t->grid_width, 0, 20) || !vis_within(t->tick_length, 0, 100) ||
+      !vis_within(t->margin, 0, 500) || !vis_within(t->data_padding, 0, 1) || !vis_within(t->label_halo_alpha, 0, 1) ||
+      !vis_within(t->colorbar_width, 4, 500) || !vis_within(t->legend_crowding, 0, 1e9))
     return vis_fail(fig, VIS_ERR_INVALID, "theme: a line width, margin, padding or alpha is out of range");
   if ((int)t->font < 0 || (int)t->font > 2) return vis_fail(fig, VIS_ERR_INVALID, "theme: unknown font");
   fig->theme = *t;
-  return ok(fig);
+  return vis_succeed(fig);
 }
 
 const char *vis_figure_message(const vis_figure *fig) { return fig ? fig->message : ""; }
@@ -332,9 +252,9 @@ vis_axes *vis_axes_create(vis_figure *fig, const vis_axes_options *options) {
     ax->fig = fig;
     ax->row = o.row;
     ax->col = o.col;
-    ax->title = dup_text(o.title, &failed);
-    ax->label[0] = dup_text(o.x_label, &failed);
-    ax->label[1] = dup_text(o.y_label, &failed);
+    ax->title = vis_copy_text(o.title, &failed);
+    ax->label[0] = vis_copy_text(o.x_label, &failed);
+    ax->label[1] = vis_copy_text(o.y_label, &failed);
     ax->scale[0] = o.x_scale;
     ax->scale[1] = o.y_scale;
     ax->given_min[0] = o.x_min;
@@ -346,12 +266,12 @@ vis_axes *vis_axes_create(vis_figure *fig, const vis_axes_options *options) {
     ax->reference_lines_in_range = o.reference_lines_in_range != 0;
   }
   if (!ax || failed) {
-    free_axes(ax);
+    vis_axes_free(ax);
     vis_fail(fig, VIS_ERR_NOMEM, "out of memory");
     return NULL;
   }
   fig->axes[fig->axes_count++] = ax;
-  ok(fig);
+  vis_succeed(fig);
   return ax;
 }
 
@@ -374,7 +294,7 @@ vis_status vis_axes_set_scale(vis_axes *ax, vis_axis axis, vis_scale scale) {
   vis_status s = check_range(ax->fig, scale, ax->given_min[axis], ax->given_max[axis], axis ? "y" : "x");
   if (s != VIS_OK) return s;
   ax->scale[axis] = scale;
-  return ok(ax->fig);
+  return vis_succeed(ax->fig);
 }
 
 vis_status vis_axes_set_range(vis_axes *ax, vis_axis axis, double min, double max) {
@@ -384,7 +304,7 @@ vis_status vis_axes_set_range(vis_axes *ax, vis_axis axis, double min, double ma
   if (s != VIS_OK) return s;
   ax->given_min[axis] = min;
   ax->given_max[axis] = max;
-  return ok(ax->fig);
+  return vis_succeed(ax->fig);
 }
 
 vis_status vis_axes_set_legend(vis_axes *ax, vis_legend_position position) {
@@ -392,7 +312,7 @@ vis_status vis_axes_set_legend(vis_axes *ax, vis_legend_position position) {
   if ((int)position < 0 || position > VIS_LEGEND_BELOW)
     return vis_fail(ax->fig, VIS_ERR_INVALID, "legend: unknown position");
   ax->legend = position;
-  return ok(ax->fig);
+  return vis_succeed(ax->fig);
 }
 
 /* ---- series ---- */
@@ -415,7 +335,7 @@ static vis_series *push_series(vis_axes *ax) {
 static vis_status take_style(vis_axes *ax, const vis_style *in, vis_style *out, const char *what) {
   if (in) *out = *in;
   else vis_style_default(out);
-  if (!size_ok(out->line_width, 0, 50) || !size_ok(out->marker_size, 0, 200) || !size_ok(out->fill_alpha, 0, 1))
+  if (!vis_within(out->line_width, 0, 50) || !vis_within(out->marker_size, 0, 200) || !vis_within(out->fill_alpha, 0, 1))
     return vis_fail(ax->fig, VIS_ERR_INVALID, "%s: style line_width 0..50, marker_size 0..200, fill_alpha 0..1",
                     what);
   if ((int)out->line_style < 0 || out->line_style > VIS_LINE_DASH_DOT || (int)out->marker < 0 ||
@@ -428,14 +348,14 @@ static vis_status take_style(vis_axes *ax, const vis_style *in, vis_style *out, 
 /* Commits *s (already filled) with a copy of the style and label. */
 static vis_status commit(vis_axes *ax, vis_series *s, const vis_style *style, int failed) {
   s->style = *style;
-  s->label = dup_text(style->label, &failed);
+  s->label = vis_copy_text(style->label, &failed);
   s->style.label = s->label;
   if (failed) {
-    free_series(s);
+    vis_series_free(s);
     return vis_fail(ax->fig, VIS_ERR_NOMEM, "out of memory");
   }
   ax->series_count++;
-  return ok(ax->fig);
+  return vis_succeed(ax->fig);
 }
 
 static const char *name_of(const vis_style *style, const char *kind) {
@@ -490,8 +410,8 @@ vis_status vis_plot(vis_axes *ax, const double *x, const double *y, size_t n, co
   int failed = 0;
   s->kind = VIS_SERIES_PLOT;
   s->n = n;
-  s->x = dup_array(x, n, &failed);
-  s->y = dup_array(y, n, &failed);
+  s->x = vis_copy_doubles(x, n, &failed);
+  s->y = vis_copy_doubles(y, n, &failed);
   return commit(ax, s, &sty, failed);
 }
 
@@ -519,10 +439,10 @@ vis_status vis_errorbars(vis_axes *ax, const double *x, const double *y, const d
   int failed = 0;
   s->kind = VIS_SERIES_ERRORBARS;
   s->n = n;
-  s->x = dup_array(x, n, &failed);
-  s->y = y ? dup_array(y, n, &failed) : NULL;
-  s->low = dup_array(y_low, n, &failed);
-  s->high = dup_array(y_high, n, &failed);
+  s->x = vis_copy_doubles(x, n, &failed);
+  s->y = y ? vis_copy_doubles(y, n, &failed) : NULL;
+  s->low = vis_copy_doubles(y_low, n, &failed);
+  s->high = vis_copy_doubles(y_high, n, &failed);
   return commit(ax, s, &sty, failed);
 }
 
@@ -545,9 +465,9 @@ static vis_status add_fill(vis_axes *ax, const double *x, const double *low, con
   int failed = 0;
   s->kind = VIS_SERIES_FILL;
   s->n = n;
-  s->x = dup_array(x, n, &failed);
-  s->y = dup_array(high, n, &failed);
-  s->low = low ? dup_array(low, n, &failed) : NULL;
+  s->x = vis_copy_doubles(x, n, &failed);
+  s->y = vis_copy_doubles(high, n, &failed);
+  s->low = low ? vis_copy_doubles(low, n, &failed) : NULL;
   s->baseline = baseline;
   return commit(ax, s, &sty, failed);
 }
@@ -583,8 +503,8 @@ vis_status vis_polygon(vis_axes *ax, const double *x, const double *y, size_t n,
   s->kind = VIS_SERIES_POLYGON;
   s->n = n;
   s->closed = closed != 0;
-  s->x = dup_array(x, n, &failed);
-  s->y = dup_array(y, n, &failed);
+  s->x = vis_copy_doubles(x, n, &failed);
+  s->y = vis_copy_doubles(y, n, &failed);
   return commit(ax, s, &sty, failed);
 }
 
@@ -771,7 +691,7 @@ static vis_status add_refline(vis_axes *ax, vis_series_kind kind, double value, 
   s->kind = kind;
   s->value = value;
   s->n = 1;
-  s->text = dup_text(text, &failed);
+  s->text = vis_copy_text(text, &failed);
   return commit(ax, s, &sty, failed);
 }
 
@@ -858,10 +778,10 @@ vis_status vis_heatmap(vis_axes *ax, const double *x, size_t nx, const double *y
   s->nx = nx;
   s->ny = ny;
   s->n = nx * ny;
-  s->gx = dup_array(x, nx, &failed);
-  s->gy = dup_array(y, ny, &failed);
-  s->z = dup_array(z, nx * ny, &failed);
-  s->text = dup_text(o.colorbar_label, &failed);
+  s->gx = vis_copy_doubles(x, nx, &failed);
+  s->gy = vis_copy_doubles(y, ny, &failed);
+  s->z = vis_copy_doubles(z, nx * ny, &failed);
+  s->text = vis_copy_text(o.colorbar_label, &failed);
   s->heat = o;
   s->heat.colorbar_label = s->text;
   s->z_lo = lo;
@@ -910,8 +830,8 @@ vis_status vis_contour(vis_axes *ax, const double *x, size_t nx, const double *y
   s->kind = VIS_SERIES_CONTOUR;
   s->nx = nx;
   s->ny = ny;
-  s->gx = dup_array(x, nx, &failed);
-  s->gy = dup_array(y, ny, &failed);
+  s->gx = vis_copy_doubles(x, nx, &failed);
+  s->gy = vis_copy_doubles(y, ny, &failed);
   s->levels = sets;
   s->level_count = level_count;
   s->label_levels = label_levels != 0;
@@ -936,7 +856,7 @@ vis_status vis_text(vis_axes *ax, double x, double y, const char *text, vis_anch
   s->anchor = anchor;
   s->color = color;
   s->n = 1;
-  s->text = dup_text(text, &failed);
+  s->text = vis_copy_text(text, &failed);
   vis_style sty;
   vis_style_default(&sty);
   return commit(ax, s, &sty, failed);
@@ -950,7 +870,7 @@ vis_status vis_note(vis_axes *ax, const char *text) {
   int failed = 0;
   s->kind = VIS_SERIES_NOTE;
   s->n = 1;
-  s->text = dup_text(text, &failed);
+  s->text = vis_copy_text(text, &failed);
   vis_style sty;
   vis_style_default(&sty);
   return commit(ax, s, &sty, failed);

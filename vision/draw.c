@@ -12,6 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "vision/draw.h"
 #include "vision/figure.h"
 #include "vision/internal.h"
 #include "vision/ticks.h"

@@ -1,13 +1,15 @@
-/* vision/figure.h: the figure model behind vision/chart.h, shared by chart.c (state and the public calls)
- * and draw.c (layout and display list). Internal to vision/; C only. */
+/* vision/figure.h: the figure model behind vision/chart.h: a figure, its axes and their series as the
+ * public calls left them (chart.c for the figure and axes, series.c for the series), with the message of
+ * the last failed call. The drawing (draw.h) reads the model and writes nothing into it but the message.
+ * Internal to vision/; C only. Every pointer of the model is owned by it (free it with the calls below).
+ */
 #ifndef VIS_FIGURE_H
 #define VIS_FIGURE_H
 
 #include <stddef.h>
 
-#include "vision/types.h"
 #include "vision/contour.h"
-#include "vision/ticks.h"
+#include "vision/types.h"
 
 typedef enum {
   VIS_SERIES_PLOT,
@@ -73,23 +75,27 @@ struct vis_figure {
   char message[1024];
 };
 
-/* Records a message on the figure (printf-style) and returns status. */
+/* Records a message on the figure (printf-style; fig may be NULL) and returns status. */
 vis_status vis_fail(vis_figure *fig, vis_status status, const char *fmt, ...)
 #if defined(__GNUC__)
     __attribute__((format(printf, 3, 4)))
 #endif
     ;
+/* Clears the message of fig (may be NULL) after a call that succeeded; returns VIS_OK. */
+vis_status vis_succeed(vis_figure *fig);
 
-/* Lays the figure out and turns it into pixels: want_png 0 gives RGB rows, 1 gives PNG bytes. Writes the
- * warnings into fig->message. */
-vis_status vis_draw_figure(vis_figure *fig, int want_png, unsigned char **out, size_t *out_size);
+/* 1 when v is finite and lo <= v <= hi (sizes, widths and alphas of styles and themes). */
+int vis_within(double v, double lo, double hi);
 
-/* The plot rectangle and the transforms of ax as the next drawing will lay it out. */
-/* rect: left, top, right, bottom [px]. */
-vis_status vis_draw_axes_geometry(vis_axes *ax, double rect[4], vis_transform *x_map, vis_transform *y_map);
+/* A copy of s cut to 4000 bytes, NULL for NULL or ""; on no memory NULL with *failed set to 1 (so that a
+ * caller copies all its fields first and checks once). */
+char *vis_copy_text(const char *s, int *failed);
+/* A copy of n doubles, NULL for NULL or n 0; on no memory NULL with *failed set to 1. */
+double *vis_copy_doubles(const double *a, size_t n, int *failed);
 
-/* The boxes (left, top, right, bottom [px]) of the labels, legend and notes placed inside the plot of ax in
- * the next drawing: up to max of them into boxes, their number into *count. For tests. */
-vis_status vis_draw_axes_labels(vis_axes *ax, double (*boxes)[4], size_t max, size_t *count);
+/* Frees what series s owns (not s itself). */
+void vis_series_free(vis_series *s);
+/* Frees ax with its series and texts (ax may be NULL). */
+void vis_axes_free(vis_axes *ax);
 
 #endif

@@ -13,7 +13,7 @@
 
 #include "vision/chart.h"
 #include "vision/contour.h"
-#include "vision/figure.h"   /* vis_draw_axes_labels: where labels went */
+#include "vision/draw.h"     /* vis_draw_axes_labels: where labels went */
 #include "vision/internal.h" /* vis_colormap_at: the expected colours */
 #include "vision/ticks.h"
 
