@@ -3,6 +3,7 @@
 add_library(pfmd_vision STATIC
   chart.c          # figure state and the public calls of chart.h
   figure.c         # the figure model: statuses, messages, owned copies
+  series.c         # the series calls of chart.h: validated and copied series
   draw.c           # layout and display list
   ticks.c          # round-number ticks and axis transforms
   contour.c        # marching squares
