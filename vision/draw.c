@@ -17,23 +17,23 @@
 #include "vision/internal.h"
 #include "vision/ticks.h"
 
-enum { OCC_CELL = 4, MAX_PLACED = 256, MAX_CONTOUR_LABELS = 128 };
+enum { VIS_OCC_CELL = 4, VIS_MAX_PLACED = 256, MAX_CONTOUR_LABELS = 128 };
 /* Occupancy weights per 4 px cell: what a label would hide there. Filled areas matter least. */
-enum { OCC_AREA = 1, OCC_CONTOUR = 15, OCC_LINE = 30, OCC_REFERENCE = 30, OCC_MARKER = 40 };
+enum { VIS_OCC_AREA = 1, VIS_OCC_CONTOUR = 15, VIS_OCC_LINE = 30, VIS_OCC_REFERENCE = 30, VIS_OCC_MARKER = 40 };
 
 typedef struct {
   double l, t, r, b;
-} box;
+} vis_box;
 
 typedef struct {
   const vis_series *s;
   vis_text_line *text;
   double px; /* pixel position of the line (x for vlines, y for hlines) */
-} refline;
+} vis_refline;
 
 typedef struct {
   vis_axes *ax;
-  box cell, plot;
+  vis_box cell, plot;
   int has_data;
   double lo[2], hi[2];
   vis_transform tf[2];
@@ -43,7 +43,7 @@ typedef struct {
   double x_tick_ascent; /* common ascent of the x tick labels, so they share a baseline */
   /* colour bar */
   const vis_series *heat;
-  box bar;
+  vis_box bar;
   vis_transform bar_tf;
   vis_ticks bar_ticks;
   vis_text_line *bar_tick_text[VIS_TICKS_MAX];
@@ -64,9 +64,9 @@ typedef struct {
   /* occupancy and placed labels */
   unsigned short *occ;
   int occ_w, occ_h;
-  box placed[MAX_PLACED];
+  vis_box placed[VIS_MAX_PLACED];
   int placed_count;
-} layout;
+} vis_layout;
 
 typedef struct {
   vis_figure *fig;
@@ -80,22 +80,22 @@ typedef struct {
   size_t warn_len;
   vis_text_line *fig_title;
   double top; /* where the grid of axes starts */
-} ctx;
+} vis_ctx;
 
 static vis_text_line empty_line;
 
-static double notes_height(ctx *c, const vis_axes *ax);
+static double notes_height(vis_ctx *c, const vis_axes *ax);
 
 /* ---- small helpers ---- */
 
-static double clampd(double v, double lo, double hi) { return v < lo ? lo : (v > hi ? hi : v); }
+static double vis_clamp(double v, double lo, double hi) { return v < lo ? lo : (v > hi ? hi : v); }
 
-static void warn(ctx *c, const char *fmt, ...)
+static void vis_warn(vis_ctx *c, const char *fmt, ...)
 #if defined(__GNUC__)
     __attribute__((format(printf, 2, 3)))
 #endif
     ;
-static void warn(ctx *c, const char *fmt, ...) {
+static void vis_warn(vis_ctx *c, const char *fmt, ...) {
   if (c->warn_len + 4 >= sizeof c->warn) return;
   if (c->warn_len) {
     c->warn[c->warn_len++] = ';';
@@ -109,17 +109,17 @@ static void warn(ctx *c, const char *fmt, ...) {
   if (n > 0) c->warn_len = strlen(c->warn);
 }
 
-static void fail(ctx *c, vis_status st) {
+static void vis_ctx_fail(vis_ctx *c, vis_status st) {
   if (!c->failed) c->fail_status = st;
   c->failed = 1;
 }
 
-static vis_op *push_op(ctx *c, vis_op_kind kind) {
+static vis_op *vis_push_op(vis_ctx *c, vis_op_kind kind) {
   if (c->dl.count == c->dl.capacity) {
     size_t cap = c->dl.capacity ? 2 * c->dl.capacity : 256;
     vis_op *grown = realloc(c->dl.ops, cap * sizeof *grown);
     if (!grown) {
-      fail(c, VIS_ERR_NOMEM);
+      vis_ctx_fail(c, VIS_ERR_NOMEM);
       memset(&c->scratch, 0, sizeof c->scratch);
       return &c->scratch;
     }
@@ -134,34 +134,34 @@ static vis_op *push_op(ctx *c, vis_op_kind kind) {
   return op;
 }
 
-static vis_point *points(ctx *c, size_t n) {
+static vis_point *vis_points(vis_ctx *c, size_t n) {
   vis_point *p = vis_arena_alloc(&c->arena, (n ? n : 1) * sizeof *p);
-  if (!p) fail(c, VIS_ERR_NOMEM);
+  if (!p) vis_ctx_fail(c, VIS_ERR_NOMEM);
   return p;
 }
 
-static vis_text_line *text(ctx *c, const char *s, double size, int thickness) {
+static vis_text_line *vis_ctx_text(vis_ctx *c, const char *s, double size, int thickness) {
   vis_text_line *t = vis_text_layout(&c->arena, s ? s : "", c->th->font, size, thickness);
   if (!t) {
-    fail(c, c->arena.failed ? VIS_ERR_NOMEM : VIS_ERR_BACKEND);
+    vis_ctx_fail(c, c->arena.failed ? VIS_ERR_NOMEM : VIS_ERR_BACKEND);
     return &empty_line;
   }
   return t;
 }
 
-static double text_h(const vis_text_line *t) { return t->ascent + t->descent; }
+static double vis_text_height(const vis_text_line *t) { return t->ascent + t->descent; }
 
 /* Text no wider than max_w: set smaller (down to 60 %) when it would be wider. */
-static vis_text_line *fitted(ctx *c, const char *s, double size, int thickness, double max_w) {
-  vis_text_line *t = text(c, s, size, thickness);
-  if (max_w > 0.0 && t->width > max_w) t = text(c, s, size * fmax(0.6, 0.98 * max_w / t->width), thickness);
+static vis_text_line *fitted(vis_ctx *c, const char *s, double size, int thickness, double max_w) {
+  vis_text_line *t = vis_ctx_text(c, s, size, thickness);
+  if (max_w > 0.0 && t->width > max_w) t = vis_ctx_text(c, s, size * fmax(0.6, 0.98 * max_w / t->width), thickness);
   return t;
 }
 
 /* A darker tone of c for text, so light colours stay readable on white. */
 static vis_color text_tone(vis_color c);
 /* The text colour of a label of a line of colour c: its darker tone, or the text colour for near-white. */
-static vis_color label_tone(const ctx *cx, vis_color c) {
+static vis_color label_tone(const vis_ctx *cx, vis_color c) {
   double lum = 0.2126 * ((c >> 16) & 0xFF) + 0.7152 * ((c >> 8) & 0xFF) + 0.0722 * (c & 0xFF);
   return lum > 200.0 ? cx->th->text : text_tone(c);
 }
@@ -173,8 +173,8 @@ static vis_color text_tone(vis_color c) {
   return ((vis_color)lround(r * f) << 16) | ((vis_color)lround(g * f) << 8) | (vis_color)lround(b * f);
 }
 
-static void clip_to(ctx *c, const box *b) {
-  vis_op *op = push_op(c, VIS_OP_CLIP);
+static void vis_emit_clip(vis_ctx *c, const vis_box *b) {
+  vis_op *op = vis_push_op(c, VIS_OP_CLIP);
   if (!b) {
     op->iw = 0;
     return;
@@ -185,9 +185,9 @@ static void clip_to(ctx *c, const box *b) {
   op->ih = (int)ceil(b->b) - op->iy + 1;
 }
 
-static void emit_text(ctx *c, const vis_text_line *t, double x, double y, int rotated, vis_color color) {
+static void vis_emit_text(vis_ctx *c, const vis_text_line *t, double x, double y, int rotated, vis_color color) {
   if (!t || !t->count) return;
-  vis_op *op = push_op(c, VIS_OP_TEXT);
+  vis_op *op = vis_push_op(c, VIS_OP_TEXT);
   op->text = t;
   op->x = x;
   op->y = y;
@@ -196,8 +196,8 @@ static void emit_text(ctx *c, const vis_text_line *t, double x, double y, int ro
 }
 
 /* The four corners of b, clockwise from the top left, in the figure's point arena; NULL: no memory. */
-static vis_point *box_corners(ctx *c, box b) {
-  vis_point *p = points(c, 4);
+static vis_point *box_corners(vis_ctx *c, vis_box b) {
+  vis_point *p = vis_points(c, 4);
   if (!p) return NULL;
   p[0] = (vis_point){b.l, b.t};
   p[1] = (vis_point){b.r, b.t};
@@ -206,32 +206,32 @@ static vis_point *box_corners(ctx *c, box b) {
   return p;
 }
 
-static void emit_box_fill(ctx *c, box b, vis_color color, double alpha) {
+static void vis_emit_box_fill(vis_ctx *c, vis_box b, vis_color color, double alpha) {
   vis_point *p = box_corners(c, b);
   if (!p) return;
-  vis_op *op = push_op(c, VIS_OP_FILL);
+  vis_op *op = vis_push_op(c, VIS_OP_FILL);
   op->points = p;
   op->count = 4;
   op->color = color;
   op->alpha = alpha;
 }
 
-static void emit_segment(ctx *c, double x0, double y0, double x1, double y1, vis_color color, int thickness) {
-  vis_point *p = points(c, 2);
+static void vis_emit_segment(vis_ctx *c, double x0, double y0, double x1, double y1, vis_color color, int thickness) {
+  vis_point *p = vis_points(c, 2);
   if (!p) return;
   p[0] = (vis_point){x0, y0};
   p[1] = (vis_point){x1, y1};
-  vis_op *op = push_op(c, VIS_OP_POLYLINE);
+  vis_op *op = vis_push_op(c, VIS_OP_POLYLINE);
   op->points = p;
   op->count = 2;
   op->color = color;
   op->thickness = thickness;
 }
 
-static void emit_box_outline(ctx *c, box b, vis_color color, int thickness) {
+static void vis_emit_box_outline(vis_ctx *c, vis_box b, vis_color color, int thickness) {
   vis_point *p = box_corners(c, b);
   if (!p) return;
-  vis_op *op = push_op(c, VIS_OP_POLYLINE);
+  vis_op *op = vis_push_op(c, VIS_OP_POLYLINE);
   op->points = p;
   op->count = 4;
   op->closed = 1;
@@ -239,88 +239,88 @@ static void emit_box_outline(ctx *c, box b, vis_color color, int thickness) {
   op->thickness = thickness;
 }
 
-static int line_px(double w) { return w <= 0 ? 0 : (int)clampd(lround(w), 1, 50); }
+static int vis_line_px(double w) { return w <= 0 ? 0 : (int)vis_clamp(lround(w), 1, 50); }
 
 /* ---- occupancy and placement ---- */
 
-static void occ_init(ctx *c, layout *L) {
-  L->occ_w = (int)ceil((L->plot.r - L->plot.l) / OCC_CELL) + 1;
-  L->occ_h = (int)ceil((L->plot.b - L->plot.t) / OCC_CELL) + 1;
+static void vis_occ_init(vis_ctx *c, vis_layout *L) {
+  L->occ_w = (int)ceil((L->plot.r - L->plot.l) / VIS_OCC_CELL) + 1;
+  L->occ_h = (int)ceil((L->plot.b - L->plot.t) / VIS_OCC_CELL) + 1;
   L->occ = vis_arena_alloc(&c->arena, (size_t)L->occ_w * (size_t)L->occ_h * sizeof *L->occ);
-  if (!L->occ) fail(c, VIS_ERR_NOMEM);
+  if (!L->occ) vis_ctx_fail(c, VIS_ERR_NOMEM);
 }
 
-static void occ_cell(layout *L, double x, double y, int weight) {
+static void vis_occ_cell(vis_layout *L, double x, double y, int weight) {
   if (!L->occ || !isfinite(x) || !isfinite(y)) return;
-  int i = (int)floor((x - L->plot.l) / OCC_CELL), j = (int)floor((y - L->plot.t) / OCC_CELL);
+  int i = (int)floor((x - L->plot.l) / VIS_OCC_CELL), j = (int)floor((y - L->plot.t) / VIS_OCC_CELL);
   if (i < 0 || j < 0 || i >= L->occ_w || j >= L->occ_h) return;
   unsigned short *cell = &L->occ[(size_t)j * L->occ_w + i];
   unsigned v = *cell + (unsigned)weight;
   *cell = v > 60000u ? 60000u : (unsigned short)v;
 }
 
-static int clip_segment(box b, double *x0, double *y0, double *x1, double *y1);
+static int vis_clip_segment(vis_box b, double *x0, double *y0, double *x1, double *y1);
 
-static void occ_segment(layout *L, double x0, double y0, double x1, double y1, int weight) {
-  if (!clip_segment(L->plot, &x0, &y0, &x1, &y1)) return;
+static void vis_occ_segment(vis_layout *L, double x0, double y0, double x1, double y1, int weight) {
+  if (!vis_clip_segment(L->plot, &x0, &y0, &x1, &y1)) return;
   double len = hypot(x1 - x0, y1 - y0);
   int steps = (int)ceil(len / 2.0);
   if (steps > 100000) steps = 100000;
   for (int k = 0; k <= steps; k++) {
     double f = steps ? (double)k / steps : 0.0;
-    occ_cell(L, x0 + f * (x1 - x0), y0 + f * (y1 - y0), weight);
+    vis_occ_cell(L, x0 + f * (x1 - x0), y0 + f * (y1 - y0), weight);
   }
 }
 
-static void occ_box(layout *L, box b, int weight) {
+static void vis_occ_box(vis_layout *L, vis_box b, int weight) {
   /* only the part inside the plot (bars may reach far beyond it) */
   b.l = fmax(b.l, L->plot.l);
   b.t = fmax(b.t, L->plot.t);
   b.r = fmin(b.r, L->plot.r);
   b.b = fmin(b.b, L->plot.b);
   if (!(b.l <= b.r && b.t <= b.b)) return;
-  for (double y = b.t; y <= b.b + OCC_CELL - 1; y += OCC_CELL)
-    for (double x = b.l; x <= b.r + OCC_CELL - 1; x += OCC_CELL) occ_cell(L, fmin(x, b.r), fmin(y, b.b), weight);
+  for (double y = b.t; y <= b.b + VIS_OCC_CELL - 1; y += VIS_OCC_CELL)
+    for (double x = b.l; x <= b.r + VIS_OCC_CELL - 1; x += VIS_OCC_CELL) vis_occ_cell(L, fmin(x, b.r), fmin(y, b.b), weight);
 }
 
-static double occ_score(const layout *L, box b) {
+static double vis_occ_score(const vis_layout *L, vis_box b) {
   if (!L->occ) return 0.0;
-  int i0 = (int)floor((b.l - L->plot.l) / OCC_CELL), i1 = (int)floor((b.r - L->plot.l) / OCC_CELL);
-  int j0 = (int)floor((b.t - L->plot.t) / OCC_CELL), j1 = (int)floor((b.b - L->plot.t) / OCC_CELL);
+  int i0 = (int)floor((b.l - L->plot.l) / VIS_OCC_CELL), i1 = (int)floor((b.r - L->plot.l) / VIS_OCC_CELL);
+  int j0 = (int)floor((b.t - L->plot.t) / VIS_OCC_CELL), j1 = (int)floor((b.b - L->plot.t) / VIS_OCC_CELL);
   double sum = 0.0;
   for (int j = j0 < 0 ? 0 : j0; j <= j1 && j < L->occ_h; j++)
     for (int i = i0 < 0 ? 0 : i0; i <= i1 && i < L->occ_w; i++) sum += L->occ[(size_t)j * L->occ_w + i];
   return sum;
 }
 
-static int boxes_overlap(box a, box b) { return a.l < b.r && b.l < a.r && a.t < b.b && b.t < a.b; }
+static int boxes_overlap(vis_box a, vis_box b) { return a.l < b.r && b.l < a.r && a.t < b.b && b.t < a.b; }
 
-static int box_inside(box a, box outer) {
+static int box_inside(vis_box a, vis_box outer) {
   return a.l >= outer.l - 0.5 && a.r <= outer.r + 0.5 && a.t >= outer.t - 0.5 && a.b <= outer.b + 0.5;
 }
 
 /* Cost of putting a label whose text covers b and its halo b grown by pad: the data under the halo, and
  * hard penalties for leaving the plot or touching another label. */
-static double place_cost_padded(const layout *L, box b, double pad) {
-  b = (box){b.l - pad, b.t - pad, b.r + pad, b.b + pad};
-  double cost = occ_score(L, b);
+static double vis_place_cost(const vis_layout *L, vis_box b, double pad) {
+  b = (vis_box){b.l - pad, b.t - pad, b.r + pad, b.b + pad};
+  double cost = vis_occ_score(L, b);
   if (!box_inside(b, L->plot)) cost += 1e7;
   for (int k = 0; k < L->placed_count; k++)
     if (boxes_overlap(b, L->placed[k])) cost += 1e6;
   return cost;
 }
 
-static void place(layout *L, box b) {
-  if (L->placed_count < MAX_PLACED) L->placed[L->placed_count++] = b;
+static void vis_place(vis_layout *L, vis_box b) {
+  if (L->placed_count < VIS_MAX_PLACED) L->placed[L->placed_count++] = b;
 }
 
 /* Index of the cheapest of n candidates (ties: the earliest). */
-static int best_candidate(const layout *L, const box *cand, int n, double pad, const double *penalty,
+static int vis_best_candidate(const vis_layout *L, const vis_box *cand, int n, double pad, const double *penalty,
                           double *cost_out) {
   int best = 0;
   double best_cost = INFINITY;
   for (int k = 0; k < n; k++) {
-    double cost = place_cost_padded(L, cand[k], pad) + 0.01 * k + (penalty ? penalty[k] : 0.0);
+    double cost = vis_place_cost(L, cand[k], pad) + 0.01 * k + (penalty ? penalty[k] : 0.0);
     if (cost < best_cost) {
       best_cost = cost;
       best = k;
@@ -365,7 +365,7 @@ static void ext_sticky(extent *e, vis_scale sc, double v) {
 
 /* The outer edges of the flat cells around the usable grid points of g (half a cell beyond the first and
  * the last; geometric halves on a log axis). */
-static void cell_bounds(vis_scale sc, const double *g, size_t n, double *lo, double *hi) {
+static void vis_cell_bounds(vis_scale sc, const double *g, size_t n, double *lo, double *hi) {
   size_t first = 0;
   while (first < n && !vis_scale_accepts(sc, g[first])) first++;
   if (first + 1 >= n) {
@@ -385,7 +385,7 @@ static void cell_bounds(vis_scale sc, const double *g, size_t n, double *lo, dou
  * reach half a cell out); 0 when v is outside them. */
 static int locate_cell(vis_scale sc, const double *g, size_t first, size_t last, double v, size_t *i) {
   double lo, hi;
-  cell_bounds(sc, g + first, last - first + 1, &lo, &hi);
+  vis_cell_bounds(sc, g + first, last - first + 1, &lo, &hi);
   if (!(v >= lo && v <= hi)) return 0;
   size_t a = first, b = last;
   if (v <= g[first]) {
@@ -468,8 +468,8 @@ static int series_extent(const vis_axes *ax, const vis_series *s, extent ex[2]) 
         if (s->kind == VIS_SERIES_HEATMAP && !s->heat.smooth) {
           /* flat cells reach half a cell beyond the first and last grid points */
           double b[4];
-          cell_bounds(sx, s->gx, s->nx, &b[0], &b[1]);
-          cell_bounds(sy, s->gy, s->ny, &b[2], &b[3]);
+          vis_cell_bounds(sx, s->gx, s->nx, &b[0], &b[1]);
+          vis_cell_bounds(sy, s->gy, s->ny, &b[2], &b[3]);
           ext_add(&ex[0], sx, b[0], 1);
           ext_add(&ex[0], sx, b[1], 1);
           ext_add(&ex[1], sy, b[2], 1);
@@ -596,7 +596,7 @@ static int in_legend(const vis_series *s) {
 }
 
 /* Legend entries and their box size. */
-static void layout_legend(ctx *c, layout *L) {
+static void layout_legend(vis_ctx *c, vis_layout *L) {
   const vis_axes *ax = L->ax;
   L->legend_count = 0;
   if (L->legend == VIS_LEGEND_NONE) return;
@@ -606,7 +606,7 @@ static void layout_legend(ctx *c, layout *L) {
   L->legend_series = vis_arena_alloc(&c->arena, n * sizeof *L->legend_series);
   L->legend_text = vis_arena_alloc(&c->arena, n * sizeof *L->legend_text);
   if (!L->legend_series || !L->legend_text) {
-    fail(c, VIS_ERR_NOMEM);
+    vis_ctx_fail(c, VIS_ERR_NOMEM);
     return;
   }
   const vis_theme *th = c->th;
@@ -614,12 +614,12 @@ static void layout_legend(ctx *c, layout *L) {
   for (size_t k = 0; k < ax->series_count; k++) {
     const vis_series *s = &ax->series[k];
     if (!in_legend(s)) continue;
-    vis_text_line *t = text(c, s->label, th->legend_size, th->text_thickness);
+    vis_text_line *t = vis_ctx_text(c, s->label, th->legend_size, th->text_thickness);
     L->legend_series[L->legend_count] = s;
     L->legend_text[L->legend_count] = t;
     L->legend_count++;
     width = fmax(width, t->width);
-    row = fmax(row, text_h(t));
+    row = fmax(row, vis_text_height(t));
     if (s->style.marker != VIS_MARKER_NONE) row = fmax(row, s->style.marker_size + 2.0);
   }
   L->legend_row = row + 0.45 * th->legend_size;
@@ -644,17 +644,17 @@ static void layout_legend(ctx *c, layout *L) {
 }
 
 /* Labels of the ticks of one axis, and whether they fit along `length` px without touching. */
-static int tick_texts(ctx *c, const vis_ticks *t, vis_text_line **out) {
-  for (int k = 0; k < t->count; k++) out[k] = text(c, t->label[k], c->th->tick_size, c->th->text_thickness);
+static int tick_texts(vis_ctx *c, const vis_ticks *t, vis_text_line **out) {
+  for (int k = 0; k < t->count; k++) out[k] = vis_ctx_text(c, t->label[k], c->th->tick_size, c->th->text_thickness);
   return t->count;
 }
 
-static vis_status choose_ticks(ctx *c, vis_scale sc, double lo, double hi, double p0, double p1, int vertical,
+static vis_status choose_ticks(vis_ctx *c, vis_scale sc, double lo, double hi, double p0, double p1, int vertical,
                                vis_ticks *ticks, vis_text_line **labels) {
   const vis_theme *th = c->th;
   double length = fabs(p1 - p0);
   double per = vertical ? th->tick_size * 3.0 : th->tick_size * 4.5;
-  int most = (int)clampd(floor(length / per) + 1, 2, vertical ? 12 : 16);
+  int most = (int)vis_clamp(floor(length / per) + 1, 2, vertical ? 12 : 16);
   vis_transform tf;
   vis_status st = vis_transform_init(&tf, sc, lo, hi, p0, p1);
   if (st != VIS_OK) return st;
@@ -665,7 +665,7 @@ static vis_status choose_ticks(ctx *c, vis_scale sc, double lo, double hi, doubl
     int fits = 1;
     for (int k = 0; k + 1 < ticks->count && fits; k++) {
       double a = vis_transform_to_pixel(&tf, ticks->value[k]), b = vis_transform_to_pixel(&tf, ticks->value[k + 1]);
-      double need = vertical ? 0.5 * (text_h(labels[k]) + text_h(labels[k + 1])) + 0.5 * th->tick_size
+      double need = vertical ? 0.5 * (vis_text_height(labels[k]) + vis_text_height(labels[k + 1])) + 0.5 * th->tick_size
                              : 0.5 * (labels[k]->width + labels[k + 1]->width) + 1.2 * th->tick_size;
       if (fabs(b - a) < need) fits = 0;
     }
@@ -674,7 +674,7 @@ static vis_status choose_ticks(ctx *c, vis_scale sc, double lo, double hi, doubl
   return VIS_OK;
 }
 
-static vis_status layout_axes(ctx *c, layout *L, vis_axes *ax, vis_legend_position legend, int notes_below) {
+static vis_status vis_layout_axes(vis_ctx *c, vis_layout *L, vis_axes *ax, vis_legend_position legend, int notes_below) {
   const vis_figure *fig = c->fig;
   const vis_theme *th = c->th;
   memset(L, 0, sizeof *L);
@@ -705,14 +705,14 @@ static vis_status layout_axes(ctx *c, layout *L, vis_axes *ax, vis_legend_positi
   L->title = ax->title ? fitted(c, ax->title, th->axes_title_size, th->title_thickness, cell_w) : NULL;
   L->label[0] = ax->label[0] ? fitted(c, ax->label[0], th->label_size, th->text_thickness, 0.9 * cell_w) : NULL;
   L->label[1] = NULL; /* fitted to the plot height below */
-  vis_text_line *probe = text(c, ax->scale[0] == VIS_SCALE_LOG ? "10^{3}" : "0", th->tick_size, th->text_thickness);
+  vis_text_line *probe = vis_ctx_text(c, ax->scale[0] == VIS_SCALE_LOG ? "10^{3}" : "0", th->tick_size, th->text_thickness);
   double gap = 0.6 * th->label_size;
   double tick_gap = th->tick_length + 0.35 * th->tick_size;
 
   layout_legend(c, L);
-  box p;
-  p.t = L->cell.t + (L->title ? text_h(L->title) + gap : 0.7 * th->tick_size);
-  p.b = L->cell.b - (L->label[0] ? text_h(L->label[0]) + 0.5 * gap : 0.0) - text_h(probe) - tick_gap;
+  vis_box p;
+  p.t = L->cell.t + (L->title ? vis_text_height(L->title) + gap : 0.7 * th->tick_size);
+  p.b = L->cell.b - (L->label[0] ? vis_text_height(L->label[0]) + 0.5 * gap : 0.0) - vis_text_height(probe) - tick_gap;
   if (L->legend == VIS_LEGEND_BELOW && L->legend_count) p.b -= L->legend_h + gap;
   if (L->notes_below) {
     L->notes_h = notes_height(c, ax);
@@ -738,7 +738,7 @@ static vis_status layout_axes(ctx *c, layout *L, vis_axes *ax, vis_legend_positi
                        ? fitted(c, L->heat->heat.colorbar_label, th->label_size, th->text_thickness, p.b - p.t)
                        : NULL;
     right = 1.2 * th->label_size + th->colorbar_width + tick_gap + L->bar_tick_width +
-            (L->bar_label ? gap + text_h(L->bar_label) : 0.0) + 0.3 * th->label_size;
+            (L->bar_label ? gap + vis_text_height(L->bar_label) : 0.0) + 0.3 * th->label_size;
   }
   if (L->legend == VIS_LEGEND_OUTSIDE_RIGHT && L->legend_count) right += L->legend_w + 0.8 * th->label_size;
 
@@ -747,7 +747,7 @@ static vis_status layout_axes(ctx *c, layout *L, vis_axes *ax, vis_legend_positi
   if (st != VIS_OK) return st;
   double yw = 0.0;
   for (int k = 0; k < L->ticks[1].count; k++) yw = fmax(yw, L->tick_text[1][k]->width);
-  p.l = L->cell.l + (L->label[1] ? text_h(L->label[1]) + gap : 0.0) + yw + tick_gap;
+  p.l = L->cell.l + (L->label[1] ? vis_text_height(L->label[1]) + gap : 0.0) + yw + tick_gap;
   p.r = L->cell.r - right;
   if (p.r - p.l < 40.0) {
     double mid = 0.5 * (L->cell.l + L->cell.r);
@@ -783,20 +783,20 @@ static vis_status layout_axes(ctx *c, layout *L, vis_axes *ax, vis_legend_positi
   return VIS_OK;
 }
 
-static void layout_figure_top(ctx *c) {
+static void vis_layout_figure_top(vis_ctx *c) {
   const vis_theme *th = c->th;
   c->top = th->margin;
   c->fig_title = NULL;
   if (c->fig->title) {
     c->fig_title = fitted(c, c->fig->title, th->title_size, th->title_thickness, c->fig->width - 2.0 * th->margin);
-    c->top += text_h(c->fig_title) + 0.8 * th->label_size;
+    c->top += vis_text_height(c->fig_title) + 0.8 * th->label_size;
   }
 }
 
 /* ---- paths: clipping, dashes ---- */
 
 /* Liang-Barsky: clips the segment to b; returns 0 when nothing is left. */
-static int clip_segment(box b, double *x0, double *y0, double *x1, double *y1) {
+static int vis_clip_segment(vis_box b, double *x0, double *y0, double *x1, double *y1) {
   double t0 = 0.0, t1 = 1.0, dx = *x1 - *x0, dy = *y1 - *y0;
   double p[4] = {-dx, dx, -dy, dy}, q[4] = {*x0 - b.l, b.r - *x0, *y0 - b.t, b.b - *y0};
   for (int k = 0; k < 4; k++) {
@@ -838,12 +838,12 @@ static int pbuf_add(pbuf *b, double x, double y) {
   return 1;
 }
 
-static void emit_polyline_copy(ctx *c, const vis_point *src, size_t n, vis_color color, int thickness) {
+static void emit_polyline_copy(vis_ctx *c, const vis_point *src, size_t n, vis_color color, int thickness) {
   if (n < 1) return;
-  vis_point *p = points(c, n);
+  vis_point *p = vis_points(c, n);
   if (!p) return;
   memcpy(p, src, n * sizeof *p);
-  vis_op *op = push_op(c, VIS_OP_POLYLINE);
+  vis_op *op = vis_push_op(c, VIS_OP_POLYLINE);
   op->points = p;
   op->count = n;
   op->color = color;
@@ -851,7 +851,7 @@ static void emit_polyline_copy(ctx *c, const vis_point *src, size_t n, vis_color
 }
 
 /* Dash pattern of a line style for width w [px]: on, off, on, off ... lengths. */
-static int dash_pattern(vis_line_style ls, double w, double *pat) {
+static int vis_dash_pattern(vis_line_style ls, double w, double *pat) {
   switch (ls) {
     case VIS_LINE_DASHED: pat[0] = 4.5 * w + 4; pat[1] = 2.2 * w + 3; return 2;
     case VIS_LINE_DOTTED: pat[0] = 0.2; pat[1] = 2.2 * w + 1; return 2;
@@ -862,9 +862,9 @@ static int dash_pattern(vis_line_style ls, double w, double *pat) {
 }
 
 /* Draws a clipped chain solid or dashed. */
-static void emit_chain(ctx *c, const vis_point *ch, size_t n, const vis_style *st, int thickness) {
+static void vis_emit_chain(vis_ctx *c, const vis_point *ch, size_t n, const vis_style *st, int thickness) {
   double pat[4];
-  int np = dash_pattern(st->line_style, thickness, pat);
+  int np = vis_dash_pattern(st->line_style, thickness, pat);
   if (!np) {
     emit_polyline_copy(c, ch, n, st->color, thickness);
     return;
@@ -899,17 +899,17 @@ static void emit_chain(ctx *c, const vis_point *ch, size_t n, const vis_style *s
   return;
 oom:
   free(on.p);
-  fail(c, VIS_ERR_NOMEM);
+  vis_ctx_fail(c, VIS_ERR_NOMEM);
 }
 
 /* A polyline in pixels (non-finite points break it), clipped to the plot, styled, marked as occupied.
  * A point standing alone becomes a dot when dot_alone. */
-static void emit_path(ctx *c, layout *L, const vis_point *pts, size_t n, const vis_style *st, int dot_alone,
+static void vis_emit_path(vis_ctx *c, vis_layout *L, const vis_point *pts, size_t n, const vis_style *st, int dot_alone,
                       int occ_weight) {
-  int thickness = line_px(st->line_width);
+  int thickness = vis_line_px(st->line_width);
   if (thickness <= 0) return;
   double pad = st->line_width + 2.0;
-  box clip = {L->plot.l - pad, L->plot.t - pad, L->plot.r + pad, L->plot.b + pad};
+  vis_box clip = {L->plot.l - pad, L->plot.t - pad, L->plot.r + pad, L->plot.b + pad};
   pbuf chain = {0};
   size_t i = 0;
   while (i < n) {
@@ -921,12 +921,12 @@ static void emit_path(ctx *c, layout *L, const vis_point *pts, size_t n, const v
     if (len == 1) {
       double x = pts[start].x, y = pts[start].y;
       if (dot_alone && x >= L->plot.l && x <= L->plot.r && y >= L->plot.t && y <= L->plot.b) {
-        vis_op *op = push_op(c, VIS_OP_CIRCLE);
+        vis_op *op = vis_push_op(c, VIS_OP_CIRCLE);
         op->x = x;
         op->y = y;
         op->radius = fmax(2.5, 1.2 * st->line_width);
         op->color = st->color;
-        occ_cell(L, x, y, occ_weight);
+        vis_occ_cell(L, x, y, occ_weight);
       }
       continue;
     }
@@ -934,14 +934,14 @@ static void emit_path(ctx *c, layout *L, const vis_point *pts, size_t n, const v
     for (size_t k = start; k + 1 < start + len; k++) {
       double x0 = pts[k].x, y0 = pts[k].y, x1 = pts[k + 1].x, y1 = pts[k + 1].y;
       double ox0 = x0, oy0 = y0;
-      if (!clip_segment(clip, &x0, &y0, &x1, &y1)) {
-        if (chain.n >= 2) emit_chain(c, chain.p, chain.n, st, thickness);
+      if (!vis_clip_segment(clip, &x0, &y0, &x1, &y1)) {
+        if (chain.n >= 2) vis_emit_chain(c, chain.p, chain.n, st, thickness);
         chain.n = 0;
         continue;
       }
       int entered = x0 != ox0 || y0 != oy0;
       if (entered && chain.n) {
-        if (chain.n >= 2) emit_chain(c, chain.p, chain.n, st, thickness);
+        if (chain.n >= 2) vis_emit_chain(c, chain.p, chain.n, st, thickness);
         chain.n = 0;
       }
       if (chain.n == 0 && !pbuf_add(&chain, x0, y0)) goto oom;
@@ -950,25 +950,25 @@ static void emit_path(ctx *c, layout *L, const vis_point *pts, size_t n, const v
       if (fabs(x1 - lastp.x) + fabs(y1 - lastp.y) >= 0.3 || k + 2 == start + len) {
         if (!pbuf_add(&chain, x1, y1)) goto oom;
       }
-      occ_segment(L, x0, y0, x1, y1, occ_weight);
+      vis_occ_segment(L, x0, y0, x1, y1, occ_weight);
       int left = x1 != pts[k + 1].x || y1 != pts[k + 1].y;
       if (left) {
-        if (chain.n >= 2) emit_chain(c, chain.p, chain.n, st, thickness);
+        if (chain.n >= 2) vis_emit_chain(c, chain.p, chain.n, st, thickness);
         chain.n = 0;
       }
     }
-    if (chain.n >= 2) emit_chain(c, chain.p, chain.n, st, thickness);
+    if (chain.n >= 2) vis_emit_chain(c, chain.p, chain.n, st, thickness);
     chain.n = 0;
   }
   free(chain.p);
   return;
 oom:
   free(chain.p);
-  fail(c, VIS_ERR_NOMEM);
+  vis_ctx_fail(c, VIS_ERR_NOMEM);
 }
 
 /* Sutherland-Hodgman clip of a polygon to b (into *out). */
-static int clip_polygon(const vis_point *in, size_t n, box b, pbuf *out) {
+static int clip_polygon(const vis_point *in, size_t n, vis_box b, pbuf *out) {
   pbuf cur = {0}, next = {0};
   for (size_t k = 0; k < n; k++)
     if (!pbuf_add(&cur, in[k].x, in[k].y)) goto oom;
@@ -1008,20 +1008,20 @@ oom:
   return 0;
 }
 
-static void emit_polygon_fill(ctx *c, layout *L, const vis_point *pts, size_t n, vis_color color, double alpha) {
+static void vis_emit_polygon_fill(vis_ctx *c, vis_layout *L, const vis_point *pts, size_t n, vis_color color, double alpha) {
   if (n < 3 || alpha <= 0.0) return;
-  box clip = {L->plot.l - 1, L->plot.t - 1, L->plot.r + 1, L->plot.b + 1};
+  vis_box clip = {L->plot.l - 1, L->plot.t - 1, L->plot.r + 1, L->plot.b + 1};
   pbuf out = {0};
   if (!clip_polygon(pts, n, clip, &out)) {
     free(out.p);
-    fail(c, VIS_ERR_NOMEM);
+    vis_ctx_fail(c, VIS_ERR_NOMEM);
     return;
   }
   if (out.n >= 3) {
-    vis_point *p = points(c, out.n);
+    vis_point *p = vis_points(c, out.n);
     if (p) {
       memcpy(p, out.p, out.n * sizeof *p);
-      vis_op *op = push_op(c, VIS_OP_FILL);
+      vis_op *op = vis_push_op(c, VIS_OP_FILL);
       op->points = p;
       op->count = out.n;
       op->color = color;
@@ -1033,23 +1033,23 @@ static void emit_polygon_fill(ctx *c, layout *L, const vis_point *pts, size_t n,
 
 /* ---- markers ---- */
 
-static void emit_shape(ctx *c, const double *uv, int n, double x, double y, double h, const vis_style *st) {
-  vis_point *p = points(c, (size_t)n);
+static void emit_shape(vis_ctx *c, const double *uv, int n, double x, double y, double h, const vis_style *st) {
+  vis_point *p = vis_points(c, (size_t)n);
   if (!p) return;
   for (int k = 0; k < n; k++) p[k] = (vis_point){x + uv[2 * k] * h, y + uv[2 * k + 1] * h};
-  vis_op *rim = push_op(c, VIS_OP_POLYLINE);
+  vis_op *rim = vis_push_op(c, VIS_OP_POLYLINE);
   rim->points = p;
   rim->count = (size_t)n;
   rim->closed = 1;
   rim->color = st->marker_filled ? 0xFFFFFFu : st->color;
   rim->thickness = st->marker_filled ? 3 : 2;
-  vis_op *fill = push_op(c, VIS_OP_FILL);
+  vis_op *fill = vis_push_op(c, VIS_OP_FILL);
   fill->points = p;
   fill->count = (size_t)n;
   fill->color = st->marker_filled ? st->color : 0xFFFFFFu;
   if (!st->marker_filled) {
     /* the rim over the white inside */
-    vis_op *again = push_op(c, VIS_OP_POLYLINE);
+    vis_op *again = vis_push_op(c, VIS_OP_POLYLINE);
     again->points = p;
     again->count = (size_t)n;
     again->closed = 1;
@@ -1058,7 +1058,7 @@ static void emit_shape(ctx *c, const double *uv, int n, double x, double y, doub
   }
 }
 
-static void emit_marker(ctx *c, layout *L, double x, double y, const vis_style *st) {
+static void vis_emit_marker(vis_ctx *c, vis_layout *L, double x, double y, const vis_style *st) {
   double s = st->marker_size;
   if (st->marker == VIS_MARKER_NONE || s <= 0.0) return;
   double h = 0.5 * s;
@@ -1068,12 +1068,12 @@ static void emit_marker(ctx *c, layout *L, double x, double y, const vis_style *
   static const double down[] = {0, 1.18, 1.08, -0.7, -1.08, -0.7};
   switch (st->marker) {
     case VIS_MARKER_CIRCLE: {
-      vis_op *rim = push_op(c, VIS_OP_CIRCLE);
+      vis_op *rim = vis_push_op(c, VIS_OP_CIRCLE);
       rim->x = x;
       rim->y = y;
       rim->radius = h + (st->marker_filled ? 1.5 : 0.0);
       rim->color = 0xFFFFFFu; /* a white rim (filled) or a white inside (outline only) */
-      vis_op *dot = push_op(c, VIS_OP_CIRCLE);
+      vis_op *dot = vis_push_op(c, VIS_OP_CIRCLE);
       dot->x = x;
       dot->y = y;
       dot->radius = st->marker_filled ? h : h - 1.0;
@@ -1088,28 +1088,28 @@ static void emit_marker(ctx *c, layout *L, double x, double y, const vis_style *
     case VIS_MARKER_CROSS:
     case VIS_MARKER_PLUS: {
       double d = st->marker == VIS_MARKER_CROSS ? 0.8 * h : h;
-      int t = (int)clampd(lround(s / 6.0), 2, 8);
+      int t = (int)vis_clamp(lround(s / 6.0), 2, 8);
       for (int pass = 0; pass < 2; pass++) {
         vis_color col = pass == 0 ? 0xFFFFFFu : st->color;
         int th = pass == 0 ? t + 2 : t;
         if (st->marker == VIS_MARKER_CROSS) {
-          emit_segment(c, x - d, y - d, x + d, y + d, col, th);
-          emit_segment(c, x - d, y + d, x + d, y - d, col, th);
+          vis_emit_segment(c, x - d, y - d, x + d, y + d, col, th);
+          vis_emit_segment(c, x - d, y + d, x + d, y - d, col, th);
         } else {
-          emit_segment(c, x - d, y, x + d, y, col, th);
-          emit_segment(c, x, y - d, x, y + d, col, th);
+          vis_emit_segment(c, x - d, y, x + d, y, col, th);
+          vis_emit_segment(c, x, y - d, x, y + d, col, th);
         }
       }
       break;
     }
     default: break;
   }
-  if (L) occ_box(L, (box){x - h, y - h, x + h, y + h}, OCC_MARKER);
+  if (L) vis_occ_box(L, (vis_box){x - h, y - h, x + h, y + h}, VIS_OCC_MARKER);
 }
 
 /* ---- series ---- */
 
-static int inside_plot(const layout *L, double x, double y) {
+static int vis_inside_plot(const vis_layout *L, double x, double y) {
   return isfinite(x) && isfinite(y) && x >= L->plot.l - 0.5 && x <= L->plot.r + 0.5 && y >= L->plot.t - 0.5 &&
          y <= L->plot.b + 0.5;
 }
@@ -1129,9 +1129,9 @@ static const char *series_name(const vis_series *s) {
 }
 
 /* Pixels of (x[i], y[i]); NaN where not drawable. Counts what was left out. */
-static vis_point *to_pixels(ctx *c, layout *L, const double *x, const double *y, size_t n, size_t *nonfinite,
+static vis_point *to_pixels(vis_ctx *c, vis_layout *L, const double *x, const double *y, size_t n, size_t *nonfinite,
                             size_t *nonpositive) {
-  vis_point *p = points(c, n);
+  vis_point *p = vis_points(c, n);
   if (!p) return NULL;
   for (size_t i = 0; i < n; i++) {
     if (!isfinite(x[i]) || !isfinite(y[i])) {
@@ -1146,35 +1146,35 @@ static vis_point *to_pixels(ctx *c, layout *L, const double *x, const double *y,
   return p;
 }
 
-static void report(ctx *c, const vis_series *s, size_t nonfinite, size_t nonpositive, size_t total) {
+static void report(vis_ctx *c, const vis_series *s, size_t nonfinite, size_t nonpositive, size_t total) {
   if (nonfinite + nonpositive >= total && total) {
-    warn(c, "'%s' not drawn (no point positive on the log axis)", series_name(s));
+    vis_warn(c, "'%s' not drawn (no point positive on the log axis)", series_name(s));
     return;
   }
-  if (nonfinite) warn(c, "'%s': %zu non-finite point%s skipped", series_name(s), nonfinite, nonfinite == 1 ? "" : "s");
+  if (nonfinite) vis_warn(c, "'%s': %zu non-finite point%s skipped", series_name(s), nonfinite, nonfinite == 1 ? "" : "s");
   if (nonpositive)
-    warn(c, "'%s': %zu point%s not positive on the log axis left out", series_name(s), nonpositive,
+    vis_warn(c, "'%s': %zu point%s not positive on the log axis left out", series_name(s), nonpositive,
          nonpositive == 1 ? "" : "s");
 }
 
-static void draw_plot_line(ctx *c, layout *L, const vis_series *s) {
+static void draw_plot_line(vis_ctx *c, vis_layout *L, const vis_series *s) {
   size_t nf = 0, np = 0;
   vis_point *p = to_pixels(c, L, s->x, s->y, s->n, &nf, &np);
   if (!p) return;
   report(c, s, nf, np, s->n);
-  if (s->style.line_width > 0.0) emit_path(c, L, p, s->n, &s->style, s->style.marker == VIS_MARKER_NONE, OCC_LINE);
+  if (s->style.line_width > 0.0) vis_emit_path(c, L, p, s->n, &s->style, s->style.marker == VIS_MARKER_NONE, VIS_OCC_LINE);
 }
 
-static void draw_plot_markers(ctx *c, layout *L, const vis_series *s) {
+static void draw_plot_markers(vis_ctx *c, vis_layout *L, const vis_series *s) {
   if (s->style.marker == VIS_MARKER_NONE) return;
   for (size_t i = 0; i < s->n; i++) {
     double px = vis_transform_to_pixel(&L->tf[0], s->x[i]), py = vis_transform_to_pixel(&L->tf[1], s->y[i]);
-    if (inside_plot(L, px, py)) emit_marker(c, L, px, py, &s->style);
+    if (vis_inside_plot(L, px, py)) vis_emit_marker(c, L, px, py, &s->style);
   }
 }
 
-static void draw_errorbars(ctx *c, layout *L, const vis_series *s) {
-  int t = line_px(s->style.line_width);
+static void draw_errorbars(vis_ctx *c, vis_layout *L, const vis_series *s) {
+  int t = vis_line_px(s->style.line_width);
   double cap = fmax(4.0, 0.45 * s->style.marker_size);
   size_t left_out = 0;
   for (size_t i = 0; i < s->n; i++) {
@@ -1185,26 +1185,26 @@ static void draw_errorbars(ctx *c, layout *L, const vis_series *s) {
       continue;
     }
     if (px < L->plot.l || px > L->plot.r) continue;
-    double y0 = clampd(fmin(a, b), L->plot.t, L->plot.b), y1 = clampd(fmax(a, b), L->plot.t, L->plot.b);
-    emit_segment(c, px, y0, px, y1, s->style.color, t);
-    occ_segment(L, px, y0, px, y1, OCC_LINE);
-    if (a >= L->plot.t && a <= L->plot.b) emit_segment(c, px - cap, a, px + cap, a, s->style.color, t);
-    if (b >= L->plot.t && b <= L->plot.b) emit_segment(c, px - cap, b, px + cap, b, s->style.color, t);
+    double y0 = vis_clamp(fmin(a, b), L->plot.t, L->plot.b), y1 = vis_clamp(fmax(a, b), L->plot.t, L->plot.b);
+    vis_emit_segment(c, px, y0, px, y1, s->style.color, t);
+    vis_occ_segment(L, px, y0, px, y1, VIS_OCC_LINE);
+    if (a >= L->plot.t && a <= L->plot.b) vis_emit_segment(c, px - cap, a, px + cap, a, s->style.color, t);
+    if (b >= L->plot.t && b <= L->plot.b) vis_emit_segment(c, px - cap, b, px + cap, b, s->style.color, t);
   }
-  if (left_out) warn(c, "'%s': %zu bar%s left out (not finite or not positive on the log axis)", series_name(s), left_out, left_out == 1 ? "" : "s");
+  if (left_out) vis_warn(c, "'%s': %zu bar%s left out (not finite or not positive on the log axis)", series_name(s), left_out, left_out == 1 ? "" : "s");
 }
 
-static void draw_errorbar_markers(ctx *c, layout *L, const vis_series *s) {
+static void draw_errorbar_markers(vis_ctx *c, vis_layout *L, const vis_series *s) {
   if (!s->y || s->style.marker == VIS_MARKER_NONE) return;
   for (size_t i = 0; i < s->n; i++) {
     double px = vis_transform_to_pixel(&L->tf[0], s->x[i]), py = vis_transform_to_pixel(&L->tf[1], s->y[i]);
-    if (inside_plot(L, px, py)) emit_marker(c, L, px, py, &s->style);
+    if (vis_inside_plot(L, px, py)) vis_emit_marker(c, L, px, py, &s->style);
   }
 }
 
-static void draw_fill(ctx *c, layout *L, const vis_series *s) {
+static void draw_fill(vis_ctx *c, vis_layout *L, const vis_series *s) {
   size_t n = s->n, i = 0, left_out = 0;
-  vis_point *poly = points(c, 2 * n);
+  vis_point *poly = vis_points(c, 2 * n);
   if (!poly) return;
   while (i < n) {
     size_t m = 0;
@@ -1226,41 +1226,41 @@ static void draw_fill(ctx *c, layout *L, const vis_series *s) {
     }
     if (m >= 2) {
       /* the run: upper edge forward, lower edge back */
-      vis_point *ring = points(c, 2 * m);
+      vis_point *ring = vis_points(c, 2 * m);
       if (!ring) return;
       memcpy(ring, poly, m * sizeof *ring);
       memcpy(ring + m, poly + 2 * n - m, m * sizeof *ring);
-      emit_polygon_fill(c, L, ring, 2 * m, s->style.color, s->style.fill_alpha);
-      for (size_t k = 0; k < m; k++) occ_cell(L, ring[k].x, ring[k].y, OCC_AREA);
+      vis_emit_polygon_fill(c, L, ring, 2 * m, s->style.color, s->style.fill_alpha);
+      for (size_t k = 0; k < m; k++) vis_occ_cell(L, ring[k].x, ring[k].y, VIS_OCC_AREA);
       if (s->style.line_width > 0.0) {
-        emit_path(c, L, ring, m, &s->style, 0, OCC_LINE);
-        if (s->low) emit_path(c, L, ring + m, m, &s->style, 0, OCC_LINE);
+        vis_emit_path(c, L, ring, m, &s->style, 0, VIS_OCC_LINE);
+        if (s->low) vis_emit_path(c, L, ring + m, m, &s->style, 0, VIS_OCC_LINE);
       }
     }
   }
-  if (left_out) warn(c, "'%s': %zu point%s left out", series_name(s), left_out, left_out == 1 ? "" : "s");
+  if (left_out) vis_warn(c, "'%s': %zu point%s left out", series_name(s), left_out, left_out == 1 ? "" : "s");
 }
 
-static void draw_polygon(ctx *c, layout *L, const vis_series *s) {
+static void draw_polygon(vis_ctx *c, vis_layout *L, const vis_series *s) {
   size_t nf = 0, np = 0;
   vis_point *p = to_pixels(c, L, s->x, s->y, s->n, &nf, &np);
   if (!p) return;
   report(c, s, nf, np, s->n);
   if (s->closed && s->style.fill_alpha > 0.0 && nf + np == 0)
-    emit_polygon_fill(c, L, p, s->n, s->style.color, s->style.fill_alpha);
+    vis_emit_polygon_fill(c, L, p, s->n, s->style.color, s->style.fill_alpha);
   if (s->style.line_width > 0.0) {
     size_t n = s->n + (s->closed ? 1 : 0);
-    vis_point *ring = points(c, n);
+    vis_point *ring = vis_points(c, n);
     if (!ring) return;
     memcpy(ring, p, s->n * sizeof *ring);
     if (s->closed) ring[s->n] = p[0];
-    emit_path(c, L, ring, n, &s->style, 1, OCC_LINE);
+    vis_emit_path(c, L, ring, n, &s->style, 1, VIS_OCC_LINE);
   }
 }
 
-static void draw_histogram(ctx *c, layout *L, const vis_series *s, int alone) {
-  double base = L->ax->scale[1] == VIS_SCALE_LOG ? L->plot.b : clampd(vis_transform_to_pixel(&L->tf[1], 0.0), L->plot.t, L->plot.b);
-  vis_point *step = points(c, 2 * s->bins + 2);
+static void draw_histogram(vis_ctx *c, vis_layout *L, const vis_series *s, int alone) {
+  double base = L->ax->scale[1] == VIS_SCALE_LOG ? L->plot.b : vis_clamp(vis_transform_to_pixel(&L->tf[1], 0.0), L->plot.t, L->plot.b);
+  vis_point *step = vis_points(c, 2 * s->bins + 2);
   if (!step) return;
   size_t m = 0;
   int open = 0;
@@ -1278,20 +1278,20 @@ static void draw_histogram(ctx *c, layout *L, const vis_series *s, int alone) {
     }
     step[m++] = (vis_point){x0, top};
     step[m++] = (vis_point){x1, top};
-    if (s->counts[k] > 0) occ_box(L, (box){x0, top, x1, base}, OCC_AREA);
+    if (s->counts[k] > 0) vis_occ_box(L, (vis_box){x0, top, x1, base}, VIS_OCC_AREA);
   }
   if (m < 3) return;
   step[m] = (vis_point){step[m - 1].x, base};
   m++;
-  emit_polygon_fill(c, L, step, m, s->style.color, s->style.fill_alpha);
+  vis_emit_polygon_fill(c, L, step, m, s->style.color, s->style.fill_alpha);
   /* thin separators between neighbouring bars (not when histograms overlap: clutter), then the outline */
   for (size_t k = 1; k < s->bins && alone; k++) {
     if (!(s->counts[k - 1] > 0 && s->counts[k] > 0)) continue;
     double x = vis_transform_to_pixel(&L->tf[0], s->edges[k]);
     double top = vis_transform_to_pixel(&L->tf[1], fmin(s->counts[k - 1], s->counts[k]));
-    if (isfinite(x) && isfinite(top)) emit_segment(c, x, fmax(top, L->plot.t), x, base, s->style.color, 1);
+    if (isfinite(x) && isfinite(top)) vis_emit_segment(c, x, fmax(top, L->plot.t), x, base, s->style.color, 1);
   }
-  emit_path(c, L, step, m, &outline, 0, OCC_LINE);
+  vis_emit_path(c, L, step, m, &outline, 0, VIS_OCC_LINE);
 }
 
 /* Index i with g[i] <= v <= g[i+1] and the fraction, over the usable part [first, last] of g. */
@@ -1308,14 +1308,14 @@ static int locate(const double *g, size_t first, size_t last, double v, size_t *
   return 1;
 }
 
-static vis_color heat_color(const vis_series *s, double z, vis_color no_data) {
+static vis_color vis_heat_color(const vis_series *s, double z, vis_color no_data) {
   if (!isfinite(z)) return no_data;
   double t = (z - s->z_lo) / (s->z_hi - s->z_lo);
   if (s->heat.reverse) t = 1.0 - t;
   return vis_colormap_at(s->heat.colormap, t, no_data);
 }
 
-static void draw_heatmap(ctx *c, layout *L, const vis_series *s) {
+static void draw_heatmap(vis_ctx *c, vis_layout *L, const vis_series *s) {
   size_t fx = 0, lx = s->nx - 1, fy = 0, ly = s->ny - 1;
   while (fx < s->nx && !vis_scale_accepts(L->ax->scale[0], s->gx[fx])) fx++;
   while (fy < s->ny && !vis_scale_accepts(L->ax->scale[1], s->gy[fy])) fy++;
@@ -1328,7 +1328,7 @@ static void draw_heatmap(ctx *c, layout *L, const vis_series *s) {
   double *col_f = vis_arena_alloc(&c->arena, (size_t)w * sizeof *col_f);
   signed char *col_ok = vis_arena_alloc(&c->arena, (size_t)w);
   if (!rgba || !col_i || !col_f || !col_ok) {
-    fail(c, VIS_ERR_NOMEM);
+    vis_ctx_fail(c, VIS_ERR_NOMEM);
     return;
   }
   const int smooth = s->heat.smooth;
@@ -1358,14 +1358,14 @@ static void draw_heatmap(ctx *c, layout *L, const vis_series *s) {
       } else {
         z = s->z[j * s->nx + i]; /* the cell of grid point (i, j) */
       }
-      vis_color col = heat_color(s, z, c->th->no_data);
+      vis_color col = vis_heat_color(s, z, c->th->no_data);
       out[0] = (unsigned char)(col >> 16);
       out[1] = (unsigned char)(col >> 8);
       out[2] = (unsigned char)col;
       out[3] = 255;
     }
   }
-  vis_op *op = push_op(c, VIS_OP_IMAGE);
+  vis_op *op = vis_push_op(c, VIS_OP_IMAGE);
   op->rgba = rgba;
   op->ix = ix0;
   op->iy = iy0;
@@ -1377,9 +1377,9 @@ typedef struct {
   vis_point at;
   double angle;
   vis_text_line *text;
-} contour_label;
+} vis_contour_label;
 
-static void draw_contour(ctx *c, layout *L, const vis_series *s, contour_label *labels, int *label_count) {
+static void draw_contour(vis_ctx *c, vis_layout *L, const vis_series *s, vis_contour_label *labels, int *label_count) {
   for (size_t k = 0; k < s->level_count; k++) {
     const vis_contour_set *set = &s->levels[k];
     char value[32];
@@ -1387,24 +1387,24 @@ static void draw_contour(ctx *c, layout *L, const vis_series *s, contour_label *
     for (size_t j = 0; j < set->count; j++) {
       const vis_contour_line *line = &set->lines[j];
       size_t n = line->count + (line->closed ? 1 : 0);
-      vis_point *p = points(c, n);
+      vis_point *p = vis_points(c, n);
       if (!p) return;
       for (size_t i = 0; i < line->count; i++)
         p[i] = (vis_point){vis_transform_to_pixel(&L->tf[0], line->xy[2 * i]),
                            vis_transform_to_pixel(&L->tf[1], line->xy[2 * i + 1])};
       if (line->closed) p[line->count] = p[0];
-      emit_path(c, L, p, n, &s->style, 0, OCC_CONTOUR);
+      vis_emit_path(c, L, p, n, &s->style, 0, VIS_OCC_CONTOUR);
       if (!s->label_levels || *label_count >= MAX_CONTOUR_LABELS) continue;
       /* a label at the middle of the visible length, if the line is long enough */
       double total = 0.0;
       for (size_t i = 0; i + 1 < n; i++)
-        if (inside_plot(L, p[i].x, p[i].y) && inside_plot(L, p[i + 1].x, p[i + 1].y))
+        if (vis_inside_plot(L, p[i].x, p[i].y) && vis_inside_plot(L, p[i + 1].x, p[i + 1].y))
           total += hypot(p[i + 1].x - p[i].x, p[i + 1].y - p[i].y);
-      vis_text_line *t = text(c, value, c->th->annotation_size, c->th->text_thickness);
+      vis_text_line *t = vis_ctx_text(c, value, c->th->annotation_size, c->th->text_thickness);
       if (total < 3.0 * t->width + 40.0) continue;
       double want = 0.5 * total, run = 0.0;
       for (size_t i = 0; i + 1 < n; i++) {
-        if (!(inside_plot(L, p[i].x, p[i].y) && inside_plot(L, p[i + 1].x, p[i + 1].y))) continue;
+        if (!(vis_inside_plot(L, p[i].x, p[i].y) && vis_inside_plot(L, p[i + 1].x, p[i + 1].y))) continue;
         double d = hypot(p[i + 1].x - p[i].x, p[i + 1].y - p[i].y);
         if (run + d >= want && d > 0) {
           double f = (want - run) / d;
@@ -1419,7 +1419,7 @@ static void draw_contour(ctx *c, layout *L, const vis_series *s, contour_label *
   }
 }
 
-static void draw_refline(ctx *c, layout *L, const vis_series *s, refline *out) {
+static void draw_refline(vis_ctx *c, vis_layout *L, const vis_series *s, vis_refline *out) {
   vis_point p[2];
   if (s->kind == VIS_SERIES_HLINE) {
     double y = vis_transform_to_pixel(&L->tf[1], s->value);
@@ -1435,17 +1435,17 @@ static void draw_refline(ctx *c, layout *L, const vis_series *s, refline *out) {
     out->px = x;
   }
   out->s = s;
-  emit_path(c, L, p, 2, &s->style, 0, OCC_REFERENCE);
+  vis_emit_path(c, L, p, 2, &s->style, 0, VIS_OCC_REFERENCE);
 }
 
 /* ---- labels ---- */
 
-static box grow(box b, double d) { return (box){b.l - d, b.t - d, b.r + d, b.b + d}; }
+static vis_box grow(vis_box b, double d) { return (vis_box){b.l - d, b.t - d, b.r + d, b.b + d}; }
 
 /* Text with a translucent white box behind it. */
-static void emit_halo_text(ctx *c, const vis_text_line *t, box b, int rotated, vis_color color, double pad) {
-  emit_box_fill(c, grow(b, pad), c->th->background, c->th->label_halo_alpha);
-  emit_text(c, t, b.l, b.t, rotated, color);
+static void emit_halo_text(vis_ctx *c, const vis_text_line *t, vis_box b, int rotated, vis_color color, double pad) {
+  vis_emit_box_fill(c, grow(b, pad), c->th->background, c->th->label_halo_alpha);
+  vis_emit_text(c, t, b.l, b.t, rotated, color);
 }
 
 /* Candidates along the line: the preferred ends first (top / right end), then every `step` px along it
@@ -1455,101 +1455,101 @@ enum { MAX_REF_CANDIDATES = 160 };
 /* *order_edge: the left edge (vertical lines) or top edge (horizontal lines) of the previous label of the
  * same kind; labels are placed in the order of their lines and keep it: a candidate before that edge costs
  * a near-hard penalty. Updated to this label's edge. */
-static void place_refline_label(ctx *c, layout *L, const refline *r, double *order_edge) {
+static void place_refline_label(vis_ctx *c, vis_layout *L, const vis_refline *r, double *order_edge) {
   const vis_series *s = r->s;
   if (!s->text) return;
-  vis_text_line *t = text(c, s->text, c->th->annotation_size, c->th->text_thickness);
+  vis_text_line *t = vis_ctx_text(c, s->text, c->th->annotation_size, c->th->text_thickness);
   /* gap - pad > one occupancy cell: the label's own line never counts against it */
-  const double pad = 3.0, gap = pad + OCC_CELL + 2.0, inset = 10.0, step = 12.0;
-  box cand[MAX_REF_CANDIDATES];
+  const double pad = 3.0, gap = pad + VIS_OCC_CELL + 2.0, inset = 10.0, step = 12.0;
+  vis_box cand[MAX_REF_CANDIDATES];
   double penalty[MAX_REF_CANDIDATES] = {0};
   int n = 0;
   if (s->kind == VIS_SERIES_VLINE) {
-    double w = text_h(t), h = t->width;
+    double w = vis_text_height(t), h = t->width;
     double y_first = L->plot.t + inset, y_last = L->plot.b - inset - h;
-    cand[n++] = (box){r->px + gap, y_first, r->px + gap + w, y_first + h};
-    cand[n++] = (box){r->px - gap - w, y_first, r->px - gap, y_first + h};
+    cand[n++] = (vis_box){r->px + gap, y_first, r->px + gap + w, y_first + h};
+    cand[n++] = (vis_box){r->px - gap - w, y_first, r->px - gap, y_first + h};
     for (double y = y_first + step; y <= y_last && n + 6 <= MAX_REF_CANDIDATES; y += step) {
-      cand[n++] = (box){r->px + gap, y, r->px + gap + w, y + h};
-      cand[n++] = (box){r->px - gap - w, y, r->px - gap, y + h};
+      cand[n++] = (vis_box){r->px + gap, y, r->px + gap + w, y + h};
+      cand[n++] = (vis_box){r->px - gap - w, y, r->px - gap, y + h};
     }
     /* crowded lines: one or two label widths away at the top (the colour tells which line it is) */
     for (int k = 1; k <= 2; k++) {
       double off = gap + k * (w + 2.0 * pad + 2.0);
       penalty[n] = 12.0 * k;
-      cand[n++] = (box){r->px + off, y_first, r->px + off + w, y_first + h};
+      cand[n++] = (vis_box){r->px + off, y_first, r->px + off + w, y_first + h};
       penalty[n] = 12.0 * k;
-      cand[n++] = (box){r->px - off - w, y_first, r->px - off, y_first + h};
+      cand[n++] = (vis_box){r->px - off - w, y_first, r->px - off, y_first + h};
     }
   } else {
-    double w = t->width, h = text_h(t);
+    double w = t->width, h = vis_text_height(t);
     double x_first = L->plot.r - inset - w, x_last = L->plot.l + inset;
-    cand[n++] = (box){x_first, r->px - gap - h, x_first + w, r->px - gap};
-    cand[n++] = (box){x_first, r->px + gap, x_first + w, r->px + gap + h};
+    cand[n++] = (vis_box){x_first, r->px - gap - h, x_first + w, r->px - gap};
+    cand[n++] = (vis_box){x_first, r->px + gap, x_first + w, r->px + gap + h};
     for (double x = x_first - step; x >= x_last && n + 2 <= MAX_REF_CANDIDATES; x -= step) {
-      cand[n++] = (box){x, r->px - gap - h, x + w, r->px - gap};
-      cand[n++] = (box){x, r->px + gap, x + w, r->px + gap + h};
+      cand[n++] = (vis_box){x, r->px - gap - h, x + w, r->px - gap};
+      cand[n++] = (vis_box){x, r->px + gap, x + w, r->px + gap + h};
     }
   }
   const int vertical = s->kind == VIS_SERIES_VLINE;
   for (int k = 0; k < n; k++)
     if ((vertical ? cand[k].l : cand[k].t) < *order_edge - 0.5) penalty[k] += 1e5;
-  int best = best_candidate(L, cand, n, pad, penalty, NULL);
-  place(L, grow(cand[best], pad));
+  int best = vis_best_candidate(L, cand, n, pad, penalty, NULL);
+  vis_place(L, grow(cand[best], pad));
   *order_edge = vertical ? cand[best].l : cand[best].t;
   emit_halo_text(c, t, cand[best], vertical, text_tone(s->style.color), pad);
 }
 
 static int compare_reflines(const void *a, const void *b) {
-  const refline *p = a, *q = b;
+  const vis_refline *p = a, *q = b;
   if (p->s->kind != q->s->kind) return (int)p->s->kind - (int)q->s->kind;
   return (p->px > q->px) - (p->px < q->px);
 }
 
-static void place_contour_label(ctx *c, layout *L, const contour_label *cl, vis_color color) {
+static void place_contour_label(vis_ctx *c, vis_layout *L, const vis_contour_label *cl, vis_color color) {
   const vis_text_line *t = cl->text;
-  double w = t->width, h = text_h(t);
-  box b = {cl->at.x - 0.5 * w, cl->at.y - 0.5 * h, cl->at.x + 0.5 * w, cl->at.y + 0.5 * h};
-  box padded = grow(b, 3.0);
-  double cost = place_cost_padded(L, b, 3.0);
+  double w = t->width, h = vis_text_height(t);
+  vis_box b = {cl->at.x - 0.5 * w, cl->at.y - 0.5 * h, cl->at.x + 0.5 * w, cl->at.y + 0.5 * h};
+  vis_box padded = grow(b, 3.0);
+  double cost = vis_place_cost(L, b, 3.0);
   if (cost >= 1e6) return; /* would cover another label or leave the plot */
-  place(L, padded);
-  emit_box_fill(c, padded, c->th->background, c->th->label_halo_alpha);
-  emit_text(c, t, b.l, b.t, 0, label_tone(c, color));
+  vis_place(L, padded);
+  vis_emit_box_fill(c, padded, c->th->background, c->th->label_halo_alpha);
+  vis_emit_text(c, t, b.l, b.t, 0, label_tone(c, color));
 }
 
-static void place_text(ctx *c, layout *L, const vis_series *s) {
+static void place_text(vis_ctx *c, vis_layout *L, const vis_series *s) {
   double px = vis_transform_to_pixel(&L->tf[0], s->tx), py = vis_transform_to_pixel(&L->tf[1], s->ty);
-  if (!inside_plot(L, px, py)) return;
-  vis_text_line *t = text(c, s->text, c->th->annotation_size, c->th->text_thickness);
-  double w = t->width, h = text_h(t);
+  if (!vis_inside_plot(L, px, py)) return;
+  vis_text_line *t = vis_ctx_text(c, s->text, c->th->annotation_size, c->th->text_thickness);
+  double w = t->width, h = vis_text_height(t);
   int col = (int)s->anchor % 3, row = (int)s->anchor / 3;
-  box b = {px - 0.5 * col * w, py - 0.5 * row * h, 0, 0};
+  vis_box b = {px - 0.5 * col * w, py - 0.5 * row * h, 0, 0};
   /* nudged inside the plot when the anchor puts it across the frame */
-  b.l = clampd(b.l, L->plot.l + 4.0, fmax(L->plot.l + 4.0, L->plot.r - 4.0 - w));
-  b.t = clampd(b.t, L->plot.t + 4.0, fmax(L->plot.t + 4.0, L->plot.b - 4.0 - h));
+  b.l = vis_clamp(b.l, L->plot.l + 4.0, fmax(L->plot.l + 4.0, L->plot.r - 4.0 - w));
+  b.t = vis_clamp(b.t, L->plot.t + 4.0, fmax(L->plot.t + 4.0, L->plot.b - 4.0 - h));
   b.r = b.l + w;
   b.b = b.t + h;
   /* a halo where the text would cross data, so that it stays readable */
-  if (occ_score(L, b) > 0.0) emit_box_fill(c, grow(b, 3.0), c->th->background, c->th->label_halo_alpha);
-  place(L, grow(b, 3.0));
-  emit_text(c, t, b.l, b.t, 0, s->color);
+  if (vis_occ_score(L, b) > 0.0) vis_emit_box_fill(c, grow(b, 3.0), c->th->background, c->th->label_halo_alpha);
+  vis_place(L, grow(b, 3.0));
+  vis_emit_text(c, t, b.l, b.t, 0, s->color);
 }
 
 /* Candidate corners of a w x h box inside the plot: UR, UL, LR, LL, upper centre, lower centre, centre
  * right, centre left, in the order given by `first`. */
-static int corner_candidates(const layout *L, double w, double h, vis_legend_position first, box *cand) {
+static int corner_candidates(const vis_layout *L, double w, double h, vis_legend_position first, vis_box *cand) {
   const double in = 12.0;
-  box p = L->plot;
-  box ur = {p.r - in - w, p.t + in, p.r - in, p.t + in + h};
-  box ul = {p.l + in, p.t + in, p.l + in + w, p.t + in + h};
-  box lr = {p.r - in - w, p.b - in - h, p.r - in, p.b - in};
-  box ll = {p.l + in, p.b - in - h, p.l + in + w, p.b - in};
+  vis_box p = L->plot;
+  vis_box ur = {p.r - in - w, p.t + in, p.r - in, p.t + in + h};
+  vis_box ul = {p.l + in, p.t + in, p.l + in + w, p.t + in + h};
+  vis_box lr = {p.r - in - w, p.b - in - h, p.r - in, p.b - in};
+  vis_box ll = {p.l + in, p.b - in - h, p.l + in + w, p.b - in};
   double cx = 0.5 * (p.l + p.r) - 0.5 * w, cy = 0.5 * (p.t + p.b) - 0.5 * h;
-  box uc = {cx, p.t + in, cx + w, p.t + in + h};
-  box lc = {cx, p.b - in - h, cx + w, p.b - in};
-  box cr = {p.r - in - w, cy, p.r - in, cy + h};
-  box cl = {p.l + in, cy, p.l + in + w, cy + h};
+  vis_box uc = {cx, p.t + in, cx + w, p.t + in + h};
+  vis_box lc = {cx, p.b - in - h, cx + w, p.b - in};
+  vis_box cr = {p.r - in - w, cy, p.r - in, cy + h};
+  vis_box cl = {p.l + in, cy, p.l + in + w, cy + h};
   switch (first) {
     case VIS_LEGEND_UPPER_LEFT: cand[0] = ul; return 1;
     case VIS_LEGEND_UPPER_RIGHT: cand[0] = ur; return 1;
@@ -1568,98 +1568,98 @@ static int corner_candidates(const layout *L, double w, double h, vis_legend_pos
   return 8;
 }
 
-static void emit_legend_swatch(ctx *c, const vis_series *s, double x0, double x1, double y, double row) {
+static void emit_legend_swatch(vis_ctx *c, const vis_series *s, double x0, double x1, double y, double row) {
   vis_style st = s->style;
   double h = 0.32 * row;
   switch (s->kind) {
     case VIS_SERIES_FILL:
     case VIS_SERIES_HISTOGRAM: {
-      box b = {x0 + 2, y - h, x1 - 2, y + h};
-      emit_box_fill(c, b, st.color, st.fill_alpha);
-      if (s->kind == VIS_SERIES_HISTOGRAM) emit_box_outline(c, b, st.color, line_px(st.line_width));
-      else if (st.line_width > 0) emit_segment(c, b.l, b.t, b.r, b.t, st.color, line_px(st.line_width));
+      vis_box b = {x0 + 2, y - h, x1 - 2, y + h};
+      vis_emit_box_fill(c, b, st.color, st.fill_alpha);
+      if (s->kind == VIS_SERIES_HISTOGRAM) vis_emit_box_outline(c, b, st.color, vis_line_px(st.line_width));
+      else if (st.line_width > 0) vis_emit_segment(c, b.l, b.t, b.r, b.t, st.color, vis_line_px(st.line_width));
       return;
     }
     case VIS_SERIES_POLYGON:
       if (s->closed) {
-        vis_point *p = points(c, 3);
+        vis_point *p = vis_points(c, 3);
         if (!p) return;
         p[0] = (vis_point){x0 + 4, y + h};
         p[1] = (vis_point){0.5 * (x0 + x1), y - h};
         p[2] = (vis_point){x1 - 4, y + h};
         if (st.fill_alpha > 0) {
-          vis_op *f = push_op(c, VIS_OP_FILL);
+          vis_op *f = vis_push_op(c, VIS_OP_FILL);
           f->points = p;
           f->count = 3;
           f->color = st.color;
           f->alpha = st.fill_alpha;
         }
         if (st.line_width > 0) {
-          vis_op *o = push_op(c, VIS_OP_POLYLINE);
+          vis_op *o = vis_push_op(c, VIS_OP_POLYLINE);
           o->points = p;
           o->count = 3;
           o->closed = 1;
           o->color = st.color;
-          o->thickness = line_px(st.line_width);
+          o->thickness = vis_line_px(st.line_width);
         }
         return;
       }
       break;
     case VIS_SERIES_ERRORBARS: {
       double xm = 0.5 * (x0 + x1);
-      int t = line_px(st.line_width);
-      emit_segment(c, xm, y - 1.3 * h, xm, y + 1.3 * h, st.color, t);
-      emit_segment(c, xm - 6, y - 1.3 * h, xm + 6, y - 1.3 * h, st.color, t);
-      emit_segment(c, xm - 6, y + 1.3 * h, xm + 6, y + 1.3 * h, st.color, t);
-      if (s->y) emit_marker(c, NULL, xm, y, &st);
+      int t = vis_line_px(st.line_width);
+      vis_emit_segment(c, xm, y - 1.3 * h, xm, y + 1.3 * h, st.color, t);
+      vis_emit_segment(c, xm - 6, y - 1.3 * h, xm + 6, y - 1.3 * h, st.color, t);
+      vis_emit_segment(c, xm - 6, y + 1.3 * h, xm + 6, y + 1.3 * h, st.color, t);
+      if (s->y) vis_emit_marker(c, NULL, xm, y, &st);
       return;
     }
     default: break;
   }
   if (st.line_width > 0) {
-    int t = line_px(st.line_width);
+    int t = vis_line_px(st.line_width);
     double pat[4];
-    int np = dash_pattern(st.line_style, t, pat);
+    int np = vis_dash_pattern(st.line_style, t, pat);
     if (!np) {
-      emit_segment(c, x0, y, x1, y, st.color, t);
+      vis_emit_segment(c, x0, y, x1, y, st.color, t);
     } else {
       vis_point seg[2] = {{x0, y}, {x1, y}};
-      emit_chain(c, seg, 2, &st, t);
+      vis_emit_chain(c, seg, 2, &st, t);
     }
   }
-  if (st.marker != VIS_MARKER_NONE && s->kind == VIS_SERIES_PLOT) emit_marker(c, NULL, 0.5 * (x0 + x1), y, &st);
+  if (st.marker != VIS_MARKER_NONE && s->kind == VIS_SERIES_PLOT) vis_emit_marker(c, NULL, 0.5 * (x0 + x1), y, &st);
 }
 
 /* Top of the x-axis label (and the bottom of the tick labels) of the laid-out axes. */
-static double x_label_top(const ctx *c, const layout *L) {
+static double vis_x_label_top(const vis_ctx *c, const vis_layout *L) {
   double tick_gap = c->th->tick_length + 0.35 * c->th->tick_size;
   double descent = L->ticks[0].count ? L->tick_text[0][0]->descent : 0.0;
   return L->plot.b + tick_gap + L->x_tick_ascent + descent + 0.3 * c->th->label_size;
 }
 
-static void place_legend(ctx *c, layout *L) {
+static void place_legend(vis_ctx *c, vis_layout *L) {
   if (!L->legend_count) return;
   const vis_theme *th = c->th;
   double w = L->legend_w, h = L->legend_h;
-  box b;
+  vis_box b;
   if (L->legend == VIS_LEGEND_OUTSIDE_RIGHT) {
     double x = (L->heat ? L->bar.r + L->bar_tick_width + th->tick_length + 0.35 * th->tick_size +
-                              (L->bar_label ? 0.6 * th->label_size + text_h(L->bar_label) : 0.0) + 0.3 * th->label_size
+                              (L->bar_label ? 0.6 * th->label_size + vis_text_height(L->bar_label) : 0.0) + 0.3 * th->label_size
                         : L->plot.r) + 0.8 * th->label_size;
-    b = (box){x, L->plot.t, x + w, L->plot.t + h};
+    b = (vis_box){x, L->plot.t, x + w, L->plot.t + h};
   } else if (L->legend == VIS_LEGEND_BELOW) {
-    double top = x_label_top(c, L) + (L->label[0] ? text_h(L->label[0]) : 0.0) + 0.6 * th->label_size;
+    double top = vis_x_label_top(c, L) + (L->label[0] ? vis_text_height(L->label[0]) : 0.0) + 0.6 * th->label_size;
     double x = 0.5 * (L->plot.l + L->plot.r) - 0.5 * w;
-    x = clampd(x, L->cell.l, fmax(L->cell.l, L->cell.r - w));
-    b = (box){x, top, x + w, top + h};
+    x = vis_clamp(x, L->cell.l, fmax(L->cell.l, L->cell.r - w));
+    b = (vis_box){x, top, x + w, top + h};
   } else {
-    box cand[8];
+    vis_box cand[8];
     int n = corner_candidates(L, w, h, L->legend, cand);
-    b = cand[best_candidate(L, cand, n, 0.0, NULL, &L->legend_cost)];
-    place(L, b);
+    b = cand[vis_best_candidate(L, cand, n, 0.0, NULL, &L->legend_cost)];
+    vis_place(L, b);
   }
-  emit_box_fill(c, b, th->background, 0.92);
-  emit_box_outline(c, b, 0xBBBBBBu, 1);
+  vis_emit_box_fill(c, b, th->background, 0.92);
+  vis_emit_box_outline(c, b, 0xBBBBBBu, 1);
   double pad = 0.7 * th->legend_size, swatch = 2.8 * th->legend_size;
   for (size_t k = 0; k < L->legend_count; k++) {
     int col = (int)(k % (size_t)L->legend_cols), row = (int)(k / (size_t)L->legend_cols);
@@ -1668,7 +1668,7 @@ static void place_legend(ctx *c, layout *L) {
     emit_legend_swatch(c, L->legend_series[k], x0, x0 + swatch, mid, L->legend_row);
     const vis_text_line *t = L->legend_text[k];
     /* caps centred on the row */
-    emit_text(c, t, x0 + swatch + 0.6 * th->legend_size, mid + 0.5 * th->legend_size - t->ascent, 0, th->text);
+    vis_emit_text(c, t, x0 + swatch + 0.6 * th->legend_size, mid + 0.5 * th->legend_size - t->ascent, 0, th->text);
   }
 }
 
@@ -1677,9 +1677,9 @@ typedef struct {
   vis_text_line *lines[32];
   int count;
   double row, pad, w, h;
-} note_box;
+} vis_note_box;
 
-static void measure_note(ctx *c, const vis_series *s, note_box *nb) {
+static void vis_measure_note(vis_ctx *c, const vis_series *s, vis_note_box *nb) {
   const vis_theme *th = c->th;
   memset(nb, 0, sizeof *nb);
   const char *p = s->text;
@@ -1690,13 +1690,13 @@ static void measure_note(ctx *c, const vis_series *s, note_box *nb) {
     if (len >= sizeof buf) len = sizeof buf - 1;
     memcpy(buf, p, len);
     buf[len] = '\0';
-    nb->lines[nb->count++] = text(c, buf, th->annotation_size, th->text_thickness);
+    nb->lines[nb->count++] = vis_ctx_text(c, buf, th->annotation_size, th->text_thickness);
     p = e ? e + 1 : NULL;
   }
   double w = 0.0, row = 0.0;
   for (int k = 0; k < nb->count; k++) {
     w = fmax(w, nb->lines[k]->width);
-    row = fmax(row, text_h(nb->lines[k]));
+    row = fmax(row, vis_text_height(nb->lines[k]));
   }
   nb->row = row + 0.35 * th->annotation_size;
   nb->pad = 0.6 * th->annotation_size;
@@ -1704,64 +1704,64 @@ static void measure_note(ctx *c, const vis_series *s, note_box *nb) {
   nb->h = nb->row * nb->count + 1.4 * nb->pad;
 }
 
-static void emit_note(ctx *c, const note_box *nb, box b) {
-  emit_box_fill(c, b, c->th->background, 0.92);
-  emit_box_outline(c, b, 0xBBBBBBu, 1);
-  for (int k = 0; k < nb->count; k++) emit_text(c, nb->lines[k], b.l + nb->pad, b.t + nb->pad + k * nb->row, 0, c->th->text);
+static void emit_note(vis_ctx *c, const vis_note_box *nb, vis_box b) {
+  vis_emit_box_fill(c, b, c->th->background, 0.92);
+  vis_emit_box_outline(c, b, 0xBBBBBBu, 1);
+  for (int k = 0; k < nb->count; k++) vis_emit_text(c, nb->lines[k], b.l + nb->pad, b.t + nb->pad + k * nb->row, 0, c->th->text);
 }
 
 /* Height of all notes of ax stacked below the plot. */
-static double notes_height(ctx *c, const vis_axes *ax) {
+static double notes_height(vis_ctx *c, const vis_axes *ax) {
   double h = 0.0;
   for (size_t k = 0; k < ax->series_count; k++)
     if (ax->series[k].kind == VIS_SERIES_NOTE) {
-      note_box nb;
-      measure_note(c, &ax->series[k], &nb);
+      vis_note_box nb;
+      vis_measure_note(c, &ax->series[k], &nb);
       if (nb.count) h += nb.h + 0.4 * c->th->annotation_size;
     }
   return h;
 }
 
 /* An inside note: the emptiest corner, upper left preferred. */
-static void place_note(ctx *c, layout *L, const vis_series *s) {
-  note_box nb;
-  measure_note(c, s, &nb);
+static void place_note(vis_ctx *c, vis_layout *L, const vis_series *s) {
+  vis_note_box nb;
+  vis_measure_note(c, s, &nb);
   if (!nb.count) return;
-  box cand[8];
+  vis_box cand[8];
   int nc = corner_candidates(L, nb.w, nb.h, VIS_LEGEND_BEST, cand);
   /* notes prefer the upper left, legends the upper right */
-  box order[8] = {cand[1], cand[0], cand[3], cand[2], cand[4], cand[5], cand[7], cand[6]};
+  vis_box order[8] = {cand[1], cand[0], cand[3], cand[2], cand[4], cand[5], cand[7], cand[6]};
   double cost = 0.0;
-  box b = order[best_candidate(L, order, nc, 0.0, NULL, &cost)];
+  vis_box b = order[vis_best_candidate(L, order, nc, 0.0, NULL, &cost)];
   L->note_cost = fmax(L->note_cost, cost);
-  place(L, b);
+  vis_place(L, b);
   emit_note(c, &nb, b);
 }
 
-static double x_label_top(const ctx *c, const layout *L);
+static double vis_x_label_top(const vis_ctx *c, const vis_layout *L);
 
 /* Notes under the plot: below the x label and a legend that is there too, centred on the plot. */
-static void place_notes_below(ctx *c, layout *L) {
+static void place_notes_below(vis_ctx *c, vis_layout *L) {
   const vis_theme *th = c->th;
-  double y = x_label_top(c, L) + (L->label[0] ? text_h(L->label[0]) : 0.0) + 0.6 * th->label_size;
+  double y = vis_x_label_top(c, L) + (L->label[0] ? vis_text_height(L->label[0]) : 0.0) + 0.6 * th->label_size;
   if (L->legend == VIS_LEGEND_BELOW && L->legend_count) y += L->legend_h + 0.4 * th->annotation_size;
   for (size_t k = 0; k < L->ax->series_count; k++) {
     const vis_series *s = &L->ax->series[k];
     if (s->kind != VIS_SERIES_NOTE) continue;
-    note_box nb;
-    measure_note(c, s, &nb);
+    vis_note_box nb;
+    vis_measure_note(c, s, &nb);
     if (!nb.count) continue;
-    double x = clampd(0.5 * (L->plot.l + L->plot.r) - 0.5 * nb.w, L->cell.l, fmax(L->cell.l, L->cell.r - nb.w));
-    emit_note(c, &nb, (box){x, y, x + nb.w, y + nb.h});
+    double x = vis_clamp(0.5 * (L->plot.l + L->plot.r) - 0.5 * nb.w, L->cell.l, fmax(L->cell.l, L->cell.r - nb.w));
+    emit_note(c, &nb, (vis_box){x, y, x + nb.w, y + nb.h});
     y += nb.h + 0.4 * th->annotation_size;
   }
 }
 
 /* ---- frame, ticks, colour bar ---- */
 
-static void draw_grid(ctx *c, layout *L) {
+static void vis_draw_grid(vis_ctx *c, vis_layout *L) {
   const vis_theme *th = c->th;
-  int t = line_px(th->grid_width);
+  int t = vis_line_px(th->grid_width);
   if (!L->ax->grid || t <= 0) return;
   for (int a = 0; a < 2; a++) {
     vis_ticks *tk = &L->ticks[a];
@@ -1772,32 +1772,32 @@ static void draw_grid(ctx *c, layout *L) {
         double p = vis_transform_to_pixel(&L->tf[a], v);
         if (!isfinite(p)) continue;
         vis_color col = pass ? th->grid : 0xF1F1F1u;
-        if (a == 0 && p > L->plot.l + 1 && p < L->plot.r - 1) emit_segment(c, p, L->plot.t, p, L->plot.b, col, t);
-        if (a == 1 && p > L->plot.t + 1 && p < L->plot.b - 1) emit_segment(c, L->plot.l, p, L->plot.r, p, col, t);
+        if (a == 0 && p > L->plot.l + 1 && p < L->plot.r - 1) vis_emit_segment(c, p, L->plot.t, p, L->plot.b, col, t);
+        if (a == 1 && p > L->plot.t + 1 && p < L->plot.b - 1) vis_emit_segment(c, L->plot.l, p, L->plot.r, p, col, t);
       }
     }
   }
 }
 
-static void draw_frame_and_ticks(ctx *c, layout *L) {
+static void vis_draw_frame_and_ticks(vis_ctx *c, vis_layout *L) {
   const vis_theme *th = c->th;
-  const box p = L->plot;
-  int ft = line_px(th->frame_width);
-  if (ft > 0) emit_box_outline(c, p, th->frame, ft);
+  const vis_box p = L->plot;
+  int ft = vis_line_px(th->frame_width);
+  if (ft > 0) vis_emit_box_outline(c, p, th->frame, ft);
   double tick_gap = th->tick_length + 0.35 * th->tick_size;
   for (int k = 0; k < L->ticks[0].count; k++) {
     double x = vis_transform_to_pixel(&L->tf[0], L->ticks[0].value[k]);
     if (!isfinite(x) || x < p.l - 0.5 || x > p.r + 0.5) continue;
-    emit_segment(c, x, p.b, x, p.b + th->tick_length, th->frame, ft > 0 ? ft : 1);
+    vis_emit_segment(c, x, p.b, x, p.b + th->tick_length, th->frame, ft > 0 ? ft : 1);
     const vis_text_line *t = L->tick_text[0][k];
-    emit_text(c, t, x - 0.5 * t->width, p.b + tick_gap + L->x_tick_ascent - t->ascent, 0, th->tick_text);
+    vis_emit_text(c, t, x - 0.5 * t->width, p.b + tick_gap + L->x_tick_ascent - t->ascent, 0, th->tick_text);
   }
   for (int k = 0; k < L->ticks[1].count; k++) {
     double y = vis_transform_to_pixel(&L->tf[1], L->ticks[1].value[k]);
     if (!isfinite(y) || y < p.t - 0.5 || y > p.b + 0.5) continue;
-    emit_segment(c, p.l - th->tick_length, y, p.l, y, th->frame, ft > 0 ? ft : 1);
+    vis_emit_segment(c, p.l - th->tick_length, y, p.l, y, th->frame, ft > 0 ? ft : 1);
     const vis_text_line *t = L->tick_text[1][k];
-    emit_text(c, t, p.l - tick_gap - t->width, y + 0.5 * th->tick_size - t->ascent, 0, th->tick_text);
+    vis_emit_text(c, t, p.l - tick_gap - t->width, y + 0.5 * th->tick_size - t->ascent, 0, th->tick_text);
   }
   /* minor ticks of log axes */
   for (int a = 0; a < 2; a++) {
@@ -1805,41 +1805,41 @@ static void draw_frame_and_ticks(ctx *c, layout *L) {
     for (int k = 0; k < L->ticks[a].minor_count; k++) {
       double v = vis_transform_to_pixel(&L->tf[a], L->ticks[a].minor[k]);
       if (!isfinite(v)) continue;
-      if (a == 0 && v > p.l && v < p.r) emit_segment(c, v, p.b, v, p.b + 0.5 * th->tick_length, th->frame, 1);
-      if (a == 1 && v > p.t && v < p.b) emit_segment(c, p.l - 0.5 * th->tick_length, v, p.l, v, th->frame, 1);
+      if (a == 0 && v > p.l && v < p.r) vis_emit_segment(c, v, p.b, v, p.b + 0.5 * th->tick_length, th->frame, 1);
+      if (a == 1 && v > p.t && v < p.b) vis_emit_segment(c, p.l - 0.5 * th->tick_length, v, p.l, v, th->frame, 1);
     }
   }
   /* axis labels and title */
   double gap = 0.6 * th->label_size;
   if (L->label[0]) {
     const vis_text_line *t = L->label[0];
-    emit_text(c, t, 0.5 * (p.l + p.r) - 0.5 * t->width, x_label_top(c, L), 0, th->text);
+    vis_emit_text(c, t, 0.5 * (p.l + p.r) - 0.5 * t->width, vis_x_label_top(c, L), 0, th->text);
   }
   if (L->label[1]) {
     const vis_text_line *t = L->label[1];
-    emit_text(c, t, L->cell.l, 0.5 * (p.t + p.b) - 0.5 * t->width, 1, th->text);
+    vis_emit_text(c, t, L->cell.l, 0.5 * (p.t + p.b) - 0.5 * t->width, 1, th->text);
   }
   if (L->title) {
     const vis_text_line *t = L->title;
-    emit_text(c, t, 0.5 * (p.l + p.r) - 0.5 * t->width, p.t - gap - text_h(t), 0, th->text);
+    vis_emit_text(c, t, 0.5 * (p.l + p.r) - 0.5 * t->width, p.t - gap - vis_text_height(t), 0, th->text);
   }
 }
 
-static void draw_colorbar(ctx *c, layout *L) {
+static void vis_draw_colorbar(vis_ctx *c, vis_layout *L) {
   const vis_series *s = L->heat;
   if (!s) return;
   const vis_theme *th = c->th;
-  box b = L->bar;
+  vis_box b = L->bar;
   int ix0 = (int)ceil(b.l), ix1 = (int)floor(b.r), iy0 = (int)ceil(b.t), iy1 = (int)floor(b.b);
   int w = ix1 - ix0 + 1, h = iy1 - iy0 + 1;
   if (w > 0 && h > 0) {
     unsigned char *rgba = vis_arena_alloc(&c->arena, (size_t)w * h * 4);
     if (!rgba) {
-      fail(c, VIS_ERR_NOMEM);
+      vis_ctx_fail(c, VIS_ERR_NOMEM);
       return;
     }
     for (int v = 0; v < h; v++) {
-      vis_color col = heat_color(s, vis_transform_to_data(&L->bar_tf, iy0 + v), th->no_data);
+      vis_color col = vis_heat_color(s, vis_transform_to_data(&L->bar_tf, iy0 + v), th->no_data);
       for (int u = 0; u < w; u++) {
         unsigned char *o = rgba + ((size_t)v * w + u) * 4;
         o[0] = (unsigned char)(col >> 16);
@@ -1848,25 +1848,25 @@ static void draw_colorbar(ctx *c, layout *L) {
         o[3] = 255;
       }
     }
-    vis_op *op = push_op(c, VIS_OP_IMAGE);
+    vis_op *op = vis_push_op(c, VIS_OP_IMAGE);
     op->rgba = rgba;
     op->ix = ix0;
     op->iy = iy0;
     op->iw = w;
     op->ih = h;
   }
-  emit_box_outline(c, b, th->frame, 1);
+  vis_emit_box_outline(c, b, th->frame, 1);
   double tick_gap = th->tick_length + 0.35 * th->tick_size;
   for (int k = 0; k < L->bar_ticks.count; k++) {
     double y = vis_transform_to_pixel(&L->bar_tf, L->bar_ticks.value[k]);
     if (!isfinite(y) || y < b.t - 0.5 || y > b.b + 0.5) continue;
-    emit_segment(c, b.r, y, b.r + th->tick_length, y, th->frame, 1);
+    vis_emit_segment(c, b.r, y, b.r + th->tick_length, y, th->frame, 1);
     const vis_text_line *t = L->bar_tick_text[k];
-    emit_text(c, t, b.r + tick_gap, y + 0.5 * th->tick_size - t->ascent, 0, th->tick_text);
+    vis_emit_text(c, t, b.r + tick_gap, y + 0.5 * th->tick_size - t->ascent, 0, th->tick_text);
   }
   if (L->bar_label) {
     const vis_text_line *t = L->bar_label;
-    emit_text(c, t, b.r + tick_gap + L->bar_tick_width + 0.6 * th->label_size, 0.5 * (b.t + b.b) - 0.5 * t->width, 1,
+    vis_emit_text(c, t, b.r + tick_gap + L->bar_tick_width + 0.6 * th->label_size, 0.5 * (b.t + b.b) - 0.5 * t->width, 1,
               th->text);
   }
 }
@@ -1888,30 +1888,30 @@ static int layer_of(vis_series_kind k) {
   }
 }
 
-static void draw_axes(ctx *c, layout *L) {
+static void draw_axes(vis_ctx *c, vis_layout *L) {
   const vis_theme *th = c->th;
   vis_axes *ax = L->ax;
-  occ_init(c, L);
+  vis_occ_init(c, L);
   if (c->failed) return;
-  draw_grid(c, L);
-  clip_to(c, &L->plot);
+  vis_draw_grid(c, L);
+  vis_emit_clip(c, &L->plot);
   if (!L->has_data) {
-    if (ax->series_count) warn(c, "axes (%d, %d): no data to draw", ax->row, ax->col);
-    vis_text_line *t = text(c, "no data", th->label_size * 1.3, th->title_thickness);
-    double w = t->width, h = text_h(t);
-    emit_text(c, t, 0.5 * (L->plot.l + L->plot.r) - 0.5 * w, 0.5 * (L->plot.t + L->plot.b) - 0.5 * h, 0, VIS_COLOR_GREY);
-    clip_to(c, NULL);
-    draw_frame_and_ticks(c, L);
+    if (ax->series_count) vis_warn(c, "axes (%d, %d): no data to draw", ax->row, ax->col);
+    vis_text_line *t = vis_ctx_text(c, "no data", th->label_size * 1.3, th->title_thickness);
+    double w = t->width, h = vis_text_height(t);
+    vis_emit_text(c, t, 0.5 * (L->plot.l + L->plot.r) - 0.5 * w, 0.5 * (L->plot.t + L->plot.b) - 0.5 * h, 0, VIS_COLOR_GREY);
+    vis_emit_clip(c, NULL);
+    vis_draw_frame_and_ticks(c, L);
     return;
   }
   size_t nref = 0;
   for (size_t k = 0; k < ax->series_count; k++)
     nref += ax->series[k].kind == VIS_SERIES_HLINE || ax->series[k].kind == VIS_SERIES_VLINE;
-  refline *refs = vis_arena_alloc(&c->arena, (nref ? nref : 1) * sizeof *refs);
-  contour_label *clabels = vis_arena_alloc(&c->arena, MAX_CONTOUR_LABELS * sizeof *clabels);
+  vis_refline *refs = vis_arena_alloc(&c->arena, (nref ? nref : 1) * sizeof *refs);
+  vis_contour_label *clabels = vis_arena_alloc(&c->arena, MAX_CONTOUR_LABELS * sizeof *clabels);
   vis_color *clabel_color = vis_arena_alloc(&c->arena, MAX_CONTOUR_LABELS * sizeof *clabel_color);
   if (!refs || !clabels || !clabel_color) {
-    fail(c, VIS_ERR_NOMEM);
+    vis_ctx_fail(c, VIS_ERR_NOMEM);
     return;
   }
   int clabel_count = 0;
@@ -1962,22 +1962,22 @@ static void draw_axes(ctx *c, layout *L) {
   for (size_t k = 0; k < ri; k++)
     place_refline_label(c, L, &refs[k], refs[k].s->kind == VIS_SERIES_VLINE ? &edge_v : &edge_h);
   for (int k = 0; k < clabel_count; k++) place_contour_label(c, L, &clabels[k], clabel_color[k]);
-  clip_to(c, NULL);
-  draw_frame_and_ticks(c, L);
-  draw_colorbar(c, L);
+  vis_emit_clip(c, NULL);
+  vis_draw_frame_and_ticks(c, L);
+  vis_draw_colorbar(c, L);
   if (L->legend == VIS_LEGEND_OUTSIDE_RIGHT || L->legend == VIS_LEGEND_BELOW) place_legend(c, L);
   if (L->notes_below) place_notes_below(c, L);
 }
 
 /* ---- entry points ---- */
 
-static void ctx_init(ctx *c, vis_figure *fig) {
+static void ctx_init(vis_ctx *c, vis_figure *fig) {
   memset(c, 0, sizeof *c);
   c->fig = fig;
   c->th = &fig->theme;
 }
 
-static void ctx_release(ctx *c) {
+static void ctx_release(vis_ctx *c) {
   free(c->dl.ops);
   vis_arena_release(&c->arena);
 }
@@ -1985,7 +1985,7 @@ static void ctx_release(ctx *c) {
 /* Lays out and draws one axes. A BEST legend that would cover data goes below the plot instead, or right
  * of it when below would leave less than half the height, or stays inside when neither leaves enough
  * room; notes that find no empty corner go below the plot on the same terms. Each move is a new layout. */
-static vis_status lay_and_draw(ctx *c, layout *L, vis_axes *ax) {
+static vis_status lay_and_draw(vis_ctx *c, vis_layout *L, vis_axes *ax) {
   const size_t ops = c->dl.count, warn_len = c->warn_len;
   static const vis_legend_position outside[] = {VIS_LEGEND_BELOW, VIS_LEGEND_OUTSIDE_RIGHT};
   vis_legend_position legend = ax->legend;
@@ -1995,7 +1995,7 @@ static vis_status lay_and_draw(ctx *c, layout *L, vis_axes *ax) {
     c->dl.count = ops;
     c->warn_len = warn_len;
     c->warn[warn_len] = '\0';
-    vis_status st = layout_axes(c, L, ax, legend, notes_below);
+    vis_status st = vis_layout_axes(c, L, ax, legend, notes_below);
     if (st != VIS_OK) return st;
     double cell_w = L->cell.r - L->cell.l, cell_h = L->cell.b - L->cell.t;
     int squeezed = L->plot.b - L->plot.t < 0.5 * cell_h || L->plot.r - L->plot.l < 0.5 * cell_w;
@@ -2024,14 +2024,14 @@ static vis_status lay_and_draw(ctx *c, layout *L, vis_axes *ax) {
 }
 
 vis_status vis_draw_figure(vis_figure *fig, int want_png, unsigned char **out, size_t *out_size) {
-  ctx c;
+  vis_ctx c;
   ctx_init(&c, fig);
   fig->message[0] = '\0';
-  layout_figure_top(&c);
+  vis_layout_figure_top(&c);
   if (c.fig_title)
-    emit_text(&c, c.fig_title, 0.5 * fig->width - 0.5 * c.fig_title->width, fig->theme.margin, 0, fig->theme.text);
-  layout *lays = fig->axes_count ? vis_arena_alloc(&c.arena, fig->axes_count * sizeof *lays) : NULL;
-  if (fig->axes_count && !lays) fail(&c, VIS_ERR_NOMEM);
+    vis_emit_text(&c, c.fig_title, 0.5 * fig->width - 0.5 * c.fig_title->width, fig->theme.margin, 0, fig->theme.text);
+  vis_layout *lays = fig->axes_count ? vis_arena_alloc(&c.arena, fig->axes_count * sizeof *lays) : NULL;
+  if (fig->axes_count && !lays) vis_ctx_fail(&c, VIS_ERR_NOMEM);
   for (size_t k = 0; k < fig->axes_count && !c.failed; k++) {
     vis_status st = lay_and_draw(&c, &lays[k], fig->axes[k]);
     if (st != VIS_OK) {
@@ -2040,8 +2040,8 @@ vis_status vis_draw_figure(vis_figure *fig, int want_png, unsigned char **out, s
     }
   }
   if (!fig->axes_count) {
-    vis_text_line *t = text(&c, "no data", fig->theme.label_size * 1.3, fig->theme.title_thickness);
-    emit_text(&c, t, 0.5 * fig->width - 0.5 * t->width, 0.5 * fig->height - 0.5 * text_h(t), 0, VIS_COLOR_GREY);
+    vis_text_line *t = vis_ctx_text(&c, "no data", fig->theme.label_size * 1.3, fig->theme.title_thickness);
+    vis_emit_text(&c, t, 0.5 * fig->width - 0.5 * t->width, 0.5 * fig->height - 0.5 * vis_text_height(t), 0, VIS_COLOR_GREY);
   }
   if (c.failed) {
     vis_status st = c.fail_status;
@@ -2061,10 +2061,10 @@ vis_status vis_draw_figure(vis_figure *fig, int want_png, unsigned char **out, s
 }
 
 vis_status vis_draw_axes_geometry(vis_axes *ax, double rect[4], vis_transform *x_map, vis_transform *y_map) {
-  ctx c;
+  vis_ctx c;
   ctx_init(&c, ax->fig);
-  layout_figure_top(&c);
-  layout *L = vis_arena_alloc(&c.arena, sizeof *L);
+  vis_layout_figure_top(&c);
+  vis_layout *L = vis_arena_alloc(&c.arena, sizeof *L);
   vis_status st = L ? lay_and_draw(&c, L, ax) : VIS_ERR_NOMEM;
   if (st == VIS_OK && c.failed) st = c.fail_status;
   if (st == VIS_OK) {
@@ -2081,10 +2081,10 @@ vis_status vis_draw_axes_geometry(vis_axes *ax, double rect[4], vis_transform *x
 
 vis_status vis_draw_axes_labels(vis_axes *ax, double (*boxes)[4], size_t max, size_t *count) {
   if (!ax || !count || (max && !boxes)) return VIS_ERR_INVALID;
-  ctx c;
+  vis_ctx c;
   ctx_init(&c, ax->fig);
-  layout_figure_top(&c);
-  layout *L = vis_arena_alloc(&c.arena, sizeof *L);
+  vis_layout_figure_top(&c);
+  vis_layout *L = vis_arena_alloc(&c.arena, sizeof *L);
   vis_status st = L ? lay_and_draw(&c, L, ax) : VIS_ERR_NOMEM;
   if (st == VIS_OK && c.failed) st = c.fail_status;
   *count = 0;
