@@ -1888,85 +1888,134 @@ static int layer_of(vis_series_kind k) {
   }
 }
 
-static void draw_axes(vis_ctx *c, vis_layout *L) {
-  const vis_theme *th = c->th;
-  vis_axes *ax = L->ax;
-  vis_occ_init(c, L);
-  if (c->failed) return;
-  vis_draw_grid(c, L);
-  vis_emit_clip(c, &L->plot);
-  if (!L->has_data) {
-    if (ax->series_count) vis_warn(c, "axes (%d, %d): no data to draw", ax->row, ax->col);
-    vis_text_line *t = vis_ctx_text(c, "no data", th->label_size * 1.3, th->title_thickness);
-    double w = t->width, h = vis_text_height(t);
-    vis_emit_text(c, t, 0.5 * (L->plot.l + L->plot.r) - 0.5 * w, 0.5 * (L->plot.t + L->plot.b) - 0.5 * h, 0, VIS_COLOR_GREY);
-    vis_emit_clip(c, NULL);
-    vis_draw_frame_and_ticks(c, L);
-    return;
-  }
+/* What the series leave for the labels to place once all data are drawn (arrays in the drawing's arena). */
+typedef struct {
+  vis_refline *refs;           /* reference lines inside the plot, in the order of the series */
+  size_t ref_count;
+  vis_contour_label *contours; /* contour labels and the colours of their lines */
+  vis_color *contour_color;
+  int contour_count;
+} vis_series_labels;
+
+/* Room for the labels of the series of ax; 0 (and the drawing failed) when out of memory. */
+static int series_labels_init(vis_ctx *c, const vis_axes *ax, vis_series_labels *labels) {
   size_t nref = 0;
   for (size_t k = 0; k < ax->series_count; k++)
     nref += ax->series[k].kind == VIS_SERIES_HLINE || ax->series[k].kind == VIS_SERIES_VLINE;
-  vis_refline *refs = vis_arena_alloc(&c->arena, (nref ? nref : 1) * sizeof *refs);
-  vis_contour_label *clabels = vis_arena_alloc(&c->arena, MAX_CONTOUR_LABELS * sizeof *clabels);
-  vis_color *clabel_color = vis_arena_alloc(&c->arena, MAX_CONTOUR_LABELS * sizeof *clabel_color);
-  if (!refs || !clabels || !clabel_color) {
+  memset(labels, 0, sizeof *labels);
+  labels->refs = vis_arena_alloc(&c->arena, (nref ? nref : 1) * sizeof *labels->refs);
+  labels->contours = vis_arena_alloc(&c->arena, MAX_CONTOUR_LABELS * sizeof *labels->contours);
+  labels->contour_color = vis_arena_alloc(&c->arena, MAX_CONTOUR_LABELS * sizeof *labels->contour_color);
+  if (!labels->refs || !labels->contours || !labels->contour_color) {
     vis_ctx_fail(c, VIS_ERR_NOMEM);
-    return;
+    return 0;
   }
-  int clabel_count = 0;
-  size_t ri = 0, histograms = 0;
-  for (size_t k = 0; k < ax->series_count; k++) histograms += ax->series[k].kind == VIS_SERIES_HISTOGRAM;
-  for (int layer = 0; layer <= 5; layer++) {
-    for (size_t k = 0; k < ax->series_count; k++) {
-      const vis_series *s = &ax->series[k];
-      if (layer_of(s->kind) != layer) continue;
-      switch (s->kind) {
-        case VIS_SERIES_HEATMAP: draw_heatmap(c, L, s); break;
-        case VIS_SERIES_FILL: draw_fill(c, L, s); break;
-        case VIS_SERIES_HISTOGRAM: draw_histogram(c, L, s, histograms == 1); break;
-        case VIS_SERIES_POLYGON: draw_polygon(c, L, s); break;
-        case VIS_SERIES_CONTOUR: {
-          int before = clabel_count;
-          draw_contour(c, L, s, clabels, &clabel_count);
-          for (int j = before; j < clabel_count; j++) clabel_color[j] = s->style.color;
-          break;
-        }
-        case VIS_SERIES_HLINE:
-        case VIS_SERIES_VLINE:
-          refs[ri].s = NULL;
-          draw_refline(c, L, s, &refs[ri]);
-          if (refs[ri].s) ri++;
-          break;
-        case VIS_SERIES_ERRORBARS: draw_errorbars(c, L, s); break;
-        case VIS_SERIES_PLOT: draw_plot_line(c, L, s); break;
-        default: break;
-      }
+  return 1;
+}
+
+/* One series without its markers; `alone`: the only histogram of the axes. */
+static void draw_one_series(vis_ctx *c, vis_layout *L, const vis_series *s, int alone, vis_series_labels *labels) {
+  switch (s->kind) {
+    case VIS_SERIES_HEATMAP: draw_heatmap(c, L, s); break;
+    case VIS_SERIES_FILL: draw_fill(c, L, s); break;
+    case VIS_SERIES_HISTOGRAM: draw_histogram(c, L, s, alone); break;
+    case VIS_SERIES_POLYGON: draw_polygon(c, L, s); break;
+    case VIS_SERIES_CONTOUR: {
+      int before = labels->contour_count;
+      draw_contour(c, L, s, labels->contours, &labels->contour_count);
+      for (int j = before; j < labels->contour_count; j++) labels->contour_color[j] = s->style.color;
+      break;
     }
+    case VIS_SERIES_HLINE:
+    case VIS_SERIES_VLINE: {
+      vis_refline *r = &labels->refs[labels->ref_count];
+      r->s = NULL;
+      draw_refline(c, L, s, r);
+      if (r->s) labels->ref_count++;
+      break;
+    }
+    case VIS_SERIES_ERRORBARS: draw_errorbars(c, L, s); break;
+    case VIS_SERIES_PLOT: draw_plot_line(c, L, s); break;
+    default: break;
   }
+}
+
+/* Draws the series of L->ax in layers (heat maps; areas and bars; polygons and contours; reference lines;
+ * error bars; lines), then all markers on top, and fills *labels. 0 (the drawing failed) when out of
+ * memory. */
+static int vis_draw_series(vis_ctx *c, vis_layout *L, vis_series_labels *labels) {
+  const vis_axes *ax = L->ax;
+  if (!series_labels_init(c, ax, labels)) return 0;
+  size_t histograms = 0;
+  for (size_t k = 0; k < ax->series_count; k++) histograms += ax->series[k].kind == VIS_SERIES_HISTOGRAM;
+  for (int layer = 0; layer <= 5; layer++)
+    for (size_t k = 0; k < ax->series_count; k++)
+      if (layer_of(ax->series[k].kind) == layer) draw_one_series(c, L, &ax->series[k], histograms == 1, labels);
   for (size_t k = 0; k < ax->series_count; k++) {
     const vis_series *s = &ax->series[k];
     if (s->kind == VIS_SERIES_PLOT) draw_plot_markers(c, L, s);
     if (s->kind == VIS_SERIES_ERRORBARS) draw_errorbar_markers(c, L, s);
   }
-  /* labels: fixed texts first, then what may move */
+  return 1;
+}
+
+/* The labels inside the plot, after all data: fixed texts first, then the boxes with few possible places
+ * (an inside legend, notes), the labels that can slide along their lines last. */
+static void vis_place_labels_inside(vis_ctx *c, vis_layout *L, vis_series_labels *labels) {
+  const vis_axes *ax = L->ax;
   for (size_t k = 0; k < ax->series_count; k++)
     if (ax->series[k].kind == VIS_SERIES_TEXT) place_text(c, L, &ax->series[k]);
-  /* the boxes with few possible places first, the labels that can slide along their lines last */
   if (L->legend != VIS_LEGEND_OUTSIDE_RIGHT && L->legend != VIS_LEGEND_BELOW) place_legend(c, L);
   for (size_t k = 0; k < ax->series_count && !L->notes_below; k++)
     if (ax->series[k].kind == VIS_SERIES_NOTE) place_note(c, L, &ax->series[k]);
   /* left to right (top to bottom for horizontal lines), each label after the previous one */
-  qsort(refs, ri, sizeof *refs, compare_reflines);
+  qsort(labels->refs, labels->ref_count, sizeof *labels->refs, compare_reflines);
   double edge_v = -INFINITY, edge_h = -INFINITY;
-  for (size_t k = 0; k < ri; k++)
-    place_refline_label(c, L, &refs[k], refs[k].s->kind == VIS_SERIES_VLINE ? &edge_v : &edge_h);
-  for (int k = 0; k < clabel_count; k++) place_contour_label(c, L, &clabels[k], clabel_color[k]);
+  for (size_t k = 0; k < labels->ref_count; k++) {
+    const vis_refline *r = &labels->refs[k];
+    place_refline_label(c, L, r, r->s->kind == VIS_SERIES_VLINE ? &edge_v : &edge_h);
+  }
+  for (int k = 0; k < labels->contour_count; k++)
+    place_contour_label(c, L, &labels->contours[k], labels->contour_color[k]);
+}
+
+/* The legend and notes that go outside the plot: right of it or below the x label. */
+static void vis_place_labels_outside(vis_ctx *c, vis_layout *L) {
+  if (L->legend == VIS_LEGEND_OUTSIDE_RIGHT || L->legend == VIS_LEGEND_BELOW) place_legend(c, L);
+  if (L->notes_below) place_notes_below(c, L);
+}
+
+/* "no data" in the middle of an axes that has nothing to draw. */
+static void draw_no_data(vis_ctx *c, vis_layout *L) {
+  const vis_theme *th = c->th;
+  const vis_axes *ax = L->ax;
+  if (ax->series_count) vis_warn(c, "axes (%d, %d): no data to draw", ax->row, ax->col);
+  vis_text_line *t = vis_ctx_text(c, "no data", th->label_size * 1.3, th->title_thickness);
+  double w = t->width, h = vis_text_height(t);
+  vis_emit_text(c, t, 0.5 * (L->plot.l + L->plot.r) - 0.5 * w, 0.5 * (L->plot.t + L->plot.b) - 0.5 * h, 0,
+                VIS_COLOR_GREY);
+}
+
+/* One laid-out axes: grid, data and the labels over them clipped to the plot, then frame, ticks, colour
+ * bar and what goes outside the plot. */
+static void draw_axes(vis_ctx *c, vis_layout *L) {
+  vis_occ_init(c, L);
+  if (c->failed) return;
+  vis_draw_grid(c, L);
+  vis_emit_clip(c, &L->plot);
+  if (!L->has_data) {
+    draw_no_data(c, L);
+    vis_emit_clip(c, NULL);
+    vis_draw_frame_and_ticks(c, L);
+    return;
+  }
+  vis_series_labels labels;
+  if (!vis_draw_series(c, L, &labels)) return;
+  vis_place_labels_inside(c, L, &labels);
   vis_emit_clip(c, NULL);
   vis_draw_frame_and_ticks(c, L);
   vis_draw_colorbar(c, L);
-  if (L->legend == VIS_LEGEND_OUTSIDE_RIGHT || L->legend == VIS_LEGEND_BELOW) place_legend(c, L);
-  if (L->notes_below) place_notes_below(c, L);
+  vis_place_labels_outside(c, L);
 }
 
 /* ---- entry points ---- */
