@@ -5,6 +5,7 @@ add_library(pfmd_vision STATIC
   figure.c         # the figure model: statuses, messages, owned copies
   series.c         # the series calls of chart.h: validated and copied series
   draw.c           # layout and display list
+  draw_ctx.c
   ticks.c          # round-number ticks and axis transforms
   contour.c        # marching squares
   text.c           # text runs, super/subscripts, glyphs the Hershey fonts lack

@@ -13,17 +13,15 @@
 #include <string.h>
 
 #include "vision/draw.h"
+#include "vision/draw_ctx.h"
 #include "vision/figure.h"
 #include "vision/internal.h"
 #include "vision/ticks.h"
 
-enum { VIS_OCC_CELL = 4, VIS_MAX_PLACED = 256, MAX_CONTOUR_LABELS = 128 };
+enum { VIS_OCC_CELL = 4, MAX_CONTOUR_LABELS = 128 };
+
 /* Occupancy weights per 4 px cell: what a label would hide there. Filled areas matter least. */
 enum { VIS_OCC_AREA = 1, VIS_OCC_CONTOUR = 15, VIS_OCC_LINE = 30, VIS_OCC_REFERENCE = 30, VIS_OCC_MARKER = 40 };
-
-typedef struct {
-  double l, t, r, b;
-} vis_box;
 
 typedef struct {
   const vis_series *s;
@@ -31,125 +29,7 @@ typedef struct {
   double px; /* pixel position of the line (x for vlines, y for hlines) */
 } vis_refline;
 
-typedef struct {
-  vis_axes *ax;
-  vis_box cell, plot;
-  int has_data;
-  double lo[2], hi[2];
-  vis_transform tf[2];
-  vis_ticks ticks[2];
-  vis_text_line *tick_text[2][VIS_TICKS_MAX];
-  vis_text_line *title, *label[2];
-  double x_tick_ascent; /* common ascent of the x tick labels, so they share a baseline */
-  /* colour bar */
-  const vis_series *heat;
-  vis_box bar;
-  vis_transform bar_tf;
-  vis_ticks bar_ticks;
-  vis_text_line *bar_tick_text[VIS_TICKS_MAX];
-  vis_text_line *bar_label;
-  double bar_tick_width;
-  /* legend */
-  vis_legend_position legend; /* where it goes in this drawing (BEST may have become BELOW) */
-  double legend_cost;         /* data an inside legend covers */
-  int legend_cols, legend_rows;
-  double legend_entry_w;      /* one column of a BELOW legend */
-  int notes_below;            /* 1: notes go under the x label (and legend) instead of inside */
-  double notes_h;             /* their height when below */
-  double note_cost;           /* the most data an inside note covers */
-  size_t legend_count;
-  const vis_series **legend_series;
-  vis_text_line **legend_text;
-  double legend_w, legend_h, legend_row;
-  /* occupancy and placed labels */
-  unsigned short *occ;
-  int occ_w, occ_h;
-  vis_box placed[VIS_MAX_PLACED];
-  int placed_count;
-} vis_layout;
-
-typedef struct {
-  vis_figure *fig;
-  const vis_theme *th;
-  vis_arena arena;
-  vis_display_list dl;
-  vis_op scratch;
-  int failed;
-  vis_status fail_status;
-  char warn[1024];
-  size_t warn_len;
-  vis_text_line *fig_title;
-  double top; /* where the grid of axes starts */
-} vis_ctx;
-
-static vis_text_line empty_line;
-
 static double notes_height(vis_ctx *c, const vis_axes *ax);
-
-/* ---- small helpers ---- */
-
-static double vis_clamp(double v, double lo, double hi) { return v < lo ? lo : (v > hi ? hi : v); }
-
-static void vis_warn(vis_ctx *c, const char *fmt, ...)
-#if defined(__GNUC__)
-    __attribute__((format(printf, 2, 3)))
-#endif
-    ;
-static void vis_warn(vis_ctx *c, const char *fmt, ...) {
-  if (c->warn_len + 4 >= sizeof c->warn) return;
-  if (c->warn_len) {
-    c->warn[c->warn_len++] = ';';
-    c->warn[c->warn_len++] = ' ';
-    c->warn[c->warn_len] = '\0';
-  }
-  va_list ap;
-  va_start(ap, fmt);
-  int n = vsnprintf(c->warn + c->warn_len, sizeof c->warn - c->warn_len, fmt, ap);
-  va_end(ap);
-  if (n > 0) c->warn_len = strlen(c->warn);
-}
-
-static void vis_ctx_fail(vis_ctx *c, vis_status st) {
-  if (!c->failed) c->fail_status = st;
-  c->failed = 1;
-}
-
-static vis_op *vis_push_op(vis_ctx *c, vis_op_kind kind) {
-  if (c->dl.count == c->dl.capacity) {
-    size_t cap = c->dl.capacity ? 2 * c->dl.capacity : 256;
-    vis_op *grown = realloc(c->dl.ops, cap * sizeof *grown);
-    if (!grown) {
-      vis_ctx_fail(c, VIS_ERR_NOMEM);
-      memset(&c->scratch, 0, sizeof c->scratch);
-      return &c->scratch;
-    }
-    c->dl.ops = grown;
-    c->dl.capacity = cap;
-  }
-  vis_op *op = &c->dl.ops[c->dl.count++];
-  memset(op, 0, sizeof *op);
-  op->kind = kind;
-  op->alpha = 1.0;
-  op->font = c->th->font;
-  return op;
-}
-
-static vis_point *vis_points(vis_ctx *c, size_t n) {
-  vis_point *p = vis_arena_alloc(&c->arena, (n ? n : 1) * sizeof *p);
-  if (!p) vis_ctx_fail(c, VIS_ERR_NOMEM);
-  return p;
-}
-
-static vis_text_line *vis_ctx_text(vis_ctx *c, const char *s, double size, int thickness) {
-  vis_text_line *t = vis_text_layout(&c->arena, s ? s : "", c->th->font, size, thickness);
-  if (!t) {
-    vis_ctx_fail(c, c->arena.failed ? VIS_ERR_NOMEM : VIS_ERR_BACKEND);
-    return &empty_line;
-  }
-  return t;
-}
-
-static double vis_text_height(const vis_text_line *t) { return t->ascent + t->descent; }
 
 /* Text no wider than max_w: set smaller (down to 60 %) when it would be wider. */
 static vis_text_line *fitted(vis_ctx *c, const char *s, double size, int thickness, double max_w) {
@@ -160,11 +40,13 @@ static vis_text_line *fitted(vis_ctx *c, const char *s, double size, int thickne
 
 /* A darker tone of c for text, so light colours stay readable on white. */
 static vis_color text_tone(vis_color c);
+
 /* The text colour of a label of a line of colour c: its darker tone, or the text colour for near-white. */
 static vis_color label_tone(const vis_ctx *cx, vis_color c) {
   double lum = 0.2126 * ((c >> 16) & 0xFF) + 0.7152 * ((c >> 8) & 0xFF) + 0.0722 * (c & 0xFF);
   return lum > 200.0 ? cx->th->text : text_tone(c);
 }
+
 static vis_color text_tone(vis_color c) {
   double r = (c >> 16) & 0xFF, g = (c >> 8) & 0xFF, b = c & 0xFF;
   double lum = 0.2126 * r + 0.7152 * g + 0.0722 * b;
@@ -172,74 +54,6 @@ static vis_color text_tone(vis_color c) {
   double f = 105.0 / lum;
   return ((vis_color)lround(r * f) << 16) | ((vis_color)lround(g * f) << 8) | (vis_color)lround(b * f);
 }
-
-static void vis_emit_clip(vis_ctx *c, const vis_box *b) {
-  vis_op *op = vis_push_op(c, VIS_OP_CLIP);
-  if (!b) {
-    op->iw = 0;
-    return;
-  }
-  op->ix = (int)floor(b->l);
-  op->iy = (int)floor(b->t);
-  op->iw = (int)ceil(b->r) - op->ix + 1;
-  op->ih = (int)ceil(b->b) - op->iy + 1;
-}
-
-static void vis_emit_text(vis_ctx *c, const vis_text_line *t, double x, double y, int rotated, vis_color color) {
-  if (!t || !t->count) return;
-  vis_op *op = vis_push_op(c, VIS_OP_TEXT);
-  op->text = t;
-  op->x = x;
-  op->y = y;
-  op->rotated = rotated;
-  op->color = color;
-}
-
-/* The four corners of b, clockwise from the top left, in the figure's point arena; NULL: no memory. */
-static vis_point *box_corners(vis_ctx *c, vis_box b) {
-  vis_point *p = vis_points(c, 4);
-  if (!p) return NULL;
-  p[0] = (vis_point){b.l, b.t};
-  p[1] = (vis_point){b.r, b.t};
-  p[2] = (vis_point){b.r, b.b};
-  p[3] = (vis_point){b.l, b.b};
-  return p;
-}
-
-static void vis_emit_box_fill(vis_ctx *c, vis_box b, vis_color color, double alpha) {
-  vis_point *p = box_corners(c, b);
-  if (!p) return;
-  vis_op *op = vis_push_op(c, VIS_OP_FILL);
-  op->points = p;
-  op->count = 4;
-  op->color = color;
-  op->alpha = alpha;
-}
-
-static void vis_emit_segment(vis_ctx *c, double x0, double y0, double x1, double y1, vis_color color, int thickness) {
-  vis_point *p = vis_points(c, 2);
-  if (!p) return;
-  p[0] = (vis_point){x0, y0};
-  p[1] = (vis_point){x1, y1};
-  vis_op *op = vis_push_op(c, VIS_OP_POLYLINE);
-  op->points = p;
-  op->count = 2;
-  op->color = color;
-  op->thickness = thickness;
-}
-
-static void vis_emit_box_outline(vis_ctx *c, vis_box b, vis_color color, int thickness) {
-  vis_point *p = box_corners(c, b);
-  if (!p) return;
-  vis_op *op = vis_push_op(c, VIS_OP_POLYLINE);
-  op->points = p;
-  op->count = 4;
-  op->closed = 1;
-  op->color = color;
-  op->thickness = thickness;
-}
-
-static int vis_line_px(double w) { return w <= 0 ? 0 : (int)vis_clamp(lround(w), 1, 50); }
 
 /* ---- occupancy and placement ---- */
 
@@ -258,8 +72,6 @@ static void vis_occ_cell(vis_layout *L, double x, double y, int weight) {
   unsigned v = *cell + (unsigned)weight;
   *cell = v > 60000u ? 60000u : (unsigned short)v;
 }
-
-static int vis_clip_segment(vis_box b, double *x0, double *y0, double *x1, double *y1);
 
 static void vis_occ_segment(vis_layout *L, double x0, double y0, double x1, double y1, int weight) {
   if (!vis_clip_segment(L->plot, &x0, &y0, &x1, &y1)) return;
@@ -493,10 +305,12 @@ static int series_extent(const vis_axes *ax, const vis_series *s, extent ex[2]) 
 }
 
 static double fwd(vis_scale sc, double v) { return sc == VIS_SCALE_LOG ? log10(v) : v; }
+
 static double inv(vis_scale sc, double t) { return sc == VIS_SCALE_LOG ? pow(10.0, t) : t; }
 
 /* One end beyond v when the range would otherwise be empty. */
 static double above(vis_scale sc, double v) { return sc == VIS_SCALE_LOG ? v * 10.0 : v + (v != 0.0 ? fabs(v) : 1.0); }
+
 static double below(vis_scale sc, double v) { return sc == VIS_SCALE_LOG ? v / 10.0 : v - (v != 0.0 ? fabs(v) : 1.0); }
 
 static void finish_range_raw(const vis_axes *ax, int axis, const extent *e, double padding, double *lo_out,
@@ -793,34 +607,6 @@ static void vis_layout_figure_top(vis_ctx *c) {
   }
 }
 
-/* ---- paths: clipping, dashes ---- */
-
-/* Liang-Barsky: clips the segment to b; returns 0 when nothing is left. */
-static int vis_clip_segment(vis_box b, double *x0, double *y0, double *x1, double *y1) {
-  double t0 = 0.0, t1 = 1.0, dx = *x1 - *x0, dy = *y1 - *y0;
-  double p[4] = {-dx, dx, -dy, dy}, q[4] = {*x0 - b.l, b.r - *x0, *y0 - b.t, b.b - *y0};
-  for (int k = 0; k < 4; k++) {
-    if (p[k] == 0.0) {
-      if (q[k] < 0.0) return 0;
-    } else {
-      double r = q[k] / p[k];
-      if (p[k] < 0.0) {
-        if (r > t1) return 0;
-        if (r > t0) t0 = r;
-      } else {
-        if (r < t0) return 0;
-        if (r < t1) t1 = r;
-      }
-    }
-  }
-  double ax = *x0, ay = *y0;
-  *x0 = ax + t0 * dx;
-  *y0 = ay + t0 * dy;
-  *x1 = ax + t1 * dx;
-  *y1 = ay + t1 * dy;
-  return 1;
-}
-
 typedef struct {
   vis_point *p;
   size_t n, cap;
@@ -1105,13 +891,6 @@ static void vis_emit_marker(vis_ctx *c, vis_layout *L, double x, double y, const
     default: break;
   }
   if (L) vis_occ_box(L, (vis_box){x - h, y - h, x + h, y + h}, VIS_OCC_MARKER);
-}
-
-/* ---- series ---- */
-
-static int vis_inside_plot(const vis_layout *L, double x, double y) {
-  return isfinite(x) && isfinite(y) && x >= L->plot.l - 0.5 && x <= L->plot.r + 0.5 && y >= L->plot.t - 0.5 &&
-         y <= L->plot.b + 0.5;
 }
 
 static const char *series_name(const vis_series *s) {
@@ -2090,7 +1869,8 @@ vis_status vis_draw_figure(vis_figure *fig, int want_png, unsigned char **out, s
   }
   if (!fig->axes_count) {
     vis_text_line *t = vis_ctx_text(&c, "no data", fig->theme.label_size * 1.3, fig->theme.title_thickness);
-    vis_emit_text(&c, t, 0.5 * fig->width - 0.5 * t->width, 0.5 * fig->height - 0.5 * vis_text_height(t), 0, VIS_COLOR_GREY);
+    vis_emit_text(&c, t, 0.5 * fig->width - 0.5 * t->width, 0.5 * fig->height - 0.5 * vis_text_height(t), 0,
+                  VIS_COLOR_GREY);
   }
   if (c.failed) {
     vis_status st = c.fail_status;
