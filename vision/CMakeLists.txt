@@ -6,6 +6,7 @@ add_library(pfmd_vision STATIC
   series.c         # the series calls of chart.h: validated and copied series
   draw.c           # layout and display list
   draw_ctx.c
+  draw_place.c
   ticks.c          # round-number ticks and axis transforms
   contour.c        # marching squares
   text.c           # text runs, super/subscripts, glyphs the Hershey fonts lack
