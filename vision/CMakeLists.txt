@@ -7,6 +7,7 @@ add_library(pfmd_vision STATIC
   draw.c           # layout and display list
   draw_ctx.c
   draw_place.c
+  draw_path.c
   ticks.c          # round-number ticks and axis transforms
   contour.c        # marching squares
   text.c           # text runs, super/subscripts, glyphs the Hershey fonts lack
