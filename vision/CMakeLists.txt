@@ -8,6 +8,7 @@ add_library(pfmd_vision STATIC
   draw_ctx.c
   draw_place.c
   draw_path.c
+  draw_layout.c
   ticks.c          # round-number ticks and axis transforms
   contour.c        # marching squares
   text.c           # text runs, super/subscripts, glyphs the Hershey fonts lack
