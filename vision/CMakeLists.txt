@@ -9,6 +9,7 @@ add_library(pfmd_vision STATIC
   draw_place.c
   draw_path.c
   draw_layout.c
+  draw_series.c
   ticks.c          # round-number ticks and axis transforms
   contour.c        # marching squares
   text.c           # text runs, super/subscripts, glyphs the Hershey fonts lack
