@@ -10,6 +10,7 @@ add_library(pfmd_vision STATIC
   draw_path.c
   draw_layout.c
   draw_series.c
+  draw_labels.c
   ticks.c          # round-number ticks and axis transforms
   contour.c        # marching squares
   text.c           # text runs, super/subscripts, glyphs the Hershey fonts lack
