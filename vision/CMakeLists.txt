@@ -11,6 +11,7 @@ add_library(pfmd_vision STATIC
   draw_layout.c
   draw_series.c
   draw_labels.c
+  draw_frame.c
   ticks.c          # round-number ticks and axis transforms
   contour.c        # marching squares
   text.c           # text runs, super/subscripts, glyphs the Hershey fonts lack
