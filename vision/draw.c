@@ -1,28 +1,20 @@
-/* vision/draw.c: lays a figure out and turns it into a display list (vision/internal.h) that the OpenCV
- * adapter rasterises. All geometry is decided here, in C: ranges, ticks, the plot rectangles, clipping,
- * dashes, markers, heat-map pixels, and where labels, legends and notes go.
- *
- * Label placement: the data drawn in an axes are marked in a coarse occupancy grid (4 px cells); every
- * label (reference-line text, contour values, legend, notes) tries a short list of candidate positions and
- * takes the first that overlaps no label already placed and covers the fewest data.
+/* vision/draw.c: the drawing of a figure (vision/draw.h). Each axes is laid out (draw_layout.c) and drawn
+ * (draw_frame.c, draw_series.c, draw_labels.c) into one display list (vision/internal.h) that the OpenCV
+ * adapter rasterises. All geometry is decided in C, in the draw_*.c files: ranges, ticks, the plot
+ * rectangles, clipping, dashes, markers, heat-map pixels, and where labels, legends and notes go.
  */
-#include <math.h>
-#include <stdarg.h>
+#include "vision/draw.h"
+
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "vision/draw.h"
 #include "vision/draw_ctx.h"
 #include "vision/draw_frame.h"
 #include "vision/draw_labels.h"
 #include "vision/draw_layout.h"
-#include "vision/draw_path.h"
 #include "vision/draw_place.h"
 #include "vision/draw_series.h"
-#include "vision/figure.h"
-#include "vision/internal.h"
-#include "vision/ticks.h"
 
 /* "no data" in the middle of an axes that has nothing to draw. */
 static void draw_no_data(vis_ctx *c, vis_layout *L) {
@@ -56,8 +48,6 @@ static void draw_axes(vis_ctx *c, vis_layout *L) {
   vis_draw_colorbar(c, L);
   vis_place_labels_outside(c, L);
 }
-
-/* ---- entry points ---- */
 
 static void ctx_init(vis_ctx *c, vis_figure *fig) {
   memset(c, 0, sizeof *c);
