@@ -362,22 +362,22 @@ static double notes_height(vis_ctx *c, const vis_axes *ax) {
   return h;
 }
 
-vis_status vis_layout_axes(vis_ctx *c, vis_layout *L, vis_axes *ax, vis_legend_position legend, int notes_below) {
+/* The cell of L->ax in the grid of the figure, below the figure title. */
+static void layout_cell(const vis_ctx *c, vis_layout *L) {
   const vis_figure *fig = c->fig;
-  const vis_theme *th = c->th;
-  memset(L, 0, sizeof *L);
-  L->ax = ax;
-  L->legend = legend;
-  L->notes_below = notes_below;
-  const double m = th->margin;
+  const vis_axes *ax = L->ax;
+  const double m = c->th->margin;
   double cw = (fig->width - 2.0 * m - (fig->cols - 1) * m) / fig->cols;
   double ch = (fig->height - m - c->top - (fig->rows - 1) * m) / fig->rows;
   L->cell.l = m + ax->col * (cw + m);
   L->cell.r = L->cell.l + cw;
   L->cell.t = c->top + ax->row * (ch + m);
   L->cell.b = L->cell.t + ch;
+}
 
-  /* ranges */
+/* The range of each axis from what the series cover; with nothing to draw, from the given ends alone. */
+static void layout_ranges(const vis_theme *th, vis_layout *L) {
+  const vis_axes *ax = L->ax;
   extent ex[2];
   ext_init(&ex[0]);
   ext_init(&ex[1]);
@@ -387,8 +387,13 @@ vis_status vis_layout_axes(vis_ctx *c, vis_layout *L, vis_axes *ax, vis_legend_p
     ext_init(&ex[1]);
   }
   for (int a = 0; a < 2; a++) finish_range(ax, a, &ex[a], th->data_padding, &L->lo[a], &L->hi[a]);
+}
 
-  /* texts that take room */
+/* The top and bottom of the plot p: below the title, above the x tick labels, the x label, and a legend and
+ * notes that go below; then the y label, fitted to the height that is left. */
+static void layout_rows(vis_ctx *c, vis_layout *L, vis_box *p) {
+  const vis_theme *th = c->th;
+  const vis_axes *ax = L->ax;
   const double cell_w = L->cell.r - L->cell.l;
   L->title = ax->title ? fitted(c, ax->title, th->axes_title_size, th->title_thickness, cell_w) : NULL;
   L->label[0] = ax->label[0] ? fitted(c, ax->label[0], th->label_size, th->text_thickness, 0.9 * cell_w) : NULL;
@@ -399,24 +404,30 @@ vis_status vis_layout_axes(vis_ctx *c, vis_layout *L, vis_axes *ax, vis_legend_p
   double tick_gap = th->tick_length + 0.35 * th->tick_size;
 
   layout_legend(c, L);
-  vis_box p;
-  p.t = L->cell.t + (L->title ? vis_text_height(L->title) + gap : 0.7 * th->tick_size);
-  p.b = L->cell.b - (L->label[0] ? vis_text_height(L->label[0]) + 0.5 * gap : 0.0) - vis_text_height(probe) - tick_gap;
-  if (L->legend == VIS_LEGEND_BELOW && L->legend_count) p.b -= L->legend_h + gap;
+  p->t = L->cell.t + (L->title ? vis_text_height(L->title) + gap : 0.7 * th->tick_size);
+  p->b = L->cell.b - (L->label[0] ? vis_text_height(L->label[0]) + 0.5 * gap : 0.0) - vis_text_height(probe) -
+         tick_gap;
+  if (L->legend == VIS_LEGEND_BELOW && L->legend_count) p->b -= L->legend_h + gap;
   if (L->notes_below) {
     L->notes_h = notes_height(c, ax);
-    p.b -= L->notes_h + (L->legend == VIS_LEGEND_BELOW && L->legend_count ? 0.0 : gap);
+    p->b -= L->notes_h + (L->legend == VIS_LEGEND_BELOW && L->legend_count ? 0.0 : gap);
   }
-  if (p.b - p.t < 40.0) {
+  if (p->b - p->t < 40.0) {
     double mid = 0.5 * (L->cell.t + L->cell.b);
-    p.t = mid - 20.0;
-    p.b = mid + 20.0;
+    p->t = mid - 20.0;
+    p->b = mid + 20.0;
   }
-  if (ax->label[1]) L->label[1] = fitted(c, ax->label[1], th->label_size, th->text_thickness, p.b - p.t);
+  if (ax->label[1]) L->label[1] = fitted(c, ax->label[1], th->label_size, th->text_thickness, p->b - p->t);
+}
 
-  /* colour bar */
-  double right = 0.6 * th->tick_size;
-  L->heat = L->has_data ? colorbar_series(ax) : NULL;
+/* The ticks and label of the colour bar (when the axes has one) over the height of p, and *right: the room
+ * [px] right of the plot for it and for a legend outside on the right. */
+static vis_status layout_right(vis_ctx *c, vis_layout *L, vis_box p, double *right) {
+  const vis_theme *th = c->th;
+  double gap = 0.6 * th->label_size;
+  double tick_gap = th->tick_length + 0.35 * th->tick_size;
+  *right = 0.6 * th->tick_size;
+  L->heat = L->has_data ? colorbar_series(L->ax) : NULL;
   if (L->heat) {
     vis_status st = choose_ticks(c, VIS_SCALE_LINEAR, L->heat->z_lo, L->heat->z_hi, p.b, p.t, 1, &L->bar_ticks,
                                  L->bar_tick_text);
@@ -427,38 +438,52 @@ vis_status vis_layout_axes(vis_ctx *c, vis_layout *L, vis_axes *ax, vis_legend_p
     L->bar_label = L->heat->heat.colorbar_label
                        ? fitted(c, L->heat->heat.colorbar_label, th->label_size, th->text_thickness, p.b - p.t)
                        : NULL;
-    right = 1.2 * th->label_size + th->colorbar_width + tick_gap + L->bar_tick_width +
-            (L->bar_label ? gap + vis_text_height(L->bar_label) : 0.0) + 0.3 * th->label_size;
+    *right = 1.2 * th->label_size + th->colorbar_width + tick_gap + L->bar_tick_width +
+             (L->bar_label ? gap + vis_text_height(L->bar_label) : 0.0) + 0.3 * th->label_size;
   }
-  if (L->legend == VIS_LEGEND_OUTSIDE_RIGHT && L->legend_count) right += L->legend_w + 0.8 * th->label_size;
+  if (L->legend == VIS_LEGEND_OUTSIDE_RIGHT && L->legend_count) *right += L->legend_w + 0.8 * th->label_size;
+  return VIS_OK;
+}
 
-  /* y ticks decide the left edge */
-  vis_status st = choose_ticks(c, ax->scale[1], L->lo[1], L->hi[1], p.b, p.t, 1, &L->ticks[1], L->tick_text[1]);
+/* The left and right of the plot p: the y ticks (chosen for its height) decide the left edge, `right` px are
+ * kept on the right; then the x ticks, narrowing the plot once if the last label sticks out of the cell. */
+static vis_status layout_columns(vis_ctx *c, vis_layout *L, vis_box *p, double right) {
+  const vis_theme *th = c->th;
+  const vis_axes *ax = L->ax;
+  double gap = 0.6 * th->label_size;
+  double tick_gap = th->tick_length + 0.35 * th->tick_size;
+  vis_status st = choose_ticks(c, ax->scale[1], L->lo[1], L->hi[1], p->b, p->t, 1, &L->ticks[1], L->tick_text[1]);
   if (st != VIS_OK) return st;
   double yw = 0.0;
   for (int k = 0; k < L->ticks[1].count; k++) yw = fmax(yw, L->tick_text[1][k]->width);
-  p.l = L->cell.l + (L->label[1] ? vis_text_height(L->label[1]) + gap : 0.0) + yw + tick_gap;
-  p.r = L->cell.r - right;
-  if (p.r - p.l < 40.0) {
+  p->l = L->cell.l + (L->label[1] ? vis_text_height(L->label[1]) + gap : 0.0) + yw + tick_gap;
+  p->r = L->cell.r - right;
+  if (p->r - p->l < 40.0) {
     double mid = 0.5 * (L->cell.l + L->cell.r);
-    p.l = mid - 20.0;
-    p.r = mid + 20.0;
+    p->l = mid - 20.0;
+    p->r = mid + 20.0;
   }
-  /* x ticks; narrow the plot once if the last label sticks out of the cell */
   for (int pass = 0; pass < 2; pass++) {
-    st = choose_ticks(c, ax->scale[0], L->lo[0], L->hi[0], p.l, p.r, 0, &L->ticks[0], L->tick_text[0]);
+    st = choose_ticks(c, ax->scale[0], L->lo[0], L->hi[0], p->l, p->r, 0, &L->ticks[0], L->tick_text[0]);
     if (st != VIS_OK) return st;
     if (pass == 1 || L->heat || (L->legend == VIS_LEGEND_OUTSIDE_RIGHT && L->legend_count)) break;
     vis_transform tf;
-    if (vis_transform_init(&tf, ax->scale[0], L->lo[0], L->hi[0], p.l, p.r) != VIS_OK) break;
+    if (vis_transform_init(&tf, ax->scale[0], L->lo[0], L->hi[0], p->l, p->r) != VIS_OK) break;
     int last = L->ticks[0].count - 1;
     if (last < 0) break;
     double end = vis_transform_to_pixel(&tf, L->ticks[0].value[last]) + 0.5 * L->tick_text[0][last]->width;
-    if (end <= L->cell.r || p.r - (end - L->cell.r) - p.l < 80.0) break;
-    p.r -= end - L->cell.r;
+    if (end <= L->cell.r || p->r - (end - L->cell.r) - p->l < 80.0) break;
+    p->r -= end - L->cell.r;
   }
   L->x_tick_ascent = 0.0;
   for (int k = 0; k < L->ticks[0].count; k++) L->x_tick_ascent = fmax(L->x_tick_ascent, L->tick_text[0][k]->ascent);
+  return VIS_OK;
+}
+
+/* The plot rectangle p, the transforms of both axes, and the box and transform of the colour bar. */
+static vis_status layout_transforms(const vis_theme *th, vis_layout *L, vis_box p) {
+  const vis_axes *ax = L->ax;
+  vis_status st;
   L->plot = p;
   if ((st = vis_transform_init(&L->tf[0], ax->scale[0], L->lo[0], L->hi[0], p.l, p.r)) != VIS_OK) return st;
   if ((st = vis_transform_init(&L->tf[1], ax->scale[1], L->lo[1], L->hi[1], p.b, p.t)) != VIS_OK) return st;
@@ -471,6 +496,22 @@ vis_status vis_layout_axes(vis_ctx *c, vis_layout *L, vis_axes *ax, vis_legend_p
       return st;
   }
   return VIS_OK;
+}
+
+vis_status vis_layout_axes(vis_ctx *c, vis_layout *L, vis_axes *ax, vis_legend_position legend, int notes_below) {
+  memset(L, 0, sizeof *L);
+  L->ax = ax;
+  L->legend = legend;
+  L->notes_below = notes_below;
+  layout_cell(c, L);
+  layout_ranges(c->th, L);
+  vis_box p = {0.0, 0.0, 0.0, 0.0};
+  layout_rows(c, L, &p);
+  double right = 0.0;
+  vis_status st = layout_right(c, L, p, &right);
+  if (st == VIS_OK) st = layout_columns(c, L, &p, right);
+  if (st == VIS_OK) st = layout_transforms(c->th, L, p);
+  return st;
 }
 
 void vis_layout_figure_top(vis_ctx *c) {
