@@ -152,6 +152,101 @@ static void add_minor(vis_ticks *t, double v) {
   if (t->minor_count < VIS_MINOR_TICKS_MAX) t->minor[t->minor_count++] = v;
 }
 
+/* 1 when m x 10^d (computed, so with a relative tolerance) lies in [lo, hi]. */
+static int in_log_range(double v, double lo, double hi) { return v >= lo * (1 - 1e-9) && v <= hi * (1 + 1e-9); }
+
+/* Up to three decades: majors at 1, 2 and 5 x 10^d, minors at the other m x 10^d. 0 (t untouched) when that
+ * would be more than max_ticks majors. */
+static int log_ticks_125(double lo, double hi, int max_ticks, vis_ticks *t) {
+  double l0 = log10(lo), l1 = log10(hi);
+  int d_lo = (int)floor(l0 + 1e-9), d_hi = (int)floor(l1 + 1e-9);
+  int n125 = 0;
+  for (int d = d_lo; d <= d_hi; d++)
+    for (int m = 1; m <= 5; m += (m == 1 ? 1 : 3))
+      if (in_log_range(m * pow10i(d), lo, hi)) n125++;
+  if (n125 > max_ticks) return 0;
+  int plain = d_lo >= -3 && d_hi <= 4;
+  for (int d = d_lo; d <= d_hi; d++) {
+    for (int m = 1; m <= 9; m++) {
+      double v = m * pow10i(d);
+      if (!in_log_range(v, lo, hi)) continue;
+      if ((m == 1 || m == 2 || m == 5) && t->count < VIS_TICKS_MAX) {
+        t->value[t->count] = v;
+        label_power(m, d, plain, t->label[t->count]);
+        t->count++;
+      } else if (m != 1 && m != 2 && m != 5) {
+        add_minor(t, v);
+      }
+    }
+  }
+  t->step = 0.0;
+  return 1;
+}
+
+/* Decades d0..d1 (two or more): majors at every decade, or at every 2nd, 3rd, 4th, 5th, 10th ... when more
+ * than max_ticks would show; minors at 2..9 x 10^d (every decade, up to 8 decades) or at the decades left
+ * without a label. */
+static void log_ticks_decades(double lo, double hi, int d0, int d1, int max_ticks, vis_ticks *t) {
+  static const int strides[] = {1, 2, 3, 4, 5, 10, 20, 25, 50, 100, 200, 250, 500};
+  int stride = 1;
+  for (size_t i = 0; i < sizeof strides / sizeof strides[0]; i++) {
+    stride = strides[i];
+    int first = (int)ceil((double)d0 / stride), last = (int)floor((double)d1 / stride);
+    if (last - first + 1 <= max_ticks) break;
+  }
+  int first = (int)ceil((double)d0 / stride), last = (int)floor((double)d1 / stride);
+  int plain = first * stride >= -3 && last * stride <= 4;
+  for (int k = first; k <= last && t->count < VIS_TICKS_MAX; k++) {
+    int d = k * stride;
+    t->value[t->count] = pow10i(d);
+    label_power(1, d, plain, t->label[t->count]);
+    t->count++;
+  }
+  t->step = (double)stride;
+  if (stride == 1 && d1 - d0 + 1 <= 8) {
+    for (int d = d0 - 1; d <= d1; d++)
+      for (int m = 2; m <= 9; m++) {
+        double v = m * pow10i(d);
+        if (in_log_range(v, lo, hi)) add_minor(t, v);
+      }
+  } else if (stride > 1) {
+    for (int d = d0; d <= d1; d++)
+      if (d % stride != 0) add_minor(t, pow10i(d));
+  }
+}
+
+/* Less than two decades: majors at 1, 2 and 5 x 10^d inside the range, minors at 3, 4, 6..9 x 10^d. 0 (t
+ * untouched) unless that gives 2..max_ticks majors. */
+static int log_ticks_narrow(double lo, double hi, int max_ticks, vis_ticks *t) {
+  static const int mant[] = {1, 2, 5};
+  double l0 = log10(lo), l1 = log10(hi);
+  int count = 0, plain = 1;
+  for (int d = (int)floor(l0) - 1; d <= (int)floor(l1) + 1; d++)
+    for (int i = 0; i < 3; i++)
+      if (in_log_range(mant[i] * pow10i(d), lo, hi)) {
+        count++;
+        if (d < -3 || d > 4) plain = 0;
+      }
+  if (count < 2 || count > max_ticks) return 0;
+  for (int d = (int)floor(l0) - 1; d <= (int)floor(l1) + 1; d++) {
+    for (int i = 0; i < 3; i++) {
+      double v = mant[i] * pow10i(d);
+      if (in_log_range(v, lo, hi) && t->count < VIS_TICKS_MAX) {
+        t->value[t->count] = v;
+        label_power(mant[i], d, plain, t->label[t->count]);
+        t->count++;
+      }
+    }
+    for (int m = 3; m <= 9; m++) {
+      if (m == 5) continue;
+      double v = m * pow10i(d);
+      if (in_log_range(v, lo, hi)) add_minor(t, v);
+    }
+  }
+  t->step = 0.0;
+  return 1;
+}
+
 vis_status vis_ticks_log(double lo, double hi, int max_ticks, vis_ticks *t) {
   if (!t) return VIS_ERR_INVALID;
   memset(t, 0, sizeof *t);
@@ -160,98 +255,12 @@ vis_status vis_ticks_log(double lo, double hi, int max_ticks, vis_ticks *t) {
   if (!(lo > 0.0)) return VIS_ERR_LOG_DOMAIN;
   double l0 = log10(lo), l1 = log10(hi);
   int d0 = (int)ceil(l0 - 1e-9), d1 = (int)floor(l1 + 1e-9);
-  int decades = d1 - d0 + 1;
-  double tol = 1e-9;
-
-  /* up to three decades: label 1, 2 and 5 x 10^d too, when they fit */
-  if (decades >= 2 && l1 - l0 <= 3.0 + 1e-9) {
-    int d_lo = (int)floor(l0 + 1e-9), d_hi = (int)floor(l1 + 1e-9);
-    int n125 = 0;
-    for (int d = d_lo; d <= d_hi; d++)
-      for (int m = 1; m <= 5; m += (m == 1 ? 1 : 3)) {
-        double v = m * pow10i(d);
-        if (v >= lo * (1 - tol) && v <= hi * (1 + tol)) n125++;
-      }
-    if (n125 <= max_ticks) {
-      int plain = d_lo >= -3 && d_hi <= 4;
-      for (int d = d_lo; d <= d_hi; d++) {
-        for (int m = 1; m <= 9; m++) {
-          double v = m * pow10i(d);
-          if (!(v >= lo * (1 - tol) && v <= hi * (1 + tol))) continue;
-          if ((m == 1 || m == 2 || m == 5) && t->count < VIS_TICKS_MAX) {
-            t->value[t->count] = v;
-            label_power(m, d, plain, t->label[t->count]);
-            t->count++;
-          } else if (m != 1 && m != 2 && m != 5) {
-            add_minor(t, v);
-          }
-        }
-      }
-      t->step = 0.0;
-      return VIS_OK;
-    }
-  }
-
-  if (decades >= 2) {
-    static const int strides[] = {1, 2, 3, 4, 5, 10, 20, 25, 50, 100, 200, 250, 500};
-    int stride = 1;
-    for (size_t i = 0; i < sizeof strides / sizeof strides[0]; i++) {
-      stride = strides[i];
-      int first = (int)ceil((double)d0 / stride), last = (int)floor((double)d1 / stride);
-      if (last - first + 1 <= max_ticks) break;
-    }
-    int first = (int)ceil((double)d0 / stride), last = (int)floor((double)d1 / stride);
-    int plain = first * stride >= -3 && last * stride <= 4;
-    for (int k = first; k <= last && t->count < VIS_TICKS_MAX; k++) {
-      int d = k * stride;
-      t->value[t->count] = pow10i(d);
-      label_power(1, d, plain, t->label[t->count]);
-      t->count++;
-    }
-    t->step = (double)stride;
-    if (stride == 1 && decades <= 8) {
-      for (int d = d0 - 1; d <= d1; d++)
-        for (int m = 2; m <= 9; m++) {
-          double v = m * pow10i(d);
-          if (v >= lo * (1 - tol) && v <= hi * (1 + tol)) add_minor(t, v);
-        }
-    } else if (stride > 1) {
-      for (int d = d0; d <= d1; d++)
-        if (d % stride != 0) add_minor(t, pow10i(d));
-    }
+  if (d1 - d0 + 1 >= 2 && l1 - l0 <= 3.0 + 1e-9 && log_ticks_125(lo, hi, max_ticks, t)) return VIS_OK;
+  if (d1 - d0 + 1 >= 2) {
+    log_ticks_decades(lo, hi, d0, d1, max_ticks, t);
     return VIS_OK;
   }
-
-  /* Less than two decades: 1-2-5 x 10^d inside the range. */
-  static const int mant[] = {1, 2, 5};
-  int count = 0, plain = 1;
-  for (int d = (int)floor(l0) - 1; d <= (int)floor(l1) + 1; d++)
-    for (int i = 0; i < 3; i++) {
-      double v = mant[i] * pow10i(d);
-      if (v >= lo * (1 - tol) && v <= hi * (1 + tol)) {
-        count++;
-        if (d < -3 || d > 4) plain = 0;
-      }
-    }
-  if (count >= 2 && count <= max_ticks) {
-    for (int d = (int)floor(l0) - 1; d <= (int)floor(l1) + 1; d++) {
-      for (int i = 0; i < 3; i++) {
-        double v = mant[i] * pow10i(d);
-        if (v >= lo * (1 - tol) && v <= hi * (1 + tol) && t->count < VIS_TICKS_MAX) {
-          t->value[t->count] = v;
-          label_power(mant[i], d, plain, t->label[t->count]);
-          t->count++;
-        }
-      }
-      for (int m = 3; m <= 9; m++) {
-        if (m == 5) continue;
-        double v = m * pow10i(d);
-        if (v >= lo * (1 - tol) && v <= hi * (1 + tol)) add_minor(t, v);
-      }
-    }
-    t->step = 0.0;
-    return VIS_OK;
-  }
+  if (log_ticks_narrow(lo, hi, max_ticks, t)) return VIS_OK;
   /* Narrower still: linear ticks inside the range, which stay round numbers. */
   vis_status s = vis_ticks_linear(lo, hi, max_ticks, t);
   if (s == VIS_OK) t->step = 0.0;
