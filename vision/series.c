@@ -270,6 +270,70 @@ vis_status vis_histogram_auto_edges(const double *values, size_t n, double *edge
   return VIS_OK;
 }
 
+/* The bin edges that bins asks for over the finite values (from lo to hi), malloc'd into *out with their
+ * number; on bad bins or no memory the status, with the message on the figure of ax. */
+static vis_status histogram_edges(vis_axes *ax, const char *name, const double *values, size_t n,
+                                  const vis_histogram_bins *bins, double lo, double hi, double **out,
+                                  size_t *edge_count) {
+  double *edges = NULL;
+  *out = NULL;
+  if (bins && bins->edges) {
+    if (bins->edge_count < 2 || bins->edge_count > MAX_BINS + 1)
+      return vis_fail(ax->fig, VIS_ERR_INVALID, "histogram '%s': needs 2..%d bin edges", name, MAX_BINS + 1);
+    for (size_t k = 0; k < bins->edge_count; k++)
+      if (!isfinite(bins->edges[k]) || (k && !(bins->edges[k] > bins->edges[k - 1])))
+        return vis_fail(ax->fig, VIS_ERR_INVALID, "histogram '%s': bin edges must be finite and increasing", name);
+    *edge_count = bins->edge_count;
+    edges = malloc(*edge_count * sizeof *edges);
+    if (!edges) return vis_fail(ax->fig, VIS_ERR_NOMEM, "out of memory");
+    memcpy(edges, bins->edges, *edge_count * sizeof *edges);
+  } else if (bins && bins->bins) {
+    if (bins->bins > MAX_BINS)
+      return vis_fail(ax->fig, VIS_ERR_INVALID, "histogram '%s': at most %d bins", name, MAX_BINS);
+    *edge_count = bins->bins + 1;
+    edges = malloc(*edge_count * sizeof *edges);
+    if (!edges) return vis_fail(ax->fig, VIS_ERR_NOMEM, "out of memory");
+    if (!(hi > lo)) {
+      double w = lo != 0.0 ? fabs(lo) * 0.1 : 1.0;
+      lo -= 0.5 * w;
+      hi += 0.5 * w;
+    }
+    for (size_t k = 0; k < *edge_count; k++) edges[k] = lo + (hi - lo) * (double)k / (double)bins->bins;
+  } else {
+    edges = malloc(202 * sizeof *edges);
+    if (!edges) return vis_fail(ax->fig, VIS_ERR_NOMEM, "out of memory");
+    vis_status st = vis_histogram_auto_edges(values, n, edges, 202, edge_count);
+    if (st != VIS_OK) {
+      free(edges);
+      return vis_fail(ax->fig, st, "histogram '%s': automatic bins failed", name);
+    }
+  }
+  *out = edges;
+  return VIS_OK;
+}
+
+/* Adds each finite value to counts[a] of the bin edges[a] <= v < edges[a + 1] of the nb bins (the last
+ * edge counts in the last bin); returns how many values fall outside all bins. */
+static size_t count_into_bins(const double *values, size_t n, const double *edges, size_t nb, double *counts) {
+  size_t outside = 0;
+  for (size_t i = 0; i < n; i++) {
+    double v = values[i];
+    if (!isfinite(v)) continue;
+    if (v < edges[0] || v > edges[nb]) {
+      outside++;
+      continue;
+    }
+    size_t a = 0, b = nb; /* edges[a] <= v < edges[b] */
+    while (b - a > 1) {
+      size_t mid = (a + b) / 2;
+      if (v >= edges[mid]) a = mid;
+      else b = mid;
+    }
+    counts[a] += 1.0;
+  }
+  return outside;
+}
+
 vis_status vis_histogram(vis_axes *ax, const double *values, size_t n, const vis_histogram_bins *bins,
                          const vis_style *style) {
   if (!ax) return VIS_ERR_INVALID;
@@ -288,66 +352,23 @@ vis_status vis_histogram(vis_axes *ax, const double *values, size_t n, const vis
       lo = fmin(lo, values[i]);
       hi = fmax(hi, values[i]);
     }
-  if (!finite) return vis_fail(ax->fig, VIS_ERR_NO_DATA, "histogram '%s': no data (no finite value among %zu)", name, n);
-
-  double *edges = NULL;
+  if (!finite)
+    return vis_fail(ax->fig, VIS_ERR_NO_DATA, "histogram '%s': no data (no finite value among %zu)", name, n);
+  double *edges;
   size_t edge_count = 0;
-  if (bins && bins->edges) {
-    if (bins->edge_count < 2 || bins->edge_count > MAX_BINS + 1)
-      return vis_fail(ax->fig, VIS_ERR_INVALID, "histogram '%s': needs 2..%d bin edges", name, MAX_BINS + 1);
-    for (size_t k = 0; k < bins->edge_count; k++)
-      if (!isfinite(bins->edges[k]) || (k && !(bins->edges[k] > bins->edges[k - 1])))
-        return vis_fail(ax->fig, VIS_ERR_INVALID, "histogram '%s': bin edges must be finite and increasing", name);
-    edge_count = bins->edge_count;
-    edges = malloc(edge_count * sizeof *edges);
-    if (!edges) return vis_fail(ax->fig, VIS_ERR_NOMEM, "out of memory");
-    memcpy(edges, bins->edges, edge_count * sizeof *edges);
-  } else if (bins && bins->bins) {
-    if (bins->bins > MAX_BINS) return vis_fail(ax->fig, VIS_ERR_INVALID, "histogram '%s': at most %d bins", name, MAX_BINS);
-    edge_count = bins->bins + 1;
-    edges = malloc(edge_count * sizeof *edges);
-    if (!edges) return vis_fail(ax->fig, VIS_ERR_NOMEM, "out of memory");
-    if (!(hi > lo)) {
-      double w = lo != 0.0 ? fabs(lo) * 0.1 : 1.0;
-      lo -= 0.5 * w;
-      hi += 0.5 * w;
-    }
-    for (size_t k = 0; k < edge_count; k++) edges[k] = lo + (hi - lo) * (double)k / (double)bins->bins;
-  } else {
-    edges = malloc(202 * sizeof *edges);
-    if (!edges) return vis_fail(ax->fig, VIS_ERR_NOMEM, "out of memory");
-    st = vis_histogram_auto_edges(values, n, edges, 202, &edge_count);
-    if (st != VIS_OK) {
-      free(edges);
-      return vis_fail(ax->fig, st, "histogram '%s': automatic bins failed", name);
-    }
-  }
+  if ((st = histogram_edges(ax, name, values, n, bins, lo, hi, &edges, &edge_count)) != VIS_OK) return st;
   size_t nb = edge_count - 1;
   double *counts = calloc(nb, sizeof *counts);
   if (!counts) {
     free(edges);
     return vis_fail(ax->fig, VIS_ERR_NOMEM, "out of memory");
   }
-  size_t outside = 0;
-  for (size_t i = 0; i < n; i++) {
-    double v = values[i];
-    if (!isfinite(v)) continue;
-    if (v < edges[0] || v > edges[nb]) {
-      outside++;
-      continue;
-    }
-    size_t a = 0, b = nb; /* edges[a] <= v < edges[b] */
-    while (b - a > 1) {
-      size_t mid = (a + b) / 2;
-      if (v >= edges[mid]) a = mid;
-      else b = mid;
-    }
-    counts[a] += 1.0;
-  }
+  size_t outside = count_into_bins(values, n, edges, nb, counts);
   if (outside == finite) {
     free(edges);
     free(counts);
-    return vis_fail(ax->fig, VIS_ERR_NO_DATA, "histogram '%s': no data (all %zu values outside the bins)", name, finite);
+    return vis_fail(ax->fig, VIS_ERR_NO_DATA, "histogram '%s': no data (all %zu values outside the bins)", name,
+                    finite);
   }
   vis_series *s = push_series(ax);
   if (!s) {
