@@ -178,8 +178,9 @@ vis_status vis_figure_set_grid(vis_figure *fig, int rows, int cols) {
 vis_status vis_figure_set_theme(vis_figure *fig, const vis_theme *t) {
   if (!fig) return VIS_ERR_INVALID;
   if (!t) return vis_fail(fig, VIS_ERR_INVALID, "theme: NULL");
-  if (!vis_within(t->title_size, 4, 200) || !vis_within(t->axes_title_size, 4, 200) || !vis_within(t->label_size, 4, 200) ||
-      !vis_within(t->tick_size, 4, 200) || !vis_within(t->legend_size, 4, 200) || !vis_within(t->annotation_size, 4, 200))
+  if (!vis_within(t->title_size, 4, 200) || !vis_within(t->axes_title_size, 4, 200) ||
+      !vis_within(t->label_size, 4, 200) || !vis_within(t->tick_size, 4, 200) || !vis_within(t->legend_size, 4, 200) ||
+      !vis_within(t->annotation_size, 4, 200))
     return vis_fail(fig, VIS_ERR_INVALID, "theme: text sizes must be 4..200 px");
   if (t->title_thickness < 1 || t->title_thickness > 10 || t->text_thickness < 1 || t->text_thickness > 10)
     return vis_fail(fig, VIS_ERR_INVALID, "theme: text thickness must be 1..10 px");

@@ -33,7 +33,8 @@ static vis_series *push_series(vis_axes *ax) {
 static vis_status take_style(vis_axes *ax, const vis_style *in, vis_style *out, const char *what) {
   if (in) *out = *in;
   else vis_style_default(out);
-  if (!vis_within(out->line_width, 0, 50) || !vis_within(out->marker_size, 0, 200) || !vis_within(out->fill_alpha, 0, 1))
+  if (!vis_within(out->line_width, 0, 50) || !vis_within(out->marker_size, 0, 200) ||
+      !vis_within(out->fill_alpha, 0, 1))
     return vis_fail(ax->fig, VIS_ERR_INVALID, "%s: style line_width 0..50, marker_size 0..200, fill_alpha 0..1",
                     what);
   if ((int)out->line_style < 0 || out->line_style > VIS_LINE_DASH_DOT || (int)out->marker < 0 ||
@@ -149,7 +150,8 @@ static vis_status add_fill(vis_axes *ax, const double *x, const double *low, con
   const char *name = name_of(style, "area");
   vis_status st = check_points(ax, n, what, name, x && high);
   if (st != VIS_OK) return st;
-  if (!low && !isfinite(baseline)) return vis_fail(ax->fig, VIS_ERR_INVALID, "%s '%s': baseline must be finite", what, name);
+  if (!low && !isfinite(baseline))
+    return vis_fail(ax->fig, VIS_ERR_INVALID, "%s '%s': baseline must be finite", what, name);
   vis_style sty;
   if ((st = take_style(ax, style, &sty, what)) != VIS_OK) return st;
   if (sty.fill_alpha <= 0.0) sty.fill_alpha = 0.3;
@@ -390,7 +392,8 @@ static vis_status add_refline(vis_axes *ax, vis_series_kind kind, double value, 
                               const vis_style *style) {
   const char *what = kind == VIS_SERIES_HLINE ? "hline" : "vline";
   int axis = kind == VIS_SERIES_HLINE ? 1 : 0;
-  if (!isfinite(value)) return vis_fail(ax->fig, VIS_ERR_NO_DATA, "%s '%s': no data (value is not finite)", what, text ? text : "");
+  if (!isfinite(value))
+    return vis_fail(ax->fig, VIS_ERR_NO_DATA, "%s '%s': no data (value is not finite)", what, text ? text : "");
   if (!vis_scale_accepts(ax->scale[axis], value))
     return vis_fail(ax->fig, VIS_ERR_LOG_DOMAIN, "%s '%s': %g is not positive on the log axis", what, text ? text : "",
                     value);
