@@ -100,3 +100,13 @@ if(NOT PFMD_SANITIZE)
 endif()
 # libFuzzer harnesses: only with -DPFMD_FUZZ=ON and CC=clang (tests/fuzz/CMakeLists.txt)
 add_subdirectory(fuzz)
+
+# vision: ticks and scaling, contours on analytic fields, pixels where their data say, bad data (cmocka);
+# vis_demo OUTDIR writes sample charts to look at (the file writing lives in the demo, not in vision/)
+add_executable(test_vision vision/test_vision.c)
+target_include_directories(test_vision PRIVATE ${CMOCKA_INCLUDE_DIR})
+target_link_libraries(test_vision PRIVATE pfmd_vision ${CMOCKA_LIBRARIES} ${MATH_LIBRARY})
+add_test(NAME vision COMMAND test_vision)
+add_executable(vis_demo vision/vis_demo.c)
+target_link_libraries(vis_demo PRIVATE pfmd_vision ${MATH_LIBRARY})
+add_test(NAME vision_demo COMMAND vis_demo ${CMAKE_CURRENT_BINARY_DIR}/vision_demo)

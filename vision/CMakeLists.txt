@@ -22,15 +22,3 @@ target_include_directories(pfmd_vision PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(pfmd_vision PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(pfmd_vision PRIVATE ${OpenCV_LIBS} PUBLIC ${MATH_LIBRARY})
 
-# Tests (the top level includes CTest before the modules).
-if(BUILD_TESTING)
-  add_executable(test_vision tests/test_vision.c)
-  target_include_directories(test_vision PRIVATE ${CMOCKA_INCLUDE_DIR})
-  target_link_libraries(test_vision PRIVATE pfmd_vision ${CMOCKA_LIBRARIES} ${MATH_LIBRARY})
-  add_test(NAME vision COMMAND test_vision)
-
-  # vis_demo OUTDIR: writes sample charts to look at (the file writing lives in the demo, not in vision/)
-  add_executable(vis_demo tests/vis_demo.c)
-  target_link_libraries(vis_demo PRIVATE pfmd_vision ${MATH_LIBRARY})
-  add_test(NAME vision_demo COMMAND vis_demo ${CMAKE_CURRENT_BINARY_DIR}/demo)
-endif()

@@ -1,4 +1,4 @@
-/* vision/tests/vis_demo.c: writes sample charts as PNG files into the folder given on the command line,
+/* tests/vision/vis_demo.c: writes sample charts as PNG files into the folder given on the command line,
  * for people to look at: a force-speed chart, an impact trace, error histograms, a conservativeness map, a
  * sensitivity map with log axes, and a chart whose data are all bad ("no data").
  *

@@ -1,4 +1,4 @@
-/* vision/tests/test_vision.c: ticks and scaling, contours on analytic fields, pixels landing where their
+/* tests/vision/test_vision.c: ticks and scaling, contours on analytic fields, pixels landing where their
  * data say, and every bad-data case giving a status or a "no data" chart instead of a crash. */
 #include <math.h>
 #include <stdarg.h>
