@@ -1,5 +1,5 @@
 // vision/chart_opencv.cpp: the OpenCV adapter of vision/, the only C++ file of vision/.
-// It measures Hershey text and rasterises the display list that chart.c builds (vision/internal.h):
+// It measures Hershey text and rasterises the display list that the draw_*.c files build (vision/internal.h):
 // anti-aliased lines, polygons and circles with sub-pixel positions, text through a coverage mask (so it
 // can be rotated and blended), RGBA images; then it returns raw RGB or PNG bytes (cv::imencode).
 // Every entry point validates its arguments before OpenCV sees them and catches every exception.

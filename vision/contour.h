@@ -1,5 +1,6 @@
 /* vision/contour.h: contour lines of a gridded field by marching squares, joined into polylines.
- * Internal to vision/ (used by chart.c and the tests); plain C.
+ * Internal to vision/ (used by series.c for vis_contour, by figure.c to free the lines, and by
+ * tests/vision); plain C.
  *
  * The field is z[j * nx + i] = f(x[i], y[j]) on strictly increasing x (nx >= 2) and y (ny >= 2). Inside
  * each grid cell the crossing points are interpolated linearly along the cell edges; a saddle cell is

@@ -1,5 +1,5 @@
 /* vision/figure.c: the figure model of vision/figure.h: statuses and their messages, owned copies of
- * the caller's data, and freeing them. No drawing here (draw.c) and no public calls but the status text. */
+ * the caller's data, and freeing them. No drawing here (draw.h) and no public calls but the status text. */
 #include "vision/figure.h"
 
 #include <math.h>

@@ -1,7 +1,9 @@
 /* vision/internal.h: what the C side of vision/ hands the OpenCV adapter (vision/chart_opencv.cpp).
  *
- * chart.c lays a figure out in C and turns it into a display list of primitives in pixel coordinates;
- * the adapter only measures text and rasterises the list. Not part of the public API.
+ * The drawing (vision/draw.h and the draw_*.c files) lays a figure out in C and turns it into a display list
+ * of primitives in pixel coordinates; the adapter only measures text and rasterises the list. Also the
+ * arena, the text layout (text.c) and the colour maps (colormap.c) that the drawing builds the list with.
+ * Not part of the public API.
  */
 #ifndef VIS_INTERNAL_H
 #define VIS_INTERNAL_H

@@ -1,9 +1,11 @@
 /* vision/ticks.h: axis ticks at round numbers and the data-to-pixel transform of an axis (linear or log).
- * Internal to vision/ (used by chart.c and the tests); plain C, no OpenCV.
+ * Internal to vision/ (used by the drawing, by chart.c for vis_axes_data_to_pixel, by series.c and by
+ * tests/vision); plain C, no OpenCV.
  *
  * Linear ticks sit at integer multiples of a 1-2-5 step (1, 2, 5 x 10^k); log ticks at 1-2-5 x 10^k when
  * the range spans at most three decades (and they fit), else at decades (every decade, or every 2nd, 3rd,
- * 5th... when many are visible); a range inside one decade without two such values gets linear ticks. Labels are text in the markup of vision/chart.h ("10^{3}", "2.5x10^{-6}").
+ * 5th... when many are visible); a range inside one decade without two such values gets linear ticks.
+ * Labels are text in the markup of vision/chart.h ("10^{3}", "2.5x10^{-6}").
  */
 #ifndef VIS_TICKS_H
 #define VIS_TICKS_H
