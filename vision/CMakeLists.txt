@@ -1,24 +1,24 @@
 # Charts and maps drawn with OpenCV, returned as PNG bytes in memory (design.md §2: no file I/O here).
-# C11 everywhere except chart_opencv.cpp, the one OpenCV adapter.
+# C11 everywhere except chart_opencv.cpp, the one OpenCV adapter. One public header, chart.h (with the
+# plain types of types.h); what may include what: vision/README.md. Tests: tests/vision (tests/CMakeLists.txt).
 add_library(pfmd_vision STATIC
-  chart.c          # figure state and the public calls of chart.h
-  figure.c         # the figure model: statuses, messages, owned copies
-  series.c         # the series calls of chart.h: validated and copied series
-  draw.c           # layout and display list
-  draw_ctx.c
-  draw_place.c
-  draw_path.c
-  draw_layout.c
-  draw_series.c
-  draw_labels.c
-  draw_frame.c
+  chart.c          # the public calls of chart.h on figures, axes, styles and themes, and those that draw
+  series.c         # the series calls of chart.h: validated and copied into the model
+  figure.c         # the figure model (figure.h): statuses, messages, owned copies, freeing
   ticks.c          # round-number ticks and axis transforms
   contour.c        # marching squares
+  draw.c           # the drawing (draw.h): the order of one axes' and one figure's drawing
+  draw_ctx.c       # the drawing context, one axes' layout, boxes, display-list ops
+  draw_place.c     # occupancy grid and the cost of a label's place
+  draw_path.c      # clipping, dashes, filled polygons, markers
+  draw_layout.c    # axis ranges and the layout of titles, labels, ticks, legend, colour bar, plot
+  draw_series.c    # every kind of series as ops, in layers
+  draw_labels.c    # text annotations, reference-line and contour labels, legend, notes
+  draw_frame.c     # grid, frame, ticks, axis labels, colour bar
   text.c           # text runs, super/subscripts, glyphs the Hershey fonts lack
   colormap.c       # viridis and RdBu
   arena.c          # bump allocator of one drawing
-  chart_opencv.cpp)  # the only C++ file of vision/: measures text and rasterises
+  chart_opencv.cpp)  # the only C++ file of vision/: measures text and rasterises (internal.h)
 target_include_directories(pfmd_vision PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(pfmd_vision PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(pfmd_vision PRIVATE ${OpenCV_LIBS} PUBLIC ${MATH_LIBRARY})
-
