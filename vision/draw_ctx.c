@@ -101,14 +101,42 @@ static vis_point *box_corners(vis_ctx *c, vis_box b) {
   return p;
 }
 
-void vis_emit_box_fill(vis_ctx *c, vis_box b, vis_color color, double alpha) {
-  vis_point *p = box_corners(c, b);
-  if (!p) return;
+void vis_emit_polyline(vis_ctx *c, const vis_point *p, size_t n, int closed, vis_color color, int thickness) {
+  vis_op *op = vis_push_op(c, VIS_OP_POLYLINE);
+  op->points = p;
+  op->count = n;
+  op->closed = closed;
+  op->color = color;
+  op->thickness = thickness;
+}
+
+void vis_emit_fill(vis_ctx *c, const vis_point *p, size_t n, vis_color color, double alpha) {
   vis_op *op = vis_push_op(c, VIS_OP_FILL);
   op->points = p;
-  op->count = 4;
+  op->count = n;
   op->color = color;
   op->alpha = alpha;
+}
+
+void vis_emit_image(vis_ctx *c, const unsigned char *rgba, int ix, int iy, int w, int h) {
+  vis_op *op = vis_push_op(c, VIS_OP_IMAGE);
+  op->rgba = rgba;
+  op->ix = ix;
+  op->iy = iy;
+  op->iw = w;
+  op->ih = h;
+}
+
+void vis_put_pixel(unsigned char *o, vis_color color) {
+  o[0] = (unsigned char)(color >> 16);
+  o[1] = (unsigned char)(color >> 8);
+  o[2] = (unsigned char)color;
+  o[3] = 255;
+}
+
+void vis_emit_box_fill(vis_ctx *c, vis_box b, vis_color color, double alpha) {
+  vis_point *p = box_corners(c, b);
+  if (p) vis_emit_fill(c, p, 4, color, alpha);
 }
 
 void vis_emit_segment(vis_ctx *c, double x0, double y0, double x1, double y1, vis_color color, int thickness) {
@@ -116,22 +144,12 @@ void vis_emit_segment(vis_ctx *c, double x0, double y0, double x1, double y1, vi
   if (!p) return;
   p[0] = (vis_point){x0, y0};
   p[1] = (vis_point){x1, y1};
-  vis_op *op = vis_push_op(c, VIS_OP_POLYLINE);
-  op->points = p;
-  op->count = 2;
-  op->color = color;
-  op->thickness = thickness;
+  vis_emit_polyline(c, p, 2, 0, color, thickness);
 }
 
 void vis_emit_box_outline(vis_ctx *c, vis_box b, vis_color color, int thickness) {
   vis_point *p = box_corners(c, b);
-  if (!p) return;
-  vis_op *op = vis_push_op(c, VIS_OP_POLYLINE);
-  op->points = p;
-  op->count = 4;
-  op->closed = 1;
-  op->color = color;
-  op->thickness = thickness;
+  if (p) vis_emit_polyline(c, p, 4, 1, color, thickness);
 }
 
 int vis_line_px(double w) { return w <= 0 ? 0 : (int)vis_clamp(lround(w), 1, 50); }

@@ -106,6 +106,15 @@ double vis_text_height(const vis_text_line *t);
 void vis_emit_clip(vis_ctx *c, const vis_box *b);
 /* Text t (NULL or empty: nothing) with the top-left of its box at (x, y); rotated: 90 deg anticlockwise. */
 void vis_emit_text(vis_ctx *c, const vis_text_line *t, double x, double y, int rotated, vis_color color);
+/* The polyline of n points p (in the arena, kept by the op), closed back to the first when `closed`,
+ * thickness [px]. */
+void vis_emit_polyline(vis_ctx *c, const vis_point *p, size_t n, int closed, vis_color color, int thickness);
+/* The polygon of n points p (in the arena, kept by the op) filled with color at alpha (0..1). */
+void vis_emit_fill(vis_ctx *c, const vis_point *p, size_t n, vis_color color, double alpha);
+/* The RGBA image rgba (w x h pixels, in the arena) with its top-left pixel at (ix, iy). */
+void vis_emit_image(vis_ctx *c, const unsigned char *rgba, int ix, int iy, int w, int h);
+/* Writes color as one opaque RGBA pixel at o (4 bytes), for vis_emit_image. */
+void vis_put_pixel(unsigned char *o, vis_color color);
 /* Box b filled with color at alpha (0..1). */
 void vis_emit_box_fill(vis_ctx *c, vis_box b, vis_color color, double alpha);
 /* The outline of box b, thickness [px]. */

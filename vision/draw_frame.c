@@ -87,20 +87,9 @@ void vis_draw_colorbar(vis_ctx *c, vis_layout *L) {
     }
     for (int v = 0; v < h; v++) {
       vis_color col = vis_heat_color(s, vis_transform_to_data(&L->bar_tf, iy0 + v), th->no_data);
-      for (int u = 0; u < w; u++) {
-        unsigned char *o = rgba + ((size_t)v * w + u) * 4;
-        o[0] = (unsigned char)(col >> 16);
-        o[1] = (unsigned char)(col >> 8);
-        o[2] = (unsigned char)col;
-        o[3] = 255;
-      }
+      for (int u = 0; u < w; u++) vis_put_pixel(rgba + ((size_t)v * w + u) * 4, col);
     }
-    vis_op *op = vis_push_op(c, VIS_OP_IMAGE);
-    op->rgba = rgba;
-    op->ix = ix0;
-    op->iy = iy0;
-    op->iw = w;
-    op->ih = h;
+    vis_emit_image(c, rgba, ix0, iy0, w, h);
   }
   vis_emit_box_outline(c, b, th->frame, 1);
   double tick_gap = th->tick_length + 0.35 * th->tick_size;

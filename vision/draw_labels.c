@@ -170,21 +170,8 @@ static void emit_legend_swatch(vis_ctx *c, const vis_series *s, double x0, doubl
         p[0] = (vis_point){x0 + 4, y + h};
         p[1] = (vis_point){0.5 * (x0 + x1), y - h};
         p[2] = (vis_point){x1 - 4, y + h};
-        if (st.fill_alpha > 0) {
-          vis_op *f = vis_push_op(c, VIS_OP_FILL);
-          f->points = p;
-          f->count = 3;
-          f->color = st.color;
-          f->alpha = st.fill_alpha;
-        }
-        if (st.line_width > 0) {
-          vis_op *o = vis_push_op(c, VIS_OP_POLYLINE);
-          o->points = p;
-          o->count = 3;
-          o->closed = 1;
-          o->color = st.color;
-          o->thickness = vis_line_px(st.line_width);
-        }
+        if (st.fill_alpha > 0) vis_emit_fill(c, p, 3, st.color, st.fill_alpha);
+        if (st.line_width > 0) vis_emit_polyline(c, p, 3, 1, st.color, vis_line_px(st.line_width));
         return;
       }
       break;

@@ -29,11 +29,7 @@ static void emit_polyline_copy(vis_ctx *c, const vis_point *src, size_t n, vis_c
   vis_point *p = vis_points(c, n);
   if (!p) return;
   memcpy(p, src, n * sizeof *p);
-  vis_op *op = vis_push_op(c, VIS_OP_POLYLINE);
-  op->points = p;
-  op->count = n;
-  op->color = color;
-  op->thickness = thickness;
+  vis_emit_polyline(c, p, n, 0, color, thickness);
 }
 
 int vis_dash_pattern(vis_line_style ls, double w, double *pat) {
@@ -203,11 +199,7 @@ void vis_emit_polygon_fill(vis_ctx *c, vis_layout *L, const vis_point *pts, size
     vis_point *p = vis_points(c, out.n);
     if (p) {
       memcpy(p, out.p, out.n * sizeof *p);
-      vis_op *op = vis_push_op(c, VIS_OP_FILL);
-      op->points = p;
-      op->count = out.n;
-      op->color = color;
-      op->alpha = alpha;
+      vis_emit_fill(c, p, out.n, color, alpha);
     }
   }
   free(out.p);
@@ -217,25 +209,9 @@ static void emit_shape(vis_ctx *c, const double *uv, int n, double x, double y, 
   vis_point *p = vis_points(c, (size_t)n);
   if (!p) return;
   for (int k = 0; k < n; k++) p[k] = (vis_point){x + uv[2 * k] * h, y + uv[2 * k + 1] * h};
-  vis_op *rim = vis_push_op(c, VIS_OP_POLYLINE);
-  rim->points = p;
-  rim->count = (size_t)n;
-  rim->closed = 1;
-  rim->color = st->marker_filled ? 0xFFFFFFu : st->color;
-  rim->thickness = st->marker_filled ? 3 : 2;
-  vis_op *fill = vis_push_op(c, VIS_OP_FILL);
-  fill->points = p;
-  fill->count = (size_t)n;
-  fill->color = st->marker_filled ? st->color : 0xFFFFFFu;
-  if (!st->marker_filled) {
-    /* the rim over the white inside */
-    vis_op *again = vis_push_op(c, VIS_OP_POLYLINE);
-    again->points = p;
-    again->count = (size_t)n;
-    again->closed = 1;
-    again->color = st->color;
-    again->thickness = 2;
-  }
+  vis_emit_polyline(c, p, (size_t)n, 1, st->marker_filled ? 0xFFFFFFu : st->color, st->marker_filled ? 3 : 2);
+  vis_emit_fill(c, p, (size_t)n, st->marker_filled ? st->color : 0xFFFFFFu, 1.0);
+  if (!st->marker_filled) vis_emit_polyline(c, p, (size_t)n, 1, st->color, 2); /* the rim over the white inside */
 }
 
 void vis_emit_marker(vis_ctx *c, vis_layout *L, double x, double y, const vis_style *st) {

@@ -286,19 +286,10 @@ static void draw_heatmap(vis_ctx *c, vis_layout *L, const vis_series *s) {
       } else {
         z = s->z[j * s->nx + i]; /* the cell of grid point (i, j) */
       }
-      vis_color col = vis_heat_color(s, z, c->th->no_data);
-      out[0] = (unsigned char)(col >> 16);
-      out[1] = (unsigned char)(col >> 8);
-      out[2] = (unsigned char)col;
-      out[3] = 255;
+      vis_put_pixel(out, vis_heat_color(s, z, c->th->no_data));
     }
   }
-  vis_op *op = vis_push_op(c, VIS_OP_IMAGE);
-  op->rgba = rgba;
-  op->ix = ix0;
-  op->iy = iy0;
-  op->iw = w;
-  op->ih = h;
+  vis_emit_image(c, rgba, ix0, iy0, w, h);
 }
 
 static void draw_contour(vis_ctx *c, vis_layout *L, const vis_series *s, vis_contour_label *labels, int *label_count) {
