@@ -3,8 +3,8 @@
  * plot rectangle, ranges, ticks, legend, occupancy grid, labels placed), boxes, and the calls that append
  * display-list ops (vision/internal.h). Internal to the drawing of vision/; C only.
  *
- * Coordinates are figure pixels (x to the right, y down). Points, text lines and ops live in the context's
- * arena until the drawing ends. Nothing here returns an error: the first failure (no memory, text the
+ * Coordinates are figure pixels (x to the right, y down). Points and text lines live in the context's arena,
+ * the ops in its display list, until the drawing ends. Nothing here returns an error: the first failure (no memory, text the
  * backend cannot measure) is recorded in the context, later calls do no harm, and the drawing reports it.
  */
 #ifndef VIS_DRAW_CTX_H
@@ -19,7 +19,6 @@
 enum { VIS_MAX_PLACED = 256 }; /* label boxes of one axes that later labels keep clear of */
 
 /* A rectangle [px]: left, top, right, bottom. */
-
 typedef struct {
   double l, t, r, b;
 } vis_box;

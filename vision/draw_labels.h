@@ -1,7 +1,7 @@
 /* vision/draw_labels.h: label placement. Text annotations, reference-line labels, contour values, the legend
- * and notes each go where they overlap no label already placed and cover the fewest data (vision/
- * draw_place.h), with a translucent halo where they cross data; a legend or note asked to go outside the
- * plot goes right of it or under the x label. Internal to the drawing of vision/; figure pixels.
+ * and notes each go where they overlap no label already placed and cover the fewest data
+ * (vision/draw_place.h), with a translucent halo where they cross data; a legend or note asked to go
+ * outside the plot goes right of it or under the x label. Internal to the drawing of vision/; figure pixels.
  */
 #ifndef VIS_DRAW_LABELS_H
 #define VIS_DRAW_LABELS_H

@@ -25,7 +25,6 @@ double vis_x_label_top(const vis_ctx *c, const vis_layout *L);
 void vis_cell_bounds(vis_scale sc, const double *g, size_t n, double *lo, double *hi);
 
 /* The lines of a note (at most 32) and the size of its box [px]. */
-
 typedef struct {
   vis_text_line *lines[32];
   int count;

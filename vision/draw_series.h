@@ -11,7 +11,6 @@
 #include "vision/draw_ctx.h"
 
 /* A reference line drawn inside the plot, whose text is still to be placed. */
-
 typedef struct {
   const vis_series *s;
   vis_text_line *text;
