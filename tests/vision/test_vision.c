@@ -1,4 +1,4 @@
-/* vision/tests/test_vision.c: ticks and scaling, contours on analytic fields, pixels landing where their
+/* tests/vision/test_vision.c: ticks and scaling, contours on analytic fields, pixels landing where their
  * data say, and every bad-data case giving a status or a "no data" chart instead of a crash. */
 #include <math.h>
 #include <stdarg.h>
@@ -13,7 +13,7 @@
 
 #include "vision/chart.h"
 #include "vision/contour.h"
-#include "vision/figure.h"   /* vis_draw_axes_labels: where labels went */
+#include "vision/draw.h"     /* vis_draw_axes_labels: where labels went */
 #include "vision/internal.h" /* vis_colormap_at: the expected colours */
 #include "vision/ticks.h"
 
