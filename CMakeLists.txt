@@ -54,7 +54,7 @@ target_include_directories(pfmd_udunits INTERFACE ${UDUNITS2_INCLUDE_DIR})
 target_link_libraries(pfmd_udunits INTERFACE ${UDUNITS2_LIBRARY})
 find_library(MATH_LIBRARY m REQUIRED)
 
-include(CTest)  # before the modules, so that vision/ can register its own tests
+include(CTest)
 
 add_subdirectory(base)
 add_subdirectory(physics)
