@@ -50,6 +50,7 @@ pfmd_layer(pfmd_commands
   commands/cmd_limits.c
   commands/cmd_sweep.c
   commands/cmd_chart.c
+  commands/cmd_sensitivity.c
   commands/cmd_init.c
   commands/cmd_mass.c
   commands/cmd_fit.c
