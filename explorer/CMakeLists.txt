@@ -45,6 +45,7 @@ target_link_libraries(pfmd_sweep PUBLIC pfmd_report pfmd_cli PRIVATE OpenMP::Ope
 
 # one file per command
 pfmd_layer(pfmd_commands
+  commands/model_options.c
   commands/cmd_simulate.c
   commands/cmd_convert.c
   commands/cmd_limits.c

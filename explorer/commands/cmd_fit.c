@@ -24,6 +24,7 @@
 #include "base/version.h"
 #include "explorer/study/cases.h"
 #include "explorer/commands/commands.h"
+#include "explorer/commands/model_options.h"
 #include "explorer/study/fit_forward.h"
 #include "explorer/io/outfile.h"
 #include "explorer/io/trace_read.h"
@@ -39,11 +40,8 @@
 /* One trace of the command line. */
 typedef struct {
   const char *path;
-  forward_kind kind;
+  mopt_test test;      /* its test: kind, speed [m/s] at contact, drop height, element */
   int kind_given;
-  forward_element element;
-  double speed;        /* [m/s] at contact (impact, drop) */
-  double drop_height;  /* [m]; NAN unless given */
   double offset;       /* [s] time offset tau (measured time = model time + tau); NAN: automatic */
   phys_trace data;     /* time [s] or displacement [m], force [N] */
   double model_peak;   /* [N] of the model at the initial values (plausibility and offset) */
@@ -71,27 +69,14 @@ typedef struct {
   int json;
 } fit_args;
 
-enum { OPT_SPEED = 256, OPT_DROP_HEIGHT, OPT_DROP_SPEED, OPT_COMPRESSION, OPT_TIME_OFFSET, OPT_ROBOT_MASS,
-       OPT_PAD_MODEL, OPT_PAD_STIFFNESS, OPT_PAD_DAMPING, OPT_PAD_EXPONENT, OPT_SPRING, OPT_BUMPER_MASS,
-       OPT_DEVICE, OPT_BODY_AREA, OPT_MATERIAL, OPT_FIT, OPT_BOUND, OPT_LOSS, OPT_LOSS_SCALE, OPT_DT,
-       OPT_NO_EXTRAPOLATION, OPT_DIFFERENCE, OPT_RELATIVE_STEP, OPT_MAX_ITERATIONS, OPT_TIME_COLUMN,
+/* The options of fit besides those it shares with synth (model_options.h). */
+enum { OPT_TIME_OFFSET = 256, OPT_DEVICE, OPT_BODY_AREA, OPT_MATERIAL, OPT_FIT, OPT_BOUND, OPT_LOSS, OPT_LOSS_SCALE,
+       OPT_DT, OPT_NO_EXTRAPOLATION, OPT_DIFFERENCE, OPT_RELATIVE_STEP, OPT_MAX_ITERATIONS, OPT_TIME_COLUMN,
        OPT_FORCE_COLUMN, OPT_CASES, OPT_MATERIAL_OUT, OPT_MATERIAL_NAME, OPT_SHORE, OPT_SHORE_TOL, OPT_JSON,
        OPT_HELP };
 
-static const struct option long_options[] = {
-    {"speed", required_argument, NULL, OPT_SPEED},
-    {"drop-height", required_argument, NULL, OPT_DROP_HEIGHT},
-    {"drop-speed", required_argument, NULL, OPT_DROP_SPEED},
-    {"compression", required_argument, NULL, OPT_COMPRESSION},
+static const struct option own_options[] = {
     {"time-offset", required_argument, NULL, OPT_TIME_OFFSET},
-    {"robot-mass", required_argument, NULL, OPT_ROBOT_MASS},
-    {"impactor-mass", required_argument, NULL, OPT_ROBOT_MASS},
-    {"pad-model", required_argument, NULL, OPT_PAD_MODEL},
-    {"pad-stiffness", required_argument, NULL, OPT_PAD_STIFFNESS},
-    {"pad-damping", required_argument, NULL, OPT_PAD_DAMPING},
-    {"pad-exponent", required_argument, NULL, OPT_PAD_EXPONENT},
-    {"spring", required_argument, NULL, OPT_SPRING},
-    {"bumper-mass", required_argument, NULL, OPT_BUMPER_MASS},
     {"device", required_argument, NULL, OPT_DEVICE},
     {"body-area", required_argument, NULL, OPT_BODY_AREA},
     {"material", required_argument, NULL, OPT_MATERIAL},
@@ -171,15 +156,6 @@ static void print_help(void) {
 
 
 
-static int bare_number(const char *option, const char *text, double *out, char *err) {
-  char *end;
-  double x = strtod(text, &end);
-  if (end == text || *end != '\0' || !isfinite(x) || x < 0)
-    return cli_fail(err, "--%s: expected a bare SI number, not '%s'", option, text);
-  *out = x;
-  return 0;
-}
-
 /* SI and bare unit of parameter i on the command line and in reports (NULL: a bare SI number). */
 static void param_units(int i, phys_pad_law law, const char **si, const char **bare) {
   int hc = law == PHYS_PAD_HUNT_CROSSLEY;
@@ -206,13 +182,22 @@ static double shown_factor(int i, phys_pad_law law, const char **unit) {
   return strcmp(bare, "N/mm") == 0 ? 1e-3 : 1;
 }
 
-static int set_test(fit_args *a, forward_kind kind, const char *option, char *err, fit_item **out) {
+/* A test option: it describes the last trace, which must not have one yet. Returns 0 or 2. */
+static int read_test(const units_system *sys, mopt_id id, const char *arg, fit_args *a, char *err) {
+  const char *option = mopt_options[id].name;
   if (a->count == 0) return cli_fail(err, "--%s: comes after the trace it describes", option);
   fit_item *it = &a->items[a->count - 1];
   if (it->kind_given) return cli_fail(err, "--%s: trace '%s' has its test already; put each after its trace", option, it->path);
-  it->kind = kind;
   it->kind_given = 1;
-  *out = it;
+  return mopt_parse_test(sys, id, arg, MOPT_FIT, &it->test, err);
+}
+
+/* An option fit shares with synth: the test of the last trace, or a value of the PFMD. Returns 0 or 2. */
+static int apply_shared(const units_system *sys, mopt_id id, const char *arg, fit_args *a, char *err) {
+  if (mopt_is_test(id)) return read_test(sys, id, arg, a, err);
+  if (id == MOPT_PAD_STIFFNESS) a->given_pad_stiffness = arg; /* read once the pad law is known */
+  else if (id == MOPT_PAD_DAMPING) a->given_pad_damping = arg;
+  else return mopt_parse(sys, id, arg, MOPT_FIT, &a->model, err);
   return 0;
 }
 
@@ -237,29 +222,11 @@ static int parse_fit_list(const char *text, fit_args *a, char *err) {
 }
 
 static int apply_option(const units_system *sys, int code, const char *arg, fit_args *a, char *err) {
-  fit_item *it = NULL;
+  if (mopt_of_code(code) >= 0) return apply_shared(sys, (mopt_id)mopt_of_code(code), arg, a, err);
   switch (code) {
     case 1:
       if (a->count == MAX_TRACES) return cli_fail(err, "at most %d traces at once", MAX_TRACES);
-      a->items[a->count++] = (fit_item){.path = arg, .speed = NAN, .drop_height = NAN, .offset = NAN};
-      return 0;
-    case OPT_SPEED:
-      if (set_test(a, FORWARD_IMPACT, "speed", err, &it)) return 2;
-      return cli_quantity(sys, "speed", arg, "m/s", "mm/s", 0, &it->speed, err);
-    case OPT_DROP_HEIGHT:
-      if (set_test(a, FORWARD_DROP, "drop-height", err, &it)) return 2;
-      if (cli_quantity(sys, "drop-height", arg, "m", "mm", 0, &it->drop_height, err)) return 2;
-      it->speed = sqrt(2 * FORWARD_GRAVITY * it->drop_height);
-      return 0;
-    case OPT_DROP_SPEED:
-      if (set_test(a, FORWARD_DROP, "drop-speed", err, &it)) return 2;
-      return cli_quantity(sys, "drop-speed", arg, "m/s", "mm/s", 0, &it->speed, err);
-    case OPT_COMPRESSION:
-      if (set_test(a, FORWARD_COMPRESSION, "compression", err, &it)) return 2;
-      if (strcasecmp(arg, "pad") == 0) it->element = FORWARD_ELEMENT_PAD;
-      else if (strcasecmp(arg, "spring") == 0) it->element = FORWARD_ELEMENT_SPRING;
-      else if (strcasecmp(arg, "stack") == 0) it->element = FORWARD_ELEMENT_STACK;
-      else return cli_fail(err, "--compression: expected pad, spring or stack, not '%s'", arg);
+      a->items[a->count++] = (fit_item){.path = arg, .test = mopt_test_default(), .offset = NAN};
       return 0;
     case OPT_TIME_OFFSET: {
       if (a->count == 0) return cli_fail(err, "--time-offset: comes after the trace it describes");
@@ -268,17 +235,6 @@ static int apply_option(const units_system *sys, int code, const char *arg, fit_
         return cli_fail(err, "--time-offset: %s", why);
       return 0;
     }
-    case OPT_ROBOT_MASS: return cli_quantity(sys, "robot-mass", arg, "kg", "kg", 0, &a->model.link_mass, err);
-    case OPT_PAD_MODEL:
-      if (strcasecmp(arg, "kelvin-voigt") == 0) a->model.pad_law = PHYS_PAD_KELVIN_VOIGT;
-      else if (strcasecmp(arg, "hunt-crossley") == 0) a->model.pad_law = PHYS_PAD_HUNT_CROSSLEY;
-      else return cli_fail(err, "--pad-model: expected kelvin-voigt or hunt-crossley, not '%s'", arg);
-      return 0;
-    case OPT_PAD_STIFFNESS: a->given_pad_stiffness = arg; return 0;
-    case OPT_PAD_DAMPING: a->given_pad_damping = arg; return 0;
-    case OPT_PAD_EXPONENT: return bare_number("pad-exponent", arg, &a->model.pad_exponent, err);
-    case OPT_SPRING: return cli_quantity(sys, "spring", arg, "N/m", "N/mm", 0, &a->model.spring_stiffness, err);
-    case OPT_BUMPER_MASS: return cli_quantity(sys, "bumper-mass", arg, "kg", "kg", 0, &a->model.bumper_mass, err);
     case OPT_DEVICE: a->device_name = arg; return 0;
     case OPT_BODY_AREA: {
       char *end;
@@ -308,7 +264,7 @@ static int apply_option(const units_system *sys, int code, const char *arg, fit_
       else if (strcasecmp(arg, "central") == 0) a->options.difference = FIT_DIFF_CENTRAL;
       else return cli_fail(err, "--difference: expected forward or central, not '%s'", arg);
       return 0;
-    case OPT_RELATIVE_STEP: return bare_number("relative-step", arg, &a->options.relative_step, err);
+    case OPT_RELATIVE_STEP: return mopt_bare_number("relative-step", arg, MOPT_FIT, &a->options.relative_step, err);
     case OPT_MAX_ITERATIONS: {
       char *end;
       long n = strtol(arg, &end, 10);
@@ -321,8 +277,8 @@ static int apply_option(const units_system *sys, int code, const char *arg, fit_
     case OPT_FORCE_COLUMN: a->read.force_column = arg; return 0;
     case OPT_CASES: a->cases_dir = arg; return 0;
     case OPT_MATERIAL_OUT: a->material_out = arg; return 0;
-    case OPT_SHORE: return bare_number("shore-a", arg, &a->shore_a, err);
-    case OPT_SHORE_TOL: return bare_number("shore-tolerance", arg, &a->shore_tolerance, err);
+    case OPT_SHORE: return mopt_bare_number("shore-a", arg, MOPT_FIT, &a->shore_a, err);
+    case OPT_SHORE_TOL: return mopt_bare_number("shore-tolerance", arg, MOPT_FIT, &a->shore_tolerance, err);
     case OPT_JSON: a->json = 1; return 0;
     case OPT_HELP: print_help(); return -1;
     default: return cli_fail(err, "unknown option '%s' (run '" PROG " --help')", arg ? arg : "?");
@@ -332,6 +288,8 @@ static int apply_option(const units_system *sys, int code, const char *arg, fit_
 static char material_out_name[128];
 
 static int collect(const units_system *sys, int argc, char **argv, fit_args *a, char *err) {
+  struct option long_options[MOPT_BENCH_ENTRIES + sizeof own_options / sizeof own_options[0]];
+  mopt_bench_getopt(own_options, long_options);
   opterr = 0;
   optind = 1;
   int code;
@@ -339,7 +297,7 @@ static int collect(const units_system *sys, int argc, char **argv, fit_args *a, 
     const char *arg = optarg;
     if (code == '?') return cli_fail(err, "unknown option '%s' (run '" PROG " --help')", argv[optind - 1]);
     if (code == ':') return cli_fail(err, "%s: missing value", argv[optind - 1]);
-    if (code >= OPT_SPEED && code != OPT_JSON && code != OPT_HELP && code != OPT_NO_EXTRAPOLATION && optarg &&
+    if (code >= OPT_TIME_OFFSET && code != OPT_JSON && code != OPT_HELP && code != OPT_NO_EXTRAPOLATION && optarg &&
         strncmp(optarg, "--", 2) == 0)
       return cli_fail(err, "%s: missing value (found '%s')", argv[optind - 2], optarg);
     if (code == OPT_MATERIAL_NAME) {
@@ -392,29 +350,13 @@ static int apply_cases(fit_args *a, char *err) {
   return rc;
 }
 
-static int apply_pad(const units_system *sys, fit_args *a, char *err) {
-  int hc = a->model.pad_law == PHYS_PAD_HUNT_CROSSLEY;
-  if (hc && (!a->given_pad_stiffness || !a->given_pad_damping))
-    return cli_fail(err, "--pad-model hunt-crossley needs --pad-stiffness [N/m^n] and --pad-damping [N s/m^(n+1)] "
-                "as bare SI numbers (start values)");
-  if (a->given_pad_stiffness &&
-      (hc ? bare_number("pad-stiffness", a->given_pad_stiffness, &a->model.pad_stiffness, err)
-          : cli_quantity(sys, "pad-stiffness", a->given_pad_stiffness, "N/m", "N/mm", 0, &a->model.pad_stiffness, err)))
-    return 2;
-  if (a->given_pad_damping &&
-      (hc ? bare_number("pad-damping", a->given_pad_damping, &a->model.pad_damping, err)
-          : cli_quantity(sys, "pad-damping", a->given_pad_damping, "N s/m", "N s/m", 1, &a->model.pad_damping, err)))
-    return 2;
-  return 0;
-}
-
 /* One side of a --bound value: empty keeps the default. */
 static int bound_side(const units_system *sys, int i, phys_pad_law law, const char *text, double *out, char *err) {
   if (!*text) return 0;
   const char *si, *bare;
   param_units(i, law, &si, &bare);
   char why[256];
-  if (!si) return bare_number("bound", text, out, err);
+  if (!si) return mopt_bare_number("bound", text, MOPT_FIT, out, err);
   if (units_parse(sys, text, si, bare, out, why, sizeof why) != UNITS_OK) return cli_fail(err, "--bound: %s", why);
   return 0;
 }
@@ -626,7 +568,7 @@ static int check_time_trace(const fit_args *a, const fit_item *it, double model_
   if (ip + 1 >= d->n || d->force[d->n - 1] >= 0.9 * peak)
     return cli_fail(err, "%s: truncated before the peak: the last sample (%.6g s) still reads %.3g N, %.0f %% of the "
                 "largest force", it->path, d->time[d->n - 1], d->force[d->n - 1], 100 * d->force[d->n - 1] / peak);
-  if (it->kind == FORWARD_IMPACT && d->force[d->n - 1] > 0.3 * peak)
+  if (it->test.kind == FORWARD_IMPACT && d->force[d->n - 1] > 0.3 * peak)
     return cli_fail(err, "%s: truncated before the contact ended: the last sample reads %.3g N, %.0f %% of the peak",
                 it->path, d->force[d->n - 1], 100 * d->force[d->n - 1] / peak);
   if (model_peak > 0 && (peak > 20 * model_peak || peak < 0.05 * model_peak))
@@ -656,14 +598,6 @@ typedef struct {
   double params[FORWARD_PARAM_COUNT]; /* start values */
 } fit_run;
 
-static const char *test_name(forward_kind k) {
-  return k == FORWARD_DROP ? "drop" : k == FORWARD_COMPRESSION ? "compression" : "impact";
-}
-
-static const char *element_name(forward_element e) {
-  return e == FORWARD_ELEMENT_SPRING ? "spring" : e == FORWARD_ELEMENT_STACK ? "stack" : "pad";
-}
-
 /* Default bounds of parameter i around its start value v. */
 static void default_bounds(int i, double v, double *lo, double *hi) {
   switch (i) {
@@ -681,7 +615,7 @@ static int build(fit_args *a, fit_run *run, char *err) {
     if (!it->kind_given)
       return cli_fail(err, "%s: give its test after it: --speed, --drop-height, --drop-speed or --compression", it->path);
     char why[ERR_SIZE - 64];
-    if (it->kind == FORWARD_COMPRESSION) {
+    if (it->test.kind == FORWARD_COMPRESSION) {
       if (read_compression(it->path, &it->data, why)) return cli_fail(err, "%s", why);
       if (!isnan(it->offset)) return cli_fail(err, "%s: --time-offset: a compression test has no time axis", it->path);
     } else {
@@ -705,8 +639,8 @@ static int build(fit_args *a, fit_run *run, char *err) {
     dt = forward_fit_step(&a->model, &o, a->extrapolate);
     for (size_t k = 0; k < a->count; k++) {
       phys_model m = a->model;
-      if (a->items[k].kind == FORWARD_COMPRESSION) continue;
-      m.speed = a->items[k].speed;
+      if (a->items[k].test.kind == FORWARD_COMPRESSION) continue;
+      m.speed = a->items[k].test.speed;
       dt = fmin(dt, forward_fit_step(&m, &o, a->extrapolate));
     }
   }
@@ -718,14 +652,14 @@ static int build(fit_args *a, fit_run *run, char *err) {
   double span_max = 0;
   for (size_t k = 0; k < a->count; k++) {
     fit_item *it = &a->items[k];
-    forward_test t = {.kind = it->kind, .speed = it->speed, .element = it->element};
-    if (it->kind != FORWARD_COMPRESSION) {
+    forward_test t = {.kind = it->test.kind, .speed = it->test.speed, .element = it->test.element};
+    if (it->test.kind != FORWARD_COMPRESSION) {
       double span = it->data.time[it->data.n - 1] - it->data.time[0];
       span_max = fmax(span_max, span);
       t.duration = fmin(3600, fmax(it->data.time[it->data.n - 1], 0) + fmax(span, 0.05) + 0.01);
       phys_model m = a->model;
-      m.speed = it->speed;
-      m.gravity = it->kind == FORWARD_DROP ? FORWARD_GRAVITY : 0;
+      m.speed = it->test.speed;
+      m.gravity = it->test.kind == FORWARD_DROP ? FORWARD_GRAVITY : 0;
       phys_options oo = o;
       oo.max_duration = t.duration;
       if (phys_model_check(&m, &oo, why, sizeof why) != PHYS_OK) return cli_fail(err, "%s: %s", it->path, why);
@@ -736,7 +670,7 @@ static int build(fit_args *a, fit_run *run, char *err) {
   /* plausibility and start offsets, against the model at the start values */
   for (size_t k = 0; k < a->count; k++) {
     fit_item *it = &a->items[k];
-    if (it->kind == FORWARD_COMPRESSION) {
+    if (it->test.kind == FORWARD_COMPRESSION) {
       if (check_compression_trace(it, err)) return 2;
       continue;
     }
@@ -771,12 +705,12 @@ static int build(fit_args *a, fit_run *run, char *err) {
     fit_item *it = &a->items[k];
     fit_trace t;
     fit_trace_default(&t);
-    t.kind = it->kind == FORWARD_COMPRESSION ? FIT_TRACE_DISPLACEMENT : FIT_TRACE_TIME;
+    t.kind = it->test.kind == FORWARD_COMPRESSION ? FIT_TRACE_DISPLACEMENT : FIT_TRACE_TIME;
     t.name = it->path;
     t.x = it->data.time;
     t.force = it->data.force;
     t.n = it->data.n;
-    if (it->kind != FORWARD_COMPRESSION) {
+    if (it->test.kind != FORWARD_COMPRESSION) {
       double span = it->data.time[it->data.n - 1] - it->data.time[0];
       t.offset = it->offset;
       t.fit_offset = a->fit_offsets;
@@ -831,9 +765,9 @@ static void print_table(const fit_args *a, const fit_run *run, char warn[][512],
   printf("Fit of %zu trace%s:", a->count, a->count == 1 ? "" : "s");
   for (size_t k = 0; k < a->count; k++) {
     const fit_item *it = &a->items[k];
-    printf("%s %s (%s", k ? "," : "", it->path, test_name(it->kind));
-    if (it->kind == FORWARD_COMPRESSION) printf(" of the %s", element_name(it->element));
-    else printf(" at %.6g mm/s", it->speed * 1e3);
+    printf("%s %s (%s", k ? "," : "", it->path, mopt_test_name(it->test.kind));
+    if (it->test.kind == FORWARD_COMPRESSION) printf(" of the %s", mopt_element_name(it->test.element));
+    else printf(" at %.6g mm/s", it->test.speed * 1e3);
     printf(", %zu samples)", it->data.n);
   }
   printf("\n\n  %-30s %14s %14s  %s\n", "parameter", "estimate", "std. error", "unit");
@@ -945,10 +879,10 @@ static int print_json(const fit_args *a, const fit_run *run, char warn[][512], s
     const fit_item *it = &a->items[k];
     cJSON *o = cJSON_CreateObject();
     cJSON_AddStringToObject(o, "file", it->path);
-    cJSON_AddStringToObject(o, "test", test_name(it->kind));
-    if (it->kind == FORWARD_COMPRESSION) cJSON_AddStringToObject(o, "element", element_name(it->element));
-    else json_number(o, "speed_m_s", it->speed);
-    if (!isnan(it->drop_height)) json_number(o, "drop_height_m", it->drop_height);
+    cJSON_AddStringToObject(o, "test", mopt_test_name(it->test.kind));
+    if (it->test.kind == FORWARD_COMPRESSION) cJSON_AddStringToObject(o, "element", mopt_element_name(it->test.element));
+    else json_number(o, "speed_m_s", it->test.speed);
+    if (!isnan(it->test.drop_height)) json_number(o, "drop_height_m", it->test.drop_height);
     cJSON_AddNumberToObject(o, "samples", (double)it->data.n);
     json_number(o, "rms_N", r->traces[k].rms);
     json_number(o, "r_squared", r->traces[k].r_squared);
@@ -986,10 +920,10 @@ static int write_material(const fit_args *a, const fit_run *run, char *err) {
   fprintf(fp, "# Traces (fitted jointly):\n");
   for (size_t k = 0; k < a->count; k++) {
     const fit_item *it = &a->items[k];
-    fprintf(fp, "#   %s: %s test", it->path, test_name(it->kind));
-    if (it->kind == FORWARD_COMPRESSION) fprintf(fp, " of the %s", element_name(it->element));
-    else fprintf(fp, " at %.6g mm/s", it->speed * 1e3);
-    if (!isnan(it->drop_height)) fprintf(fp, " (drop height %.6g mm)", it->drop_height * 1e3);
+    fprintf(fp, "#   %s: %s test", it->path, mopt_test_name(it->test.kind));
+    if (it->test.kind == FORWARD_COMPRESSION) fprintf(fp, " of the %s", mopt_element_name(it->test.element));
+    else fprintf(fp, " at %.6g mm/s", it->test.speed * 1e3);
+    if (!isnan(it->test.drop_height)) fprintf(fp, " (drop height %.6g mm)", it->test.drop_height * 1e3);
     fprintf(fp, ", %zu samples, RMS residual %.4g N\n", it->data.n, run->result.traces[k].rms);
   }
   fprintf(fp, "# Scenario: moving mass %g kg, Kelvin-Voigt pad, fixed PFMD; forward model phys_simulate at a\n"
@@ -1031,7 +965,7 @@ static int run_fit(const units_system *sys, int argc, char **argv, fit_args *a, 
   if (a->count == 0) return cli_fail(err, "no trace given (run '" PROG " --help')");
   if (!a->any_fitted) return cli_fail(err, "give --fit with the parameters to estimate, e.g. --fit pad_stiffness,pad_damping");
   if ((rc = apply_cases(a, err))) return rc;
-  if ((rc = apply_pad(sys, a, err))) return rc;
+  if ((rc = mopt_apply_pad(sys, MOPT_FIT, a->given_pad_stiffness, a->given_pad_damping, &a->model, err))) return rc;
   if ((rc = apply_bounds(sys, a, err))) return rc;
   if (a->model.bumper_mass == 0) a->model.bumper_mass = 0.1;
   if (a->material_out) {

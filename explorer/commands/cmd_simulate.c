@@ -19,6 +19,7 @@
 #include "explorer/study/cases.h"
 #include "explorer/report/charts.h"
 #include "explorer/commands/commands.h"
+#include "explorer/commands/model_options.h"
 #include "explorer/io/trace_csv.h"
 #include "explorer/cli/units.h"
 #include "explorer/io/json.h"
@@ -42,95 +43,93 @@ enum {
   O_COUNT
 };
 
-typedef enum { KIND_QUANTITY, KIND_CHOICE, KIND_INTEGER, KIND_PATH, KIND_FLAG } option_kind;
-typedef enum { RULE_ANY, RULE_POSITIVE, RULE_NONNEGATIVE } value_rule;
-typedef enum { IN_NONE, IN_MODEL, IN_OPTIONS, IN_DEVICE } value_home;
+typedef enum { KIND_MODEL, KIND_QUANTITY, KIND_CHOICE, KIND_INTEGER, KIND_PATH, KIND_FLAG } option_kind;
+typedef enum { IN_NONE, IN_OPTIONS, IN_DEVICE } value_home;
 
-/* One command-line option. A quantity is read by units_parse into a double of model, options or device. */
+/* One command-line option: a model option of the shared table (model_options.h: name, units, rule and
+ * field), or one of simulate's own. */
 typedef struct {
-  const char *name;        /* without the leading "--" */
-  option_kind kind;
+  option_kind kind;        /* KIND_MODEL: the shared table's option `model` */
+  mopt_id model;
+  mopt_option own;         /* the others: the name; a quantity's units, rule and offset in `home` */
+  value_home home;
   const char *group;       /* heading in --help */
   const char *meta;        /* the value's name in --help */
-  const char *si_unit;     /* quantity: unit of the stored value */
-  const char *bare_unit;   /* quantity: unit of a bare number */
-  value_rule rule;
-  value_home home;
-  size_t offset;           /* quantity: offset of the double in its home struct */
   const char *default_text; /* shown instead of the computed default (NULL: computed) */
   const char *help;
 } sim_option;
 
-#define Q_MODEL(field) IN_MODEL, offsetof(phys_model, field)
-#define Q_OPTIONS(field) IN_OPTIONS, offsetof(phys_options, field)
-#define NO_HOME IN_NONE, 0
+#define MODEL(id) KIND_MODEL, id, {.name = NULL}, IN_NONE
+#define OWN(k, n) k, 0, {.name = n}, IN_NONE
+#define OWN_QUANTITY(n, si, bare, r, where, type, field) \
+  KIND_QUANTITY, 0, {.name = n, .si_unit = si, .bare_unit = bare, .rule = r, .offset = offsetof(type, field)}, where
 
 static const sim_option sim_options[O_COUNT] = {
-    [O_ROBOT] = {"robot", KIND_PATH, "Cases", "NAME", NULL, NULL, RULE_ANY, NO_HOME, "none",
+    [O_ROBOT] = {OWN(KIND_PATH, "robot"), "Cases", "NAME", "none",
                  "robot of cases/robots.yaml (UR3e, UR10e, M0607): m_D, m_L, c_T of --payload"},
-    [O_PAYLOAD] = {"payload", KIND_QUANTITY, "Cases", "MASS", "kg", "kg", RULE_NONNEGATIVE, NO_HOME, "none",
-                   "one of the robot's payloads in cases/robots.yaml"},
-    [O_BODY_AREA] = {"body-area", KIND_INTEGER, "Cases", "ID", NULL, NULL, RULE_ANY, NO_HOME, "none",
+    [O_PAYLOAD] = {KIND_QUANTITY, 0, {.name = "payload", .si_unit = "kg", .bare_unit = "kg", .rule = MOPT_NONNEGATIVE,
+                                      .offset = MOPT_NO_FIELD},
+                   IN_NONE, "Cases", "MASS", "none", "one of the robot's payloads in cases/robots.yaml"},
+    [O_BODY_AREA] = {OWN(KIND_INTEGER, "body-area"), "Cases", "ID", "none",
                      "ISO/TS 15066 body area 1..29: its PFMD spring and pad (cases/body_areas.yaml)"},
-    [O_CASES] = {"cases", KIND_PATH, "Cases", "DIR", NULL, NULL, RULE_ANY, NO_HOME, "$PFMD_CASES or built-in",
+    [O_CASES] = {OWN(KIND_PATH, "cases"), "Cases", "DIR", "$PFMD_CASES or built-in",
                  "the cases/ folder to read robots, body areas, materials and devices from"},
-    [O_ROBOT_MASS] = {"robot-mass", KIND_QUANTITY, "Robot", "MASS", "kg", "kg", RULE_POSITIVE, NO_HOME, NULL,
+    [O_ROBOT_MASS] = {MODEL(MOPT_ROBOT_MASS), "Robot", "MASS", NULL,
                       "single rigid apparent mass m_R (link mass, no drive mass)"},
-    [O_DRIVE_MASS] = {"drive-mass", KIND_QUANTITY, "Robot", "MASS", "kg", "kg", RULE_NONNEGATIVE,
-                      Q_MODEL(drive_mass), NULL, "drive-side mass m_D; > 0 makes a two-mass robot"},
-    [O_LINK_MASS] = {"link-mass", KIND_QUANTITY, "Robot", "MASS", "kg", "kg", RULE_POSITIVE,
-                     Q_MODEL(link_mass), NULL, "link-side mass m_L (arm, payload, impactor)"},
-    [O_JOINT_STIFFNESS] = {"joint-stiffness", KIND_QUANTITY, "Robot", "STIFF", "N/m", "N/mm", RULE_POSITIVE,
-                           Q_MODEL(joint_stiffness), "", "c_T between drive and link; needed with --drive-mass"},
-    [O_JOINT_DAMPING] = {"joint-damping", KIND_QUANTITY, "Robot", "DAMP", "N s/m", "N s/m", RULE_NONNEGATIVE,
-                         Q_MODEL(joint_damping), NULL, "d_T between drive and link (two-mass robot)"},
-    [O_SPEED] = {"speed", KIND_QUANTITY, "Robot", "SPEED", "m/s", "mm/s", RULE_POSITIVE, Q_MODEL(speed), NULL,
-                 "speed of the robot at first contact"},
-    [O_DRIVE] = {"drive", KIND_CHOICE, "Drive", "MODE", NULL, NULL, RULE_ANY, NO_HOME, "passive",
+    [O_DRIVE_MASS] = {MODEL(MOPT_DRIVE_MASS), "Robot", "MASS", NULL, "drive-side mass m_D; > 0 makes a two-mass robot"},
+    [O_LINK_MASS] = {MODEL(MOPT_LINK_MASS), "Robot", "MASS", NULL, "link-side mass m_L (arm, payload, impactor)"},
+    [O_JOINT_STIFFNESS] = {MODEL(MOPT_JOINT_STIFFNESS), "Robot", "STIFF", "",
+                           "c_T between drive and link; needed with --drive-mass"},
+    [O_JOINT_DAMPING] = {MODEL(MOPT_JOINT_DAMPING), "Robot", "DAMP", NULL, "d_T between drive and link (two-mass robot)"},
+    [O_SPEED] = {MODEL(MOPT_SPEED), "Robot", "SPEED", NULL, "speed of the robot at first contact"},
+    [O_DRIVE] = {MODEL(MOPT_DRIVE), "Drive", "MODE", "passive",
                  "passive (no motor force after contact) or stop (brakes once the force trips)"},
-    [O_FORCE_THRESHOLD] = {"force-threshold", KIND_QUANTITY, "Drive", "FORCE", "N", "N", RULE_POSITIVE,
-                           Q_MODEL(force_threshold), NULL, "contact force that trips the stop (--drive stop)"},
-    [O_REACTION_TIME] = {"reaction-time", KIND_QUANTITY, "Drive", "TIME", "s", "ms", RULE_NONNEGATIVE,
-                         Q_MODEL(reaction_time), NULL, "from trip to the start of braking (--drive stop)"},
-    [O_BRAKE_DECELERATION] = {"brake-deceleration", KIND_QUANTITY, "Drive", "ACC", "m/s^2", "m/s^2",
-                              RULE_POSITIVE, Q_MODEL(brake_deceleration), NULL, "braking (--drive stop)"},
-    [O_SPRING] = {"spring", KIND_QUANTITY, "PFMD", "STIFF", "N/m", "N/mm", RULE_POSITIVE,
-                  Q_MODEL(spring_stiffness), NULL, "PFMD spring c_S under the bumper (10...75 N/mm in use)"},
-    [O_PAD_MODEL] = {"pad-model", KIND_CHOICE, "PFMD", "LAW", NULL, NULL, RULE_ANY, NO_HOME, "kelvin-voigt",
+    [O_FORCE_THRESHOLD] = {MODEL(MOPT_FORCE_THRESHOLD), "Drive", "FORCE", NULL,
+                           "contact force that trips the stop (--drive stop)"},
+    [O_REACTION_TIME] = {MODEL(MOPT_REACTION_TIME), "Drive", "TIME", NULL,
+                         "from trip to the start of braking (--drive stop)"},
+    [O_BRAKE_DECELERATION] = {MODEL(MOPT_BRAKE_DECELERATION), "Drive", "ACC", NULL, "braking (--drive stop)"},
+    [O_SPRING] = {MODEL(MOPT_SPRING), "PFMD", "STIFF", NULL, "PFMD spring c_S under the bumper (10...75 N/mm in use)"},
+    [O_PAD_MODEL] = {MODEL(MOPT_PAD_MODEL), "PFMD", "LAW", "kelvin-voigt",
                      "kelvin-voigt: c_D d + d_D d'; hunt-crossley: c_D d^n + d_D d^n d'"},
-    [O_PAD_STIFFNESS] = {"pad-stiffness", KIND_QUANTITY, "PFMD", "STIFF", "N/m", "N/mm", RULE_POSITIVE,
-                         Q_MODEL(pad_stiffness), NULL,
+    [O_PAD_STIFFNESS] = {MODEL(MOPT_PAD_STIFFNESS), "PFMD", "STIFF", NULL,
                          "pad stiffness c_D (illustrative); hunt-crossley: bare N/m^n"},
-    [O_PAD_DAMPING] = {"pad-damping", KIND_QUANTITY, "PFMD", "DAMP", "N s/m", "N s/m", RULE_NONNEGATIVE,
-                       Q_MODEL(pad_damping), NULL,
+    [O_PAD_DAMPING] = {MODEL(MOPT_PAD_DAMPING), "PFMD", "DAMP", NULL,
                        "pad damping d_D (illustrative); hunt-crossley: bare N s/m^(n+1)"},
-    [O_PAD_EXPONENT] = {"pad-exponent", KIND_QUANTITY, "PFMD", "N", "1", "1", RULE_POSITIVE,
-                        Q_MODEL(pad_exponent), NULL, "exponent n of hunt-crossley, in [1, 3]"},
-    [O_BUMPER_MASS] = {"bumper-mass", KIND_QUANTITY, "PFMD", "MASS", "kg", "kg", RULE_POSITIVE,
-                       Q_MODEL(bumper_mass), NULL, "bumper mass m_B between pad and spring"},
-    [O_FREE_MASS] = {"free-mass", KIND_QUANTITY, "PFMD", "MASS", "kg", "kg", RULE_POSITIVE, Q_MODEL(free_mass),
-                     "", "m_H of the whole free PFMD (absent: a fixed PFMD)"},
-    [O_GUIDE_FRICTION] = {"guide-friction", KIND_QUANTITY, "PFMD", "FORCE", "N", "N", RULE_NONNEGATIVE,
-                          Q_MODEL(guide_friction), NULL, "Coulomb friction of the free PFMD on its guide"},
-    [O_DEVICE] = {"device", KIND_CHOICE, "Recording", "NAME", NULL, NULL, RULE_ANY, NO_HOME, "none",
+    [O_PAD_EXPONENT] = {MODEL(MOPT_PAD_EXPONENT), "PFMD", "N", NULL, "exponent n of hunt-crossley, in [1, 3]"},
+    [O_BUMPER_MASS] = {MODEL(MOPT_BUMPER_MASS), "PFMD", "MASS", NULL, "bumper mass m_B between pad and spring"},
+    [O_FREE_MASS] = {MODEL(MOPT_FREE_MASS), "PFMD", "MASS", "", "m_H of the whole free PFMD (absent: a fixed PFMD)"},
+    [O_GUIDE_FRICTION] = {MODEL(MOPT_GUIDE_FRICTION), "PFMD", "FORCE", NULL,
+                          "Coulomb friction of the free PFMD on its guide"},
+    [O_DEVICE] = {OWN(KIND_CHOICE, "device"), "Recording", "NAME", "none",
                   "record as a device of cases/devices.yaml (KOLROBOT, PRMS); sets its bumper mass"},
-    [O_NOISE] = {"noise", KIND_QUANTITY, "Recording", "FORCE", "N", "N", RULE_NONNEGATIVE,
-                 IN_DEVICE, offsetof(phys_device, noise_std), NULL, "std. deviation of the device's noise"},
-    [O_SEED] = {"seed", KIND_INTEGER, "Recording", "N", NULL, NULL, RULE_ANY, NO_HOME, "1",
-                "seed of the device noise (same seed, same recording)"},
-    [O_DT] = {"dt", KIND_QUANTITY, "Run", "STEP", "s", "s", RULE_POSITIVE, Q_OPTIONS(dt), "auto",
+    [O_NOISE] = {OWN_QUANTITY("noise", "N", "N", MOPT_NONNEGATIVE, IN_DEVICE, phys_device, noise_std), "Recording",
+                 "FORCE", NULL, "std. deviation of the device's noise"},
+    [O_SEED] = {OWN(KIND_INTEGER, "seed"), "Recording", "N", "1", "seed of the device noise (same seed, same recording)"},
+    [O_DT] = {OWN_QUANTITY("dt", "s", "s", MOPT_POSITIVE, IN_OPTIONS, phys_options, dt), "Run", "STEP", "auto",
               "simulation step, or auto (from the stiffest mode)"},
-    [O_MAX_DURATION] = {"max-duration", KIND_QUANTITY, "Run", "TIME", "s", "s", RULE_POSITIVE,
-                        Q_OPTIONS(max_duration), NULL, "a run stops here at the latest"},
-    [O_TRACE] = {"trace", KIND_PATH, "Output", "FILE.csv", NULL, NULL, RULE_ANY, NO_HOME, "none",
+    [O_MAX_DURATION] = {OWN_QUANTITY("max-duration", "s", "s", MOPT_POSITIVE, IN_OPTIONS, phys_options, max_duration),
+                        "Run", "TIME", NULL, "a run stops here at the latest"},
+    [O_TRACE] = {OWN(KIND_PATH, "trace"), "Output", "FILE.csv", "none",
                  "write time_s,force_N at every step (+ FILE_recorded.csv with --device)"},
-    [O_CHART] = {"chart", KIND_PATH, "Output", "FILE.png", NULL, NULL, RULE_ANY, NO_HOME, "none",
+    [O_CHART] = {OWN(KIND_PATH, "chart"), "Output", "FILE.png", "none",
                  "draw the load-cell trace with t0, t_max, the area p and the triangle p_app"},
-    [O_JSON] = {"json", KIND_FLAG, "Output", NULL, NULL, NULL, RULE_ANY, NO_HOME, NULL,
-                "print the results as one JSON object"},
-    [O_HELP] = {"help", KIND_FLAG, "Output", NULL, NULL, NULL, RULE_ANY, NO_HOME, NULL, "show this text"},
+    [O_JSON] = {OWN(KIND_FLAG, "json"), "Output", NULL, NULL, "print the results as one JSON object"},
+    [O_HELP] = {OWN(KIND_FLAG, "help"), "Output", NULL, NULL, "show this text"},
 };
 
+/* Name, units, rule and field of the option at index. */
+static const mopt_option *spec(int index) {
+  const sim_option *o = &sim_options[index];
+  return o->kind == KIND_MODEL ? &mopt_options[o->model] : &o->own;
+}
+
+/* The kind of the option at index, a model option's taken from the shared table. */
+static option_kind kind_of(int index) {
+  const sim_option *o = &sim_options[index];
+  if (o->kind != KIND_MODEL) return o->kind;
+  return mopt_options[o->model].kind == MOPT_QUANTITY ? KIND_QUANTITY : KIND_CHOICE;
+}
 
 /* The option texts as given (NULL when absent; "" for a flag). They point into argv. */
 typedef struct {
@@ -152,11 +151,11 @@ typedef struct {
 /* The value of a quantity option in its home struct (NULL for options without one). */
 static double *option_slot(int index, sim_setup *s) {
   const sim_option *o = &sim_options[index];
-  char *base = o->home == IN_MODEL ? (char *)&s->model
+  char *base = o->kind == KIND_MODEL ? (char *)&s->model
                : o->home == IN_OPTIONS ? (char *)&s->options
                : o->home == IN_DEVICE ? (char *)&s->device
                                       : NULL;
-  return base ? (double *)(base + o->offset) : NULL;
+  return base && spec(index)->offset != MOPT_NO_FIELD ? (double *)(base + spec(index)->offset) : NULL;
 }
 
 /* Fills *s with the physics defaults, no device, no trace. */
@@ -172,13 +171,12 @@ static void setup_default(sim_setup *s) {
 /* Records the option at index with its value, catching a missing value swallowed from the next option
  * ("--speed --json"). Returns 0 or 2 with err filled. */
 static int record_option(sim_args *args, int index, const char *value, char *err) {
-  const sim_option *o = &sim_options[index];
-  if (o->kind == KIND_FLAG) {
+  if (kind_of(index) == KIND_FLAG) {
     args->given[index] = "";
     return 0;
   }
   if (strncmp(value, "--", 2) == 0)
-    return cli_usage(err, o->name, "missing value (found the option '%s' instead)", value);
+    return cli_usage(err, spec(index)->name, "missing value (found the option '%s' instead)", value);
   args->given[index] = value;
   return 0;
 }
@@ -187,8 +185,7 @@ static int record_option(sim_args *args, int index, const char *value, char *err
 static int collect_args(int argc, char **argv, sim_args *args, char *err) {
   struct option longopts[O_COUNT + 1];
   for (int i = 0; i < O_COUNT; i++)
-    longopts[i] = (struct option){sim_options[i].name,
-                                  sim_options[i].kind == KIND_FLAG ? no_argument : required_argument, NULL,
+    longopts[i] = (struct option){spec(i)->name, kind_of(i) == KIND_FLAG ? no_argument : required_argument, NULL,
                                   256 + i};
   longopts[O_COUNT] = (struct option){NULL, 0, NULL, 0};
   memset(args, 0, sizeof *args);
@@ -199,7 +196,7 @@ static int collect_args(int argc, char **argv, sim_args *args, char *err) {
     if (c == ':') return cli_usage(err, NULL, "%s: missing value", argv[optind - 1]);
     if (c == '?') {
       if (optopt >= 256) /* a flag given a value: getopt reports the flag's val */
-        return cli_usage(err, sim_options[optopt - 256].name, "takes no value (got '%s')", argv[optind - 1]);
+        return cli_usage(err, spec(optopt - 256)->name, "takes no value (got '%s')", argv[optind - 1]);
       if (optopt) return cli_usage(err, NULL, "unknown option '-%c' (options are long: --name)", optopt);
       return cli_usage(err, NULL, "unknown or ambiguous option '%s'", argv[optind - 1]);
     }
@@ -212,30 +209,13 @@ static int collect_args(int argc, char **argv, sim_args *args, char *err) {
 
 /* ---- interpreting the values ---- */
 
-/* Reads the choice option at index: *choice becomes the position of its value in `names` (count of them,
- * compared without case). Absent leaves *choice. Returns 0 or 2 with err filled. */
-static int parse_choice(const sim_args *args, int index, const char *const *names, int count, int *choice,
-                        const char *list, char *err) {
-  const char *text = args->given[index];
-  if (!text) return 0;
-  for (int i = 0; i < count; i++)
-    if (strcasecmp(text, names[i]) == 0) {
-      *choice = i;
-      return 0;
-    }
-  return cli_usage(err, sim_options[index].name, "unknown value '%s' (expected %s)", text, list);
-}
-
 /* Applies --drive and --pad-model, which the other values depend on. Returns 0 or 2. */
-static int apply_choices(const sim_args *args, sim_setup *s, char *err) {
-  static const char *const drives[] = {"passive", "stop"};
-  static const char *const laws[] = {"kelvin-voigt", "hunt-crossley"};
-  int drive = (int)s->model.drive, law = (int)s->model.pad_law;
-  int rc = parse_choice(args, O_DRIVE, drives, 2, &drive, "passive or stop", err);
-  if (!rc) rc = parse_choice(args, O_PAD_MODEL, laws, 2, &law, "kelvin-voigt or hunt-crossley", err);
-  if (rc) return rc;
-  s->model.drive = drive == 1 ? PHYS_DRIVE_STOP : PHYS_DRIVE_PASSIVE;
-  s->model.pad_law = law == 1 ? PHYS_PAD_HUNT_CROSSLEY : PHYS_PAD_KELVIN_VOIGT;
+static int apply_choices(const units_system *sys, const sim_args *args, sim_setup *s, char *err) {
+  if (args->given[O_DRIVE] && mopt_parse(sys, MOPT_DRIVE, args->given[O_DRIVE], MOPT_SIMULATE, &s->model, err))
+    return 2;
+  if (args->given[O_PAD_MODEL] &&
+      mopt_parse(sys, MOPT_PAD_MODEL, args->given[O_PAD_MODEL], MOPT_SIMULATE, &s->model, err))
+    return 2;
   return 0;
 }
 
@@ -318,32 +298,6 @@ static int apply_cases(const units_system *sys, const sim_args *args, sim_setup 
   return rc;
 }
 
-/* 1 when a Hunt-Crossley pad coefficient is read: its unit N/m^n has a fractional power, which
- * UDUNITS-2 cannot express (it reads "N/m^1.5" as 5 N/m), so it must be a bare SI number. */
-static int needs_bare_si(const sim_setup *s, int index) {
-  return s->model.pad_law == PHYS_PAD_HUNT_CROSSLEY && (index == O_PAD_STIFFNESS || index == O_PAD_DAMPING);
-}
-
-/* Reads the quantity option at index into *value (SI) and checks its sign rule. Returns 0 or 2. */
-static int parse_quantity(const units_system *sys, const sim_args *args, const sim_setup *s, int index,
-                          double *value, char *err) {
-  const sim_option *o = &sim_options[index];
-  const char *text = args->given[index];
-  char why[ERR_SIZE];
-  if (needs_bare_si(s, index)) {
-    if (units_parse(sys, text, "1", "1", value, why, sizeof why) != UNITS_OK)
-      return cli_usage(err, o->name, "with --pad-model hunt-crossley give a bare number in %s (SI), not '%s'",
-                         index == O_PAD_STIFFNESS ? "N/m^n" : "N s/m^(n+1)", text);
-  } else if (units_parse(sys, text, o->si_unit, o->bare_unit, value, why, sizeof why) != UNITS_OK) {
-    return cli_usage(err, o->name, "%s", why);
-  }
-  if (o->rule == RULE_POSITIVE && !(*value > 0))
-    return cli_usage(err, o->name, "must be greater than zero, not '%s'", text);
-  if (o->rule == RULE_NONNEGATIVE && !(*value >= 0))
-    return cli_usage(err, o->name, "must not be negative, not '%s'", text);
-  return 0;
-}
-
 /* Reads --seed, a non-negative decimal integer. Returns 0 or 2. */
 static int parse_seed(const sim_args *args, sim_setup *s, char *err) {
   const char *text = args->given[O_SEED];
@@ -359,19 +313,16 @@ static int parse_seed(const sim_args *args, sim_setup *s, char *err) {
 /* Applies every quantity option, --dt auto and --seed to *s. Returns 0 or 2. */
 static int apply_quantities(const units_system *sys, const sim_args *args, sim_setup *s, char *err) {
   for (int i = 0; i < O_COUNT; i++) {
-    if (sim_options[i].kind != KIND_QUANTITY || !args->given[i] || i == O_PAYLOAD) continue;
+    if (kind_of(i) != KIND_QUANTITY || !args->given[i] || i == O_PAYLOAD) continue;
     if (i == O_DT && strcasecmp(args->given[i], "auto") == 0) {
       s->options.dt = 0; /* phys_model_step chooses */
       continue;
     }
-    double value = 0;
-    int rc = parse_quantity(sys, args, s, i, &value, err);
-    if (rc) return rc;
-    if (i == O_ROBOT_MASS) {
-      s->model.link_mass = value; /* one rigid body: the whole apparent mass is the link's */
-      s->model.drive_mass = 0;
-    } else {
-      *option_slot(i, s) = value;
+    const sim_option *o = &sim_options[i];
+    if (o->kind == KIND_MODEL) {
+      if (mopt_parse(sys, o->model, args->given[i], MOPT_SIMULATE, &s->model, err)) return 2;
+    } else if (mopt_read(sys, &o->own, args->given[i], MOPT_SIMULATE, option_slot(i, s), err)) {
+      return 2;
     }
   }
   return parse_seed(args, s, err);
@@ -390,18 +341,17 @@ static int check_relevance(const sim_args *args, const sim_setup *s, char *err) 
   static const int joint[] = {O_JOINT_STIFFNESS, O_JOINT_DAMPING};
   for (int i = 0; i < 2; i++)
     if (g[joint[i]] && !(s->model.drive_mass > 0))
-      return cli_usage(err, sim_options[joint[i]].name, "only applies to a two-mass robot: give --drive-mass");
+      return cli_usage(err, spec(joint[i])->name, "only applies to a two-mass robot: give --drive-mass");
   if (s->model.drive_mass > 0 && !g[O_JOINT_STIFFNESS] && !g[O_ROBOT])
     return cli_usage(err, "joint-stiffness", "needed with --drive-mass (the joint between drive and link)");
   static const int stop[] = {O_FORCE_THRESHOLD, O_REACTION_TIME, O_BRAKE_DECELERATION};
   for (int i = 0; i < 3; i++)
     if (g[stop[i]] && s->model.drive != PHYS_DRIVE_STOP)
-      return cli_usage(err, sim_options[stop[i]].name, "only applies with --drive stop");
+      return cli_usage(err, spec(stop[i])->name, "only applies with --drive stop");
   if (g[O_PAD_EXPONENT] && s->model.pad_law != PHYS_PAD_HUNT_CROSSLEY)
     return cli_usage(err, "pad-exponent", "only applies with --pad-model hunt-crossley");
   if (s->model.pad_law == PHYS_PAD_HUNT_CROSSLEY && (!g[O_PAD_STIFFNESS] || !g[O_PAD_DAMPING]))
-    return cli_usage(err, "pad-model", "hunt-crossley needs --pad-stiffness [N/m^n] and --pad-damping "
-                       "[N s/m^(n+1)] as bare SI numbers (the defaults are Kelvin-Voigt values)");
+    return mopt_hunt_crossley_needs(MOPT_SIMULATE, err);
   if (g[O_GUIDE_FRICTION] && !g[O_FREE_MASS])
     return cli_usage(err, "guide-friction", "only applies to a free PFMD: give --free-mass");
   if (s->model.free_mass > 0 && !(s->model.free_mass > s->model.bumper_mass))
@@ -410,7 +360,7 @@ static int check_relevance(const sim_args *args, const sim_setup *s, char *err) 
   static const int dev[] = {O_NOISE, O_SEED};
   for (int i = 0; i < 2; i++)
     if (g[dev[i]] && !s->device_name)
-      return cli_usage(err, sim_options[dev[i]].name, "only applies to a recording: give --device KOLROBOT "
+      return cli_usage(err, spec(dev[i])->name, "only applies to a recording: give --device KOLROBOT "
                          "or PRMS");
   return 0;
 }
@@ -436,7 +386,7 @@ static const char *option_of_physics_message(const sim_args *args, const char *m
     if (strncmp(msg, map[i].start, strlen(map[i].start)) != 0) continue;
     int option = map[i].option;
     if (option == O_LINK_MASS && args->given[O_ROBOT_MASS]) option = O_ROBOT_MASS;
-    return sim_options[option].name;
+    return spec(option)->name;
   }
   return NULL;
 }
@@ -445,7 +395,7 @@ static const char *option_of_physics_message(const sim_args *args, const char *m
 static int build_setup(const units_system *sys, const sim_args *args, sim_setup *s, char *err) {
   setup_default(s);
   int rc = apply_cases(sys, args, s, err);
-  if (!rc) rc = apply_choices(args, s, err);
+  if (!rc) rc = apply_choices(sys, args, s, err);
   if (!rc) rc = apply_quantities(sys, args, s, err);
   if (!rc) rc = check_relevance(args, s, err);
   if (rc) return rc;
@@ -611,16 +561,16 @@ static int print_json(const sim_setup *s, const phys_result *r, char *err) {
 
 /* Writes the default of the option at index, in its bare unit, into buf. */
 static void format_default(const units_system *sys, int index, char *buf, size_t size) {
-  const sim_option *o = &sim_options[index];
+  const mopt_option *o = spec(index);
   buf[0] = '\0';
-  if (o->default_text) {
-    snprintf(buf, size, "%s", o->default_text);
+  if (sim_options[index].default_text) {
+    snprintf(buf, size, "%s", sim_options[index].default_text);
     return;
   }
-  if (o->kind != KIND_QUANTITY) return;
+  if (kind_of(index) != KIND_QUANTITY) return;
   sim_setup s;
   setup_default(&s);
-  double si = index == O_ROBOT_MASS ? s.model.link_mass : *option_slot(index, &s);
+  double si = *option_slot(index, &s);
   double shown = si;
   if (units_convert(sys, si, o->si_unit, o->bare_unit, &shown, NULL, 0) != UNITS_OK) shown = si;
   if (strcmp(o->bare_unit, "1") == 0)
@@ -632,13 +582,15 @@ static void format_default(const units_system *sys, int index, char *buf, size_t
 /* Prints one option of --help: name, value, bare unit, text and default. */
 static void print_option_help(const units_system *sys, int index) {
   const sim_option *o = &sim_options[index];
+  const char *name = spec(index)->name;
   char left[64], def[64];
-  if (o->kind == KIND_FLAG)
-    snprintf(left, sizeof left, "--%s", o->name);
-  else if (o->kind == KIND_QUANTITY)
-    snprintf(left, sizeof left, "--%s %s [%s]", o->name, o->meta, strcmp(o->bare_unit, "1") ? o->bare_unit : "-");
+  if (kind_of(index) == KIND_FLAG)
+    snprintf(left, sizeof left, "--%s", name);
+  else if (kind_of(index) == KIND_QUANTITY)
+    snprintf(left, sizeof left, "--%s %s [%s]", name, o->meta,
+             strcmp(spec(index)->bare_unit, "1") ? spec(index)->bare_unit : "-");
   else
-    snprintf(left, sizeof left, "--%s %s", o->name, o->meta);
+    snprintf(left, sizeof left, "--%s %s", name, o->meta);
   format_default(sys, index, def, sizeof def);
   printf("  %-34s %s", left, o->help);
   if (def[0] && strlen(o->help) + strlen(def) < 56)

@@ -21,6 +21,7 @@
 #include "explorer/cli/cli.h"
 #include "explorer/study/cases.h"
 #include "explorer/commands/commands.h"
+#include "explorer/commands/model_options.h"
 #include "explorer/study/fit_forward.h"
 #include "explorer/io/outfile.h"
 #include "explorer/io/trace_csv.h"
@@ -31,25 +32,12 @@
 #define PROG "pfmd-explorer synth"
 #define ERR_SIZE CLI_ERR_SIZE
 
-enum { OPT_OUT = 256, OPT_SPEED, OPT_DROP_HEIGHT, OPT_DROP_SPEED, OPT_COMPRESSION, OPT_ROBOT_MASS, OPT_PAD_MODEL,
-       OPT_PAD_STIFFNESS, OPT_PAD_DAMPING, OPT_PAD_EXPONENT, OPT_SPRING, OPT_BUMPER_MASS, OPT_DEVICE,
-       OPT_SAMPLE_RATE, OPT_RANGE, OPT_NOISE, OPT_SEED, OPT_DT, OPT_DURATION, OPT_TIME_SHIFT, OPT_MAX_DISP,
-       OPT_POINTS, OPT_CASES, OPT_JSON, OPT_HELP };
+/* The options of synth besides those it shares with fit (model_options.h). */
+enum { OPT_OUT = 256, OPT_DEVICE, OPT_SAMPLE_RATE, OPT_RANGE, OPT_NOISE, OPT_SEED, OPT_DT, OPT_DURATION,
+       OPT_TIME_SHIFT, OPT_MAX_DISP, OPT_POINTS, OPT_CASES, OPT_JSON, OPT_HELP };
 
-static const struct option long_options[] = {
+static const struct option own_options[] = {
     {"out", required_argument, NULL, OPT_OUT},
-    {"speed", required_argument, NULL, OPT_SPEED},
-    {"drop-height", required_argument, NULL, OPT_DROP_HEIGHT},
-    {"drop-speed", required_argument, NULL, OPT_DROP_SPEED},
-    {"compression", required_argument, NULL, OPT_COMPRESSION},
-    {"robot-mass", required_argument, NULL, OPT_ROBOT_MASS},
-    {"impactor-mass", required_argument, NULL, OPT_ROBOT_MASS},
-    {"pad-model", required_argument, NULL, OPT_PAD_MODEL},
-    {"pad-stiffness", required_argument, NULL, OPT_PAD_STIFFNESS},
-    {"pad-damping", required_argument, NULL, OPT_PAD_DAMPING},
-    {"pad-exponent", required_argument, NULL, OPT_PAD_EXPONENT},
-    {"spring", required_argument, NULL, OPT_SPRING},
-    {"bumper-mass", required_argument, NULL, OPT_BUMPER_MASS},
     {"device", required_argument, NULL, OPT_DEVICE},
     {"sample-rate", required_argument, NULL, OPT_SAMPLE_RATE},
     {"range", required_argument, NULL, OPT_RANGE},
@@ -69,11 +57,8 @@ static const struct option long_options[] = {
 /* The command line, interpreted. */
 typedef struct {
   const char *out;
-  forward_kind kind;
+  mopt_test test;          /* kind, speed [m/s] at contact, drop height, element */
   int kind_given;
-  forward_element element;
-  double speed;            /* [m/s] at contact; NAN until given */
-  double drop_height;      /* [m]; NAN unless given */
   phys_model model;
   phys_device device;
   const char *device_name;
@@ -91,16 +76,6 @@ typedef struct {
 } synth_args;
 
 
-
-/* A bare SI number (Hunt-Crossley coefficients, whose units UDUNITS-2 cannot write). */
-static int bare_number(const char *option, const char *text, double *out, char *err) {
-  char *end;
-  double x = strtod(text, &end);
-  if (end == text || *end != '\0' || !isfinite(x) || x < 0)
-    return cli_fail(err, "--%s: with --pad-model hunt-crossley give a bare SI number, not '%s'", option, text);
-  *out = x;
-  return 0;
-}
 
 static void print_help(void) {
   printf(
@@ -141,10 +116,18 @@ static void print_help(void) {
       "Exit status: 0 success, 1 runtime failure, 2 bad option or value.\n");
 }
 
-static int set_kind(synth_args *a, forward_kind kind, char *err) {
-  if (a->kind_given) return cli_fail(err, "give one of --speed, --drop-height, --drop-speed and --compression");
-  a->kind = kind;
-  a->kind_given = 1;
+/* An option synth shares with fit: the test, or a value of the PFMD. Returns 0 or 2. */
+static int apply_shared(const units_system *sys, mopt_id id, const char *arg, synth_args *a, char *err) {
+  if (mopt_is_test(id)) {
+    if (a->kind_given) return cli_fail(err, "give one of --speed, --drop-height, --drop-speed and --compression");
+    a->kind_given = 1;
+    return mopt_parse_test(sys, id, arg, MOPT_SYNTH, &a->test, err);
+  }
+  if (id == MOPT_PAD_STIFFNESS) a->given_pad_stiffness = arg; /* read once the pad law is known */
+  else if (id == MOPT_PAD_DAMPING) a->given_pad_damping = arg;
+  else if (mopt_parse(sys, id, arg, MOPT_SYNTH, &a->model, err)) return 2;
+  else if (id == MOPT_PAD_EXPONENT && !(a->model.pad_exponent >= 1 && a->model.pad_exponent <= 3))
+    return cli_fail(err, "--pad-exponent: must lie in [1, 3], not '%s'", arg);
   return 0;
 }
 
@@ -164,40 +147,9 @@ static int parse_noise(const units_system *sys, const char *text, synth_args *a,
 /* Handles one option; returns 0, 2 (bad usage) or -1 (help printed). Model values that depend on the pad
  * law are kept as text and read afterwards. */
 static int apply_option(const units_system *sys, int code, const char *arg, synth_args *a, char *err) {
+  if (mopt_of_code(code) >= 0) return apply_shared(sys, (mopt_id)mopt_of_code(code), arg, a, err);
   switch (code) {
     case OPT_OUT: a->out = arg; return 0;
-    case OPT_SPEED:
-      if (set_kind(a, FORWARD_IMPACT, err)) return 2;
-      return cli_quantity(sys, "speed", arg, "m/s", "mm/s", 0, &a->speed, err);
-    case OPT_DROP_HEIGHT:
-      if (set_kind(a, FORWARD_DROP, err)) return 2;
-      if (cli_quantity(sys, "drop-height", arg, "m", "mm", 0, &a->drop_height, err)) return 2;
-      a->speed = sqrt(2 * FORWARD_GRAVITY * a->drop_height);
-      return 0;
-    case OPT_DROP_SPEED:
-      if (set_kind(a, FORWARD_DROP, err)) return 2;
-      return cli_quantity(sys, "drop-speed", arg, "m/s", "mm/s", 0, &a->speed, err);
-    case OPT_COMPRESSION:
-      if (set_kind(a, FORWARD_COMPRESSION, err)) return 2;
-      if (strcasecmp(arg, "pad") == 0) a->element = FORWARD_ELEMENT_PAD;
-      else if (strcasecmp(arg, "spring") == 0) a->element = FORWARD_ELEMENT_SPRING;
-      else if (strcasecmp(arg, "stack") == 0) a->element = FORWARD_ELEMENT_STACK;
-      else return cli_fail(err, "--compression: expected pad, spring or stack, not '%s'", arg);
-      return 0;
-    case OPT_ROBOT_MASS: return cli_quantity(sys, "robot-mass", arg, "kg", "kg", 0, &a->model.link_mass, err);
-    case OPT_PAD_MODEL:
-      if (strcasecmp(arg, "kelvin-voigt") == 0) a->model.pad_law = PHYS_PAD_KELVIN_VOIGT;
-      else if (strcasecmp(arg, "hunt-crossley") == 0) a->model.pad_law = PHYS_PAD_HUNT_CROSSLEY;
-      else return cli_fail(err, "--pad-model: expected kelvin-voigt or hunt-crossley, not '%s'", arg);
-      return 0;
-    case OPT_PAD_STIFFNESS: a->given_pad_stiffness = arg; return 0;
-    case OPT_PAD_DAMPING: a->given_pad_damping = arg; return 0;
-    case OPT_PAD_EXPONENT:
-      if (bare_number("pad-exponent", arg, &a->model.pad_exponent, err)) return 2;
-      return a->model.pad_exponent >= 1 && a->model.pad_exponent <= 3
-                 ? 0 : cli_fail(err, "--pad-exponent: must lie in [1, 3], not '%s'", arg);
-    case OPT_SPRING: return cli_quantity(sys, "spring", arg, "N/m", "N/mm", 0, &a->model.spring_stiffness, err);
-    case OPT_BUMPER_MASS: return cli_quantity(sys, "bumper-mass", arg, "kg", "kg", 0, &a->model.bumper_mass, err);
     case OPT_DEVICE: a->device_name = arg; return 0;
     case OPT_SAMPLE_RATE: return cli_quantity(sys, "sample-rate", arg, "Hz", "Hz", 0, &a->device.sample_rate, err);
     case OPT_RANGE: return cli_quantity(sys, "range", arg, "N", "N", 0, &a->device.range_max, err);
@@ -234,6 +186,8 @@ static int apply_option(const units_system *sys, int code, const char *arg, synt
 }
 
 static int collect(const units_system *sys, int argc, char **argv, synth_args *a, char *err) {
+  struct option long_options[MOPT_BENCH_ENTRIES + sizeof own_options / sizeof own_options[0]];
+  mopt_bench_getopt(own_options, long_options);
   opterr = 0;
   optind = 1;
   int code;
@@ -246,23 +200,6 @@ static int collect(const units_system *sys, int argc, char **argv, synth_args *a
     int rc = apply_option(sys, code, optarg, a, err);
     if (rc) return rc;
   }
-  return 0;
-}
-
-/* The pad coefficients, read in the units of the pad law. */
-static int apply_pad(const units_system *sys, synth_args *a, char *err) {
-  int hc = a->model.pad_law == PHYS_PAD_HUNT_CROSSLEY;
-  if (hc && (!a->given_pad_stiffness || !a->given_pad_damping))
-    return cli_fail(err, "--pad-model hunt-crossley needs --pad-stiffness [N/m^n] and --pad-damping [N s/m^(n+1)] "
-                "as bare SI numbers");
-  if (a->given_pad_stiffness &&
-      (hc ? bare_number("pad-stiffness", a->given_pad_stiffness, &a->model.pad_stiffness, err)
-          : cli_quantity(sys, "pad-stiffness", a->given_pad_stiffness, "N/m", "N/mm", 0, &a->model.pad_stiffness, err)))
-    return 2;
-  if (a->given_pad_damping &&
-      (hc ? bare_number("pad-damping", a->given_pad_damping, &a->model.pad_damping, err)
-          : cli_quantity(sys, "pad-damping", a->given_pad_damping, "N s/m", "N s/m", 1, &a->model.pad_damping, err)))
-    return 2;
   return 0;
 }
 
@@ -303,7 +240,7 @@ static int write_compression(const synth_args *a, double *peak, size_t *count, c
   long n = a->points > 0 ? a->points : 200;
   unsigned short state[3] = {0x330E, (unsigned short)(a->device.seed & 0xFFFF),
                              (unsigned short)((a->device.seed >> 16) & 0xFFFF)};
-  *peak = forward_compression_force(&a->model, a->element, dmax);
+  *peak = forward_compression_force(&a->model, a->test.element, dmax);
   double noise = isnan(a->noise_percent) ? a->noise : 0.01 * a->noise_percent * *peak;
   outfile f;
   char why[ERR_SIZE - 64];
@@ -311,7 +248,7 @@ static int write_compression(const synth_args *a, double *peak, size_t *count, c
   fprintf(f.fp, "displacement_m,force_N\n");
   for (long i = 0; i < n; i++) {
     double d = dmax * (double)(i + 1) / (double)n;
-    double force = forward_compression_force(&a->model, a->element, d);
+    double force = forward_compression_force(&a->model, a->test.element, d);
     if (noise > 0) force += noise * gaussian(state);
     fprintf(f.fp, "%.17g,%.17g\n", d, force);
   }
@@ -325,12 +262,12 @@ static int write_impact(synth_args *a, phys_result *r, char *err) {
   phys_options o;
   phys_options_default(&o);
   phys_model *m = &a->model;
-  m->speed = a->speed;
-  m->gravity = a->kind == FORWARD_DROP ? FORWARD_GRAVITY : 0.0;
+  m->speed = a->test.speed;
+  m->gravity = a->test.kind == FORWARD_DROP ? FORWARD_GRAVITY : 0.0;
   o.dt = a->dt > 0 ? a->dt : forward_fit_step(m, &o, 0) / 10;
   if (a->dt == 0) o.dt = o.approach_time / ceil(o.approach_time / o.dt - 1e-9);
   o.approach_time = forward_contact_approach(&o);
-  o.max_duration = a->duration > 0 ? a->duration : a->kind == FORWARD_DROP ? 0.3 : 2.0;
+  o.max_duration = a->duration > 0 ? a->duration : a->test.kind == FORWARD_DROP ? 0.3 : 2.0;
   char why[ERR_SIZE - 64] = "";
   if (phys_model_check(m, &o, why, sizeof why) != PHYS_OK) return cli_fail(err, "%s", why);
   phys_device dev = a->device;
@@ -353,17 +290,13 @@ static int write_impact(synth_args *a, phys_result *r, char *err) {
   return 0;
 }
 
-static const char *kind_name(forward_kind k) {
-  return k == FORWARD_DROP ? "drop" : k == FORWARD_COMPRESSION ? "compression" : "impact";
-}
-
 static void print_summary(const synth_args *a, const phys_result *r, double peak, size_t count) {
   const phys_model *m = &a->model;
   if (a->json) {
     cJSON *o = cJSON_CreateObject();
     cJSON_AddStringToObject(o, "file", a->out);
-    cJSON_AddStringToObject(o, "test", kind_name(a->kind));
-    if (a->kind != FORWARD_COMPRESSION) cJSON_AddNumberToObject(o, "speed_m_s", a->speed);
+    cJSON_AddStringToObject(o, "test", mopt_test_name(a->test.kind));
+    if (a->test.kind != FORWARD_COMPRESSION) cJSON_AddNumberToObject(o, "speed_m_s", a->test.speed);
     cJSON_AddNumberToObject(o, "samples", (double)count);
     cJSON_AddNumberToObject(o, "peak_force_N", peak);
     cJSON_AddNumberToObject(o, "pad_stiffness", m->pad_stiffness);
@@ -371,7 +304,7 @@ static void print_summary(const synth_args *a, const phys_result *r, double peak
     cJSON_AddNumberToObject(o, "spring", m->spring_stiffness);
     cJSON_AddNumberToObject(o, "bumper_mass", m->bumper_mass);
     if (m->pad_law == PHYS_PAD_HUNT_CROSSLEY) cJSON_AddNumberToObject(o, "pad_exponent", m->pad_exponent);
-    if (a->kind != FORWARD_COMPRESSION) cJSON_AddNumberToObject(o, "dt_s", a->dt);
+    if (a->test.kind != FORWARD_COMPRESSION) cJSON_AddNumberToObject(o, "dt_s", a->dt);
     cJSON *warnings = cJSON_AddArrayToObject(o, "warnings");
     for (unsigned i = 0; r && i < PHYS_WARN_COUNT; i++)
       if (r->warnings & (1u << i)) cJSON_AddItemToArray(warnings, cJSON_CreateString(phys_warning_name(1u << i)));
@@ -381,10 +314,10 @@ static void print_summary(const synth_args *a, const phys_result *r, double peak
     cJSON_Delete(o);
     return;
   }
-  printf("%s test written to %s: %zu samples, peak %.6g N\n", kind_name(a->kind), a->out, count, peak);
-  if (a->kind != FORWARD_COMPRESSION)
-    printf("  speed at contact %.6g mm/s%s, moving mass %g kg, step %.3g s\n", a->speed * 1e3,
-           a->kind == FORWARD_DROP ? " (gravity on)" : "", m->link_mass, a->dt);
+  printf("%s test written to %s: %zu samples, peak %.6g N\n", mopt_test_name(a->test.kind), a->out, count, peak);
+  if (a->test.kind != FORWARD_COMPRESSION)
+    printf("  speed at contact %.6g mm/s%s, moving mass %g kg, step %.3g s\n", a->test.speed * 1e3,
+           a->test.kind == FORWARD_DROP ? " (gravity on)" : "", m->link_mass, a->dt);
   printf("  pad %s c_D %.6g %s, d_D %.6g %s", m->pad_law == PHYS_PAD_HUNT_CROSSLEY ? "hunt-crossley" : "kelvin-voigt",
          m->pad_law == PHYS_PAD_HUNT_CROSSLEY ? m->pad_stiffness : m->pad_stiffness * 1e-3,
          m->pad_law == PHYS_PAD_HUNT_CROSSLEY ? "N/m^n" : "N/mm", m->pad_damping,
@@ -392,7 +325,7 @@ static void print_summary(const synth_args *a, const phys_result *r, double peak
   if (m->pad_law == PHYS_PAD_HUNT_CROSSLEY) printf(", n %g", m->pad_exponent);
   printf("; spring %.6g N/mm; bumper %g kg\n", m->spring_stiffness * 1e-3, m->bumper_mass);
   /* a drop test at rest hits the time limit and never separates: that is expected, not a warning */
-  unsigned expected = a->kind == FORWARD_DROP ? (PHYS_WARN_TIME_LIMIT | PHYS_WARN_NO_SEPARATION) : 0;
+  unsigned expected = a->test.kind == FORWARD_DROP ? (PHYS_WARN_TIME_LIMIT | PHYS_WARN_NO_SEPARATION) : 0;
   for (unsigned i = 0; r && i < PHYS_WARN_COUNT; i++)
     if ((r->warnings & ~expected) & (1u << i)) fprintf(stderr, PROG ": warning: %s\n", phys_warning_name(1u << i));
 }
@@ -404,7 +337,8 @@ static int run(const units_system *sys, int argc, char **argv, synth_args *a, ch
   given = a->device;
   if (!a->out || !a->out[0]) return cli_fail(err, "give --out FILE.csv");
   if (!a->kind_given) return cli_fail(err, "give the test: --speed, --drop-height, --drop-speed or --compression");
-  if ((rc = apply_pad(sys, a, err))) return rc;
+  if ((rc = mopt_apply_pad(sys, MOPT_SYNTH, a->given_pad_stiffness, a->given_pad_damping, &a->model, err)))
+    return rc;
   double bumper_given = a->model.bumper_mass;
   if ((rc = apply_device(a, &given, bumper_given == 0 ? 0 : bumper_given, err))) return rc;
   if (a->device.sample_rate == 0) a->device.sample_rate = 10e3;
@@ -413,14 +347,14 @@ static int run(const units_system *sys, int argc, char **argv, synth_args *a, ch
   phys_result r = {0};
   double peak = 0;
   size_t count = 0;
-  if (a->kind == FORWARD_COMPRESSION) {
+  if (a->test.kind == FORWARD_COMPRESSION) {
     rc = write_compression(a, &peak, &count, err);
   } else {
     rc = write_impact(a, &r, err);
     count = r.recorded.n;
     for (size_t i = 0; i < r.recorded.n; i++) peak = fmax(peak, r.recorded.force[i]);
   }
-  if (!rc) print_summary(a, a->kind == FORWARD_COMPRESSION ? NULL : &r, peak, count);
+  if (!rc) print_summary(a, a->test.kind == FORWARD_COMPRESSION ? NULL : &r, peak, count);
   phys_result_free(&r);
   return rc;
 }
@@ -439,7 +373,8 @@ int cmd_synth(int argc, char **argv) {
   phys_device_default(&a.device);
   a.device.sample_rate = 0;
   a.device.range_max = 0;
-  a.speed = a.drop_height = a.noise_percent = NAN;
+  a.test = mopt_test_default();
+  a.noise_percent = NAN;
   int rc = run(sys, argc, argv, &a, err);
   if (rc > 0) fprintf(stderr, PROG ": %s\n", err);
   units_free(sys);
