@@ -65,6 +65,25 @@ check_json 'abs(d["parameters"]["pad_stiffness"]["value"] - 300e3) < 3 * d["para
   fail "synth compression"
 check_json 'abs(d["parameters"]["spring"]["value"] / 25e3 - 1) < 0.002' \
   fit "$tmp/spring.csv" --compression spring --spring 40 --fit spring --json
+# Compression tests go through the trace reader: the displacement in any of m, mm, um, the force in N, kN or
+# daN, a decimal comma with ';', a time column ignored; the same fit as from displacement_m,force_N.
+python3 -c "
+import csv
+rows = list(csv.reader(open('$tmp/spring.csv')))
+with open('$tmp/spring_mm.csv', 'w') as f:
+    f.write('time_s;Weg [mm];Kraft [kN]\\n')
+    for i, (x, F) in enumerate(rows[1:]): f.write(('%d;%.17g;%.17g\\n' % (i, float(x) * 1e3, float(F) * 1e-3)).replace('.', ','))
+"
+"$exe" fit "$tmp/spring.csv" --compression spring --spring 40 --fit spring --json >"$tmp/fit_m.json" 2>&1
+check_json "abs(d['parameters']['spring']['value'] / json.load(open('$tmp/fit_m.json'))['parameters']['spring']['value'] - 1) < 1e-9" \
+  fit "$tmp/spring_mm.csv" --compression spring --spring 40 --fit spring --json
+printf 'time_s,force_N\n0,1\n1,2\n' >"$tmp/nodisp.csv"
+expect_error "nodisp.csv:1: no displacement column in the header" fit "$tmp/nodisp.csv" --compression spring --fit spring
+printf 'x_mm,force_N\n0.1,1\n0.2,oops\n' >"$tmp/badx.csv"
+expect_error "badx.csv:3: not a number in column 'force_N' (force): 'oops'" fit "$tmp/badx.csv" --compression spring \
+  --fit spring
+printf 'displacement,force_N\n0.1,1\n0.2,2\n' >"$tmp/nounit.csv"
+expect_error "the displacement column 'displacement' has no unit" fit "$tmp/nounit.csv" --compression spring --fit spring
 "$exe" synth --out "$tmp/hc.csv" --compression pad --pad-model hunt-crossley --pad-stiffness 6e5 --pad-damping 1e5 \
   --pad-exponent 1.6 --max-displacement 6mm >/dev/null || fail "synth progressive pad"
 check_json 'abs(d["parameters"]["pad_exponent"]["value"] - 1.6) < 1e-3' \

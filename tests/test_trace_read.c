@@ -433,6 +433,93 @@ static void test_sample_traces(void **state) {
   }
 }
 
+/* ------------------------------------------------------- compression tests ---- */
+
+static trace_read_options displacement_options(void) {
+  trace_read_options o = trace_read_options_default();
+  o.axis = TRACE_READ_DISPLACEMENT;
+  return o;
+}
+
+/* A displacement column in m, mm or um (each spelling the compression reader of `fit` took), the force in
+ * N, kN or daN; times in other columns are ignored. Values are the cell times the unit's factor, bit for
+ * bit (x * 1e-3 for mm, as that reader computed them). */
+static void test_displacement_units(void **state) {
+  (void)state;
+  trace_read_options o = displacement_options();
+  trace_read_info info;
+  double mm[] = {0.25 * 1e-3, 0.5 * 1e-3, 0.75 * 1e-3}, f[] = {6.25, 12.5, 18.75};
+  expect_trace_opt("c_mm.csv", "displacement_mm,force_N\n0.25,6.25\n0.5,12.5\n0.75,18.75\n", &o, 3, mm, f, &info);
+  assert_string_equal(info.time_label, "displacement_mm");
+  assert_string_equal(info.time_unit, "mm");
+  assert_int_equal(info.time_unit_assumed, 0);
+  assert_string_equal(info.force_unit, "N");
+  const char *path = fixture("c_exact.csv", "x [mm];F [kN]\n0.1;0.3\n0.7;0.9\n");
+  phys_trace tr = {0};
+  assert_int_equal(trace_read_file(path, &o, &tr, NULL, NULL, 0), TRACE_READ_OK);
+  assert_true(tr.time[0] == 0.1 * 1e-3 && tr.time[1] == 0.7 * 1e-3); /* not 0.1 / 1e3 */
+  assert_true(tr.force[0] == 0.3 * 1e3 && tr.force[1] == 0.9 * 1e3);
+  phys_trace_free(&tr);
+  static const struct {
+    const char *header;
+    double scale_x, scale_f;
+  } spellings[] = {
+      {"displacement_m,force_N", 1, 1},     {"x [um],F [kN]", 1e-6, 1e3},        {"Weg in mm,Kraft in daN", 1e-3, 10},
+      {"compression (m),load (N)", 1, 1},   {"s_\xC2\xB5m,force", 1e-6, 1},       {"DEFLECTION_MM,FORCE_KN", 1e-3, 1e3},
+      {"travel/mm,f [N]", 1e-3, 1},         {"time_s,stroke [mm],Fz [N]", 1e-3, 1}, {"position (mm),Force ()", 1e-3, 1},
+  };
+  for (size_t i = 0; i < sizeof spellings / sizeof spellings[0]; i++) {
+    char content[256];
+    int with_time = strncmp(spellings[i].header, "time_s", 6) == 0;
+    snprintf(content, sizeof content, "%s\n%s1.5,2\n%s2.5,4\n", spellings[i].header, with_time ? "9," : "",
+             with_time ? "8," : "");
+    const double x[] = {1.5 * spellings[i].scale_x, 2.5 * spellings[i].scale_x};
+    const double force[] = {2 * spellings[i].scale_f, 4 * spellings[i].scale_f};
+    expect_trace_opt("c_spelling.csv", content, &o, 2, x, force, NULL);
+  }
+  /* the first displacement and force columns whose units fit are used, the rest ignored */
+  const double x2[] = {1e-3, 2e-3}, f2[] = {10, 20};
+  expect_trace_opt("c_first.csv", "d_cm,x_mm,compression_mm,force_N,load_N\n9,1,5,10,7\n8,2,6,20,8\n", &o, 2, x2, f2,
+                   NULL);
+}
+
+static void test_displacement_missing_column(void **state) {
+  (void)state;
+  trace_read_options o = displacement_options();
+  expect_error_with("c_no_disp.csv", "time_s,force_N\n0,1\n1,2\n", &o, TRACE_READ_ERR_AMBIGUOUS, 1,
+                    "no displacement column in the header (columns: 'time_s', 'force_N')");
+  expect_error_with("c_no_force.csv", "# machine export\ndisplacement_mm,pressure_bar\n0,1\n1,2\n", &o,
+                    TRACE_READ_ERR_AMBIGUOUS, 2, "no force column in the header");
+  expect_error_with("c_no_header.csv", "0,1\n1,2\n", &o, TRACE_READ_ERR_NO_COLUMNS, 1,
+                    "a compression test needs one with a displacement and a force column");
+  expect_error_with("c_no_unit.csv", "displacement,force_N\n0,1\n1,2\n", &o, TRACE_READ_ERR_UNIT, 1,
+                    "the displacement column 'displacement' has no unit");
+  expect_error_with("c_bad_unit.csv", "displacement_cm,force_N\n0,1\n1,2\n", &o, TRACE_READ_ERR_UNIT, 1,
+                    "unknown displacement unit 'cm' in column 'displacement_cm' (use m, mm or um)");
+  expect_error_with("c_time_unit.csv", "x [s],force_N\n0,1\n1,2\n", &o, TRACE_READ_ERR_UNIT, 1,
+                    "unknown displacement unit 's'");
+  expect_error_with("c_force_unit.csv", "x_mm,force_mm\n0,1\n1,2\n", &o, TRACE_READ_ERR_UNIT, 1,
+                    "unknown force unit 'mm'");
+  o.force_column = "2"; /* the columns of a compression test are found by their names */
+  expect_error_with("c_option.csv", "x_mm,force_N\n0,1\n1,2\n", &o, TRACE_READ_ERR_OPTION, 0, "--force-column");
+}
+
+static void test_displacement_bad_value(void **state) {
+  (void)state;
+  trace_read_options o = displacement_options();
+  expect_error_with("c_value.csv", "displacement_mm,force_N\n0.1,1\n0.2,2\n0.3,abc\n", &o, TRACE_READ_ERR_NOT_NUMBER, 4,
+                    "not a number in column 'force_N' (force): 'abc'");
+  expect_error_with("c_value2.csv", "x [mm];F [N]\n# zero\n0,1;1\n-;2\n", &o, TRACE_READ_ERR_NOT_NUMBER, 4,
+                    "not a number in column 'x [mm]' (displacement): '-'");
+  expect_error_with("c_inf.csv", "x_mm,force_N\n0,1\ninf,2\n", &o, TRACE_READ_ERR_NOT_FINITE, 3,
+                    "'inf' in column 'x_mm' (displacement) is not a finite number");
+  expect_error_with("c_back.csv", "x_mm,force_N\n0,1\n2,2\n1,3\n", &o, TRACE_READ_ERR_TIME_ORDER, 4,
+                    "displacement not increasing in column 'x_mm': '1' after '2' on line 3");
+  expect_error_with("c_same.csv", "x_mm,force_N\n0,1\n0,2\n", &o, TRACE_READ_ERR_DUPLICATE_TIME, 3,
+                    "duplicate displacement '0' in column 'x_mm' (the same as on line 2)");
+  expect_error_with("c_one.csv", "x_mm,force_N\n0,1\n", &o, TRACE_READ_ERR_ONE_SAMPLE, 2, "only one sample");
+}
+
 /* ---------------------------------------------------------------- errors ---- */
 
 static void test_error_cannot_open(void **state) {
@@ -647,6 +734,9 @@ int main(void) {
       cmocka_unit_test(test_locale_independent),
       cmocka_unit_test(test_stream),
       cmocka_unit_test(test_sample_traces),
+      cmocka_unit_test(test_displacement_units),
+      cmocka_unit_test(test_displacement_missing_column),
+      cmocka_unit_test(test_displacement_bad_value),
       cmocka_unit_test(test_error_cannot_open),
       cmocka_unit_test(test_error_empty),
       cmocka_unit_test(test_error_no_data),

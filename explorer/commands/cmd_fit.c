@@ -8,7 +8,6 @@
  * compression tests are force over displacement. fit/ (Ceres) estimates the parameters named by --fit;
  * the others stay at the values the same options as `simulate` give them.
  */
-#include <errno.h>
 #include <getopt.h>
 #include <math.h>
 #include <stdarg.h>
@@ -187,7 +186,8 @@ static int read_test(const units_system *sys, mopt_id id, const char *arg, fit_a
   const char *option = mopt_options[id].name;
   if (a->count == 0) return cli_fail(err, "--%s: comes after the trace it describes", option);
   fit_item *it = &a->items[a->count - 1];
-  if (it->kind_given) return cli_fail(err, "--%s: trace '%s' has its test already; put each after its trace", option, it->path);
+  if (it->kind_given)
+    return cli_fail(err, "--%s: trace '%s' has its test already; put each after its trace", option, it->path);
   it->kind_given = 1;
   return mopt_parse_test(sys, id, arg, MOPT_FIT, &it->test, err);
 }
@@ -377,135 +377,6 @@ static int apply_bounds(const units_system *sys, fit_args *a, char *err) {
   return 0;
 }
 
-/* ---- reading traces ---- */
-
-/* Unit factor of a displacement column's unit text (m, mm, um), or 0. */
-static double displacement_unit(const char *u) {
-  if (strcasecmp(u, "m") == 0) return 1;
-  if (strcasecmp(u, "mm") == 0) return 1e-3;
-  if (strcasecmp(u, "um") == 0 || strcmp(u, "\xC2\xB5m") == 0) return 1e-6;
-  return 0;
-}
-
-static double force_unit(const char *u) {
-  if (strcasecmp(u, "N") == 0) return 1;
-  if (strcasecmp(u, "kN") == 0) return 1e3;
-  if (strcasecmp(u, "daN") == 0) return 10;
-  return 0;
-}
-
-/* Splits a header cell "name_unit", "name [unit]" or "name (unit)" into lower-case name and unit. */
-static void split_header(const char *cell, char *name, size_t nsize, char *unit, size_t usize) {
-  char buf[128];
-  snprintf(buf, sizeof buf, "%s", cell);
-  unit[0] = '\0';
-  char *open = strpbrk(buf, "[(");
-  if (open) {
-    char *close = strpbrk(open, "])");
-    if (close) *close = '\0';
-    snprintf(unit, usize, "%s", open + 1);
-    *open = '\0';
-  } else {
-    char *us = strrchr(buf, '_');
-    if (us && (displacement_unit(us + 1) > 0 || force_unit(us + 1) > 0)) {
-      snprintf(unit, usize, "%s", us + 1);
-      *us = '\0';
-    }
-  }
-  size_t n = strlen(buf);
-  while (n && (buf[n - 1] == ' ' || buf[n - 1] == '"')) buf[--n] = '\0';
-  char *s = buf;
-  while (*s == ' ' || *s == '"') s++;
-  snprintf(name, nsize, "%s", s);
-  for (char *c = name; *c; c++) *c = (char)((*c >= 'A' && *c <= 'Z') ? *c - 'A' + 'a' : *c);
-}
-
-static int is_displacement_name(const char *n) {
-  static const char *const words[] = {"displacement", "deflection", "compression", "travel", "stroke", "x", "d",
-                                      "s", "weg", "position"};
-  for (size_t i = 0; i < sizeof words / sizeof words[0]; i++)
-    if (strcmp(n, words[i]) == 0) return 1;
-  return 0;
-}
-
-static int is_force_name(const char *n) {
-  static const char *const words[] = {"force", "f", "kraft", "load"};
-  for (size_t i = 0; i < sizeof words / sizeof words[0]; i++)
-    if (strcmp(n, words[i]) == 0) return 1;
-  return 0;
-}
-
-/* Reads a compression test: a header naming a displacement and a force column with units, then rows of
- * numbers ("," ";" or tab; '#' comments). Errors as "FILE:LINE: problem". Returns 0 or 2. */
-static int read_compression(const char *path, phys_trace *out, char *err) {
-  FILE *fp = fopen(path, "r");
-  if (!fp) return cli_fail(err, "%s:0: cannot open: %s", path, strerror(errno));
-  char line[4096];
-  int lineno = 0, dcol = -1, fcol = -1, rc = 0;
-  double dscale = 0, fscale = 0;
-  char delim = ',';
-  phys_trace_clear(out);
-  while (!rc && fgets(line, sizeof line, fp)) {
-    lineno++;
-    line[strcspn(line, "\r\n")] = '\0';
-    if (!line[0] || line[0] == '#') continue;
-    if (dcol < 0) {
-      delim = strchr(line, '\t') ? '\t' : strchr(line, ';') ? ';' : ',';
-      int col = 0;
-      char *save = NULL, d[2] = {delim, 0};
-      for (char *cell = strtok_r(line, d, &save); cell; cell = strtok_r(NULL, d, &save), col++) {
-        char name[128], unit[32];
-        split_header(cell, name, sizeof name, unit, sizeof unit);
-        if (is_displacement_name(name) && dcol < 0) {
-          dcol = col;
-          dscale = displacement_unit(unit);
-          if (dscale == 0)
-            rc = cli_fail(err, "%s:%d: the displacement column '%s' needs a unit m, mm or um ('displacement_mm')", path,
-                      lineno, cell);
-        } else if (is_force_name(name) && fcol < 0) {
-          fcol = col;
-          fscale = unit[0] ? force_unit(unit) : 1;
-          if (fscale == 0) rc = cli_fail(err, "%s:%d: unknown force unit '%s' (use N, kN or daN)", path, lineno, unit);
-        }
-      }
-      if (!rc && (dcol < 0 || fcol < 0))
-        rc = cli_fail(err, "%s:%d: a compression test needs a header with a displacement column (displacement_mm) "
-                  "and a force column (force_N)", path, lineno);
-      continue;
-    }
-    double v[2] = {NAN, NAN};
-    int col = 0;
-    char *p = line;
-    for (;;) {
-      char *end = strchr(p, delim);
-      if (end) *end = '\0';
-      if (col == dcol || col == fcol) {
-        char *stop;
-        double x = strtod(p, &stop);
-        if (stop == p || !isfinite(x)) {
-          rc = cli_fail(err, "%s:%d: '%s' is not a number", path, lineno, p);
-          break;
-        }
-        v[col == dcol ? 0 : 1] = x;
-      }
-      if (!end) break;
-      p = end + 1;
-      col++;
-    }
-    if (rc) break;
-    if (isnan(v[0]) || isnan(v[1])) rc = cli_fail(err, "%s:%d: the row is too short", path, lineno);
-    else if (out->n && !(v[0] * dscale > out->time[out->n - 1]))
-      rc = cli_fail(err, "%s:%d: the displacement must increase from row to row", path, lineno);
-    else if (phys_trace_push(out, v[0] * dscale, v[1] * fscale) != PHYS_OK)
-      rc = cli_fail(err, "out of memory");
-  }
-  fclose(fp);
-  if (!rc && dcol < 0) rc = cli_fail(err, "%s:0: empty file", path);
-  if (!rc && out->n < 2) rc = cli_fail(err, "%s:%d: a compression test needs at least 2 rows", path, lineno);
-  if (rc) phys_trace_clear(out);
-  return rc;
-}
-
 /* ---- checking traces against the model at the start values ---- */
 
 /* Peak, first rise through half the peak [s] and time above half the peak [s] of samples (t, f). */
@@ -615,15 +486,15 @@ static int build(fit_args *a, fit_run *run, char *err) {
     if (!it->kind_given)
       return cli_fail(err, "%s: give its test after it: --speed, --drop-height, --drop-speed or --compression", it->path);
     char why[ERR_SIZE - 64];
-    if (it->test.kind == FORWARD_COMPRESSION) {
-      if (read_compression(it->path, &it->data, why)) return cli_fail(err, "%s", why);
-      if (!isnan(it->offset)) return cli_fail(err, "%s: --time-offset: a compression test has no time axis", it->path);
-    } else {
-      trace_read_status st = trace_read_file(it->path, &a->read, &it->data, NULL, why, sizeof why);
-      if (st != TRACE_READ_OK) return st == TRACE_READ_ERR_NOMEM ? (snprintf(err, ERR_SIZE, "%s", why), 1) : cli_fail(err, "%s", why);
-      if (it->data.n < 3) return cli_fail(err, "%s: a trace needs at least 3 samples", it->path);
-      has_time = 1;
-    }
+    int compression = it->test.kind == FORWARD_COMPRESSION;
+    trace_read_options read = a->read; /* the column options are for time traces */
+    if (compression) read = trace_read_options_default(), read.axis = TRACE_READ_DISPLACEMENT;
+    trace_read_status st = trace_read_file(it->path, &read, &it->data, NULL, why, sizeof why);
+    if (st != TRACE_READ_OK) return err_set(err, ERR_SIZE, st == TRACE_READ_ERR_NOMEM ? 1 : 2, "%s", why);
+    if (compression && !isnan(it->offset))
+      return cli_fail(err, "%s: --time-offset: a compression test has no time axis", it->path);
+    if (!compression && it->data.n < 3) return cli_fail(err, "%s: a trace needs at least 3 samples", it->path);
+    has_time |= !compression;
   }
   if (!has_time && !(a->model.link_mass > 0)) a->model.link_mass = 1; /* unused by compression tests */
   if (has_time && !(a->model.link_mass > 0))

@@ -8,9 +8,12 @@
 
 #include "explorer/cli/cli.h"
 
-#define Q(name, si, bare, rule, field) {name, MOPT_QUANTITY, si, bare, rule, offsetof(phys_model, field), {NULL}, {0}, NULL, NULL}
+/* a quantity of phys_model; a quantity of the test; a choice among up to three values */
+#define Q(name, si, bare, rule, field) \
+  {name, MOPT_QUANTITY, si, bare, rule, offsetof(phys_model, field), {NULL}, {0}, NULL, NULL}
 #define TEST_Q(name, si, bare) {name, MOPT_QUANTITY, si, bare, MOPT_POSITIVE, MOPT_NO_FIELD, {NULL}, {0}, NULL, NULL}
-#define CHOICE(name, a, b, c, va, vb, vc, list) {name, MOPT_CHOICE, NULL, NULL, MOPT_POSITIVE, MOPT_NO_FIELD, {a, b, c}, {va, vb, vc}, list, NULL}
+#define CHOICE(name, a, b, c, va, vb, vc, list) \
+  {name, MOPT_CHOICE, NULL, NULL, MOPT_POSITIVE, MOPT_NO_FIELD, {a, b, c}, {va, vb, vc}, list, NULL}
 
 const mopt_option mopt_options[MOPT_COUNT] = {
     [MOPT_ROBOT_MASS] = {"robot-mass", MOPT_QUANTITY, "kg", "kg", MOPT_POSITIVE, offsetof(phys_model, link_mass),
@@ -88,7 +91,8 @@ int mopt_bare_number(const char *option, const char *text, mopt_dialect d, doubl
   double x = strtod(text, &end);
   if (end == text || *end != '\0' || !isfinite(x) || x < 0)
     return cli_usage(err, option, "%s, not '%s'",
-                     d == MOPT_SYNTH ? "with --pad-model hunt-crossley give a bare SI number" : "expected a bare SI number",
+                     d == MOPT_SYNTH ? "with --pad-model hunt-crossley give a bare SI number"
+                                     : "expected a bare SI number",
                      text);
   *out = x;
   return 0;
@@ -96,8 +100,10 @@ int mopt_bare_number(const char *option, const char *text, mopt_dialect d, doubl
 
 /* simulate's sign rule on *value read from text. Returns 0 or 2. */
 static int check_rule(const mopt_option *o, const char *text, double value, char *err) {
-  if (o->rule == MOPT_POSITIVE && !(value > 0)) return cli_usage(err, o->name, "must be greater than zero, not '%s'", text);
-  if (o->rule == MOPT_NONNEGATIVE && !(value >= 0)) return cli_usage(err, o->name, "must not be negative, not '%s'", text);
+  if (o->rule == MOPT_POSITIVE && !(value > 0))
+    return cli_usage(err, o->name, "must be greater than zero, not '%s'", text);
+  if (o->rule == MOPT_NONNEGATIVE && !(value >= 0))
+    return cli_usage(err, o->name, "must not be negative, not '%s'", text);
   return 0;
 }
 

@@ -1,4 +1,5 @@
-/* explorer/io/trace_read.c: force traces from CSV/TSV files as PFMD software exports them.
+/* explorer/io/trace_read.c: force traces F(t), and compression tests F(x), from CSV/TSV files as PFMD software
+ * and testing machines export them.
  *
  * The file is read line by line (getline). Numbers are parsed by strtod under a private C locale
  * (uselocale), after a decimal comma has been replaced by a point in a local copy, so neither the
@@ -16,9 +17,11 @@
 #include <string.h>
 #include <sys/types.h>
 
+#include "base/error.h"
+
 /* ---------------------------------------------------------------- units ---- */
 
-typedef enum { KIND_NONE = 0, KIND_TIME, KIND_FORCE, KIND_OTHER } unit_kind;
+typedef enum { KIND_NONE = 0, KIND_TIME, KIND_FORCE, KIND_LENGTH, KIND_OTHER } unit_kind;
 
 typedef struct {
   const char *spelling;  /* compared case-insensitively (ASCII letters only) */
@@ -47,6 +50,10 @@ static const unit_entry supported_units[] = {
     {"kilonewton", KIND_FORCE, "kN", 1e3, 1}, {"kilonewtons", KIND_FORCE, "kN", 1e3, 1},
     {"dan", KIND_FORCE, "daN", 10, 1},    {"decanewton", KIND_FORCE, "daN", 10, 1},
     {"decanewtons", KIND_FORCE, "daN", 10, 1},
+    /* lengths multiply (1e-3, not 1/1e3), as the compression-test reader of `fit` always did */
+    {"m", KIND_LENGTH, "m", 1, 1},        {"mm", KIND_LENGTH, "mm", 1e-3, 1},
+    {"um", KIND_LENGTH, "um", 1e-6, 1},   {"\xC2\xB5m", KIND_LENGTH, "um", 1e-6, 1},
+    {"\xCE\xBCm", KIND_LENGTH, "um", 1e-6, 1}, {"\xB5m", KIND_LENGTH, "um", 1e-6, 1},
 };
 
 /* Units that are recognisably units but not supported for a trace. In the loose unit forms (`force_lbf`,
@@ -54,7 +61,7 @@ static const unit_entry supported_units[] = {
 static const char *const other_units[] = {
     "min", "mins", "minute", "minutes", "h", "hr", "hrs", "hour", "hours", "ps", "fs", "ks",
     "lbf", "lb", "lbs", "kgf", "kp", "gf", "ozf", "kip", "kips", "mn", "millinewton", "millinewtons",
-    "meganewton", "dyn", "kg", "g", "mm", "cm", "m", "um", "v", "mv", "hz", "khz", "%", "\302\260c",
+    "meganewton", "dyn", "kg", "g", "cm", "v", "mv", "hz", "khz", "%", "\302\260c",
     "n/mm", "n/m", "nm", "n*m", "n.m", "mm/s", "m/s",
 };
 
@@ -87,7 +94,7 @@ static int unit_like(const char *text) {
 }
 
 static const char *unit_choices(unit_kind kind) {
-  return kind == KIND_TIME ? "s, ms, us or ns" : "N, kN or daN";
+  return kind == KIND_TIME ? "s, ms, us or ns" : kind == KIND_LENGTH ? "m, mm or um" : "N, kN or daN";
 }
 
 /* ------------------------------------------------------------- messages ---- */
@@ -111,14 +118,14 @@ static trace_read_status fail(const reporter *rep, trace_read_status status, siz
                               ...) {
   if (!rep->msg || rep->msg_size == 0) return status;
   int n = snprintf(rep->msg, rep->msg_size, "%s:%zu: ", rep->name, line);
+  for (char *p = rep->msg; *p; p++) /* the name, as given: one line */
+    if (*p == '\n' || *p == '\r') *p = '?';
   if (n >= 0 && (size_t)n < rep->msg_size) {
     va_list ap;
     va_start(ap, fmt);
-    vsnprintf(rep->msg + n, rep->msg_size - (size_t)n, fmt, ap);
+    err_vset(rep->msg + n, rep->msg_size - (size_t)n, status, fmt, ap);
     va_end(ap);
   }
-  for (char *p = rep->msg; *p; p++)
-    if (*p == '\n' || *p == '\r') *p = '?';
   return status;
 }
 
@@ -268,6 +275,12 @@ static const char *last_ifind(const char *text, const char *needle) {
   return found;
 }
 
+static const char *const force_words[] = {"f", "force", "kraft", "forza", "fuerza", "load", "fx", "fy", "fz", NULL};
+
+/* Names of a compression test's displacement column (compared whole, without case). */
+static const char *const displacement_names[] = {"displacement", "deflection", "compression", "travel", "stroke",
+                                                 "x", "d", "s", "weg", "position", NULL};
+
 static int word_in(const char *word, const char *const *list) {
   for (; *list; list++)
     if (strcmp(word, *list) == 0) return 1;
@@ -277,11 +290,9 @@ static int word_in(const char *word, const char *const *list) {
 /* Splits a header cell into name and unit and classifies the name. `t [ms]`, `F/kN`: the unit is what the
  * brackets hold or what follows the last slash; `Time (s)`, `Zeit in ms`, `force_kN`: what the
  * parentheses hold or what follows " in " or the last '_', when it reads as a unit (else it is part of
- * the name: `Force (filtered)`, `force_raw`). */
+ * the name: `Force (filtered)`, `force_raw`; empty parentheses `Force ()` hold no unit). */
 static void describe_column(const char *text, column_desc *d) {
   static const char *const time_words[] = {"t", "time", "zeit", "temps", "tiempo", "tempo", NULL};
-  static const char *const force_words[] = {"f",    "force", "kraft", "forza", "fuerza",
-                                            "load", "fx",    "fy",    "fz",    NULL};
   size_t len = strlen(text);
   const char *end = text + len, *name_end = end;
   d->unit[0] = '\0';
@@ -292,7 +303,7 @@ static void describe_column(const char *text, column_desc *d) {
     name_end = open;
   } else if (len > 1 && text[len - 1] == ')' && (open = strrchr(text, '('))) {
     copy_trimmed(candidate, sizeof candidate, open + 1, end - 1);
-    if (unit_like(candidate)) strcpy(d->unit, candidate), name_end = open;
+    if (!candidate[0] || unit_like(candidate)) strcpy(d->unit, candidate), name_end = open; /* "()": no unit */
   } else if ((open = strrchr(text, '/')) && open > text) {
     copy_trimmed(candidate, sizeof candidate, open + 1, end);
     if (unit_like(candidate)) strcpy(d->unit, candidate), name_end = open;
@@ -336,23 +347,24 @@ typedef struct {
 
 typedef struct {
   reporter rep;
+  int displacement;           /* TRACE_READ_DISPLACEMENT: column [0] is a displacement */
+  const char *what[2];        /* "time" or "displacement", "force" */
   char delim;
   int has_header;
   size_t header_line;
-  size_t col[2];              /* 0-based: [0] time, [1] force */
+  size_t col[2];              /* 0-based: [0] time or displacement, [1] force */
   const unit_entry *unit[2];  /* the units the columns are read in */
   int unit_assumed[2];
   char label[2][64];          /* header cell or "column N" */
   char where[2][96];          /* for messages: "column 'Time [ms]'" or "column 1" */
   int decimal_comma;
   size_t samples;
-  double prev_time;           /* [s] */
+  double prev_time;           /* [s] or [m] */
   size_t prev_line;
   char prev_text[48];
   size_t first_line;          /* line of the first sample */
 } reader;
 
-static const char *const what_name[2] = {"time", "force"};
 static const char *const option_name[2] = {"--time-column", "--force-column"};
 
 /* Lists the header cells for a message: "'a', 'b', 'c'" (cut after 8). buf has `size` bytes. */
@@ -424,11 +436,39 @@ static trace_read_status detect_column(reader *r, int which, const cell_list *ce
   if (found == 0)
     return fail(&r->rep, TRACE_READ_ERR_AMBIGUOUS, r->header_line,
                 "no %s column recognised in the header (columns: %s); give it with %s NAME or NUMBER",
-                what_name[which], list_columns(cells, list, sizeof list), option_name[which]);
+                r->what[which], list_columns(cells, list, sizeof list), option_name[which]);
   return fail(&r->rep, TRACE_READ_ERR_AMBIGUOUS, r->header_line,
               "ambiguous header: %zu %s columns ('%s', '%s'%s); choose one with %s NAME or NUMBER", found,
-              what_name[which], shown(cells->v[first].text, s1), shown(cells->v[second].text, s2),
+              r->what[which], shown(cells->v[first].text, s1), shown(cells->v[second].text, s2),
               found > 2 ? ", ..." : "", option_name[which]);
+}
+
+/* Displacement mode: the first column named (whole name, without its unit and case) as a displacement
+ * (which 0) or a force (1) whose header gives a unit of that kind (or, for a force, none); failing that the
+ * first so named, whose unit is then reported. Later ones are ignored, as the compression-test reader of
+ * `fit` always did. */
+static trace_read_status detect_named(reader *r, int which, const cell_list *cells, const column_desc *descs,
+                                      size_t *index) {
+  const char *const *names = which == 0 ? displacement_names : force_words;
+  for (int pass = 0; pass < 2; pass++)
+    for (size_t i = 0; i < cells->n; i++) {
+      int named = 0;
+      for (const char *const *n = names; *n && !named; n++) named = ascii_iequal(descs[i].name, *n);
+      const unit_entry *u = unit_lookup(descs[i].unit);
+      int unit_ok = which == 0 ? u && u->kind == KIND_LENGTH : !descs[i].unit[0] || (u && u->kind == KIND_FORCE);
+      if (named && (unit_ok || pass == 1)) {
+        *index = i;
+        return TRACE_READ_OK;
+      }
+    }
+  char list[400];
+  return fail(&r->rep, TRACE_READ_ERR_AMBIGUOUS, r->header_line,
+              "no %s column in the header (columns: %s); name it %s, as in %s", r->what[which],
+              list_columns(cells, list, sizeof list),
+              which == 0 ? "displacement, deflection, compression, travel, stroke, position, weg, x, d or s with its "
+                           "unit"
+                         : "force, F, kraft or load",
+              which == 0 ? "displacement_mm" : "force_N");
 }
 
 /* Chooses the time and force columns and their units from the header (has_header) or from the options
@@ -437,7 +477,11 @@ static trace_read_status setup_columns(reader *r, const column_option opt[2], co
                                        const cell_list *cells, size_t line) {
   trace_read_status st = TRACE_READ_OK;
   column_desc *descs = NULL;
-  if (!r->has_header) {
+  if (!r->has_header && r->displacement) {
+    return fail(&r->rep, TRACE_READ_ERR_NO_COLUMNS, line,
+                "no header naming the columns; a compression test needs one with a displacement and a force column "
+                "(displacement_mm,force_N)");
+  } else if (!r->has_header) {
     if (!opt[0].text || !opt[1].text)
       return fail(&r->rep, TRACE_READ_ERR_NO_COLUMNS, line,
                   "no header naming the columns; give --time-column and --force-column (e.g. --time-column 1 "
@@ -451,9 +495,11 @@ static trace_read_status setup_columns(reader *r, const column_option opt[2], co
   for (int w = 0; w < 2 && st == TRACE_READ_OK; w++)
     if (opt[w].text) st = resolve_option(r, w, &opt[w], cells, descs, line, &r->col[w]);
   for (int w = 0; w < 2 && st == TRACE_READ_OK; w++)
-    if (!opt[w].text) st = detect_column(r, w, cells, descs, opt[1 - w].text ? r->col[1 - w] : none, &r->col[w]);
+    if (!opt[w].text)
+      st = r->displacement ? detect_named(r, w, cells, descs, &r->col[w])
+                           : detect_column(r, w, cells, descs, opt[1 - w].text ? r->col[1 - w] : none, &r->col[w]);
   if (st == TRACE_READ_OK && r->col[0] == r->col[1])
-    st = fail(&r->rep, TRACE_READ_ERR_COLUMN, line, "time and force are the same column %zu; choose two",
+    st = fail(&r->rep, TRACE_READ_ERR_COLUMN, line, "%s and force are the same column %zu; choose two", r->what[0],
               r->col[0] + 1);
   for (int w = 0; w < 2 && st == TRACE_READ_OK; w++) {
     size_t c = r->col[w];
@@ -468,12 +514,15 @@ static trace_read_status setup_columns(reader *r, const column_option opt[2], co
     }
     if (r->has_header && descs[c].unit[0]) {
       const unit_entry *e = unit_lookup(descs[c].unit);
-      unit_kind want = w == 0 ? KIND_TIME : KIND_FORCE;
+      unit_kind want = w == 1 ? KIND_FORCE : r->displacement ? KIND_LENGTH : KIND_TIME;
       if (!e || e->kind != want)
         st = fail(&r->rep, TRACE_READ_ERR_UNIT, line, "unknown %s unit '%s' in column '%s' (use %s)",
-                  what_name[w], shown(descs[c].unit, u), s, unit_choices(want));
+                  r->what[w], shown(descs[c].unit, u), s, unit_choices(want));
       r->unit[w] = e;
       r->unit_assumed[w] = 0;
+    } else if (!defaults[w]) { /* a displacement: its unit is never assumed */
+      st = fail(&r->rep, TRACE_READ_ERR_UNIT, line, "the displacement column '%s' has no unit; give it in the header "
+                "as m, mm or um (displacement_mm, x [mm])", s);
     } else {
       r->unit[w] = defaults[w];
       r->unit_assumed[w] = 1;
@@ -492,19 +541,19 @@ static trace_read_status read_cell(reader *r, int which, const cell *c, size_t l
       break;
     case NUM_EMPTY:
       return fail(&r->rep, TRACE_READ_ERR_NOT_NUMBER, line, "empty cell in %s (%s)", r->where[which],
-                  what_name[which]);
+                  r->what[which]);
     case NUM_BAD:
       return fail(&r->rep, TRACE_READ_ERR_NOT_NUMBER, line, "not a number in %s (%s): '%s'", r->where[which],
-                  what_name[which], shown(c->text, s));
+                  r->what[which], shown(c->text, s));
     case NUM_NOT_FINITE:
       return fail(&r->rep, TRACE_READ_ERR_NOT_FINITE, line, "'%s' in %s (%s) is not a finite number",
-                  shown(c->text, s), r->where[which], what_name[which]);
+                  shown(c->text, s), r->where[which], r->what[which]);
   }
   const unit_entry *u = r->unit[which];
   *si = v * u->multiply / u->divide;
   if (!isfinite(*si))
     return fail(&r->rep, TRACE_READ_ERR_NOT_FINITE, line, "'%s' in %s (%s) is out of range in %s",
-                shown(c->text, s), r->where[which], what_name[which], which == 0 ? "s" : "N");
+                shown(c->text, s), r->where[which], r->what[which], which == 1 ? "N" : r->displacement ? "m" : "s");
   return TRACE_READ_OK;
 }
 
@@ -515,7 +564,7 @@ static trace_read_status read_row(reader *r, const cell_list *cells, size_t line
     const char *d = r->delim == '\t' ? "tab" : r->delim == ';' ? "';'" : r->delim == ',' ? "','" : "none";
     return fail(&r->rep, TRACE_READ_ERR_MISSING_CELL, line,
                 "missing cell: the row has %zu cell%s, so no %s (%s) (delimiter %s)", cells->n,
-                cells->n == 1 ? "" : "s", r->where[w], what_name[w], d);
+                cells->n == 1 ? "" : "s", r->where[w], r->what[w], d);
   }
   double t, f;
   trace_read_status st = read_cell(r, 0, &cells->v[r->col[0]], line, &t);
@@ -524,11 +573,11 @@ static trace_read_status read_row(reader *r, const cell_list *cells, size_t line
   const char *text = cells->v[r->col[0]].text;
   char s[48];
   if (r->samples > 0 && t == r->prev_time)
-    return fail(&r->rep, TRACE_READ_ERR_DUPLICATE_TIME, line, "duplicate time '%s' in %s (the same as on line %zu)",
-                shown(text, s), r->where[0], r->prev_line);
+    return fail(&r->rep, TRACE_READ_ERR_DUPLICATE_TIME, line, "duplicate %s '%s' in %s (the same as on line %zu)",
+                r->what[0], shown(text, s), r->where[0], r->prev_line);
   if (r->samples > 0 && t < r->prev_time)
     return fail(&r->rep, TRACE_READ_ERR_TIME_ORDER, line,
-                "time not increasing in %s: '%s' after '%s' on line %zu", r->where[0], shown(text, s),
+                "%s not increasing in %s: '%s' after '%s' on line %zu", r->what[0], r->where[0], shown(text, s),
                 r->prev_text, r->prev_line);
   if (phys_trace_push(trace, t, f) != PHYS_OK) return fail(&r->rep, TRACE_READ_ERR_NOMEM, line, "out of memory");
   if (r->samples == 0) r->first_line = line;
@@ -626,7 +675,8 @@ static trace_read_status read_lines(reader *r, FILE *in, const column_option opt
 /* ----------------------------------------------------------------- API ---- */
 
 trace_read_options trace_read_options_default(void) {
-  return (trace_read_options){.time_column = NULL, .force_column = NULL, .time_unit = "s", .force_unit = "N"};
+  return (trace_read_options){.time_column = NULL, .force_column = NULL, .time_unit = "s", .force_unit = "N",
+                              .axis = TRACE_READ_TIME};
 }
 
 /* Checks a column option: NULL, a 1-based number, or a non-empty name. */
@@ -656,19 +706,25 @@ static trace_read_status parse_column_option(const reporter *rep, int which, con
 
 trace_read_status trace_read_stream(FILE *in, const char *name, const trace_read_options *options,
                                     phys_trace *trace, trace_read_info *info, char *msg, size_t msg_size) {
-  reader r = {.rep = {name ? name : "-", msg, msg_size}};
+  trace_read_options o = options ? *options : trace_read_options_default();
+  int displacement = o.axis == TRACE_READ_DISPLACEMENT;
+  reader r = {.rep = {name ? name : "-", msg, msg_size},
+              .displacement = displacement,
+              .what = {displacement ? "displacement" : "time", "force"}};
   if (msg && msg_size) msg[0] = '\0';
   if (info) memset(info, 0, sizeof *info);
   phys_trace_clear(trace);
-  trace_read_options o = options ? *options : trace_read_options_default();
+  if (displacement && (o.time_column || o.force_column))
+    return fail(&r.rep, TRACE_READ_ERR_OPTION, 0, "--time-column and --force-column apply to time traces; the "
+                "columns of a compression test are found by their names");
   const char *unit_text[2] = {o.time_unit ? o.time_unit : "s", o.force_unit ? o.force_unit : "N"};
-  const unit_entry *defaults[2];
-  for (int w = 0; w < 2; w++) {
+  const unit_entry *defaults[2] = {NULL, NULL}; /* a displacement's unit comes from the header only */
+  for (int w = displacement; w < 2; w++) {
     unit_kind want = w == 0 ? KIND_TIME : KIND_FORCE;
     defaults[w] = unit_lookup(unit_text[w]);
     if (!defaults[w] || defaults[w]->kind != want) {
       char s[48];
-      return fail(&r.rep, TRACE_READ_ERR_OPTION, 0, "default %s unit '%s' is not supported (use %s)", what_name[w],
+      return fail(&r.rep, TRACE_READ_ERR_OPTION, 0, "default %s unit '%s' is not supported (use %s)", r.what[w],
                   shown(unit_text[w], s), unit_choices(want));
     }
   }

@@ -1,4 +1,5 @@
-/* explorer/io/trace_read.h: reading a force trace F(t) as PFMD software exports it (CSV or TSV).
+/* explorer/io/trace_read.h: reading a force trace F(t) as PFMD software exports it (CSV or TSV), or a
+ * compression test F(x) as a testing machine does.
  *
  * Accepted layout: one row per sample; cells separated by a comma, a semicolon or a tab (detected from
  * the first line that is not a comment: tab if it has one, else semicolon, else comma); with a semicolon
@@ -13,6 +14,14 @@
  * its name is t, time, zeit, temps, tiempo or tempo, force-like when a word is f, force, kraft, forza,
  * fuerza, load, fx, fy or fz (trailing digits ignored: F1, F2). Other columns are ignored. Exactly one
  * time-like and one force-like column must be found, unless the options pick them.
+ *
+ * A compression test (options.axis TRACE_READ_DISPLACEMENT) is read the same way, with a displacement in
+ * place of the time: the header is required and names the columns; the displacement column is the first
+ * whose name without its unit is displacement, deflection, compression, travel, stroke, position, weg, x, d
+ * or s (case-insensitive: `displacement_mm`, `x [mm]`, `Weg in mm`, `compression (m)`), with a unit m, mm
+ * or um (µm) that the header must give; the force column the first named as one of the force words above
+ * (`force_N`, `F [kN]`, `load`). A column so named whose unit is of the wrong kind is passed over when a
+ * later one fits. Other columns (a time among them) are ignored; the displacement must increase strictly.
  *
  * Errors are one line "FILE:LINE: problem" (LINE 0 when no line is at fault: the file cannot be opened
  * or read, or an option is invalid). Nothing partial: on any error the trace is left empty.
@@ -36,19 +45,28 @@ typedef enum {
   TRACE_READ_ERR_EMPTY = 2,          /* no header and no data: empty, or only blank and comment lines     */
   TRACE_READ_ERR_NO_DATA = 3,        /* a header but no data rows (reported at the header's line)         */
   TRACE_READ_ERR_ONE_SAMPLE = 4,     /* one data row only: a trace needs two samples                     */
-  TRACE_READ_ERR_NOT_NUMBER = 5,     /* a time or force cell is empty or not a number                     */
-  TRACE_READ_ERR_NOT_FINITE = 6,     /* a time or force cell is NaN, inf or out of the double range       */
-  TRACE_READ_ERR_TIME_ORDER = 7,     /* a time smaller than the one before                                 */
-  TRACE_READ_ERR_DUPLICATE_TIME = 8, /* a time equal to the one before                                     */
-  TRACE_READ_ERR_NO_COLUMNS = 9,     /* no header, and the options do not give both columns               */
-  TRACE_READ_ERR_AMBIGUOUS = 10,     /* the header has no, or more than one, time-like or force-like column */
-  TRACE_READ_ERR_UNIT = 11,          /* the header gives the time or force column an unknown unit         */
+  TRACE_READ_ERR_NOT_NUMBER = 5,     /* a time (displacement) or force cell is empty or not a number      */
+  TRACE_READ_ERR_NOT_FINITE = 6,     /* such a cell is NaN, inf or out of the double range                 */
+  TRACE_READ_ERR_TIME_ORDER = 7,     /* a time (displacement) smaller than the one before                  */
+  TRACE_READ_ERR_DUPLICATE_TIME = 8, /* a time (displacement) equal to the one before                      */
+  TRACE_READ_ERR_NO_COLUMNS = 9,     /* no header, and the options do not give both columns (a compression
+                                        test always needs one)                                            */
+  TRACE_READ_ERR_AMBIGUOUS = 10,     /* the header has no, or more than one, time-like or force-like column;
+                                        no displacement or force column                                   */
+  TRACE_READ_ERR_UNIT = 11,          /* the header gives a column an unknown unit, or a displacement none */
   TRACE_READ_ERR_COLUMN = 12,        /* a column option names no column, or is out of range               */
   TRACE_READ_ERR_MISSING_CELL = 13,  /* a data row is too short to hold the time or force column          */
   TRACE_READ_ERR_ENCODING = 14,      /* not UTF-8/ASCII text with LF or CRLF lines (UTF-16, NUL, bare CR) */
-  TRACE_READ_ERR_OPTION = 15,        /* an option is invalid (unit not supported, column index 0) (line 0) */
+  TRACE_READ_ERR_OPTION = 15,        /* an option is invalid (unit not supported, column index 0, a column
+                                        option with a compression test) (line 0)                          */
   TRACE_READ_ERR_NOMEM = 16          /* an allocation failed                                               */
 } trace_read_status;
+
+/* What the first column of a trace is. */
+typedef enum {
+  TRACE_READ_TIME = 0,        /* a force trace F(t): time [s]                                  */
+  TRACE_READ_DISPLACEMENT = 1 /* a compression test F(x): displacement [m], in trace->time     */
+} trace_read_axis;
 
 /* How to read a trace. Fill with trace_read_options_default(), then set what differs. */
 typedef struct {
@@ -58,9 +76,12 @@ typedef struct {
   const char *time_unit;    /* unit of a time column when the header gives none, or there is no header:
                                "s", "ms", "us", "ns"; NULL means "s"                                      */
   const char *force_unit;   /* the same for force: "N", "kN", "daN"; NULL means "N"                     */
+  trace_read_axis axis;     /* TRACE_READ_TIME; with TRACE_READ_DISPLACEMENT the columns are found by
+                               their names (time_column and force_column must be NULL; time_unit unused) */
 } trace_read_options;
 
-/* What a successful read found, for reports ("read 930 samples: 'Time [ms]' in ms, ..."). */
+/* What a successful read found, for reports ("read 930 samples: 'Time [ms]' in ms, ..."). With a compression
+ * test the time_ fields describe the displacement column (unit "m", "mm" or "um"). */
 typedef struct {
   char delimiter;            /* ',', ';' or '\t'                                                         */
   int decimal_comma;         /* 1 when a number was written with a decimal comma                          */
@@ -76,13 +97,13 @@ typedef struct {
   size_t samples;            /* data rows read (= trace->n)                                               */
 } trace_read_info;
 
-/* The defaults: detect both columns, seconds and newtons where the header gives no unit. */
+/* The defaults: a time trace, both columns detected, seconds and newtons where the header gives no unit. */
 trace_read_options trace_read_options_default(void);
 
-/* Reads the trace in file `path` into *trace (time [s], force [N]), replacing what it held. Returns
- * TRACE_READ_OK, or an error status with one line "PATH:LINE: problem" in msg (may be NULL) and *trace
- * empty. options and info may be NULL (defaults; no report); trace must be a valid phys_trace (zeroed or
- * used before). */
+/* Reads the trace in file `path` into *trace (time [s] or displacement [m], force [N]), replacing what it
+ * held. Returns TRACE_READ_OK, or an error status with one line "PATH:LINE: problem" in msg (may be NULL)
+ * and *trace empty. options and info may be NULL (defaults; no report); trace must be a valid phys_trace
+ * (zeroed or used before). */
 trace_read_status trace_read_file(const char *path, const trace_read_options *options, phys_trace *trace,
                                   trace_read_info *info, char *msg, size_t msg_size);
 

@@ -1,11 +1,12 @@
 /* tests/fuzz/fuzz_trace_read.c: libFuzzer harness for the trace reader (explorer/io/trace_read.h).
  *
  * Each input is a file's bytes, read by trace_read_stream through fmemopen: once with the defaults
- * (columns from the header), once with the columns and units given as options (headerless files). The
- * reader's promises are checked, so a violation is a crash the fuzzer reports:
- *   - success: at least two samples, every time and force finite, times strictly increasing, the info
- *     consistent with the trace; the trace analysis (physics/trace.h) then runs on it and what it reports
- *     on success is finite where the header says it is;
+ * (columns from the header), twice with the columns and units given as options (headerless files), and
+ * once as a compression test (displacement and force columns named by the header). The reader's promises
+ * are checked, so a violation is a crash the fuzzer reports:
+ *   - success: at least two samples, every time (displacement) and force finite, times strictly
+ *     increasing, the info consistent with the trace; the trace analysis (physics/trace.h) then runs on it
+ *     and what it reports on success is finite where the header says it is;
  *   - failure: the trace is empty and the message is one non-empty line "NAME:LINE: ...".
  */
 #include <math.h>
@@ -85,6 +86,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   o.force_column = "3";
   o.time_unit = "us";
   o.force_unit = "daN";
+  read_once(data, size, &o, &trace);
+  o = trace_read_options_default();
+  o.axis = TRACE_READ_DISPLACEMENT;
   read_once(data, size, &o, &trace);
   return 0;
 }
