@@ -467,6 +467,7 @@ static void test_displacement_units(void **state) {
       {"displacement_m,force_N", 1, 1},     {"x [um],F [kN]", 1e-6, 1e3},        {"Weg in mm,Kraft in daN", 1e-3, 10},
       {"compression (m),load (N)", 1, 1},   {"s_\xC2\xB5m,force", 1e-6, 1},       {"DEFLECTION_MM,FORCE_KN", 1e-3, 1e3},
       {"travel/mm,f [N]", 1e-3, 1},         {"time_s,stroke [mm],Fz [N]", 1e-3, 1}, {"position (mm),Force ()", 1e-3, 1},
+      {"Weg [mm] Kanal 1,Kraft [kN] Kanal 2", 1e-3, 1e3}, /* the unit anywhere, as fit's reader took it */
   };
   for (size_t i = 0; i < sizeof spellings / sizeof spellings[0]; i++) {
     char content[256];

@@ -290,8 +290,10 @@ static int word_in(const char *word, const char *const *list) {
 /* Splits a header cell into name and unit and classifies the name. `t [ms]`, `F/kN`: the unit is what the
  * brackets hold or what follows the last slash; `Time (s)`, `Zeit in ms`, `force_kN`: what the
  * parentheses hold or what follows " in " or the last '_', when it reads as a unit (else it is part of
- * the name: `Force (filtered)`, `force_raw`; empty parentheses `Force ()` hold no unit). */
-static void describe_column(const char *text, column_desc *d) {
+ * the name: `Force (filtered)`, `force_raw`; empty parentheses `Force ()` hold no unit). `loose`
+ * (compression tests, as fit's own reader read them): failing those, the unit is what the first bracket
+ * or parenthesis holds, anywhere in the cell (`Weg [mm] Kanal 1`, even unclosed). */
+static void describe_column(const char *text, int loose, column_desc *d) {
   static const char *const time_words[] = {"t", "time", "zeit", "temps", "tiempo", "tempo", NULL};
   size_t len = strlen(text);
   const char *end = text + len, *name_end = end;
@@ -313,6 +315,11 @@ static void describe_column(const char *text, column_desc *d) {
   } else if ((open = strrchr(text, '_')) && open > text) {
     copy_trimmed(candidate, sizeof candidate, open + 1, end);
     if (unit_like(candidate)) strcpy(d->unit, candidate), name_end = open;
+  }
+  if (loose && name_end == end && (open = strpbrk(text, "[("))) {
+    const char *close = strpbrk(open, "])");
+    copy_trimmed(d->unit, sizeof d->unit, open + 1, close ? close : end);
+    name_end = open;
   }
   copy_trimmed(d->name, sizeof d->name, text, name_end);
   /* Words: runs of ASCII letters and digits and of non-ASCII bytes, lower-cased, trailing digits cut. */
@@ -489,7 +496,7 @@ static trace_read_status setup_columns(reader *r, const column_option opt[2], co
   } else {
     descs = malloc(cells->n * sizeof *descs);
     if (!descs) return fail(&r->rep, TRACE_READ_ERR_NOMEM, line, "out of memory");
-    for (size_t i = 0; i < cells->n; i++) describe_column(cells->v[i].text, &descs[i]);
+    for (size_t i = 0; i < cells->n; i++) describe_column(cells->v[i].text, r->displacement, &descs[i]);
   }
   size_t none = SIZE_MAX;
   for (int w = 0; w < 2 && st == TRACE_READ_OK; w++)
