@@ -55,6 +55,9 @@ pfmd_layer(pfmd_commands
   commands/cmd_init.c
   commands/cmd_mass.c
   commands/cmd_fit.c
+  commands/fit_build.c
+  commands/fit_report.c
+  commands/fit_material.c
   commands/cmd_synth.c)
 target_link_libraries(pfmd_commands PUBLIC pfmd_sweep pfmd_fit PRIVATE pfmd_udunits SQLite::SQLite3 ${MATH_LIBRARY})
 

@@ -1,0 +1,60 @@
+/* explorer/commands/fit_args.h: `pfmd-explorer fit`'s command line as interpreted, and the fit run from it —
+ * what cmd_fit.c (options), fit_build.c (the problem), fit_report.c and fit_material.c (the results) share.
+ * Units are SI throughout. */
+#ifndef EXPLORER_FIT_ARGS_H
+#define EXPLORER_FIT_ARGS_H
+
+#include <stddef.h>
+
+#include "explorer/commands/model_options.h"
+#include "explorer/io/trace_read.h"
+#include "explorer/study/fit_forward.h"
+#include "fit/fit.h"
+#include "physics/trace.h"
+
+#define FITCMD_PROG "pfmd-explorer fit"
+#define FITCMD_MAX_TRACES 256
+
+/* One trace of the command line. */
+typedef struct {
+  const char *path;
+  mopt_test test;      /* its test: kind, speed [m/s] at contact, drop height, element */
+  int kind_given;
+  double offset;       /* [s] time offset tau (measured time = model time + tau); NAN: automatic */
+  phys_trace data;     /* time [s] or displacement [m], force [N] */
+  double model_peak;   /* [N] of the model at the initial values (plausibility and offset) */
+} fitcmd_item;
+
+/* The command line, interpreted. */
+typedef struct {
+  fitcmd_item items[FITCMD_MAX_TRACES];
+  size_t count;
+  phys_model model;                       /* initial values of fitted, values of fixed parameters */
+  const char *given_pad_stiffness, *given_pad_damping;
+  int fitted[FORWARD_PARAM_COUNT];
+  int fit_offsets;
+  int any_fitted;
+  double lower[FORWARD_PARAM_COUNT], upper[FORWARD_PARAM_COUNT]; /* NAN: default */
+  const char *bound_text[16];
+  size_t bound_count;
+  fit_options options;
+  double dt;                              /* [s] fixed step of the forward model; 0: automatic */
+  int extrapolate;
+  trace_read_options read;
+  const char *cases_dir, *device_name, *material_name, *material_out;
+  char material_out_name[128];            /* --material-name, else --material's; "" until known */
+  int body_area;
+  double shore_a, shore_tolerance;        /* NAN until given or taken from --material */
+  int json;
+} fitcmd_args;
+
+/* The fit being run: forward model, problem, result (owned; freed by the command). */
+typedef struct {
+  forward_model *forward;
+  fit_problem *problem;
+  fit_result result;
+  double dt;                              /* [s] the forward model's fixed step */
+  double params[FORWARD_PARAM_COUNT];     /* start values */
+} fitcmd_run;
+
+#endif

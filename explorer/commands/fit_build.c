@@ -1,0 +1,243 @@
+/* explorer/commands/fit_build.c: the fit problem of `pfmd-explorer fit` (fit_build.h). Traces the fit cannot
+ * use (no contact, saturated, truncated, in a wrong unit) are errors here, before Ceres sees them. */
+#include "explorer/commands/fit_build.h"
+
+#include <math.h>
+#include <stdlib.h>
+
+#include "explorer/cli/cli.h"
+#include "physics/simulate.h"
+
+/* ---- the traces and their checks against the model at the start values ---- */
+
+/* Reads every trace (compression tests as force over displacement) and checks what it has. Returns 0, 1
+ * or 2. */
+static int read_traces(fitcmd_args *a, char *err) {
+  int has_time = 0;
+  for (size_t k = 0; k < a->count; k++) {
+    fitcmd_item *it = &a->items[k];
+    if (!it->kind_given)
+      return cli_fail(err, "%s: give its test after it: --speed, --drop-height, --drop-speed or --compression",
+                      it->path);
+    char why[CLI_ERR_SIZE - 64];
+    int compression = it->test.kind == FORWARD_COMPRESSION;
+    trace_read_options read = a->read; /* the column options are for time traces */
+    if (compression) read = trace_read_options_default(), read.axis = TRACE_READ_DISPLACEMENT;
+    trace_read_status st = trace_read_file(it->path, &read, &it->data, NULL, why, sizeof why);
+    if (st != TRACE_READ_OK) return err_set(err, CLI_ERR_SIZE, st == TRACE_READ_ERR_NOMEM ? 1 : 2, "%s", why);
+    if (compression && !isnan(it->offset))
+      return cli_fail(err, "%s: --time-offset: a compression test has no time axis", it->path);
+    if (!compression && it->data.n < 3) return cli_fail(err, "%s: a trace needs at least 3 samples", it->path);
+    has_time |= !compression;
+  }
+  if (!has_time && !(a->model.link_mass > 0)) a->model.link_mass = 1; /* unused by compression tests */
+  if (has_time && !(a->model.link_mass > 0))
+    return cli_fail(err, "give --robot-mass (the moving mass of the impact or drop tests)");
+  return 0;
+}
+
+/* Peak, first rise through half the peak [s] and time above half the peak [s] of samples (t, f). */
+static void pulse(const double *t, const double *f, size_t n, double *peak, size_t *peak_index, double *rise,
+                  double *width) {
+  *peak = -INFINITY;
+  *peak_index = 0;
+  for (size_t i = 0; i < n; i++)
+    if (f[i] > *peak) *peak = f[i], *peak_index = i;
+  *rise = *width = NAN;
+  double half = 0.5 * *peak;
+  size_t first = n, last = 0;
+  for (size_t i = 0; i < n; i++)
+    if (f[i] >= half) {
+      if (first == n) first = i;
+      last = i;
+    }
+  if (first == n) return;
+  *rise = t[first];
+  if (first > 0 && f[first] > f[first - 1])
+    *rise = t[first - 1] + (half - f[first - 1]) / (f[first] - f[first - 1]) * (t[first] - t[first - 1]);
+  *width = t[last] - t[first];
+}
+
+/* The model trace of time trace k at the start values on a 1e-5 s grid over [0, duration]. */
+static int model_pulse(forward_model *fw, size_t k, const double *params, double duration, double *peak,
+                       double *rise, double *width, char *err) {
+  size_t n = (size_t)(duration / 1e-5) + 2;
+  double *t = malloc(n * sizeof *t), *f = malloc(n * sizeof *f);
+  int rc = 0;
+  if (!t || !f) rc = err_set(err, CLI_ERR_SIZE, 1, "out of memory");
+  for (size_t i = 0; !rc && i < n; i++) t[i] = (double)i * 1e-5;
+  char why[256] = "";
+  if (!rc && forward_evaluate(fw, k, params, FORWARD_PARAM_COUNT, t, n, f, why, sizeof why) != 0)
+    rc = cli_fail(err, "the model fails at the start values: %s", why);
+  size_t index;
+  if (!rc) pulse(t, f, n, peak, &index, rise, width);
+  free(t);
+  free(f);
+  return rc;
+}
+
+/* A trace the fit cannot use (no contact, saturated, truncated, wrong units) is an error: 2 with err. */
+static int check_time_trace(const fitcmd_item *it, double model_peak, double model_width, char *err) {
+  const phys_trace *d = &it->data;
+  double peak, rise, width;
+  size_t ip;
+  pulse(d->time, d->force, d->n, &peak, &ip, &rise, &width);
+  if (!(peak > 1.0))
+    return cli_fail(err, "%s: no contact: the largest force is %.3g N", it->path, peak);
+  size_t flat = 0, run = 0;
+  for (size_t i = 0; i < d->n; i++) {
+    run = fabs(d->force[i] - peak) <= 1e-9 * peak ? run + 1 : 0;
+    if (run > flat) flat = run;
+  }
+  if (flat >= 3)
+    return cli_fail(err, "%s: saturated: %zu samples in a row read the maximum %.6g N (the device's range?); a clipped "
+                "peak cannot be fitted", it->path, flat, peak);
+  if (ip + 1 >= d->n || d->force[d->n - 1] >= 0.9 * peak)
+    return cli_fail(err, "%s: truncated before the peak: the last sample (%.6g s) still reads %.3g N, %.0f %% of the "
+                "largest force", it->path, d->time[d->n - 1], d->force[d->n - 1], 100 * d->force[d->n - 1] / peak);
+  if (it->test.kind == FORWARD_IMPACT && d->force[d->n - 1] > 0.3 * peak)
+    return cli_fail(err, "%s: truncated before the contact ended: the last sample reads %.3g N, %.0f %% of the peak",
+                it->path, d->force[d->n - 1], 100 * d->force[d->n - 1] / peak);
+  if (model_peak > 0 && (peak > 20 * model_peak || peak < 0.05 * model_peak))
+    return cli_fail(err, "%s: its peak %.4g N is %.3g times the %.4g N the model gives at the start values: a wrong "
+                "force unit (N, kN) in the header, or a wrong --speed or --robot-mass?", it->path, peak,
+                peak / model_peak, model_peak);
+  if (model_width > 0 && isfinite(width) && (width > 10 * model_width || width < 0.1 * model_width))
+    return cli_fail(err, "%s: its contact lasts %.4g ms above half the peak where the model gives %.4g ms at the start "
+                "values: a wrong time unit (s, ms) in the header?", it->path, width * 1e3, model_width * 1e3);
+  return 0;
+}
+
+static int check_compression_trace(const fitcmd_item *it, char *err) {
+  double peak = -INFINITY;
+  for (size_t i = 0; i < it->data.n; i++) peak = fmax(peak, it->data.force[i]);
+  if (!(peak > 0)) return cli_fail(err, "%s: no force: the compression test never reads above 0 N", it->path);
+  return 0;
+}
+
+/* Default bounds of parameter i around its start value v. */
+static void default_bounds(int i, double v, double *lo, double *hi) {
+  switch (i) {
+    case FORWARD_PAD_DAMPING: *lo = 0, *hi = fmax(1e3 * v, 1e6); break;
+    case FORWARD_PAD_EXPONENT: *lo = 1, *hi = 3; break;
+    default: *lo = 1e-3 * v, *hi = 1e3 * v; break;
+  }
+}
+
+/* Checks each trace against the model at the start values and sets the automatic time offsets (aligned at
+ * half the peak on the rising edge when offsets are fitted). Returns 0, 1 or 2. */
+static int check_traces(fitcmd_args *a, fitcmd_run *run, char *err) {
+  for (size_t k = 0; k < a->count; k++) {
+    fitcmd_item *it = &a->items[k];
+    if (it->test.kind == FORWARD_COMPRESSION) {
+      if (check_compression_trace(it, err)) return 2;
+      continue;
+    }
+    double mpeak, mrise, mwidth, peak, rise, width;
+    size_t ip;
+    int rc = model_pulse(run->forward, k, run->params, fmin(10.0, fmax(0.2, it->data.time[it->data.n - 1] + 0.05)),
+                         &mpeak, &mrise, &mwidth, err);
+    if (rc) return rc;
+    it->model_peak = mpeak;
+    if ((rc = check_time_trace(it, mpeak, mwidth, err))) return rc;
+    pulse(it->data.time, it->data.force, it->data.n, &peak, &ip, &rise, &width);
+    if (isnan(it->offset)) it->offset = a->fit_offsets && isfinite(rise) && isfinite(mrise) ? rise - mrise : 0.0;
+  }
+  return 0;
+}
+
+/* ---- the forward model and the problem ---- */
+
+/* The fixed step: --dt, else the finest any trace's scenario asks for. */
+static double fixed_step(const fitcmd_args *a, const phys_options *o) {
+  if (a->dt > 0) return a->dt;
+  double dt = forward_fit_step(&a->model, o, a->extrapolate);
+  for (size_t k = 0; k < a->count; k++) {
+    phys_model m = a->model;
+    if (a->items[k].test.kind == FORWARD_COMPRESSION) continue;
+    m.speed = a->items[k].test.speed;
+    dt = fmin(dt, forward_fit_step(&m, o, a->extrapolate));
+  }
+  return dt;
+}
+
+/* Creates the forward model with one test per trace, whose duration covers its samples (and the offsets'
+ * bounds). Returns 0, 1 or 2. */
+static int create_forward(const fitcmd_args *a, fitcmd_run *run, char *err) {
+  phys_options o;
+  phys_options_default(&o);
+  o.dt = run->dt = fixed_step(a, &o);
+  char why[CLI_ERR_SIZE - 64] = "";
+  run->forward = forward_create(&a->model, &o, a->extrapolate, why, sizeof why);
+  if (!run->forward) return err_set(err, CLI_ERR_SIZE, 1, "%s", why);
+  for (size_t k = 0; k < a->count; k++) {
+    const fitcmd_item *it = &a->items[k];
+    forward_test t = {.kind = it->test.kind, .speed = it->test.speed, .element = it->test.element};
+    if (it->test.kind != FORWARD_COMPRESSION) {
+      double span = it->data.time[it->data.n - 1] - it->data.time[0];
+      t.duration = fmin(3600, fmax(it->data.time[it->data.n - 1], 0) + fmax(span, 0.05) + 0.01);
+      phys_model m = a->model;
+      m.speed = it->test.speed;
+      m.gravity = it->test.kind == FORWARD_DROP ? FORWARD_GRAVITY : 0;
+      phys_options oo = o;
+      oo.max_duration = t.duration;
+      if (phys_model_check(&m, &oo, why, sizeof why) != PHYS_OK) return cli_fail(err, "%s: %s", it->path, why);
+    }
+    if (forward_add_test(run->forward, &t)) return err_set(err, CLI_ERR_SIZE, 1, "out of memory");
+  }
+  return 0;
+}
+
+/* Adds the model parameters (fitted or fixed, with their bounds) and the traces to run->problem. Returns
+ * 0 or 2. */
+static int add_to_problem(const fitcmd_args *a, fitcmd_run *run, char *err) {
+  char why[CLI_ERR_SIZE - 64] = "";
+  for (int i = 0; i < FORWARD_PARAM_COUNT; i++) {
+    fit_parameter q;
+    fit_parameter_default(&q);
+    q.name = forward_param_name(i);
+    q.unit = forward_param_unit(i, a->model.pad_law);
+    q.value = run->params[i];
+    q.fitted = a->fitted[i];
+    default_bounds(i, q.value, &q.lower, &q.upper);
+    if (!isnan(a->lower[i])) q.lower = a->lower[i];
+    if (!isnan(a->upper[i])) q.upper = a->upper[i];
+    if (!(q.lower < q.upper) || q.value < q.lower || q.value > q.upper)
+      return cli_fail(err, "--bound: %s starts at %g %s, outside its bounds [%g, %g]", q.name, q.value, q.unit,
+                      q.lower, q.upper);
+    if (fit_add_parameter(run->problem, &q, why, sizeof why) != FIT_OK) return cli_fail(err, "%s", why);
+  }
+  for (size_t k = 0; k < a->count; k++) {
+    const fitcmd_item *it = &a->items[k];
+    fit_trace t;
+    fit_trace_default(&t);
+    t.kind = it->test.kind == FORWARD_COMPRESSION ? FIT_TRACE_DISPLACEMENT : FIT_TRACE_TIME;
+    t.name = it->path;
+    t.x = it->data.time;
+    t.force = it->data.force;
+    t.n = it->data.n;
+    if (it->test.kind != FORWARD_COMPRESSION) {
+      double span = it->data.time[it->data.n - 1] - it->data.time[0];
+      t.offset = it->offset;
+      t.fit_offset = a->fit_offsets;
+      t.offset_lower = it->offset - fmax(0.02, 0.5 * span);
+      t.offset_upper = it->offset + fmax(0.02, 0.5 * span);
+    }
+    if (fit_add_trace(run->problem, &t, why, sizeof why) != FIT_OK) return cli_fail(err, "%s", why);
+  }
+  if (fit_set_options(run->problem, &a->options, why, sizeof why) != FIT_OK) return cli_fail(err, "%s", why);
+  return 0;
+}
+
+int fitcmd_build(fitcmd_args *a, fitcmd_run *run, char *err) {
+  int rc = read_traces(a, err);
+  if (rc) return rc;
+  for (int i = 0; i < FORWARD_PARAM_COUNT; i++) run->params[i] = forward_param_get(&a->model, i);
+  if (a->fitted[FORWARD_PAD_EXPONENT] && a->model.pad_law != PHYS_PAD_HUNT_CROSSLEY)
+    return cli_fail(err, "--fit: pad_exponent only applies with --pad-model hunt-crossley");
+  if ((rc = create_forward(a, run, err)) || (rc = check_traces(a, run, err))) return rc;
+  char why[CLI_ERR_SIZE - 64] = "";
+  run->problem = fit_create(forward_evaluate, run->forward, why, sizeof why);
+  if (!run->problem) return err_set(err, CLI_ERR_SIZE, 1, "%s", why);
+  return add_to_problem(a, run, err);
+}

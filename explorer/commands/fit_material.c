@@ -1,0 +1,71 @@
+/* explorer/commands/fit_material.c: the fitted pad as a cases/materials.yaml file (fit_material.h). */
+#include "explorer/commands/fit_material.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <time.h>
+
+#include "base/version.h"
+#include "explorer/cli/cli.h"
+#include "explorer/commands/fit_report.h"
+#include "explorer/io/outfile.h"
+
+/* Value and standard error [SI] of model parameter i: the estimate, or the fixed value (error NAN). */
+static void value_of(const fitcmd_run *run, int i, double *value, double *std_error, int *fitted) {
+  *value = run->result.values[i];
+  *std_error = NAN;
+  *fitted = 0;
+  for (size_t v = 0; v < run->result.count; v++)
+    if (run->result.estimates[v].model_index == i) *std_error = run->result.estimates[v].std_error, *fitted = 1;
+}
+
+int fitcmd_write_material(const fitcmd_args *a, const fitcmd_run *run, char *err) {
+  outfile f;
+  char why[CLI_ERR_SIZE - 64];
+  if (outfile_open(&f, a->material_out, why, sizeof why) != 0) return err_set(err, CLI_ERR_SIZE, 1, "%s", why);
+  FILE *fp = f.fp;
+  time_t now = time(NULL);
+  char date[32];
+  strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", gmtime(&now));
+  fprintf(fp, "# Pad material identified by pfmd-explorer %s fit, %s.\n", PFMD_VERSION, date);
+  fprintf(fp, "# Traces (fitted jointly):\n");
+  for (size_t k = 0; k < a->count; k++) {
+    const fitcmd_item *it = &a->items[k];
+    fprintf(fp, "#   %s: %s test", it->path, mopt_test_name(it->test.kind));
+    if (it->test.kind == FORWARD_COMPRESSION) fprintf(fp, " of the %s", mopt_element_name(it->test.element));
+    else fprintf(fp, " at %.6g mm/s", it->test.speed * 1e3);
+    if (!isnan(it->test.drop_height)) fprintf(fp, " (drop height %.6g mm)", it->test.drop_height * 1e3);
+    fprintf(fp, ", %zu samples, RMS residual %.4g N\n", it->data.n, run->result.traces[k].rms);
+  }
+  fprintf(fp, "# Scenario: moving mass %g kg, Kelvin-Voigt pad, fixed PFMD; forward model phys_simulate at a\n"
+              "# fixed step of %.4g s%s.\n", a->model.link_mass, run->dt,
+          a->extrapolate ? " (Richardson-extrapolated from dt and dt/2)" : "");
+  fprintf(fp, "# Parameters (fitted +- standard error, or fixed):\n");
+  for (int i = 0; i < FORWARD_PARAM_COUNT; i++) {
+    if (i == FORWARD_PAD_EXPONENT) continue;
+    double v, se;
+    int fitted;
+    value_of(run, i, &v, &se, &fitted);
+    const char *unit;
+    double fac = fitcmd_shown_factor(i, a->model.pad_law, &unit);
+    if (fitted) fprintf(fp, "#   %-14s %.6g +- %.3g %s (fitted)\n", forward_param_name(i), v * fac, se * fac, unit);
+    else fprintf(fp, "#   %-14s %.6g %s (fixed)\n", forward_param_name(i), v * fac, unit);
+  }
+  fprintf(fp, "# RMS residual %.4g N, R^2 %.6f; Ceres: %d iterations, %s.\n", run->result.rms,
+          run->result.r_squared, run->result.iterations, fit_stop_name(run->result.stop));
+  fprintf(fp, "# The spring and the bumper mass belong to the PFMD, not to the pad: only c_D and d_D are below.\n");
+  double cd, cd_se, dd, dd_se;
+  int f1, f2;
+  value_of(run, FORWARD_PAD_STIFFNESS, &cd, &cd_se, &f1);
+  value_of(run, FORWARD_PAD_DAMPING, &dd, &dd_se, &f2);
+  fprintf(fp, "materials:\n");
+  fprintf(fp, "  - name: %s\n", a->material_out_name[0] ? a->material_out_name : "fitted");
+  fprintf(fp, "    shore_A: %.6g\n", a->shore_a);
+  fprintf(fp, "    shore_tolerance_A: %.6g\n", a->shore_tolerance);
+  fprintf(fp, "    pad_law: kelvin-voigt\n");
+  fprintf(fp, "    stiffness_N_per_mm: %.6g\n", cd * 1e-3);
+  fprintf(fp, "    damping_N_s_per_m: %.6g\n", dd);
+  fprintf(fp, "    illustrative: false\n");
+  if (outfile_commit(&f, why, sizeof why) != 0) return err_set(err, CLI_ERR_SIZE, 1, "%s", why);
+  return 0;
+}
