@@ -9,7 +9,6 @@
  */
 #include <getopt.h>
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -182,10 +181,8 @@ static int apply_body_area(convert_args *a, char *err) {
   if (!a->body_area) return isnan(a->human_mass) ? cli_fail(err, "give --free-mass or --body-area (m_H is needed)") : 0;
   cases_set set = {0};
   char why[ERR_SIZE - 64];
-  if (cases_load_all(cases_dir(a->cases_dir), &set, why, sizeof why) != CASES_OK) {
-    snprintf(err, ERR_SIZE, "cases: %s", why);
-    return 1;
-  }
+  if (cases_load_all(cases_dir(a->cases_dir), &set, why, sizeof why) != CASES_OK)
+    return err_set(err, ERR_SIZE, 1, "cases: %s", why);
   const cases_body_area *area = cases_find_body_area(&set, a->body_area);
   int rc = 0;
   if (!area) {
@@ -325,10 +322,8 @@ static int write_charts(const convert_args *a, char *err) {
     snprintf(title, sizeof title, "%.150s at %g mm/s (fixed PFMD)", name ? name + 1 : a->items[i].path,
              a->items[i].speed * 1e3);
     char why[ERR_SIZE - 32];
-    if (charts_write_trace(path, title, &a->items[i].trace, &a->items[i].features, why, sizeof why) != 0) {
-      snprintf(err, ERR_SIZE, "%s", why);
-      return 1;
-    }
+    if (charts_write_trace(path, title, &a->items[i].trace, &a->items[i].features, why, sizeof why) != 0)
+      return err_set(err, ERR_SIZE, 1, "%s", why);
   }
   return 0;
 }

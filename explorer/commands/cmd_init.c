@@ -3,6 +3,7 @@
 #include <string.h>
 #include <sys/stat.h>
 
+#include "explorer/cli/cli.h"
 #include "explorer/commands/commands.h"
 #include "explorer/io/outfile.h"
 
@@ -48,33 +49,34 @@ static const char template_text[] =
     "# companions: [seed_fig2.yaml] # studies (beside this file, else in cases/studies) run with it into\n"
     "#                              # OUTPUT/NAME and shown in its report\n";
 
+/* Writes the template to `path`, never over an existing file. Returns 0, or 1 or 2 with err. */
+static int write_template(const char *path, char *err) {
+  struct stat st;
+  if (stat(path, &st) == 0) return cli_fail(err, "%s exists already; choose another name", path);
+  outfile f;
+  char msg[512] = "";
+  if (outfile_open(&f, path, msg, sizeof msg) != 0 || fputs(template_text, f.fp) < 0) {
+    if (f.fp) outfile_abort(&f);
+    return err_set(err, CLI_ERR_SIZE, 1, "%s", msg[0] ? msg : "cannot write the template");
+  }
+  if (outfile_commit(&f, msg, sizeof msg) != 0) return err_set(err, CLI_ERR_SIZE, 1, "%s", msg);
+  return 0;
+}
+
 int cmd_init(int argc, char **argv) {
   if (argc > 1 && (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0)) {
     printf("Usage: " PROG " [FILE]\nWrites a commented study template to FILE (default study.yaml); an\n"
            "existing file is never overwritten. Run it with 'pfmd-explorer sweep FILE'.\n");
     return 0;
   }
-  if (argc > 2 || (argc == 2 && argv[1][0] == '-')) {
-    fprintf(stderr, PROG ": expected at most one FILE (run '" PROG " --help')\n");
-    return 2;
-  }
+  char err[CLI_ERR_SIZE] = "";
   const char *path = argc == 2 ? argv[1] : "study.yaml";
-  struct stat st;
-  if (stat(path, &st) == 0) {
-    fprintf(stderr, PROG ": %s exists already; choose another name\n", path);
-    return 2;
-  }
-  outfile f;
-  char msg[512] = "";
-  if (outfile_open(&f, path, msg, sizeof msg) != 0 || fputs(template_text, f.fp) < 0) {
-    if (f.fp) outfile_abort(&f);
-    fprintf(stderr, PROG ": %s\n", msg[0] ? msg : "cannot write the template");
-    return 1;
-  }
-  if (outfile_commit(&f, msg, sizeof msg) != 0) {
-    fprintf(stderr, PROG ": %s\n", msg);
-    return 1;
-  }
-  printf("wrote %s; run it with: pfmd-explorer sweep %s\n", path, path);
-  return 0;
+  int rc;
+  if (argc > 2 || (argc == 2 && argv[1][0] == '-'))
+    rc = cli_fail(err, "expected at most one FILE (run '" PROG " --help')");
+  else
+    rc = write_template(path, err);
+  if (rc) fprintf(stderr, PROG ": %s\n", err);
+  else printf("wrote %s; run it with: pfmd-explorer sweep %s\n", path, path);
+  return rc;
 }

@@ -5,7 +5,6 @@
  */
 #include <getopt.h>
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -168,10 +167,8 @@ static int run(const units_system *sys, int argc, char **argv, char *err) {
   if (rc) return rc;
   cases_set set = {0};
   char why[ERR_SIZE - 16];
-  if (cases_load_all(cases_dir(a.cases_dir), &set, why, sizeof why) != CASES_OK) {
-    snprintf(err, ERR_SIZE, "cases: %s", why);
-    return 1;
-  }
+  if (cases_load_all(cases_dir(a.cases_dir), &set, why, sizeof why) != CASES_OK)
+    return err_set(err, ERR_SIZE, 1, "cases: %s", why);
   double m_r;
   rc = robot_mass(&set, &a, &m_r, err);
   if (!rc && a.body_area && !cases_find_body_area(&set, a.body_area))

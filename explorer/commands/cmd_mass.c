@@ -9,7 +9,6 @@
 #include <ctype.h>
 #include <getopt.h>
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -267,8 +266,7 @@ static int compute(const mass_setup *s, phys_mass_result *r, char *err) {
     st = phys_arm_apparent_mass(&s->arm, s->joints, &q, r, why, sizeof why);
   }
   if (st == PHYS_OK) return 0;
-  snprintf(err, ERR_SIZE, "%s", why);
-  return st == PHYS_ERR_INVALID ? 2 : 1;
+  return err_set(err, ERR_SIZE, st == PHYS_ERR_INVALID ? 2 : 1, "%s", why);
 }
 
 /* ---- output ---- */
@@ -364,10 +362,8 @@ static void print_table(const mass_setup *s, const phys_mass_result *r, double i
 static int run(const units_system *sys, const mass_args *a, char *err) {
   cases_set set = {0};
   char why[ERR_SIZE - 16];
-  if (cases_load_all(cases_dir(a->cases_dir), &set, why, sizeof why) != CASES_OK) {
-    snprintf(err, ERR_SIZE, "cases: %s", why);
-    return 1;
-  }
+  if (cases_load_all(cases_dir(a->cases_dir), &set, why, sizeof why) != CASES_OK)
+    return err_set(err, ERR_SIZE, 1, "cases: %s", why);
   mass_setup s;
   phys_mass_result r;
   int rc = build_setup(sys, &set, a, &s, err);
@@ -379,7 +375,7 @@ static int run(const units_system *sys, const mass_args *a, char *err) {
     for (int i = 0; a->json && i < PHYS_MASS_WARN_COUNT; i++)
       if (r.warnings & (1 << i))
         fprintf(stderr, PROG ": warning: %s: %s\n", phys_mass_warning_name(1 << i), warning_meanings[i]);
-    if (!rc && (fflush(stdout) != 0 || ferror(stdout))) rc = 1, snprintf(err, ERR_SIZE, "cannot write the output");
+    if (!rc && (fflush(stdout) != 0 || ferror(stdout))) rc = err_set(err, ERR_SIZE, 1, "cannot write the output");
   }
   cases_free(&set);
   return rc;

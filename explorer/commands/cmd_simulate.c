@@ -6,7 +6,6 @@
  */
 #include <getopt.h>
 #include <math.h>
-#include <stdarg.h>
 #include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -289,10 +288,8 @@ static int apply_cases(const units_system *sys, const sim_args *args, sim_setup 
     return 0;
   cases_set set = {0};
   char why[ERR_SIZE - 16];
-  if (cases_load_all(cases_dir(g[O_CASES]), &set, why, sizeof why) != CASES_OK) {
-    snprintf(err, ERR_SIZE, "cases: %s", why);
-    return 1;
-  }
+  if (cases_load_all(cases_dir(g[O_CASES]), &set, why, sizeof why) != CASES_OK)
+    return err_set(err, ERR_SIZE, 1, "cases: %s", why);
   int rc = apply_robot(sys, &set, args, s, err);
   if (!rc) rc = apply_body_area(&set, args, s, err);
   if (!rc) rc = apply_device(&set, args, s, err);
@@ -420,16 +417,14 @@ static int build_setup(const units_system *sys, const sim_args *args, sim_setup 
 static int run_simulation(const sim_setup *s, phys_result *result, char *err) {
   char why[ERR_SIZE - 64] = ""; /* leaves room for the prefix in err */
   phys_world *world = phys_world_create(why, sizeof why);
-  if (!world) {
-    snprintf(err, ERR_SIZE, "cannot create the physics world: %s", why);
-    return 1;
-  }
+  if (!world)
+    return err_set(err, ERR_SIZE, 1, "cannot create the physics world: %s", why);
   phys_status st = phys_simulate(world, &s->model, &s->options, s->device_name ? &s->device : NULL, result,
                                  why, sizeof why);
   phys_world_free(world);
   if (st == PHYS_OK) return 0;
-  snprintf(err, ERR_SIZE, "simulation failed: %s", why[0] ? why : "no reason given");
-  return st == PHYS_ERR_INVALID ? 2 : 1;
+  return err_set(err, ERR_SIZE, st == PHYS_ERR_INVALID ? 2 : 1, "simulation failed: %s",
+                 why[0] ? why : "no reason given");
 }
 
 /* Path of the recorded trace beside `path`: FILE.csv -> FILE_recorded.csv (malloc'd; NULL when out of
@@ -452,10 +447,8 @@ static int write_traces(const sim_setup *s, const phys_result *r, char *err) {
   if (explorer_write_trace_csv(s->trace_path, &r->load_cell, err, ERR_SIZE) != 0) return 1;
   if (!s->device_name) return 0;
   char *path = recorded_trace_path(s->trace_path);
-  if (!path) {
-    snprintf(err, ERR_SIZE, "out of memory");
-    return 1;
-  }
+  if (!path)
+    return err_set(err, ERR_SIZE, 1, "out of memory");
   int rc = explorer_write_trace_csv(path, &r->recorded, err, ERR_SIZE) != 0;
   free(path);
   return rc;
@@ -550,10 +543,8 @@ static int print_json(const sim_setup *s, const phys_result *r, char *err) {
   json_number(obj, "steps", (double)r->steps);
   char *text = obj ? cJSON_PrintUnformatted(obj) : NULL;
   cJSON_Delete(obj);
-  if (!text) {
-    snprintf(err, ERR_SIZE, "out of memory while formatting JSON");
-    return 1;
-  }
+  if (!text)
+    return err_set(err, ERR_SIZE, 1, "out of memory while formatting JSON");
   printf("%s\n", text);
   cJSON_free(text);
   return 0;
@@ -650,7 +641,7 @@ static int simulate_and_report(const sim_setup *s) {
     print_table(s, &result);
   }
   phys_result_free(&result);
-  if (!rc && (fflush(stdout) != 0 || ferror(stdout))) rc = 1, snprintf(err, sizeof err, "cannot write the output");
+  if (!rc && (fflush(stdout) != 0 || ferror(stdout))) rc = err_set(err, sizeof err, 1, "cannot write the output");
   if (rc == 2) return report_usage(err);
   if (rc) fprintf(stderr, PROG ": %s\n", err);
   return rc;

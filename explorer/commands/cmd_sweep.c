@@ -1,4 +1,5 @@
-/* explorer/commands/cmd_sweep.c: `pfmd-explorer sweep` (the main job) and `pfmd-explorer init` (a study template). */
+/* explorer/commands/cmd_sweep.c: `pfmd-explorer sweep`, the main job: a whole study with a resumable results
+ * store. */
 #include <errno.h>
 #include <getopt.h>
 #include <math.h>
@@ -8,8 +9,9 @@
 #include <string.h>
 #include <sys/stat.h>
 
-#include "explorer/study/cases.h"
 #include "base/version.h"
+#include "explorer/cli/cli.h"
+#include "explorer/study/cases.h"
 #include "explorer/commands/commands.h"
 #include "explorer/io/outfile.h"
 #include "explorer/report/published.h"
@@ -53,19 +55,17 @@ typedef struct {
   sweep_options run;
 } sweep_args;
 
-static int parse_threads(const char *text, int *out) {
+static int parse_threads(const char *text, int *out, char *err) {
   char *end;
   long n = strtol(text, &end, 10);
-  if (end == text || *end || n < 1 || n > 1024) {
-    fprintf(stderr, PROG ": --threads: expected a whole number from 1 to 1024, not '%s'\n", text);
-    return 2;
-  }
+  if (end == text || *end || n < 1 || n > 1024)
+    return cli_usage(err, "threads", "expected a whole number from 1 to 1024, not '%s'", text);
   *out = (int)n;
   return 0;
 }
 
-/* Returns 0, 2 (bad usage) or -1 (help shown). */
-static int collect(int argc, char **argv, sweep_args *a) {
+/* Returns 0, 2 (bad usage, with err) or -1 (help shown). */
+static int collect(int argc, char **argv, sweep_args *a, char *err) {
   enum { O_THREADS = 256, O_OUTPUT, O_FRESH, O_QUIET, O_NO_CHARTS, O_CASES, O_HELP };
   static const struct option options[] = {
       {"threads", required_argument, NULL, O_THREADS}, {"output", required_argument, NULL, O_OUTPUT},
@@ -78,44 +78,31 @@ static int collect(int argc, char **argv, sweep_args *a) {
   int code;
   while ((code = getopt_long(argc, argv, ":", options, NULL)) != -1) {
     switch (code) {
-      case O_THREADS: if (parse_threads(optarg, &a->run.threads)) return 2; break;
+      case O_THREADS: if (parse_threads(optarg, &a->run.threads, err)) return 2; break;
       case O_OUTPUT: a->run.output_dir = optarg; break;
       case O_FRESH: a->run.fresh = 1; break;
       case O_QUIET: a->run.progress = 0; break;
       case O_NO_CHARTS: a->run.no_charts = 1; break;
       case O_CASES: a->cases_dir = optarg; break;
       case O_HELP: print_help(); return -1;
-      case ':': fprintf(stderr, PROG ": %s: missing value\n", argv[optind - 1]); return 2;
-      default: fprintf(stderr, PROG ": unknown option '%s' (run '" PROG " --help')\n", argv[optind - 1]); return 2;
+      case ':': return cli_fail(err, "%s: missing value", argv[optind - 1]);
+      default: return cli_fail(err, "unknown option '%s' (run '" PROG " --help')", argv[optind - 1]);
     }
   }
-  if (optind + 1 < argc) {
-    fprintf(stderr, PROG ": one study at a time (got '%s' and '%s')\n", argv[optind], argv[optind + 1]);
-    return 2;
-  }
+  if (optind + 1 < argc) return cli_fail(err, "one study at a time (got '%s' and '%s')", argv[optind], argv[optind + 1]);
   if (optind < argc) a->study = argv[optind];
   return 0;
 }
 
-/* Loads the study: a file when one exists at that path, else a study of cases/studies by name. */
-static int load_study(const cases_set *set, const char *name, cases_study *study, const char **path) {
+/* Loads the study: a file when one exists at that path, else a study of cases/studies by name. Returns 0,
+ * or 2 with err. */
+static int load_study(const cases_set *set, const char *name, cases_study *study, const char **path, char *err) {
   struct stat st;
-  char msg[768];
-  if (stat(name, &st) == 0) {
-    *path = name;
-    if (cases_load_study(name, set, study, msg, sizeof msg) == CASES_OK) return 0;
-    fprintf(stderr, PROG ": %s\n", msg);
-    return 2;
-  }
-  const cases_study *known = cases_find_study(set, name);
-  if (!known) {
-    fprintf(stderr, PROG ": no study file '%s' and no study of that name in %s/studies\n", name, set->dir);
-    return 2;
-  }
-  *path = known->path;
-  if (cases_load_study(known->path, set, study, msg, sizeof msg) == CASES_OK) return 0;
-  fprintf(stderr, PROG ": %s\n", msg);
-  return 2;
+  const cases_study *known = NULL;
+  if (stat(name, &st) == 0) *path = name;
+  else if ((known = cases_find_study(set, name))) *path = known->path;
+  else return cli_fail(err, "no study file '%s' and no study of that name in %s/studies", name, set->dir);
+  return cases_load_study(*path, set, study, err, CLI_ERR_SIZE) == CASES_OK ? 0 : 2;
 }
 
 /* "seed vs pfmd-explorer: 5 of 13 published figures within tolerance ..." when the study has any. */
@@ -168,16 +155,18 @@ int cmd_sweep(int argc, char **argv) {
   sweep_options_default(&a.run);
   a.run.progress = 1;
   a.run.program_version = PFMD_VERSION;
-  int rc = collect(argc, argv, &a);
+  char msg[CLI_ERR_SIZE] = "";
+  int rc = collect(argc, argv, &a, msg);
+  if (rc == 2) fprintf(stderr, PROG ": %s\n", msg);
   if (rc) return rc < 0 ? 0 : rc;
   cases_set set = {0};
   cases_study study = {0};
-  char msg[768];
   if (cases_load_all(cases_dir(a.cases_dir), &set, msg, sizeof msg) != CASES_OK) {
     fprintf(stderr, PROG ": cases: %s\n", msg);
     return 2;
   }
-  rc = load_study(&set, a.study, &study, &a.run.study_path);
+  rc = load_study(&set, a.study, &study, &a.run.study_path, msg);
+  if (rc) fprintf(stderr, PROG ": %s\n", msg);
   if (rc == 0) {
     stop_flag = 0;
     a.run.stop = &stop_flag;

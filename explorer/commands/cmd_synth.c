@@ -10,7 +10,6 @@
  */
 #include <getopt.h>
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -208,10 +207,8 @@ static int apply_device(synth_args *a, const phys_device *given, double bumper_g
   if (!a->device_name) return 0;
   cases_set set = {0};
   char why[ERR_SIZE - 64];
-  if (cases_load_all(cases_dir(a->cases_dir), &set, why, sizeof why) != CASES_OK) {
-    snprintf(err, ERR_SIZE, "cases: %s", why);
-    return 1;
-  }
+  if (cases_load_all(cases_dir(a->cases_dir), &set, why, sizeof why) != CASES_OK)
+    return err_set(err, ERR_SIZE, 1, "cases: %s", why);
   const cases_device *d = cases_find_device(&set, a->device_name);
   int rc = 0;
   if (!d) {
@@ -244,7 +241,7 @@ static int write_compression(const synth_args *a, double *peak, size_t *count, c
   double noise = isnan(a->noise_percent) ? a->noise : 0.01 * a->noise_percent * *peak;
   outfile f;
   char why[ERR_SIZE - 64];
-  if (outfile_open(&f, a->out, why, sizeof why) != 0) return snprintf(err, ERR_SIZE, "%s", why), 1;
+  if (outfile_open(&f, a->out, why, sizeof why) != 0) return err_set(err, ERR_SIZE, 1, "%s", why);
   fprintf(f.fp, "displacement_m,force_N\n");
   for (long i = 0; i < n; i++) {
     double d = dmax * (double)(i + 1) / (double)n;
@@ -252,7 +249,7 @@ static int write_compression(const synth_args *a, double *peak, size_t *count, c
     if (noise > 0) force += noise * gaussian(state);
     fprintf(f.fp, "%.17g,%.17g\n", d, force);
   }
-  if (outfile_commit(&f, why, sizeof why) != 0) return snprintf(err, ERR_SIZE, "%s", why), 1;
+  if (outfile_commit(&f, why, sizeof why) != 0) return err_set(err, ERR_SIZE, 1, "%s", why);
   *count = (size_t)n;
   return 0;
 }
@@ -273,7 +270,7 @@ static int write_impact(synth_args *a, phys_result *r, char *err) {
   phys_device dev = a->device;
   dev.noise_std = 0;
   phys_world *w = phys_world_create(why, sizeof why);
-  if (!w) return snprintf(err, ERR_SIZE, "cannot create the physics world: %s", why), 1;
+  if (!w) return err_set(err, ERR_SIZE, 1, "cannot create the physics world: %s", why);
   phys_status st = phys_simulate(w, m, &o, &dev, r, why, sizeof why);
   if (st == PHYS_OK && (!isnan(a->noise_percent) || a->noise > 0)) {
     /* the noise level may depend on the peak: record again with it */
@@ -283,7 +280,7 @@ static int write_impact(synth_args *a, phys_result *r, char *err) {
     if (saturated) r->warnings |= PHYS_WARN_SATURATED;
   }
   phys_world_free(w);
-  if (st != PHYS_OK) return snprintf(err, ERR_SIZE, "simulation failed: %s", why), st == PHYS_ERR_INVALID ? 2 : 1;
+  if (st != PHYS_OK) return err_set(err, ERR_SIZE, st == PHYS_ERR_INVALID ? 2 : 1, "simulation failed: %s", why);
   for (size_t i = 0; i < r->recorded.n; i++) r->recorded.time[i] += a->time_shift;
   if (explorer_write_trace_csv(a->out, &r->recorded, err, ERR_SIZE) != 0) return 1;
   a->dt = o.dt;
