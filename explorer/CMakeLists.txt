@@ -43,23 +43,24 @@ target_link_libraries(pfmd_report PUBLIC pfmd_study pfmd_vision PRIVATE OpenMP::
 pfmd_layer(pfmd_sweep sweep/sweep.c sweep/speed_search.c)
 target_link_libraries(pfmd_sweep PUBLIC pfmd_report pfmd_cli PRIVATE OpenMP::OpenMP_C ${MATH_LIBRARY})
 
-# one file per command
+# one file per command (cmd_*.c), the model options simulate, synth and fit share, the parts of fit
+# (commands/README.md)
 pfmd_layer(pfmd_commands
-  commands/model_options.c
-  commands/cmd_simulate.c
-  commands/cmd_convert.c
-  commands/cmd_limits.c
-  commands/cmd_sweep.c
   commands/cmd_chart.c
-  commands/cmd_sensitivity.c
-  commands/cmd_init.c
-  commands/cmd_mass.c
+  commands/cmd_convert.c
   commands/cmd_fit.c
+  commands/cmd_init.c
+  commands/cmd_limits.c
+  commands/cmd_mass.c
+  commands/cmd_sensitivity.c
+  commands/cmd_simulate.c
+  commands/cmd_sweep.c
+  commands/cmd_synth.c
+  commands/model_options.c
   commands/fit_build.c
   commands/fit_report.c
-  commands/fit_material.c
-  commands/cmd_synth.c)
-target_link_libraries(pfmd_commands PUBLIC pfmd_sweep pfmd_fit PRIVATE pfmd_udunits SQLite::SQLite3 ${MATH_LIBRARY})
+  commands/fit_material.c)
+target_link_libraries(pfmd_commands PUBLIC pfmd_sweep pfmd_fit PRIVATE ${MATH_LIBRARY})
 
 add_executable(pfmd-explorer main.c)
 target_link_libraries(pfmd-explorer PRIVATE pfmd_commands)

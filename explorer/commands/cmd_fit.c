@@ -152,7 +152,10 @@ static int parse_fit_list(const char *text, fitcmd_args *a, char *err) {
   return 0;
 }
 
-static int apply_option(const units_system *sys, int code, const char *arg, fitcmd_args *a, char *err) {
+/* One argument (mopt_apply_fn): a trace, or an option and its value into *args (fitcmd_args). Returns 0, 2,
+ * or -1 (help printed). */
+static int apply_option(const units_system *sys, void *args, int code, const char *arg, char *err) {
+  fitcmd_args *a = args;
   if (mopt_of_code(code) >= 0) return apply_shared(sys, (mopt_id)mopt_of_code(code), arg, a, err);
   switch (code) {
     case 1:
@@ -208,35 +211,13 @@ static int apply_option(const units_system *sys, int code, const char *arg, fitc
     case OPT_FORCE_COLUMN: a->read.force_column = arg; return 0;
     case OPT_CASES: a->cases_dir = arg; return 0;
     case OPT_MATERIAL_OUT: a->material_out = arg; return 0;
+    case OPT_MATERIAL_NAME: snprintf(a->material_out_name, sizeof a->material_out_name, "%s", arg); return 0;
     case OPT_SHORE: return mopt_bare_number("shore-a", arg, MOPT_FIT, &a->shore_a, err);
     case OPT_SHORE_TOL: return mopt_bare_number("shore-tolerance", arg, MOPT_FIT, &a->shore_tolerance, err);
     case OPT_JSON: a->json = 1; return 0;
     case OPT_HELP: print_help(); return -1;
     default: return cli_fail(err, "unknown option '%s' (run '" PROG " --help')", arg ? arg : "?");
   }
-}
-
-static int collect(const units_system *sys, int argc, char **argv, fitcmd_args *a, char *err) {
-  struct option long_options[MOPT_BENCH_ENTRIES + sizeof own_options / sizeof own_options[0]];
-  mopt_bench_getopt(own_options, long_options);
-  opterr = 0;
-  optind = 1;
-  int code;
-  while ((code = getopt_long(argc, argv, "-:", long_options, NULL)) != -1) {
-    const char *arg = optarg;
-    if (code == '?') return cli_fail(err, "unknown option '%s' (run '" PROG " --help')", argv[optind - 1]);
-    if (code == ':') return cli_fail(err, "%s: missing value", argv[optind - 1]);
-    if (code >= OPT_TIME_OFFSET && code != OPT_JSON && code != OPT_HELP && code != OPT_NO_EXTRAPOLATION && optarg &&
-        strncmp(optarg, "--", 2) == 0)
-      return cli_fail(err, "%s: missing value (found '%s')", argv[optind - 2], optarg);
-    if (code == OPT_MATERIAL_NAME) {
-      snprintf(a->material_out_name, sizeof a->material_out_name, "%s", arg);
-      continue;
-    }
-    int rc = apply_option(sys, code, arg, a, err);
-    if (rc) return rc;
-  }
-  return 0;
 }
 
 /* ---- start values from cases/ and the pad options ---- */
@@ -305,7 +286,7 @@ static int apply_bounds(const units_system *sys, fitcmd_args *a, char *err) {
 }
 
 static int run_fit(const units_system *sys, int argc, char **argv, fitcmd_args *a, fitcmd_run *run, char *err) {
-  int rc = collect(sys, argc, argv, a, err);
+  int rc = mopt_bench_collect(sys, argc, argv, own_options, PROG, apply_option, a, err);
   if (rc) return rc;
   if (a->count == 0) return cli_fail(err, "no trace given (run '" PROG " --help')");
   if (!a->any_fitted) return cli_fail(err, "give --fit with the parameters to estimate, e.g. --fit pad_stiffness,pad_damping");

@@ -143,11 +143,13 @@ static int parse_noise(const units_system *sys, const char *text, synth_args *a,
   return cli_quantity(sys, "noise", text, "N", "N", 1, &a->noise, err);
 }
 
-/* Handles one option; returns 0, 2 (bad usage) or -1 (help printed). Model values that depend on the pad
- * law are kept as text and read afterwards. */
-static int apply_option(const units_system *sys, int code, const char *arg, synth_args *a, char *err) {
+/* One argument (mopt_apply_fn) into *args (synth_args); returns 0, 2 (bad usage) or -1 (help printed).
+ * Model values that depend on the pad law are kept as text and read afterwards. */
+static int apply_option(const units_system *sys, void *args, int code, const char *arg, char *err) {
+  synth_args *a = args;
   if (mopt_of_code(code) >= 0) return apply_shared(sys, (mopt_id)mopt_of_code(code), arg, a, err);
   switch (code) {
+    case 1: return cli_fail(err, "unexpected argument '%s' (the output file goes with --out)", arg);
     case OPT_OUT: a->out = arg; return 0;
     case OPT_DEVICE: a->device_name = arg; return 0;
     case OPT_SAMPLE_RATE: return cli_quantity(sys, "sample-rate", arg, "Hz", "Hz", 0, &a->device.sample_rate, err);
@@ -182,24 +184,6 @@ static int apply_option(const units_system *sys, int code, const char *arg, synt
     case OPT_HELP: print_help(); return -1;
     default: return cli_fail(err, "unknown option '%s' (run '" PROG " --help')", arg ? arg : "?");
   }
-}
-
-static int collect(const units_system *sys, int argc, char **argv, synth_args *a, char *err) {
-  struct option long_options[MOPT_BENCH_ENTRIES + sizeof own_options / sizeof own_options[0]];
-  mopt_bench_getopt(own_options, long_options);
-  opterr = 0;
-  optind = 1;
-  int code;
-  while ((code = getopt_long(argc, argv, "-:", long_options, NULL)) != -1) {
-    if (code == 1) return cli_fail(err, "unexpected argument '%s' (the output file goes with --out)", optarg);
-    if (code == ':') return cli_fail(err, "%s: missing value", argv[optind - 1]);
-    if (code == '?') return cli_fail(err, "unknown option '%s' (run '" PROG " --help')", argv[optind - 1]);
-    if (code != OPT_JSON && code != OPT_HELP && optarg && strncmp(optarg, "--", 2) == 0)
-      return cli_fail(err, "%s: missing value (found '%s')", argv[optind - 2], optarg);
-    int rc = apply_option(sys, code, optarg, a, err);
-    if (rc) return rc;
-  }
-  return 0;
 }
 
 /* --device: its rate, range and bumper mass (explicit options given after override). */
@@ -329,7 +313,7 @@ static void print_summary(const synth_args *a, const phys_result *r, double peak
 
 static int run(const units_system *sys, int argc, char **argv, synth_args *a, char *err) {
   phys_device given = {0};
-  int rc = collect(sys, argc, argv, a, err);
+  int rc = mopt_bench_collect(sys, argc, argv, own_options, PROG, apply_option, a, err);
   if (rc) return rc;
   given = a->device;
   if (!a->out || !a->out[0]) return cli_fail(err, "give --out FILE.csv");

@@ -73,17 +73,36 @@ int mopt_is_test(mopt_id id) {
   return id == MOPT_SPEED || id == MOPT_DROP_HEIGHT || id == MOPT_DROP_SPEED || id == MOPT_COMPRESSION;
 }
 
-struct option *mopt_bench_getopt(const struct option *own, struct option *out) {
+/* Room for the getopt_long entries of the shared options (aliases too) and of a command's own. */
+#define BENCH_ENTRIES 12
+#define OWN_MAX 40
+
+int mopt_bench_collect(const units_system *sys, int argc, char **argv, const struct option *own, const char *prog,
+                       mopt_apply_fn apply, void *args, char *err) {
+  struct option all[BENCH_ENTRIES + OWN_MAX + 1];
   size_t n = 0;
   for (size_t i = 0; i < sizeof bench / sizeof bench[0]; i++) {
     const mopt_option *o = &mopt_options[bench[i]];
-    out[n++] = (struct option){o->name, required_argument, NULL, MOPT_CODE(bench[i])};
-    if (o->alias) out[n++] = (struct option){o->alias, required_argument, NULL, MOPT_CODE(bench[i])};
+    all[n++] = (struct option){o->name, required_argument, NULL, MOPT_CODE(bench[i])};
+    if (o->alias) all[n++] = (struct option){o->alias, required_argument, NULL, MOPT_CODE(bench[i])};
   }
-  for (;; own++) {
-    out[n++] = *own;
-    if (!own->name) return out;
+  for (size_t i = 0; own[i].name; i++)
+    if (i == OWN_MAX) return cli_fail(err, "%s: more than %d options", prog, OWN_MAX); /* a programming error */
+    else all[n++] = own[i];
+  all[n] = (struct option){NULL, 0, NULL, 0};
+  opterr = 0; /* the messages are ours, one line each */
+  optind = 1;
+  int code, index = -1;
+  while ((code = getopt_long(argc, argv, "-:", all, &index)) != -1) {
+    if (code == '?') return cli_fail(err, "unknown option '%s' (run '%s --help')", argv[optind - 1], prog);
+    if (code == ':') return cli_fail(err, "%s: missing value", argv[optind - 1]);
+    if (code != 1 && index >= 0 && all[index].has_arg == required_argument && strncmp(optarg, "--", 2) == 0)
+      return cli_fail(err, "%s: missing value (found '%s')", argv[optind - 2], optarg);
+    int rc = apply(sys, args, code, optarg, err);
+    if (rc) return rc;
+    index = -1;
   }
+  return 0;
 }
 
 int mopt_bare_number(const char *option, const char *text, mopt_dialect d, double *out, char *err) {

@@ -89,14 +89,19 @@ int mopt_of_code(int code);
 /* 1 for the options that say which test a trace is: --speed, --drop-height, --drop-speed, --compression. */
 int mopt_is_test(mopt_id id);
 
-/* Entries mopt_bench_getopt adds: the options fit and synth share and their aliases. */
-#define MOPT_BENCH_ENTRIES 12
+/* What a command does with one argument, into its `args`: `code` is the getopt_long code (MOPT_CODE(id) for
+ * a shared option, 1 for an argument that is not an option), `arg` its value (NULL for a flag). Returns 0,
+ * 2 with err, or -1 to stop reading (the help was printed). */
+typedef int (*mopt_apply_fn)(const units_system *sys, void *args, int code, const char *arg, char *err);
 
-/* Fills out with the getopt_long entries (codes MOPT_CODE) of the options fit and synth share — the test
- * and the PFMD under test: speed, drop-height, drop-speed, compression, robot-mass (alias impactor-mass),
- * pad-model, pad-stiffness, pad-damping, pad-exponent, spring, bumper-mass — followed by `own` up to and
- * including its zero entry. out has room for MOPT_BENCH_ENTRIES and own's entries; returns out. */
-struct option *mopt_bench_getopt(const struct option *own, struct option *out);
+/* fit and synth: reads argv in order with getopt_long over the options they share — the test and the PFMD
+ * under test: speed, drop-height, drop-speed, compression, robot-mass (alias impactor-mass), pad-model,
+ * pad-stiffness, pad-damping, pad-exponent, spring, bumper-mass — and their `own` (long options only, at
+ * most 40, ended by a zero entry), handing each to apply(sys, args, ...). An unknown option, a missing
+ * value, or a value that is the next option ("--speed --json") is an error naming `prog`. Returns 0, 2
+ * with err, or apply's -1. */
+int mopt_bench_collect(const units_system *sys, int argc, char **argv, const struct option *own, const char *prog,
+                       mopt_apply_fn apply, void *args, char *err);
 
 /* Reads `text` of option `option` as a bare, finite, non-negative number (strtod) into *out. Returns 0, or
  * 2 with err in the words of d. */
