@@ -42,10 +42,10 @@ const mopt_option mopt_options[MOPT_COUNT] = {
                                 FORWARD_ELEMENT_STACK, "pad, spring or stack"),
 };
 
-/* The options fit and synth share (mopt_bench_getopt). */
-static const mopt_id bench[] = {MOPT_SPEED,         MOPT_DROP_HEIGHT,   MOPT_DROP_SPEED,    MOPT_COMPRESSION,
-                                MOPT_ROBOT_MASS,    MOPT_PAD_MODEL,     MOPT_PAD_STIFFNESS, MOPT_PAD_DAMPING,
-                                MOPT_PAD_EXPONENT,  MOPT_SPRING,        MOPT_BUMPER_MASS};
+/* The options fit and synth share (mopt_bench_collect): the test, and the PFMD under test. */
+static const mopt_id bench[] = {MOPT_SPEED,        MOPT_DROP_HEIGHT, MOPT_DROP_SPEED,    MOPT_COMPRESSION,
+                                MOPT_ROBOT_MASS,   MOPT_PAD_MODEL,   MOPT_PAD_STIFFNESS, MOPT_PAD_DAMPING,
+                                MOPT_PAD_EXPONENT, MOPT_SPRING,      MOPT_BUMPER_MASS};
 
 /* The sentence all three commands use when a Hunt-Crossley pad lacks a coefficient. */
 #define HC_NEEDS "hunt-crossley needs --pad-stiffness [N/m^n] and --pad-damping [N s/m^(n+1)] as bare SI numbers"
@@ -86,9 +86,10 @@ int mopt_bench_collect(const units_system *sys, int argc, char **argv, const str
     all[n++] = (struct option){o->name, required_argument, NULL, MOPT_CODE(bench[i])};
     if (o->alias) all[n++] = (struct option){o->alias, required_argument, NULL, MOPT_CODE(bench[i])};
   }
-  for (size_t i = 0; own[i].name; i++)
+  for (size_t i = 0; own[i].name; i++) {
     if (i == OWN_MAX) return cli_fail(err, "%s: more than %d options", prog, OWN_MAX); /* a programming error */
-    else all[n++] = own[i];
+    all[n++] = own[i];
+  }
   all[n] = (struct option){NULL, 0, NULL, 0};
   opterr = 0; /* the messages are ours, one line each */
   optind = 1;
