@@ -69,9 +69,8 @@ const char *units_kind_phrase(const char *si_unit) {
   return "a quantity of the expected kind";
 }
 
-/* Length of the decimal number at the start of s: [+-] (digits [. digits] | . digits) [e [+-] digits].
- * Returns 0 when s does not start with one. Our own scan, so strtod cannot take "inf", "nan" or hex. */
-static size_t number_length(const char *s) {
+/* Our own scan, so strtod cannot take "inf", "nan" or hex. */
+size_t units_number_length(const char *s) {
   size_t i = 0, digits = 0;
   if (s[i] == '+' || s[i] == '-') i++;
   while (isdigit((unsigned char)s[i])) i++, digits++;
@@ -154,7 +153,7 @@ units_status units_convert(const units_system *sys, double value, const char *fr
 /* Reads the leading number of text (already trimmed) in the C locale; sets *rest to what follows it.
  * Returns 1 on success, 0 when text does not start with a finite decimal number. */
 static int read_number(const units_system *sys, const char *text, double *number, const char **rest) {
-  size_t len = number_length(text);
+  size_t len = units_number_length(text);
   char buf[UNITS_TEXT_MAX];
   if (len == 0 || len >= sizeof buf) return 0;
   memcpy(buf, text, len);

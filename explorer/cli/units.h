@@ -48,4 +48,8 @@ const char *units_kind_phrase(const char *si_unit);
 }
 #endif
 
+/* Length of the decimal number at the start of s: [+-] (digits [. digits] | . digits) [e [+-] digits]
+ * ("2e" counts as 2: the e may start a unit); 0 when s does not start with one. */
+size_t units_number_length(const char *s);
+
 #endif

@@ -26,7 +26,6 @@
 #include "physics/trace.h"
 
 #define PROG "pfmd-explorer convert"
-#define ERR_SIZE CLI_ERR_SIZE
 #define MAX_TRACES 256
 
 /* One trace of the command line and what became of it. */
@@ -180,9 +179,9 @@ static int collect(const units_system *sys, int argc, char **argv, convert_args 
 static int apply_body_area(convert_args *a, char *err) {
   if (!a->body_area) return isnan(a->human_mass) ? cli_fail(err, "give --free-mass or --body-area (m_H is needed)") : 0;
   cases_set set = {0};
-  char why[ERR_SIZE - 64];
+  char why[CLI_ERR_SIZE - 64];
   if (cases_load_all(cases_dir(a->cases_dir), &set, why, sizeof why) != CASES_OK)
-    return err_set(err, ERR_SIZE, 1, "cases: %s", why);
+    return err_set(err, CLI_ERR_SIZE, 1, "cases: %s", why);
   const cases_body_area *area = cases_find_body_area(&set, a->body_area);
   int rc = 0;
   if (!area) {
@@ -207,7 +206,7 @@ static int convert_all(convert_args *a, char *err) {
     convert_item *it = &a->items[i];
     if (isnan(it->speed)) it->speed = a->default_speed;
     if (isnan(it->speed)) return cli_fail(err, "%s: no --speed for this trace", it->path);
-    char why[ERR_SIZE - 64];
+    char why[CLI_ERR_SIZE - 64];
     if (trace_read_file(it->path, &a->read, &it->trace, NULL, why, sizeof why) != TRACE_READ_OK)
       return cli_fail(err, "%s", why);
     if (phys_trace_analyse(&it->trace, &a->options, &it->features, why, sizeof why) != PHYS_OK)
@@ -321,9 +320,9 @@ static int write_charts(const convert_args *a, char *err) {
     const char *name = strrchr(a->items[i].path, '/');
     snprintf(title, sizeof title, "%.150s at %g mm/s (fixed PFMD)", name ? name + 1 : a->items[i].path,
              a->items[i].speed * 1e3);
-    char why[ERR_SIZE - 32];
+    char why[CLI_ERR_SIZE - 32];
     if (charts_write_trace(path, title, &a->items[i].trace, &a->items[i].features, why, sizeof why) != 0)
-      return err_set(err, ERR_SIZE, 1, "%s", why);
+      return err_set(err, CLI_ERR_SIZE, 1, "%s", why);
   }
   return 0;
 }
@@ -343,7 +342,7 @@ static int run(convert_args *a, const units_system *sys, int argc, char **argv, 
 }
 
 int cmd_convert(int argc, char **argv) {
-  char err[ERR_SIZE] = "";
+  char err[CLI_ERR_SIZE] = "";
   units_system *sys = units_create(err, sizeof err);
   if (!sys) {
     fprintf(stderr, PROG ": %s\n", err);

@@ -25,7 +25,6 @@
 #include "explorer/study/cases.h"
 
 #define PROG FITCMD_PROG
-#define ERR_SIZE CLI_ERR_SIZE
 
 /* The options of fit besides those it shares with synth (model_options.h). */
 enum { OPT_TIME_OFFSET = 256, OPT_DEVICE, OPT_BODY_AREA, OPT_MATERIAL, OPT_FIT, OPT_BOUND, OPT_LOSS, OPT_LOSS_SCALE,
@@ -225,9 +224,9 @@ static int apply_option(const units_system *sys, void *args, int code, const cha
 static int apply_cases(fitcmd_args *a, char *err) {
   if (!a->device_name && !a->body_area && !a->material_name) return 0;
   cases_set set = {0};
-  char why[ERR_SIZE - 64];
+  char why[CLI_ERR_SIZE - 64];
   if (cases_load_all(cases_dir(a->cases_dir), &set, why, sizeof why) != CASES_OK)
-    return err_set(err, ERR_SIZE, 1, "cases: %s", why);
+    return err_set(err, CLI_ERR_SIZE, 1, "cases: %s", why);
   int rc = 0;
   if (a->body_area) {
     const cases_body_area *area = cases_find_body_area(&set, a->body_area);
@@ -305,20 +304,20 @@ static int run_fit(const units_system *sys, int argc, char **argv, fitcmd_args *
     if (isnan(a->shore_tolerance)) a->shore_tolerance = 0;
   }
   if ((rc = fitcmd_build(a, run, err))) return rc;
-  char why[ERR_SIZE - 64] = "";
+  char why[CLI_ERR_SIZE - 64] = "";
   fit_status st = fit_solve(run->problem, &run->result, why, sizeof why);
-  if (st != FIT_OK) return err_set(err, ERR_SIZE, st == FIT_ERR_INVALID || st == FIT_ERR_MODEL ? 2 : 1, "%s", why);
-  if (run->result.stop == FIT_STOP_FAILURE) return err_set(err, ERR_SIZE, 1, "Ceres failed: %s", run->result.stop_message);
+  if (st != FIT_OK) return err_set(err, CLI_ERR_SIZE, st == FIT_ERR_INVALID || st == FIT_ERR_MODEL ? 2 : 1, "%s", why);
+  if (run->result.stop == FIT_STOP_FAILURE) return err_set(err, CLI_ERR_SIZE, 1, "Ceres failed: %s", run->result.stop_message);
   if (a->material_out && (rc = fitcmd_write_material(a, run, err))) return rc;
   char warn[16][FITCMD_WARNING_SIZE];
   size_t nwarn = fitcmd_warnings(&run->result, &a->options, warn, 16);
-  if (a->json) return fitcmd_print_json(a, run, warn, nwarn) ? err_set(err, ERR_SIZE, 1, "out of memory") : 0;
+  if (a->json) return fitcmd_print_json(a, run, warn, nwarn) ? err_set(err, CLI_ERR_SIZE, 1, "out of memory") : 0;
   fitcmd_print_table(a, run, warn, nwarn);
   return 0;
 }
 
 int cmd_fit(int argc, char **argv) {
-  char err[ERR_SIZE] = "";
+  char err[CLI_ERR_SIZE] = "";
   units_system *sys = units_create(err, sizeof err);
   if (!sys) {
     fprintf(stderr, PROG ": %s\n", err);

@@ -19,7 +19,6 @@
 #include "physics/conversion.h"
 
 #define PROG "pfmd-explorer limits"
-#define ERR_SIZE CLI_ERR_SIZE
 
 typedef struct {
   int body_area;        /* 0: all */
@@ -166,9 +165,9 @@ static int run(const units_system *sys, int argc, char **argv, char *err) {
   int rc = collect(sys, argc, argv, &a, err);
   if (rc) return rc;
   cases_set set = {0};
-  char why[ERR_SIZE - 16];
+  char why[CLI_ERR_SIZE - 16];
   if (cases_load_all(cases_dir(a.cases_dir), &set, why, sizeof why) != CASES_OK)
-    return err_set(err, ERR_SIZE, 1, "cases: %s", why);
+    return err_set(err, CLI_ERR_SIZE, 1, "cases: %s", why);
   double m_r;
   rc = robot_mass(&set, &a, &m_r, err);
   if (!rc && a.body_area && !cases_find_body_area(&set, a.body_area))
@@ -182,7 +181,7 @@ static int run(const units_system *sys, int argc, char **argv, char *err) {
 }
 
 int cmd_limits(int argc, char **argv) {
-  char err[ERR_SIZE] = "";
+  char err[CLI_ERR_SIZE] = "";
   units_system *sys = units_create(err, sizeof err);
   if (!sys) {
     fprintf(stderr, PROG ": %s\n", err);

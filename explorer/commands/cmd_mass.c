@@ -26,7 +26,6 @@
 
 #define PROG "pfmd-explorer mass"
 #define HINT "see '" PROG " --help'"
-#define ERR_SIZE CLI_ERR_SIZE
 #define ITEM_SIZE 64
 #define RAD_TO_DEG (180.0 / 3.14159265358979323846)
 
@@ -127,34 +126,13 @@ static int collect(int argc, char **argv, mass_args *a, char *err) {
 
 /* ---- lists with units ---- */
 
-/* Length of the decimal number at the start of s ([+-] digits [. digits] [e [+-] digits]); 0: none. */
-static size_t number_length(const char *s) {
-  size_t i = 0, digits = 0;
-  if (s[i] == '+' || s[i] == '-') i++;
-  while (isdigit((unsigned char)s[i])) i++, digits++;
-  if (s[i] == '.') {
-    i++;
-    while (isdigit((unsigned char)s[i])) i++, digits++;
-  }
-  if (!digits) return 0;
-  if (s[i] == 'e' || s[i] == 'E') {
-    size_t j = i + 1;
-    if (s[j] == '+' || s[j] == '-') j++;
-    if (isdigit((unsigned char)s[j])) {
-      while (isdigit((unsigned char)s[j])) j++;
-      i = j;
-    }
-  }
-  return i;
-}
-
 /* Copies item (leading and trailing blanks removed) into out; returns its unit part (after the number). */
 static const char *trim_item(const char *item, size_t length, char *out) {
   while (length && isspace((unsigned char)*item)) item++, length--;
   while (length && isspace((unsigned char)item[length - 1])) length--;
   memcpy(out, item, length);
   out[length] = '\0';
-  const char *unit = out + number_length(out);
+  const char *unit = out + units_number_length(out);
   while (isspace((unsigned char)*unit)) unit++;
   return unit;
 }
@@ -163,7 +141,7 @@ static const char *trim_item(const char *item, size_t length, char *out) {
  * number). UDUNITS-2 spells the degree "degree" or "arcdeg", not "deg": "90deg" -> "90 degree". */
 static void with_unit(const char *number_and_unit, const char *shared_unit, char *out, size_t size) {
   char text[ITEM_SIZE];
-  size_t n = number_length(number_and_unit);
+  size_t n = units_number_length(number_and_unit);
   const char *own = number_and_unit + n;
   while (isspace((unsigned char)*own)) own++;
   const char *unit = *own ? own : shared_unit;
@@ -228,7 +206,7 @@ static int read_direction(const units_system *sys, const char *text, mass_setup 
 static int read_robot(const cases_set *set, const char *name, mass_setup *s, char *err) {
   s->robot = cases_find_robot(set, name);
   if (!s->robot) return cli_fail(err, "--robot: no robot '%s' in %s", name, set->robots_path);
-  char why[ERR_SIZE - 64];
+  char why[CLI_ERR_SIZE - 64];
   if (cases_robot_arm(s->robot, &s->arm, why, sizeof why) != CASES_OK)
     return cli_fail(err, "--robot %s: %s: its apparent mass cannot be computed", name, why);
   return 0;
@@ -259,14 +237,14 @@ static int compute(const mass_setup *s, phys_mass_result *r, char *err) {
   q.payload_mass = s->payload;
   memcpy(q.offset, s->offset, sizeof q.offset);
   if (!s->tool_direction) memcpy(q.direction, s->direction, sizeof q.direction);
-  char why[ERR_SIZE - 32];
+  char why[CLI_ERR_SIZE - 32];
   phys_status st = phys_arm_apparent_mass(&s->arm, s->joints, &q, r, why, sizeof why);
   if (st == PHYS_OK && s->tool_direction) {
     memcpy(q.direction, r->tool_axis, sizeof q.direction);
     st = phys_arm_apparent_mass(&s->arm, s->joints, &q, r, why, sizeof why);
   }
   if (st == PHYS_OK) return 0;
-  return err_set(err, ERR_SIZE, st == PHYS_ERR_INVALID ? 2 : 1, "%s", why);
+  return err_set(err, CLI_ERR_SIZE, st == PHYS_ERR_INVALID ? 2 : 1, "%s", why);
 }
 
 /* ---- output ---- */
@@ -361,9 +339,9 @@ static void print_table(const mass_setup *s, const phys_mass_result *r, double i
 
 static int run(const units_system *sys, const mass_args *a, char *err) {
   cases_set set = {0};
-  char why[ERR_SIZE - 16];
+  char why[CLI_ERR_SIZE - 16];
   if (cases_load_all(cases_dir(a->cases_dir), &set, why, sizeof why) != CASES_OK)
-    return err_set(err, ERR_SIZE, 1, "cases: %s", why);
+    return err_set(err, CLI_ERR_SIZE, 1, "cases: %s", why);
   mass_setup s;
   phys_mass_result r;
   int rc = build_setup(sys, &set, a, &s, err);
@@ -375,14 +353,14 @@ static int run(const units_system *sys, const mass_args *a, char *err) {
     for (int i = 0; a->json && i < PHYS_MASS_WARN_COUNT; i++)
       if (r.warnings & (1 << i))
         fprintf(stderr, PROG ": warning: %s: %s\n", phys_mass_warning_name(1 << i), warning_meanings[i]);
-    if (!rc && (fflush(stdout) != 0 || ferror(stdout))) rc = err_set(err, ERR_SIZE, 1, "cannot write the output");
+    if (!rc && (fflush(stdout) != 0 || ferror(stdout))) rc = err_set(err, CLI_ERR_SIZE, 1, "cannot write the output");
   }
   cases_free(&set);
   return rc;
 }
 
 int cmd_mass(int argc, char **argv) {
-  char err[ERR_SIZE] = "";
+  char err[CLI_ERR_SIZE] = "";
   mass_args a = {0};
   int rc = collect(argc, argv, &a, err);
   if (rc < 0) return 0;

@@ -29,7 +29,6 @@
 
 #define PROG "pfmd-explorer simulate"
 #define HINT "see '" PROG " --help'"
-#define ERR_SIZE CLI_ERR_SIZE
 
 /* The options, in the order --help lists them and values are applied. */
 enum {
@@ -245,7 +244,7 @@ static int apply_robot(const units_system *sys, const cases_set *set, const sim_
   if (!r) return cli_usage(err, "robot", "no robot '%s' in %s", name, set->robots_path);
   if (!args->given[O_PAYLOAD]) return cli_usage(err, "robot", "needs --payload (one of the robot's payloads)");
   double mass;
-  char why[ERR_SIZE];
+  char why[CLI_ERR_SIZE];
   if (units_parse(sys, args->given[O_PAYLOAD], "kg", "kg", &mass, why, sizeof why) != UNITS_OK)
     return cli_usage(err, "payload", "%s", why);
   const cases_payload *p = cases_find_payload(r, mass);
@@ -287,9 +286,9 @@ static int apply_cases(const units_system *sys, const sim_args *args, sim_setup 
   if (!g[O_ROBOT] && !g[O_PAYLOAD] && !g[O_BODY_AREA] && !(g[O_DEVICE] && strcasecmp(g[O_DEVICE], "none")))
     return 0;
   cases_set set = {0};
-  char why[ERR_SIZE - 16];
+  char why[CLI_ERR_SIZE - 16];
   if (cases_load_all(cases_dir(g[O_CASES]), &set, why, sizeof why) != CASES_OK)
-    return err_set(err, ERR_SIZE, 1, "cases: %s", why);
+    return err_set(err, CLI_ERR_SIZE, 1, "cases: %s", why);
   int rc = apply_robot(sys, &set, args, s, err);
   if (!rc) rc = apply_body_area(&set, args, s, err);
   if (!rc) rc = apply_device(&set, args, s, err);
@@ -403,7 +402,7 @@ static int build_setup(const units_system *sys, const sim_args *args, sim_setup 
   if (s->chart_path && s->chart_path[0] == '\0') return cli_usage(err, "chart", "empty file name");
   if (s->trace_path && s->trace_path[0] == '\0') return cli_usage(err, "trace", "empty file name");
   s->json = args->given[O_JSON] != NULL;
-  char why[ERR_SIZE] = "";
+  char why[CLI_ERR_SIZE] = "";
   if (phys_model_check(&s->model, &s->options, why, sizeof why) != PHYS_OK ||
       (s->device_name && phys_device_check(&s->device, why, sizeof why) != PHYS_OK))
     return cli_usage(err, option_of_physics_message(args, why), "%s", why);
@@ -415,15 +414,15 @@ static int build_setup(const units_system *sys, const sim_args *args, sim_setup 
 /* Runs the impact of *s into *result. Returns 0, 2 for input the engine rejects, 1 for an engine or
  * memory failure, with err filled. */
 static int run_simulation(const sim_setup *s, phys_result *result, char *err) {
-  char why[ERR_SIZE - 64] = ""; /* leaves room for the prefix in err */
+  char why[CLI_ERR_SIZE - 64] = ""; /* leaves room for the prefix in err */
   phys_world *world = phys_world_create(why, sizeof why);
   if (!world)
-    return err_set(err, ERR_SIZE, 1, "cannot create the physics world: %s", why);
+    return err_set(err, CLI_ERR_SIZE, 1, "cannot create the physics world: %s", why);
   phys_status st = phys_simulate(world, &s->model, &s->options, s->device_name ? &s->device : NULL, result,
                                  why, sizeof why);
   phys_world_free(world);
   if (st == PHYS_OK) return 0;
-  return err_set(err, ERR_SIZE, st == PHYS_ERR_INVALID ? 2 : 1, "simulation failed: %s",
+  return err_set(err, CLI_ERR_SIZE, st == PHYS_ERR_INVALID ? 2 : 1, "simulation failed: %s",
                  why[0] ? why : "no reason given");
 }
 
@@ -444,12 +443,12 @@ static char *recorded_trace_path(const char *path) {
  * with err filled. */
 static int write_traces(const sim_setup *s, const phys_result *r, char *err) {
   if (!s->trace_path) return 0;
-  if (explorer_write_trace_csv(s->trace_path, &r->load_cell, err, ERR_SIZE) != 0) return 1;
+  if (explorer_write_trace_csv(s->trace_path, &r->load_cell, err, CLI_ERR_SIZE) != 0) return 1;
   if (!s->device_name) return 0;
   char *path = recorded_trace_path(s->trace_path);
   if (!path)
-    return err_set(err, ERR_SIZE, 1, "out of memory");
-  int rc = explorer_write_trace_csv(path, &r->recorded, err, ERR_SIZE) != 0;
+    return err_set(err, CLI_ERR_SIZE, 1, "out of memory");
+  int rc = explorer_write_trace_csv(path, &r->recorded, err, CLI_ERR_SIZE) != 0;
   free(path);
   return rc;
 }
@@ -460,7 +459,7 @@ static int write_chart(const sim_setup *s, const phys_result *r, char *err) {
   char title[160];
   snprintf(title, sizeof title, "Simulated impact at %g mm/s on a %s PFMD: load-cell force", s->model.speed * 1e3,
            s->model.free_mass > 0 ? "free" : "fixed");
-  return charts_write_trace(s->chart_path, title, &r->load_cell, &r->features, err, ERR_SIZE) == 0 ? 0 : 1;
+  return charts_write_trace(s->chart_path, title, &r->load_cell, &r->features, err, CLI_ERR_SIZE) == 0 ? 0 : 1;
 }
 
 /* What each warning bit means for the user, in bit order (simulate.h). */
@@ -544,7 +543,7 @@ static int print_json(const sim_setup *s, const phys_result *r, char *err) {
   char *text = obj ? cJSON_PrintUnformatted(obj) : NULL;
   cJSON_Delete(obj);
   if (!text)
-    return err_set(err, ERR_SIZE, 1, "out of memory while formatting JSON");
+    return err_set(err, CLI_ERR_SIZE, 1, "out of memory while formatting JSON");
   printf("%s\n", text);
   cJSON_free(text);
   return 0;
@@ -626,7 +625,7 @@ static int report_usage(const char *err) {
 
 /* Runs the validated setup: simulate, write traces, print results. Returns the exit status. */
 static int simulate_and_report(const sim_setup *s) {
-  char err[ERR_SIZE] = "";
+  char err[CLI_ERR_SIZE] = "";
   phys_result result;
   memset(&result, 0, sizeof result);
   int rc = run_simulation(s, &result, err);
@@ -648,7 +647,7 @@ static int simulate_and_report(const sim_setup *s) {
 }
 
 int cmd_simulate(int argc, char **argv) {
-  char err[ERR_SIZE] = "";
+  char err[CLI_ERR_SIZE] = "";
   sim_args args;
   if (collect_args(argc, argv, &args, err)) return report_usage(err);
   units_system *sys = units_create(err, sizeof err);

@@ -29,7 +29,6 @@
 #include "physics/simulate.h"
 
 #define PROG "pfmd-explorer synth"
-#define ERR_SIZE CLI_ERR_SIZE
 
 /* The options of synth besides those it shares with fit (model_options.h). */
 enum { OPT_OUT = 256, OPT_DEVICE, OPT_SAMPLE_RATE, OPT_RANGE, OPT_NOISE, OPT_SEED, OPT_DT, OPT_DURATION,
@@ -190,9 +189,9 @@ static int apply_option(const units_system *sys, void *args, int code, const cha
 static int apply_device(synth_args *a, const phys_device *given, double bumper_given, char *err) {
   if (!a->device_name) return 0;
   cases_set set = {0};
-  char why[ERR_SIZE - 64];
+  char why[CLI_ERR_SIZE - 64];
   if (cases_load_all(cases_dir(a->cases_dir), &set, why, sizeof why) != CASES_OK)
-    return err_set(err, ERR_SIZE, 1, "cases: %s", why);
+    return err_set(err, CLI_ERR_SIZE, 1, "cases: %s", why);
   const cases_device *d = cases_find_device(&set, a->device_name);
   int rc = 0;
   if (!d) {
@@ -224,8 +223,8 @@ static int write_compression(const synth_args *a, double *peak, size_t *count, c
   *peak = forward_compression_force(&a->model, a->test.element, dmax);
   double noise = isnan(a->noise_percent) ? a->noise : 0.01 * a->noise_percent * *peak;
   outfile f;
-  char why[ERR_SIZE - 64];
-  if (outfile_open(&f, a->out, why, sizeof why) != 0) return err_set(err, ERR_SIZE, 1, "%s", why);
+  char why[CLI_ERR_SIZE - 64];
+  if (outfile_open(&f, a->out, why, sizeof why) != 0) return err_set(err, CLI_ERR_SIZE, 1, "%s", why);
   fprintf(f.fp, "displacement_m,force_N\n");
   for (long i = 0; i < n; i++) {
     double d = dmax * (double)(i + 1) / (double)n;
@@ -233,7 +232,7 @@ static int write_compression(const synth_args *a, double *peak, size_t *count, c
     if (noise > 0) force += noise * gaussian(state);
     fprintf(f.fp, "%.17g,%.17g\n", d, force);
   }
-  if (outfile_commit(&f, why, sizeof why) != 0) return err_set(err, ERR_SIZE, 1, "%s", why);
+  if (outfile_commit(&f, why, sizeof why) != 0) return err_set(err, CLI_ERR_SIZE, 1, "%s", why);
   *count = (size_t)n;
   return 0;
 }
@@ -249,12 +248,12 @@ static int write_impact(synth_args *a, phys_result *r, char *err) {
   if (a->dt == 0) o.dt = o.approach_time / ceil(o.approach_time / o.dt - 1e-9);
   o.approach_time = forward_contact_approach(&o);
   o.max_duration = a->duration > 0 ? a->duration : a->test.kind == FORWARD_DROP ? 0.3 : 2.0;
-  char why[ERR_SIZE - 64] = "";
+  char why[CLI_ERR_SIZE - 64] = "";
   if (phys_model_check(m, &o, why, sizeof why) != PHYS_OK) return cli_fail(err, "%s", why);
   phys_device dev = a->device;
   dev.noise_std = 0;
   phys_world *w = phys_world_create(why, sizeof why);
-  if (!w) return err_set(err, ERR_SIZE, 1, "cannot create the physics world: %s", why);
+  if (!w) return err_set(err, CLI_ERR_SIZE, 1, "cannot create the physics world: %s", why);
   phys_status st = phys_simulate(w, m, &o, &dev, r, why, sizeof why);
   if (st == PHYS_OK && (!isnan(a->noise_percent) || a->noise > 0)) {
     /* the noise level may depend on the peak: record again with it */
@@ -264,9 +263,9 @@ static int write_impact(synth_args *a, phys_result *r, char *err) {
     if (saturated) r->warnings |= PHYS_WARN_SATURATED;
   }
   phys_world_free(w);
-  if (st != PHYS_OK) return err_set(err, ERR_SIZE, st == PHYS_ERR_INVALID ? 2 : 1, "simulation failed: %s", why);
+  if (st != PHYS_OK) return err_set(err, CLI_ERR_SIZE, st == PHYS_ERR_INVALID ? 2 : 1, "simulation failed: %s", why);
   for (size_t i = 0; i < r->recorded.n; i++) r->recorded.time[i] += a->time_shift;
-  if (explorer_write_trace_csv(a->out, &r->recorded, err, ERR_SIZE) != 0) return 1;
+  if (explorer_write_trace_csv(a->out, &r->recorded, err, CLI_ERR_SIZE) != 0) return 1;
   a->dt = o.dt;
   return 0;
 }
@@ -341,7 +340,7 @@ static int run(const units_system *sys, int argc, char **argv, synth_args *a, ch
 }
 
 int cmd_synth(int argc, char **argv) {
-  char err[ERR_SIZE] = "";
+  char err[CLI_ERR_SIZE] = "";
   units_system *sys = units_create(err, sizeof err);
   if (!sys) {
     fprintf(stderr, PROG ": %s\n", err);
