@@ -1,15 +1,26 @@
-/* tests/bench/bench_impacts.c: speed of one impact and peak error against the step (prints a table).
+/* tests/bench/bench_impacts.c: speed of one impact and peak error against the step (prints a table), and
+ * the peer benchmarks' study side by side with the MuJoCo peer.
  *
  * Not a timed test: it prints figures. Each figure is the median of several repetitions in one run, so
  * ratios between rows are meaningful on a shared, noisy machine.
  *   build/tests/bench_impacts [repetitions]
+ *   build/tests/bench_impacts --peer-study [--mujoco PATH] [--cpu N] [--rounds R]
+ * --peer-study pins itself to one core (N, default 1) and runs the peers' study (tests/reference/peers.h):
+ * 1500 impacts, cases B and C alternating, v = 0.05 ... 0.65 m/s, at the automatic step the way a sweep
+ * runs them, against the fine-step RK4 reference; with --mujoco it runs the MuJoCo peer's `study` (PATH is
+ * its binary) pinned to the same core between its own two halves of rounds, and prints both.
  */
+#define _GNU_SOURCE
 #include <math.h>
+#include <sched.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <time.h>
 
 #include "physics/simulate.h"
+#include "tests/reference/peers.h"
+#include "tests/reference/rk4.h"
 
 static double now(void) {
   struct timespec ts;
@@ -86,7 +97,210 @@ static double peak_at(phys_world *w, const phys_model *m, double dt) {
   return peak;
 }
 
+/* ---- the peers' study, side by side with the MuJoCo peer ---- */
+
+#define STUDY_MAX_ROUNDS 32
+
+/* One way of running the study: its options, what the untimed accuracy pass found, the timed rounds. */
+typedef struct {
+  const char *name;
+  phys_options options;
+  double peak_error, momentum_error; /* worst |relative error| against the reference [-] */
+  double time_error;                 /* worst |peak time error| [s] */
+  long steps;                        /* over the whole study */
+  unsigned warnings;                 /* union of the runs' warnings */
+  double seconds[STUDY_MAX_ROUNDS];  /* of each timed round */
+  int rounds;
+} study_run;
+
+/* A MuJoCo peer row of its `study` output. */
+typedef struct {
+  char pad[16];
+  double dt, max_error_percent, us_per_step, impacts_per_s;
+  long steps;
+  int found;
+} peer_row;
+
+/* The fine-step reference of the two cases at their peer speed: the RK4 oracle from first contact (t = 0),
+ * analysed with the study's onset rule as phys_simulate's traces are. */
+typedef struct {
+  peer_case cases[2];
+  phys_trace_features features[2];
+  double momentum_from_contact[2]; /* [N s] the peers' p: from first contact to the peak */
+} study_reference;
+
+static void rk4_features(const phys_model *m, const phys_options *o, double duration, phys_trace *tr,
+                         phys_trace_features *f) {
+  ref_options ro;
+  ref_options_default(&ro);
+  ro.gap = 0.0;
+  ro.duration = duration;
+  char msg[128];
+  if (ref_rk4_simulate(m, &ro, tr, NULL, NULL, NULL) != 0) die("reference", "RK4 failed");
+  if (phys_trace_analyse(tr, o, f, msg, sizeof msg) != PHYS_OK) die("reference", msg);
+}
+
+/* The reference of both cases, and a check of the scaling in v the study's errors rely on. */
+static void study_reference_make(study_reference *ref, const phys_options *o) {
+  phys_trace tr = {0};
+  double worst_scaling = 0;
+  for (int c = 0; c < 2; c++) {
+    peer_case_get(c ? 'C' : 'B', &ref->cases[c]);
+    const peer_case *pc = &ref->cases[c];
+    rk4_features(&pc->model, o, 1.5 * pc->peak_time, &tr, &ref->features[c]);
+    ref->momentum_from_contact[c] = phys_trace_integral(&tr, 0.0, ref->features[c].peak_time);
+    phys_model slow = pc->model;
+    phys_trace_features f;
+    slow.speed = c ? PEER_STUDY_SPEED_MAX : PEER_STUDY_SPEED_MIN;
+    rk4_features(&slow, o, 1.5 * pc->peak_time, &tr, &f);
+    double scaled = ref->features[c].peak_force * slow.speed / pc->model.speed;
+    worst_scaling = fmax(worst_scaling, fabs(f.peak_force / scaled - 1));
+  }
+  phys_trace_free(&tr);
+  printf("reference (RK4, dt 1e-6 s, from contact), peers' values in brackets; peak and p scale with v to %.1e\n",
+         worst_scaling);
+  for (int c = 0; c < 2; c++)
+    printf("  %s at %.2f m/s: peak %.4f N (%.4f) at %.3f ms (%.3f), p from contact %.5f N s (%.5f), p from t0 "
+           "%.5f N s\n",
+           ref->cases[c].name, ref->cases[c].model.speed, ref->features[c].peak_force, ref->cases[c].peak_force,
+           1e3 * ref->features[c].peak_time, 1e3 * ref->cases[c].peak_time, ref->momentum_from_contact[c],
+           ref->cases[c].momentum, ref->features[c].momentum);
+}
+
+/* Untimed pass over the whole study: worst errors against the reference scaled to each speed. */
+static void study_accuracy(phys_world *w, const study_reference *ref, study_run *run) {
+  phys_result r = {0};
+  char msg[256];
+  run->peak_error = run->momentum_error = run->time_error = 0;
+  run->steps = 0;
+  run->warnings = 0;
+  for (int i = 0; i < PEER_STUDY_IMPACTS; i++) {
+    phys_model m;
+    int c = peer_study_model(i, &m) == 'C';
+    if (phys_simulate(w, &m, &run->options, NULL, &r, msg, sizeof msg) != PHYS_OK) die("simulate", msg);
+    double scale = m.speed / ref->cases[c].model.speed, contact = run->options.approach_time;
+    const phys_trace_features *f = &ref->features[c];
+    run->peak_error = fmax(run->peak_error, fabs(r.features.peak_force / (scale * f->peak_force) - 1));
+    run->momentum_error = fmax(run->momentum_error, fabs(r.features.momentum / (scale * f->momentum) - 1));
+    run->time_error = fmax(run->time_error, fabs(r.features.peak_time - contact - f->peak_time));
+    run->steps += r.steps;
+    run->warnings |= r.warnings;
+  }
+  phys_result_free(&r);
+}
+
+/* One timed pass over the whole study [s]. */
+static double study_time(phys_world *w, const study_run *run, phys_result *r) {
+  char msg[256];
+  double t0 = now();
+  for (int i = 0; i < PEER_STUDY_IMPACTS; i++) {
+    phys_model m;
+    peer_study_model(i, &m);
+    if (phys_simulate(w, &m, &run->options, NULL, r, msg, sizeof msg) != PHYS_OK) die("simulate", msg);
+  }
+  return now() - t0;
+}
+
+/* Runs the MuJoCo peer's study pinned to `cpu` and picks its two Euler rows at the step it chose. */
+static void run_mujoco(const char *path, int cpu, peer_row rows[2]) {
+  char cmd[1200], line[512];
+  snprintf(cmd, sizeof cmd, "taskset -c %d '%s' study", cpu, path);
+  FILE *p = popen(cmd, "r");
+  if (!p) die("mujoco", "cannot start the peer");
+  while (fgets(line, sizeof line, p)) {
+    peer_row row = {0};
+    char integ[16], rule[16];
+    double seconds, us_per_impact, best;
+    if (sscanf(line, "%15s %15s %lf %15s %lf %ld %lf %lf %lf %lf %lf", row.pad, integ, &row.dt, rule,
+               &row.max_error_percent, &row.steps, &row.us_per_step, &seconds, &row.impacts_per_s, &us_per_impact,
+               &best) != 11 || strcmp(integ, "Euler") || strcmp(rule, "<=0.5%"))
+      continue;
+    row.found = 1;
+    rows[strcmp(row.pad, "passive") ? 1 : 0] = row;
+  }
+  if (pclose(p) != 0 || !rows[0].found) die("mujoco", "the peer failed or printed no study rows");
+}
+
+static void print_study_row(const char *name, double ips, double us_step, double steps, double peak_percent,
+                            const char *p_percent, double reference_ips) {
+  printf("%-44s %10.0f %8.3f %8.1f %11.4f %9s %7.2f\n", name, ips, us_step, steps, peak_percent, p_percent,
+         reference_ips > 0 ? ips / reference_ips : NAN);
+}
+
+/* The ways pfmd-explorer runs the study: the sweep's (first, the headline), simulate's, a fixed 5e-4 s. */
+static int study_runs(study_run *runs) {
+  for (int k = 0; k < 3; k++) {
+    runs[k] = (study_run){.rounds = 0};
+    phys_options_default(&runs[k].options);
+  }
+  runs[0].name = "pfmd-explorer, automatic step, sweep features";
+  runs[1].name = "pfmd-explorer, automatic step, whole contact";
+  runs[2].name = "pfmd-explorer, dt 5e-4 s, whole contact";
+  runs[2].options.dt = 5e-4;
+  return 3;
+}
+
+static int peer_study(const char *mujoco, int cpu, int rounds) {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  CPU_SET(cpu, &set);
+  if (sched_setaffinity(0, sizeof set, &set) != 0) die("--cpu", "cannot pin to that core");
+  char msg[256];
+  phys_world *w = phys_world_create(msg, sizeof msg);
+  if (!w) die("create", msg);
+  study_run runs[3];
+  int n = study_runs(runs);
+  study_reference ref;
+  study_reference_make(&ref, &runs[0].options);
+  for (int k = 0; k < n; k++) study_accuracy(w, &ref, &runs[k]); /* also the warm-up */
+  phys_result r = {0};
+  peer_row peers[2] = {{.found = 0}, {.found = 0}};
+  for (int half = 0; half < 2; half++) {
+    for (int j = 0; j < (half ? rounds / 2 : rounds - rounds / 2); j++)
+      for (int k = 0; k < n; k++) runs[k].seconds[runs[k].rounds++] = study_time(w, &runs[k], &r);
+    if (half == 0 && mujoco) run_mujoco(mujoco, cpu, peers);
+  }
+  phys_result_free(&r);
+  phys_world_free(w);
+  printf("\npeers' study: %d impacts, B and C alternating, v = %.2f ... %.2f m/s, core %d, median of %d rounds%s\n",
+         PEER_STUDY_IMPACTS, PEER_STUDY_SPEED_MIN, PEER_STUDY_SPEED_MAX, cpu, rounds,
+         mujoco ? " (MuJoCo's 9, run between its halves)" : "");
+  printf("%-44s %10s %8s %8s %11s %9s %7s\n", "system", "impacts/s", "us/step", "steps", "max peak %", "max p %",
+         "ratio");
+  double base = peers[0].found ? peers[0].impacts_per_s : 0, headline = 0;
+  for (int k = 0; k < n; k++) {
+    double per_study = median(runs[k].seconds, runs[k].rounds), ips = PEER_STUDY_IMPACTS / per_study;
+    char p_text[32];
+    snprintf(p_text, sizeof p_text, "%.4f", 100 * runs[k].momentum_error);
+    print_study_row(runs[k].name, ips, 1e6 * per_study / runs[k].steps, (double)runs[k].steps / PEER_STUDY_IMPACTS,
+                    100 * runs[k].peak_error, p_text, base);
+    if (k == 0) headline = ips;
+    if (runs[k].warnings) printf("  (warnings 0x%x)\n", runs[k].warnings);
+  }
+  const char *peer_names[2] = {"MuJoCo 2.2.2, pad by callback", "MuJoCo 2.2.2, own soft contact"};
+  for (int k = 0; k < 2; k++) {
+    if (!peers[k].found) continue;
+    char name[64];
+    snprintf(name, sizeof name, "%s, dt %.0e s", peer_names[k], peers[k].dt);
+    print_study_row(name, peers[k].impacts_per_s, peers[k].us_per_step, (double)peers[k].steps / PEER_STUDY_IMPACTS,
+                    peers[k].max_error_percent, "-", base);
+  }
+  printf("peer study: %.0f impacts/s, max peak error %.4f %%\n", headline, 100 * runs[0].peak_error);
+  return 0;
+}
+
 int main(int argc, char **argv) {
+  const char *mujoco = NULL;
+  int study = 0, cpu = 1, rounds = 9;
+  for (int i = 1; i < argc; i++) {
+    if (!strcmp(argv[i], "--peer-study")) study = 1;
+    else if (!strcmp(argv[i], "--mujoco") && i + 1 < argc) mujoco = argv[++i];
+    else if (!strcmp(argv[i], "--cpu") && i + 1 < argc) cpu = atoi(argv[++i]);
+    else if (!strcmp(argv[i], "--rounds") && i + 1 < argc) rounds = atoi(argv[++i]);
+    else if (argv[i][0] == '-') die(argv[i], "unknown option (--peer-study, --mujoco PATH, --cpu N, --rounds R)");
+  }
+  if (rounds < 1 || rounds > STUDY_MAX_ROUNDS) die("--rounds", "must lie in [1, 32]");
+  if (study || mujoco) return peer_study(mujoco, cpu, rounds);
   int reps = argc > 1 ? atoi(argv[1]) : 9;
   if (reps < 1 || reps > 64) reps = 9;
   char msg[256];
