@@ -41,8 +41,34 @@ class AxisRow : public btGeneric6DofSpring2Constraint {
   }
 };
 
-struct Body {
-  std::unique_ptr<btRigidBody> rb;
+// A dynamics world for bodies that never collide (none has a shape that takes part): a step is Bullet's
+// own step without its collision pipeline. btDiscreteDynamicsWorld::stepSimulation spends most of its
+// time on things these bodies do not need: the broadphase and AABB updates, predictive contacts, islands,
+// sorting constraints into them, the CCD prediction of transforms, motion states and profiling. What
+// remains is what moves the bodies, in Bullet's order: gravity as a force, the sequential-impulse
+// solver over all bodies and constraint rows as one island (it also applies the forces), the transforms
+// integrated from the new velocities, forces cleared.
+class AxisWorld : public btDiscreteDynamicsWorld {
+ public:
+  using btDiscreteDynamicsWorld::btDiscreteDynamicsWorld;
+
+  void step(btScalar dt) {
+    btRigidBody **bodies = m_nonStaticRigidBodies.size() ? &m_nonStaticRigidBodies[0] : nullptr;
+    const int count = m_nonStaticRigidBodies.size();
+    for (int i = 0; i < count; i++) bodies[i]->applyGravity();
+    m_solverInfo.m_timeStep = dt;
+    m_constraintSolver->prepareSolve(count, 0);
+    m_constraintSolver->solveGroup(reinterpret_cast<btCollisionObject **>(bodies), count, nullptr, 0,
+                                   m_constraints.size() ? &m_constraints[0] : nullptr, m_constraints.size(),
+                                   m_solverInfo, nullptr, m_dispatcher1);
+    m_constraintSolver->allSolved(m_solverInfo, nullptr);
+    btTransform next;
+    for (int i = 0; i < count; i++) {
+      bodies[i]->predictIntegratedTransform(dt, next);
+      bodies[i]->proceedToTransform(next);
+      bodies[i]->clearForces();
+    }
+  }
 };
 
 }  // namespace
@@ -52,7 +78,7 @@ struct phys_world {
   btCollisionDispatcher dispatcher{&config};
   btDbvtBroadphase broadphase;
   btSequentialImpulseConstraintSolver solver;
-  btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
+  AxisWorld world{&dispatcher, &broadphase, &solver, &config};
   btEmptyShape shape;
 
   const phys_model *model = nullptr;
@@ -95,6 +121,8 @@ std::unique_ptr<btRigidBody> make_body(phys_world *w, double mass, double x, dou
   body->setLinearFactor(btVector3(1, 0, 0));  // the impact axis only
   body->setAngularFactor(0);
   body->setActivationState(DISABLE_DEACTIVATION);
+  // no rotation: the implicit gyroscopic term (on by default) would only cost time
+  body->setFlags(body->getFlags() & ~BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY);
   body->setLinearVelocity(btVector3(v, 0, 0));
   w->world.addRigidBody(body.get(), 0, 0);  // group and mask 0: no collision detection at all
   return body;
@@ -133,13 +161,15 @@ void build(phys_world *w, const phys_model *m, double gap) {
   if (m->free_mass > 0) {
     w->carrier = make_body(w, m->free_mass - m->bumper_mass, 0, 0);
     base = w->carrier.get();
-    if (m->guide_friction > 0) {
-      w->friction = make_row(w, *w->carrier, *w->ground);
-      w->friction->set_motor(0, m->guide_friction);  // Coulomb: hold still with at most the friction force
-    }
   }
   w->spring = make_row(w, *w->bumper, *base);
   w->spring->set_spring(m->spring_stiffness, 0);
+  // The velocity motors come after every spring row: a spring row applies its fixed impulse whatever the
+  // order, and a motor solved after them sees the velocities they leave, so one solver iteration is exact.
+  if (m->free_mass > 0 && m->guide_friction > 0) {
+    w->friction = make_row(w, *w->carrier, *w->ground);
+    w->friction->set_motor(0, m->guide_friction);  // Coulomb: hold still with at most the friction force
+  }
   if (m->drive == PHYS_DRIVE_STOP) {
     w->motor = make_row(w, *w->drive_body, *w->ground);
     w->motor->set_motor(v, 1e9);  // a velocity-controlled drive: far stronger than any contact force
@@ -236,7 +266,7 @@ void phys_world_state(const phys_world *w, phys_state *s) {
 phys_status phys_world_step(phys_world *w, phys_state *s, char *msg, size_t msg_size) {
   try {
     update_pad(w);
-    w->world.stepSimulation(w->dt, 0, w->dt);  // maxSubSteps 0: exactly one step of dt
+    w->world.step(w->dt);
     w->steps++;
     phys_world_state(w, s);
     return PHYS_OK;
@@ -250,7 +280,7 @@ phys_status phys_world_step(phys_world *w, phys_state *s, char *msg, size_t msg_
 
 phys_status phys_world_step_engine_only(phys_world *w, long steps) {
   try {
-    for (long i = 0; i < steps; i++) w->world.stepSimulation(w->dt, 0, w->dt);
+    for (long i = 0; i < steps; i++) w->world.step(w->dt);
     w->steps += steps;
     return PHYS_OK;
   } catch (...) {
