@@ -4,12 +4,15 @@
  * configuration costs tens of milliseconds), phys_world_setup per scenario, phys_world_step until done,
  * phys_world_free. A world holds the state and scratch of one run; the phys_model stays read-only.
  *
- * Every body is a btRigidBody restricted to the x axis. Every spring is a btGeneric6DofSpring2Constraint
- * whose only active row is the spring row (all other axes free), set to apply exactly the spring-damper
- * impulse of the state at the start of the step. The pad is such a spring, re-parameterised before each
- * step from phys_pad_coefficients() and disabled while it is not pushing (unilateral). Guide friction and
- * the stop-mode drive are 6DoF velocity motors against a static body, bounded by the friction force
- * (Coulomb friction, with stiction) or effectively unbounded (a velocity-controlled drive).
+ * Every body is a btRigidBody restricted to the x axis; none takes part in collision detection, so a step
+ * is Bullet's step without its collision pipeline (gravity, the sequential-impulse solver, Bullet's
+ * transform integration). Every spring is a one-row Bullet constraint along x whose impulse bounds are the
+ * spring-damper impulse of the state at the start of the step, so the solver applies exactly that (a
+ * symplectic Euler step). The pad is such a spring, re-parameterised before each step from
+ * phys_pad_coefficients() and disabled while it is not pushing (unilateral). Guide friction and the
+ * stop-mode drive are one-row velocity motors against a static body, bounded by the friction force
+ * (Coulomb friction, with stiction) or effectively unbounded (a velocity-controlled drive); they are
+ * solved after the springs, so one solver iteration is exact.
  */
 #ifndef PHYS_WORLD_H
 #define PHYS_WORLD_H

@@ -12,33 +12,59 @@
 
 namespace {
 
-// A 6-DoF constraint with every axis free except row 0 (x), which carries a spring or a velocity motor.
-// USE_INFINITE_ERROR makes the solver apply exactly the spring-damper impulse (k e + c e') dt computed
-// from the state at the start of the step, whatever the masses (see btGeneric6DofSpring2Constraint).
-class AxisRow : public btGeneric6DofSpring2Constraint {
+// One constraint row along the impact axis between bodies A and B, as Bullet's sequential-impulse solver
+// takes it from any joint (btTypedConstraint: getInfo1 counts the rows, getInfo2 fills them): Jacobian +x
+// on A and -x on B, a target for v_A - v_B, and bounds on the impulse λ (A gets +λ, B gets -λ).
+//  - a spring, rest where the origins coincide: both bounds are the impulse -(k e + c e') dt of the state
+//    at the start of the step (e = x_A - x_B), so the solver applies exactly that, in its first iteration
+//    and in any order: a symplectic Euler step of the spring-damper. (btGeneric6DofSpring2Constraint with
+//    USE_INFINITE_ERROR gives the same row at six axes' cost, except that it applies the damping part
+//    alone when that opposes the elastic part and is larger.)
+//  - a velocity motor: the target `velocity`, bounds +-max_force dt (Coulomb friction with stiction, or
+//    a velocity-controlled drive).
+class AxisRow : public btTypedConstraint {
  public:
-  AxisRow(btRigidBody &a, btRigidBody &b)
-      : btGeneric6DofSpring2Constraint(a, b, btTransform::getIdentity(), btTransform::getIdentity()) {
-    m_flags |= BT_6DOF_FLAGS_USE_INFINITE_ERROR;
-    setLinearLowerLimit(btVector3(1, 1, 1));  // lower > upper: the axis is free
-    setLinearUpperLimit(btVector3(0, 0, 0));
-    setAngularLowerLimit(btVector3(1, 1, 1));
-    setAngularUpperLimit(btVector3(0, 0, 0));
-    enableFeedback(true);
-  }
-  // A linear spring along x: equilibrium where the two bodies' origins coincide.
+  AxisRow(btRigidBody &a, btRigidBody &b) : btTypedConstraint(SLIDER_CONSTRAINT_TYPE, a, b) { enableFeedback(true); }
+
   void set_spring(double stiffness, double damping) {
-    enableSpring(0, true);
-    setStiffness(0, stiffness, false);  // false: no silent stiffness limiting by Bullet
-    setDamping(0, damping, false);
-    setEquilibriumPoint(0, 0.0);
+    motor_ = false;
+    stiffness_ = stiffness;
+    damping_ = damping;
   }
-  // A velocity motor along x: drives v_A - v_B to `velocity` with at most `max_force`.
   void set_motor(double velocity, double max_force) {
-    enableMotor(0, true);
-    setTargetVelocity(0, velocity);
-    setMaxMotorForce(0, max_force);
+    motor_ = true;
+    velocity_ = velocity;
+    max_force_ = max_force;
   }
+  void set_target_velocity(double velocity) { velocity_ = velocity; }
+
+  void getInfo1(btConstraintInfo1 *info) override {
+    info->m_numConstraintRows = 1;
+    info->nub = 0;
+  }
+  void getInfo2(btConstraintInfo2 *info) override {
+    const double dt = 1.0 / info->fps;
+    info->m_J1linearAxis[0] = 1;  // the solver cleared the row: every other entry is 0
+    info->m_J2linearAxis[0] = -1;
+    if (motor_) {
+      info->m_constraintError[0] = velocity_;
+      info->m_lowerLimit[0] = -max_force_ * dt;
+      info->m_upperLimit[0] = max_force_ * dt;
+    } else {
+      const double e = m_rbA.getCenterOfMassPosition().x() - m_rbB.getCenterOfMassPosition().x();
+      const double rate = m_rbA.getLinearVelocity().x() - m_rbB.getLinearVelocity().x();
+      const double impulse = -(stiffness_ * e + damping_ * rate) * dt;
+      info->m_constraintError[0] = 0;
+      info->m_lowerLimit[0] = impulse;
+      info->m_upperLimit[0] = impulse;
+    }
+  }
+  void setParam(int, btScalar, int) override {}
+  btScalar getParam(int, int) const override { return 0; }
+
+ private:
+  bool motor_ = false;
+  double stiffness_ = 0, damping_ = 0, velocity_ = 0, max_force_ = 0;
 };
 
 // A dynamics world for bodies that never collide (none has a shape that takes part): a step is Bullet's
@@ -185,10 +211,7 @@ void update_pad(phys_world *w) {
   double rate = v_of(w->link.get()) - v_of(w->bumper.get());
   double k, c;
   int active = phys_pad_coefficients(w->model, d, rate, &k, &c);
-  if (active) {
-    w->pad->setStiffness(0, k, false);
-    w->pad->setDamping(0, c, false);
-  }
+  if (active) w->pad->set_spring(k, c);
   w->pad->setEnabled(active != 0);
 }
 
@@ -245,7 +268,7 @@ phys_status phys_world_setup(phys_world *w, const phys_model *m, double dt, doub
 }
 
 void phys_world_set_drive_velocity(phys_world *w, double velocity) {
-  if (w && w->motor) w->motor->setTargetVelocity(0, velocity);
+  if (w && w->motor) w->motor->set_target_velocity(velocity);
 }
 
 void phys_world_state(const phys_world *w, phys_state *s) {
