@@ -70,26 +70,73 @@ typedef struct {
                                  just shifts its linear spring's equilibrium, which a tared load cell hides */
 } phys_model;
 
+/* Largest dt x (fastest damping rate, phys_model_max_damping_rate) + (dt x fastest frequency bound)^2 / 4
+ * at which a run extrapolates its dampers' rates to the start of each step (second-order damping, see
+ * world.h). The extrapolated scheme is stable below 1 on that measure and damps fast modes as the model
+ * does up to about 0.9; above the limit a run takes the latest rate (first order, stable to dt x rate 1). */
+#define PHYS_EXTRAPOLATED_DAMPING_LIMIT 0.8
+
+/* The automatic step (phys_model_step, model.c states its error model): it spends this fraction of
+ * options->accuracy on each error it bounds, ... */
+#define PHYS_STEP_SAFETY 0.5
+/* ... takes at least this many steps per radian of every mode, ... */
+#define PHYS_STEP_MODE_RESOLUTION 1.0
+/* ... keeps dt x fastest damping rate + (dt x fastest frequency bound)^2 / 4 at most this (below
+ * PHYS_EXTRAPOLATED_DAMPING_LIMIT), and weighs the errors of the bumper's transient at contact, of a
+ * ripple's amplitude, of a ripple's phase and of the stop drive's trip with these constants (fitted to the
+ * RK4 reference). */
+#define PHYS_STEP_DAMPING_LIMIT 0.7
+#define PHYS_STEP_K_SPIKE 0.12
+#define PHYS_STEP_K_RIPPLE 1.0
+#define PHYS_STEP_K_PHASE 0.3
+#define PHYS_STEP_K_TRIP 0.01
+
+/* Most modes of the contact: drive, link, bumper, carrier. */
+#define PHYS_MAX_MODES 4
+
+/* The natural modes of the contact linearised with the pad pushing (phys_model_modes), slowest first:
+ * the slowest is the impact itself; the rigid motion of a free PFMD is left out. */
+typedef struct {
+  int count;
+  double frequency[PHYS_MAX_MODES]; /* [rad/s] */
+  double decay[PHYS_MAX_MODES];     /* [1/s] amplitude decay rate of each mode by the model's dampers */
+  double load_share[PHYS_MAX_MODES]; /* [-] the mode's load-cell amplitude after contact (undamped, from the
+                                        robot's speed) over the slowest mode's */
+} phys_modes;
+
+/* When a run ends. */
+typedef enum {
+  PHYS_STOP_AFTER_CONTACT = 0,  /* after separation, once the load cell has relaxed (below onset_fraction of the
+                                   peak) or the bumper stayed apart for a bumper period (or at rest, or at
+                                   max_duration): the whole contact, every feature, the whole trace */
+  PHYS_STOP_FEATURES_CERTAIN = 1 /* as soon as the peak, its time, t0, p and p_app are certain: the load has
+                                   passed its peak and an energy bound shows no later load can reach it (with
+                                   a device, also two of its samples after the peak). The trace ends there;
+                                   contact_end and contact_duration are NaN unless the contact ended before.
+                                   A stop drive or gravity feeds energy in, so those runs end as
+                                   AFTER_CONTACT does */
+} phys_stop_rule;
+
 /* How a run is computed. Fill with phys_options_default(). */
 typedef struct {
-  double dt;               /* [s] simulation step; 0 picks one from the stiffest mode (see below)      */
-  double steps_per_period; /* with dt = 0: steps per period of the fastest mode (estimated bound)      */
-  double dt_max;           /* [s] with dt = 0: the largest step chosen                                 */
-  double damping_fraction; /* with dt = 0: at most this fraction of the fastest damping time m/d         */
+  double dt;               /* [s] simulation step; 0 picks one for `accuracy` from the contact's modes  */
+  double accuracy;         /* with dt = 0: relative error of the peak force and of p the step aims at [-] */
+  double dt_max;           /* [s] with dt = 0: the largest step chosen (a safety net)                  */
   double approach_time;    /* [s] the impactor starts this long before contact, so t0 lies in the trace */
   double max_duration;     /* [s] a run stops here at the latest (warning PHYS_WARN_TIME_LIMIT)         */
   double settle_time;      /* [s] drive STOP: once at rest and past the peak, stop after this long      */
   double onset_fraction;   /* contact start t0: first crossing of onset_fraction x peak force [-]       */
   double onset_force;      /* [N] ... or of this force, whichever is larger                            */
   int solver_iterations;   /* Bullet sequential-impulse iterations                                     */
+  phys_stop_rule stop;     /* when the run ends (default PHYS_STOP_AFTER_CONTACT)                      */
 } phys_options;
 
 /* Fills *model with the documented defaults: a rigid 10 kg robot at 0.3 m/s on a fixed PFMD with a
  * 25 N/mm spring, an illustrative Kelvin-Voigt pad and a 0.1 kg bumper. model must not be NULL. */
 void phys_model_default(phys_model *model);
 
-/* Fills *options with the defaults (automatic step: 10 steps per fastest period, a quarter of the
- * fastest damping time, at most 5e-4 s). */
+/* Fills *options with the defaults (automatic step for an accuracy of 1e-3, at most 2e-3 s; the run goes
+ * on until the contact is over). */
 void phys_options_default(phys_options *options);
 
 /* Checks model and options; returns PHYS_OK, or PHYS_ERR_INVALID with one line in msg (may be NULL)
@@ -104,7 +151,18 @@ double phys_model_max_frequency(const phys_model *model);
  * well below its inverse. */
 double phys_model_max_damping_rate(const phys_model *model);
 
-/* The step a run uses: options->dt, or when that is 0 the automatic choice. */
+/* The contact's natural modes into *modes (neither may be NULL): frequencies and decay rates of the chain
+ * drive-link-bumper-carrier with the pad at its reference stiffness (the tangent at twice the depth that
+ * absorbs the robot's energy for Hunt-Crossley). */
+void phys_model_modes(const phys_model *model, phys_modes *modes);
+
+/* 1 when a run of `model` at step dt [s] extrapolates its dampers' rates (second order), else 0. */
+int phys_model_extrapolates_damping(const phys_model *model, double dt);
+
+/* The step a run uses: options->dt, or when that is 0 the automatic choice: the largest step whose
+ * estimated errors of the peak and of p stay within options->accuracy, from the contact's modes (the
+ * impact's period, and each faster mode's period and how much of it survives to the peak) and its
+ * dampers (model.c states the error model), at most options->dt_max. */
 double phys_model_step(const phys_model *model, const phys_options *options);
 
 /* Total moving mass of the robot, m_D + m_L [kg]. */

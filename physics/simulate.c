@@ -69,17 +69,15 @@ static void book_step(const phys_model *m, energy_book *book, const phys_state *
   double total = kinetic_energy(m, pre, post) + elastic_energy(m, pre) + book->dissipated;
   book->error = fabs(total - book->input) / book->input;
   if (book->error > book->worst) book->worst = book->error;
-  double d = pad_compression(pre), rate = pre->velocity[PHYS_LINK] - pre->velocity[PHYS_BUMPER];
-  double k, c;
-  if (phys_pad_coefficients(m, d, rate, &k, &c))
-    book->dissipated += c * rate * (pad_compression(post) - d);
+  double d = pad_compression(pre);
+  if (post->pad_active)
+    book->dissipated += post->pad_damping_force * (pad_compression(post) - d);
   else /* not pushing while still compressed: the pad recovers on its own, slower than the impactor leaves */
     book->dissipated += phys_pad_energy(m, d) - phys_pad_energy(m, pad_compression(post));
   if (m->drive_mass > 0) {
-    double rel = pre->velocity[PHYS_LINK] - pre->velocity[PHYS_DRIVE];
     double moved = (post->position[PHYS_LINK] - post->position[PHYS_DRIVE]) -
                    (pre->position[PHYS_LINK] - pre->position[PHYS_DRIVE]);
-    book->dissipated += m->joint_damping * rel * moved;
+    book->dissipated += post->joint_damping_force * moved;
   }
   book->dissipated -= post->friction_impulse * post->velocity[PHYS_CARRIER];
   book->input += post->drive_impulse * post->velocity[PHYS_DRIVE];
@@ -122,51 +120,111 @@ static int state_finite(const phys_state *s) {
   return 1;
 }
 
-/* Steps until the impact is over; returns PHYS_OK or an engine error. */
-static phys_status run_steps(phys_world *w, const phys_model *m, const phys_options *o, phys_result *r,
-                             char *msg, size_t size) {
-  /* With gravity the robot starts its approach slower, so as to meet the bumper at m->speed (world.h). */
-  double start_speed = m->speed - m->gravity * o->approach_time;
-  energy_book book = {.input = 0.5 * phys_model_robot_mass(m) * start_speed * start_speed};
-  stop_drive sd = {NAN, 0.0, 0.0};
+/* What a run tracks between its steps. */
+typedef struct {
+  energy_book book;
+  stop_drive sd;
+  double peak;           /* [N] largest load so far */
+  double peak_time;      /* [s] world time of that sample */
+  double after_peak;     /* [s] a feature stop also waits this long after the peak sample (a device's 2 samples) */
+  double separated_at;   /* [s] world time the pad let go, NAN while in contact */
+  double apart_long;     /* [s] apart this long after a contact, the bumper will not come back */
+  double contact_force;  /* [N] pad force at the last state (the stop drive's trip) */
+  int touched;           /* the pad has pushed */
+  int bounded;           /* the feature stop's energy bound holds (passive drive, no gravity) */
+} run_state;
+
+/* Pushes the samples of the approach, which the world does not step: the robot flies freely at the
+ * model's speed until contact (or, with gravity, meets the bumper at that speed), so the load cell reads 0
+ * at every step of it. The samples sit on the step grid from t = 0, and contact is at o->approach_time. */
+static phys_status push_approach(const phys_options *o, double dt, phys_trace *trace) {
+  for (long k = 0; (double)k * dt < o->approach_time * (1 - 1e-12) - 1e-9 * dt; k++)
+    if (phys_trace_push(trace, (double)k * dt, 0.0) != PHYS_OK) return PHYS_ERR_NOMEM;
+  return phys_trace_push(trace, o->approach_time, 0.0);
+}
+
+/* Upper bound [N] on every later load-cell force, from the energy that can still reach the PFMD spring,
+ * or INFINITY when there is none. With the drive passive and no gravity the pad only pushes the robot
+ * back: once the robot's centre of mass moves away (V_R <= 0) it keeps doing so, faster, so the energy of
+ * that motion, 1/2 M V_R^2, can never come back; nor, on a free PFMD without guide friction, can the
+ * energy of the PFMD's own centre-of-mass motion (V_P >= 0: the pad only pushes it forward). All the
+ * rest, E_rest, only decreases (dampers dissipate), and the spring's energy c_S s^2 / 2 <= E_rest. The
+ * book's worst energy error is added to E_rest, so that the bound holds for the run's own numbers. */
+static double later_load_bound(const phys_model *m, const run_state *rs, const phys_state *pre,
+                               const phys_state *post) {
+  double mass[PHYS_NBODY] = {m->drive_mass, m->link_mass, m->bumper_mass,
+                             m->free_mass > 0 ? m->free_mass - m->bumper_mass : 0};
+  double v[PHYS_NBODY], robot_momentum = 0, pfmd_momentum = 0;
+  for (int i = 0; i < PHYS_NBODY; i++) v[i] = 0.5 * (pre->velocity[i] + post->velocity[i]);
+  robot_momentum = mass[PHYS_DRIVE] * v[PHYS_DRIVE] + mass[PHYS_LINK] * v[PHYS_LINK];
+  pfmd_momentum = mass[PHYS_BUMPER] * v[PHYS_BUMPER] + mass[PHYS_CARRIER] * v[PHYS_CARRIER];
+  if (!rs->bounded || robot_momentum > 0) return INFINITY;
+  double e = kinetic_energy(m, pre, post) + elastic_energy(m, pre) + rs->book.worst * rs->book.input;
+  e -= 0.5 * robot_momentum * robot_momentum / phys_model_robot_mass(m);
+  if (m->free_mass > 0 && m->guide_friction == 0 && pfmd_momentum >= 0)
+    e -= 0.5 * pfmd_momentum * pfmd_momentum / m->free_mass;
+  return sqrt(2 * m->spring_stiffness * fmax(e, 0.0));
+}
+
+/* 1 when the run is over after the step from pre to post (load: the load cell at post), with the
+ * warnings it ends with. */
+static int run_over(const phys_model *m, const phys_options *o, run_state *rs, const phys_state *pre,
+                    const phys_state *post, double load, phys_result *r) {
+  double d = pad_compression(post);
+  if (post->pad_active || d > 0) rs->separated_at = NAN;
+  else if (rs->touched && isnan(rs->separated_at)) rs->separated_at = post->time;
+  if (!isnan(rs->separated_at) && (load < o->onset_fraction * rs->peak ||
+                                   (post->time - rs->separated_at > rs->apart_long && load < 0.5 * rs->peak)))
+    return 1;
+  if (o->stop == PHYS_STOP_FEATURES_CERTAIN && rs->touched && load < rs->peak &&
+      post->time - rs->peak_time >= rs->after_peak && later_load_bound(m, rs, pre, post) < rs->peak)
+    return 1;
+  if (post->time - stop_rest_time(m, &rs->sd) >= o->settle_time && load < rs->peak) {
+    if (d > 0) r->warnings |= PHYS_WARN_NO_SEPARATION;
+    return 1;
+  }
+  if (post->time >= o->max_duration) {
+    r->warnings |= PHYS_WARN_TIME_LIMIT | (isnan(rs->separated_at) && rs->touched ? PHYS_WARN_NO_SEPARATION : 0);
+    return 1;
+  }
+  return 0;
+}
+
+/* Steps from contact until the impact is over; returns PHYS_OK or an engine error. */
+static phys_status run_steps(phys_world *w, const phys_model *m, const phys_options *o, double after_peak,
+                             phys_result *r, char *msg, size_t size) {
+  run_state rs = {
+      .book = {.input = 0.5 * phys_model_robot_mass(m) * m->speed * m->speed},
+      .sd = {NAN, 0.0, 0.0},
+      .after_peak = after_peak,
+      .separated_at = NAN,
+      /* A light bumper can leave the pad and come back; apart for a whole bumper-on-spring period, it won't. */
+      .apart_long = 2 * M_PI * sqrt(m->bumper_mass / m->spring_stiffness),
+      .bounded = m->drive == PHYS_DRIVE_PASSIVE && m->gravity == 0,
+  };
   phys_state pre, post;
   phys_world_state(w, &pre);
-  double peak = 0, separated_at = NAN, contact_force = 0;
-  /* A light bumper can leave the pad and come back; apart for a whole bumper-on-spring period, it won't. */
-  double apart_long = 2 * M_PI * sqrt(m->bumper_mass / m->spring_stiffness);
-  int touched = 0;
-  if (phys_trace_push(&r->load_cell, 0.0, 0.0) != PHYS_OK) return PHYS_ERR_NOMEM;
+  if (push_approach(o, r->dt, &r->load_cell) != PHYS_OK) return PHYS_ERR_NOMEM;
   for (;;) {
     if (m->drive == PHYS_DRIVE_STOP)
-      phys_world_set_drive_velocity(w, stop_velocity(m, &sd, pre.time, r->dt, contact_force));
+      phys_world_set_drive_velocity(w, stop_velocity(m, &rs.sd, pre.time, r->dt, rs.contact_force));
     phys_status st = phys_world_step(w, &post, msg, size);
     if (st != PHYS_OK) return st;
     r->steps++;
     if (!state_finite(&post)) { r->warnings |= PHYS_WARN_DIVERGED; break; }
-    book_step(m, &book, &pre, &post);
+    book_step(m, &rs.book, &pre, &post);
     double load = m->spring_stiffness * (post.position[PHYS_BUMPER] - post.position[PHYS_CARRIER]);
     if (phys_trace_push(&r->load_cell, post.time, load) != PHYS_OK) return PHYS_ERR_NOMEM;
     double d = pad_compression(&post);
-    contact_force = phys_pad_force(m, d, post.velocity[PHYS_LINK] - post.velocity[PHYS_BUMPER]);
+    rs.contact_force = post.pad_force;
     if (d > r->max_pad_compression) r->max_pad_compression = d;
-    if (load > peak) peak = load;
-    if (post.pad_active) touched = 1;
-    if (book.worst > 0.5) { r->warnings |= PHYS_WARN_DIVERGED; break; }
-    if (post.pad_active || d > 0) separated_at = NAN;
-    else if (touched && isnan(separated_at)) separated_at = post.time;
-    if (!isnan(separated_at) && (load < o->onset_fraction * peak ||
-                                 (post.time - separated_at > apart_long && load < 0.5 * peak))) break;
-    if (post.time - stop_rest_time(m, &sd) >= o->settle_time && load < peak) {
-      if (d > 0) r->warnings |= PHYS_WARN_NO_SEPARATION;
-      break;
-    }
-    if (post.time >= o->max_duration) {
-      r->warnings |= PHYS_WARN_TIME_LIMIT | (isnan(separated_at) && touched ? PHYS_WARN_NO_SEPARATION : 0);
-      break;
-    }
+    if (load > rs.peak) rs.peak = load, rs.peak_time = post.time;
+    if (post.pad_active) rs.touched = 1;
+    if (rs.book.worst > 0.5) { r->warnings |= PHYS_WARN_DIVERGED; break; }
+    if (run_over(m, o, &rs, &pre, &post, load, r)) break;
     pre = post;
   }
-  r->energy_error = book.error;
+  r->energy_error = rs.book.error;
   r->end_time = post.time;
   return PHYS_OK;
 }
@@ -200,8 +258,9 @@ phys_status phys_simulate(phys_world *w, const phys_model *m, const phys_options
   r->warnings = 0;
   r->max_pad_compression = 0;
   r->energy_error = NAN;
-  st = phys_world_setup(w, m, r->dt, m->speed * o->approach_time, o->solver_iterations, msg, size);
-  if (st == PHYS_OK) st = run_steps(w, m, o, r, msg, size);
+  /* the world starts at contact: the approach is free flight, its samples are pushed without stepping */
+  st = phys_world_setup(w, m, r->dt, 0.0, o->approach_time, o->solver_iterations, msg, size);
+  if (st == PHYS_OK) st = run_steps(w, m, o, dev ? 2.0 / dev->sample_rate : 0.0, r, msg, size);
   if (st == PHYS_OK) st = analyse(o, dev, r);
   return st;
 }

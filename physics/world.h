@@ -35,6 +35,12 @@ typedef struct {
   double friction_impulse;      /* [N s] impulse of the guide friction on the carrier during the step     */
   double drive_impulse;         /* [N s] impulse of the stop-mode drive on the drive body during the step */
   int pad_active;               /* 1 when the pad pushed during the step                                 */
+  double pad_force;             /* [N] the pad's force at this state by its law, with the rate the next
+                                   step takes                                                            */
+  double pad_damping_force;     /* [N] damping part of the pad's force during the step (its energy loss is
+                                   this times the change of compression)                                 */
+  double joint_damping_force;   /* [N] damping part of the joint's force during the step, c_T times the
+                                   rate of x_L - x_D it used                                              */
 } phys_state;
 
 typedef struct phys_world phys_world;
@@ -47,9 +53,10 @@ void phys_world_free(phys_world *world);
 
 /* Builds the bodies and constraints of `model` at the start of a run (impactor approaching at
  * `model->speed`, `gap` [m] before contact; with gravity it starts slower and nearer so as to meet the
- * bumper at model->speed after gap / speed seconds) with step dt [s]. The model must outlive the run and have
- * passed phys_model_check(). Returns PHYS_OK or an error with a message. */
-phys_status phys_world_setup(phys_world *world, const phys_model *model, double dt, double gap,
+ * bumper at model->speed after gap / speed seconds) with step dt [s]; the world's clock starts at
+ * start_time [s]. The model must outlive the run and have passed phys_model_check(). Returns PHYS_OK or an
+ * error with a message. */
+phys_status phys_world_setup(phys_world *world, const phys_model *model, double dt, double gap, double start_time,
                              int solver_iterations, char *msg, size_t msg_size);
 
 /* Sets the velocity [m/s] the stop-mode drive holds from the next step on; ignored in passive mode. */

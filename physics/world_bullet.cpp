@@ -4,6 +4,7 @@
 
 #include <btBulletDynamicsCommon.h>
 
+#include <cfloat>
 #include <cmath>
 #include <cstdio>
 #include <exception>
@@ -15,21 +16,22 @@ namespace {
 // One constraint row along the impact axis between bodies A and B, as Bullet's sequential-impulse solver
 // takes it from any joint (btTypedConstraint: getInfo1 counts the rows, getInfo2 fills them): Jacobian +x
 // on A and -x on B, a target for v_A - v_B, and bounds on the impulse λ (A gets +λ, B gets -λ).
-//  - a spring, rest where the origins coincide: both bounds are the impulse -(k e + c e') dt of the state
-//    at the start of the step (e = x_A - x_B), so the solver applies exactly that, in its first iteration
-//    and in any order: a symplectic Euler step of the spring-damper. (btGeneric6DofSpring2Constraint with
-//    USE_INFINITE_ERROR gives the same row at six axes' cost, except that it applies the damping part
-//    alone when that opposes the elastic part and is larger.)
+//  - a spring, rest where the origins coincide: both bounds are the impulse -w (k e + c r) dt, e = x_A - x_B
+//    at the start of the step, r the rate of e there (advance_rate), w the onset weight (1 but in the step
+//    a pad starts to push). The solver applies exactly that, in its first iteration and in any order.
+//    (btGeneric6DofSpring2Constraint with USE_INFINITE_ERROR gives the same row at six axes' cost, except
+//    that it applies the damping part alone when that opposes the elastic part and is larger.)
 //  - a velocity motor: the target `velocity`, bounds +-max_force dt (Coulomb friction with stiction, or
 //    a velocity-controlled drive).
 class AxisRow : public btTypedConstraint {
  public:
   AxisRow(btRigidBody &a, btRigidBody &b) : btTypedConstraint(SLIDER_CONSTRAINT_TYPE, a, b) { enableFeedback(true); }
 
-  void set_spring(double stiffness, double damping) {
+  void set_spring(double stiffness, double damping, double weight) {
     motor_ = false;
     stiffness_ = stiffness;
     damping_ = damping;
+    weight_ = weight;
   }
   void set_motor(double velocity, double max_force) {
     motor_ = true;
@@ -37,6 +39,24 @@ class AxisRow : public btTypedConstraint {
     max_force_ = max_force;
   }
   void set_target_velocity(double velocity) { velocity_ = velocity; }
+
+  // The rate r of e = x_A - x_B the coming step's damping takes [m/s]. Bullet's velocities are those of
+  // the half steps around the positions (a symplectic Euler step is a leapfrog), so the rate at the
+  // start of the step is extrapolated from the last two, (3 v_now - v_before) / 2: the damping force is
+  // then second-order accurate in dt, not first. Unless `extrapolate` (steps too long for it to be stable)
+  // or at the first step: the latest rate.
+  double advance_rate(bool extrapolate) {
+    rate_ = next_rate(extrapolate);
+    previous_ = m_rbA.getLinearVelocity().x() - m_rbB.getLinearVelocity().x();
+    return rate_;
+  }
+  // The rate the next advance_rate() will take, without advancing [m/s].
+  double next_rate(bool extrapolate) const {
+    const double now = m_rbA.getLinearVelocity().x() - m_rbB.getLinearVelocity().x();
+    return (extrapolate && !std::isnan(previous_)) ? 1.5 * now - 0.5 * previous_ : now;
+  }
+  // The damping part w c r of the spring's force in the coming step [N].
+  double damping_force() const { return motor_ ? 0.0 : weight_ * damping_ * rate_; }
 
   void getInfo1(btConstraintInfo1 *info) override {
     info->m_numConstraintRows = 1;
@@ -52,8 +72,7 @@ class AxisRow : public btTypedConstraint {
       info->m_upperLimit[0] = max_force_ * dt;
     } else {
       const double e = m_rbA.getCenterOfMassPosition().x() - m_rbB.getCenterOfMassPosition().x();
-      const double rate = m_rbA.getLinearVelocity().x() - m_rbB.getLinearVelocity().x();
-      const double impulse = -(stiffness_ * e + damping_ * rate) * dt;
+      const double impulse = -weight_ * (stiffness_ * e + damping_ * rate_) * dt;
       info->m_constraintError[0] = 0;
       info->m_lowerLimit[0] = impulse;
       info->m_upperLimit[0] = impulse;
@@ -64,7 +83,8 @@ class AxisRow : public btTypedConstraint {
 
  private:
   bool motor_ = false;
-  double stiffness_ = 0, damping_ = 0, velocity_ = 0, max_force_ = 0;
+  double stiffness_ = 0, damping_ = 0, weight_ = 1, velocity_ = 0, max_force_ = 0;
+  double rate_ = 0, previous_ = NAN;
 };
 
 // A dynamics world for bodies that never collide (none has a shape that takes part): a step is Bullet's
@@ -109,10 +129,14 @@ struct phys_world {
 
   const phys_model *model = nullptr;
   double dt = 0;
+  double start_time = 0;  // [s] the clock at setup
   long steps = 0;
   std::unique_ptr<btRigidBody> ground, drive, link, bumper, carrier;
   std::unique_ptr<AxisRow> joint, pad, spring, friction, motor;
   btRigidBody *drive_body = nullptr;  // the drive, or the link of a rigid robot
+  bool extrapolate = false;           // damping rates extrapolated (AxisRow::advance_rate)
+  double last_compression = 0;        // [m] pad compression at the start of the last step
+  bool pad_was_active = false;        // the pad pushed in the last step
 };
 
 namespace {
@@ -177,11 +201,11 @@ void build(phys_world *w, const phys_model *m, double gap) {
     w->drive->setGravity(btVector3(g, 0, 0));
     w->drive_body = w->drive.get();
     w->joint = make_row(w, *w->drive, *w->link);
-    w->joint->set_spring(m->joint_stiffness, m->joint_damping);
+    w->joint->set_spring(m->joint_stiffness, m->joint_damping, 1.0);
   }
   w->bumper = make_body(w, m->bumper_mass, 0, 0);
   w->pad = make_row(w, *w->link, *w->bumper);
-  w->pad->set_spring(0, 0);
+  w->pad->set_spring(0, 0, 1.0);
   w->pad->setEnabled(false);
   btRigidBody *base = w->ground.get();
   if (m->free_mass > 0) {
@@ -189,7 +213,7 @@ void build(phys_world *w, const phys_model *m, double gap) {
     base = w->carrier.get();
   }
   w->spring = make_row(w, *w->bumper, *base);
-  w->spring->set_spring(m->spring_stiffness, 0);
+  w->spring->set_spring(m->spring_stiffness, 0, 1.0);
   // The velocity motors come after every spring row: a spring row applies its fixed impulse whatever the
   // order, and a motor solved after them sees the velocities they leave, so one solver iteration is exact.
   if (m->free_mass > 0 && m->guide_friction > 0) {
@@ -205,14 +229,26 @@ void build(phys_world *w, const phys_model *m, double gap) {
 double x_of(const btRigidBody *b) { return b->getCenterOfMassPosition().x(); }
 double v_of(const btRigidBody *b) { return b->getLinearVelocity().x(); }
 
-// Re-parameterises the pad from the state at the start of the step; off while it would pull.
+// Re-parameterises the pad from the state at the start of the step; off while it would pull. At the
+// instant of contact (d = 0 and closing: a run starts there) the pad pushes with the law's limit from
+// inside, d -> 0+ (a Kelvin-Voigt pad's d_D v). In the step it starts to push, its impulse is weighted:
+// a step's impulse stands for the force over [t - dt/2, t + dt/2], and the force acts only since contact
+// (interpolated between the steps), so the weight is 1/2 + (t - t_contact) / dt.
 void update_pad(phys_world *w) {
-  double d = x_of(w->link.get()) - x_of(w->bumper.get());
-  double rate = v_of(w->link.get()) - v_of(w->bumper.get());
-  double k, c;
-  int active = phys_pad_coefficients(w->model, d, rate, &k, &c);
-  if (active) w->pad->set_spring(k, c);
-  w->pad->setEnabled(active != 0);
+  const double d = x_of(w->link.get()) - x_of(w->bumper.get());
+  const double rate = w->pad->advance_rate(w->extrapolate);
+  if (w->joint) w->joint->advance_rate(w->extrapolate);
+  double k = 0, c = 0, weight = 1;
+  const bool touching = d > 0 || (d == 0 && rate > 0);
+  const bool active = touching && phys_pad_coefficients(w->model, d > 0 ? d : DBL_MIN, rate, &k, &c);
+  if (active && !w->pad_was_active && w->last_compression <= 0) {
+    const double since = (d > 0 && w->steps > 0) ? w->dt * d / (d - w->last_compression) : 0.0;
+    weight = 0.5 + since / w->dt;
+  }
+  if (active) w->pad->set_spring(k, c, weight);
+  w->pad->setEnabled(active);
+  w->last_compression = d;
+  w->pad_was_active = active;
 }
 
 }  // namespace
@@ -242,9 +278,9 @@ void phys_world_free(phys_world *w) {
   }
 }
 
-phys_status phys_world_setup(phys_world *w, const phys_model *m, double dt, double gap, int iterations, char *msg,
-                             size_t msg_size) {
-  if (!w || !m || !(dt > 0) || !(gap >= 0) || iterations < 1) {
+phys_status phys_world_setup(phys_world *w, const phys_model *m, double dt, double gap, double start_time,
+                             int iterations, char *msg, size_t msg_size) {
+  if (!w || !m || !(dt > 0) || !(gap >= 0) || !std::isfinite(start_time) || iterations < 1) {
     put(msg, msg_size, "phys_world_setup: invalid arguments");
     return PHYS_ERR_INVALID;
   }
@@ -252,8 +288,12 @@ phys_status phys_world_setup(phys_world *w, const phys_model *m, double dt, doub
     clear(w);
     w->model = m;
     w->dt = dt;
+    w->start_time = start_time;
     w->steps = 0;
     w->world.getSolverInfo().m_numIterations = iterations;
+    w->extrapolate = phys_model_extrapolates_damping(m, dt) != 0;
+    w->last_compression = -gap;
+    w->pad_was_active = false;
     build(w, m, gap);
     return PHYS_OK;
   } catch (const std::bad_alloc &) {
@@ -274,7 +314,7 @@ void phys_world_set_drive_velocity(phys_world *w, double velocity) {
 void phys_world_state(const phys_world *w, phys_state *s) {
   *s = phys_state{};
   if (!w || !w->link) return;
-  s->time = (double)w->steps * w->dt;
+  s->time = w->start_time + (double)w->steps * w->dt;
   const btRigidBody *bodies[PHYS_NBODY] = {w->drive_body, w->link.get(), w->bumper.get(), w->carrier.get()};
   for (int i = 0; i < PHYS_NBODY; i++) {
     s->position[i] = bodies[i] ? x_of(bodies[i]) : 0.0;
@@ -284,6 +324,11 @@ void phys_world_state(const phys_world *w, phys_state *s) {
   s->friction_impulse = w->friction ? w->friction->getAppliedImpulse() : 0.0;
   s->drive_impulse = w->motor ? w->motor->getAppliedImpulse() : 0.0;
   s->pad_active = w->pad && w->pad->isEnabled();
+  if (w->pad)
+    s->pad_force = phys_pad_force(w->model, s->position[PHYS_LINK] - s->position[PHYS_BUMPER],
+                                  w->pad->next_rate(w->extrapolate));
+  s->pad_damping_force = s->pad_active ? w->pad->damping_force() : 0.0;
+  s->joint_damping_force = w->joint ? -w->joint->damping_force() : 0.0;  // the joint row's e is x_D - x_L
 }
 
 phys_status phys_world_step(phys_world *w, phys_state *s, char *msg, size_t msg_size) {

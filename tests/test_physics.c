@@ -615,7 +615,7 @@ static void test_guide_friction_sliding_block(void **state) {
   double dt = phys_model_step(&m, &o);
   char msg[256] = "";
   assert_int_equal(phys_model_check(&m, &o, msg, sizeof msg), PHYS_OK);
-  assert_int_equal(phys_world_setup(world, &m, dt, m.speed * o.approach_time, o.solver_iterations, msg, sizeof msg),
+  assert_int_equal(phys_world_setup(world, &m, dt, m.speed * o.approach_time, 0.0, o.solver_iterations, msg, sizeof msg),
                    PHYS_OK);
   const double mc = m.free_mass - m.bumper_mass, F = m.guide_friction, duration = 0.8;
   const long n = (long)(duration / dt);
