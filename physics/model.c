@@ -43,7 +43,7 @@ void phys_options_default(phys_options *o) {
       .settle_time = 0.05,
       .onset_fraction = 0.01,
       .onset_force = 0.0,
-      .solver_iterations = 10,
+      .solver_iterations = 1,
       .stop = PHYS_STOP_AFTER_CONTACT,
   };
 }

@@ -127,7 +127,8 @@ typedef struct {
   double settle_time;      /* [s] drive STOP: once at rest and past the peak, stop after this long      */
   double onset_fraction;   /* contact start t0: first crossing of onset_fraction x peak force [-]       */
   double onset_force;      /* [N] ... or of this force, whichever is larger                            */
-  int solver_iterations;   /* Bullet sequential-impulse iterations                                     */
+  int solver_iterations;   /* Bullet sequential-impulse iterations; 1 is exact (world.h): every spring row
+                              applies a fixed impulse and the motor rows come after them              */
   phys_stop_rule stop;     /* when the run ends (default PHYS_STOP_AFTER_CONTACT)                      */
 } phys_options;
 

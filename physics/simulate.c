@@ -144,25 +144,33 @@ static phys_status push_approach(const phys_options *o, double dt, phys_trace *t
 }
 
 /* Upper bound [N] on every later load-cell force, from the energy that can still reach the PFMD spring,
- * or INFINITY when there is none. With the drive passive and no gravity the pad only pushes the robot
- * back: once the robot's centre of mass moves away (V_R <= 0) it keeps doing so, faster, so the energy of
- * that motion, 1/2 M V_R^2, can never come back; nor, on a free PFMD without guide friction, can the
- * energy of the PFMD's own centre-of-mass motion (V_P >= 0: the pad only pushes it forward). All the
- * rest, E_rest, only decreases (dampers dissipate), and the spring's energy c_S s^2 / 2 <= E_rest. The
- * book's worst energy error is added to E_rest, so that the bound holds for the run's own numbers. */
+ * or INFINITY when there is none. With the drive passive and no gravity the pad only pushes robot and PFMD
+ * apart. Without guide friction the momentum is conserved, so the energy of the centre of mass,
+ * (M + m_H) V_cm^2 / 2, is fixed and out of reach, and once the two separate (V_rel = V_R - V_P <= 0) they
+ * keep doing so, faster: mu V_rel^2 / 2 can never come back either (on a fixed PFMD: M V_R^2 / 2 once the
+ * robot moves back). With friction only the robot's own motion is out of reach, once it moves back. All the
+ * rest, E_rest, only decreases (dampers and friction dissipate), and the spring's energy c_S s^2 / 2 <=
+ * E_rest. The book's worst energy error is added to E_rest, so that the bound holds for the run's numbers. */
 static double later_load_bound(const phys_model *m, const run_state *rs, const phys_state *pre,
                                const phys_state *post) {
   double mass[PHYS_NBODY] = {m->drive_mass, m->link_mass, m->bumper_mass,
                              m->free_mass > 0 ? m->free_mass - m->bumper_mass : 0};
-  double v[PHYS_NBODY], robot_momentum = 0, pfmd_momentum = 0;
+  double v[PHYS_NBODY];
   for (int i = 0; i < PHYS_NBODY; i++) v[i] = 0.5 * (pre->velocity[i] + post->velocity[i]);
-  robot_momentum = mass[PHYS_DRIVE] * v[PHYS_DRIVE] + mass[PHYS_LINK] * v[PHYS_LINK];
-  pfmd_momentum = mass[PHYS_BUMPER] * v[PHYS_BUMPER] + mass[PHYS_CARRIER] * v[PHYS_CARRIER];
-  if (!rs->bounded || robot_momentum > 0) return INFINITY;
+  double robot = phys_model_robot_mass(m), robot_v = (mass[PHYS_DRIVE] * v[PHYS_DRIVE] + mass[PHYS_LINK] * v[PHYS_LINK]) / robot;
+  double pfmd_v = m->free_mass > 0 ? (mass[PHYS_BUMPER] * v[PHYS_BUMPER] + mass[PHYS_CARRIER] * v[PHYS_CARRIER]) / m->free_mass : 0;
   double e = kinetic_energy(m, pre, post) + elastic_energy(m, pre) + rs->book.worst * rs->book.input;
-  e -= 0.5 * robot_momentum * robot_momentum / phys_model_robot_mass(m);
-  if (m->free_mass > 0 && m->guide_friction == 0 && pfmd_momentum >= 0)
-    e -= 0.5 * pfmd_momentum * pfmd_momentum / m->free_mass;
+  if (!rs->bounded) return INFINITY;
+  if (m->free_mass > 0 && m->guide_friction == 0) {
+    double total = robot + m->free_mass, mu = robot * m->free_mass / total, rel = robot_v - pfmd_v;
+    double cm = (robot * robot_v + m->free_mass * pfmd_v) / total;
+    e -= 0.5 * total * cm * cm;
+    if (rel > 0) return INFINITY;
+    e -= 0.5 * mu * rel * rel;
+  } else {
+    if (robot_v > 0) return INFINITY;
+    e -= 0.5 * robot * robot_v * robot_v;
+  }
   return sqrt(2 * m->spring_stiffness * fmax(e, 0.0));
 }
 

@@ -92,8 +92,8 @@ class AxisRow : public btTypedConstraint {
 // time on things these bodies do not need: the broadphase and AABB updates, predictive contacts, islands,
 // sorting constraints into them, the CCD prediction of transforms, motion states and profiling. What
 // remains is what moves the bodies, in Bullet's order: gravity as a force, the sequential-impulse
-// solver over all bodies and constraint rows as one island (it also applies the forces), the transforms
-// integrated from the new velocities, forces cleared.
+// solver over all bodies and constraint rows as one island (it also applies the forces), the positions
+// advanced by the new velocities, forces cleared.
 class AxisWorld : public btDiscreteDynamicsWorld {
  public:
   using btDiscreteDynamicsWorld::btDiscreteDynamicsWorld;
@@ -108,10 +108,10 @@ class AxisWorld : public btDiscreteDynamicsWorld {
                                    m_constraints.size() ? &m_constraints[0] : nullptr, m_constraints.size(),
                                    m_solverInfo, nullptr, m_dispatcher1);
     m_constraintSolver->allSolved(m_solverInfo, nullptr);
-    btTransform next;
+    // Bullet's integrateTransform moves the origin by v dt; these bodies cannot turn (angular factor 0),
+    // so its quaternion round trip (a quarter of the step) leaves the rotation as it is: translate only.
     for (int i = 0; i < count; i++) {
-      bodies[i]->predictIntegratedTransform(dt, next);
-      bodies[i]->proceedToTransform(next);
+      bodies[i]->translate(bodies[i]->getLinearVelocity() * dt);
       bodies[i]->clearForces();
     }
   }

@@ -236,6 +236,7 @@ static int study_runs(study_run *runs) {
   runs[0].name = "pfmd-explorer, automatic step, sweep features";
   runs[1].name = "pfmd-explorer, automatic step, whole contact";
   runs[2].name = "pfmd-explorer, dt 5e-4 s, whole contact";
+  runs[0].options.stop = PHYS_STOP_FEATURES_CERTAIN;
   runs[2].options.dt = 5e-4;
   return 3;
 }
