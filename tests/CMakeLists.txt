@@ -26,7 +26,7 @@ add_test(NAME units COMMAND test_units)
 add_test(NAME cli_bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input.sh $<TARGET_FILE:pfmd-explorer>)
 
 # physics: closed forms, the independent RK4 reference, energy, friction, device, trace analysis
-add_library(pfmd_test_reference STATIC reference/rk4.c reference/peers.c)
+add_library(pfmd_test_reference STATIC reference/rk4.c reference/peers.c reference/matrix.c reference/accuracy.c reference/models.c)
 target_link_libraries(pfmd_test_reference PUBLIC pfmd_physics ${MATH_LIBRARY})
 add_executable(test_physics test_physics.c)
 target_include_directories(test_physics PRIVATE ${CMOCKA_INCLUDE_DIR})

@@ -17,6 +17,10 @@
 #include "physics/simulate.h"
 #include "physics/trace.h"
 #include "physics/world.h"
+#include "tests/reference/accuracy.h"
+#include "tests/reference/matrix.h"
+#include "tests/reference/models.h"
+#include "tests/reference/peers.h"
 #include "tests/reference/rk4.h"
 
 #define PI 3.14159265358979323846
@@ -47,33 +51,6 @@ static void simulate(const phys_model *m, const phys_options *o, const phys_devi
   if (st != PHYS_OK) fail_msg("phys_simulate returned %d: %s", (int)st, msg);
 }
 
-/* Undamped rigid robot of mass `mass` on a pad and spring in series of effective stiffness k
- * (pad = pad_ratio x spring, so c_S = k (1 + r) / r and c_D = k (1 + r)), bumper = bumper_ratio x the
- * reduced mass of the impact (m for a fixed PFMD, m m_H / (m + m_H) for a free one), no friction. */
-static void series_model(phys_model *m, double mass, double k, double free_mass, double v, double bumper_ratio,
-                         double pad_ratio) {
-  phys_model_default(m);
-  m->drive_mass = 0.0;
-  m->link_mass = mass;
-  m->joint_damping = 0.0;
-  m->speed = v;
-  m->pad_law = PHYS_PAD_KELVIN_VOIGT;
-  m->pad_stiffness = k * (1.0 + pad_ratio);
-  m->pad_damping = 0.0;
-  m->spring_stiffness = k * (1.0 + pad_ratio) / pad_ratio;
-  double mu = free_mass > 0 ? mass * free_mass / (mass + free_mass) : mass;
-  m->bumper_mass = bumper_ratio * mu;
-  m->free_mass = free_mass;
-  m->guide_friction = 0.0;
-}
-
-/* Relative amplitude of the bumper's ripple on the load cell for series_model: omega / omega_B, with
- * omega = sqrt(k / mu) and omega_B = sqrt((c_D + c_S) / m_B) (the bumper starts at rest while its
- * quasi-static speed is c_D / (c_D + c_S) v). */
-static double ripple_amplitude(double bumper_ratio, double pad_ratio) {
-  return sqrt(bumper_ratio * pad_ratio) / (1.0 + pad_ratio);
-}
-
 /* Options of the closed-form tests: the default step, and a small onset fraction (1e-3) so that t0 is
  * the contact start; the default 1 % onset would shorten tmax - t0 by asin(0.01)/(pi/2) = 0.64 %. */
 static void closed_form_options(phys_options *o) {
@@ -98,7 +75,7 @@ static void grid_point(grid_stats *g, double mass, double k, double free_mass, d
   phys_model m;
   phys_options o;
   phys_result r = {0};
-  series_model(&m, mass, k, free_mass, v, GRID_BUMPER_RATIO, GRID_PAD_RATIO);
+  model_series(&m, mass, k, free_mass, v, GRID_BUMPER_RATIO, GRID_PAD_RATIO);
   closed_form_options(&o);
   simulate(&m, &o, NULL, &r);
   double mu = free_mass > 0 ? mass * free_mass / (mass + free_mass) : mass;
@@ -129,7 +106,7 @@ static void grid_point(grid_stats *g, double mass, double k, double free_mass, d
 
 static void print_grid(const char *name, const grid_stats *g) {
   print_message("%s: %d runs, bumper %.0e x mu, pad = %g x spring, ripple bound %.3f %%\n", name, g->runs,
-                GRID_BUMPER_RATIO, GRID_PAD_RATIO, 100 * ripple_amplitude(GRID_BUMPER_RATIO, GRID_PAD_RATIO));
+                GRID_BUMPER_RATIO, GRID_PAD_RATIO, 100 * model_ripple_amplitude(GRID_BUMPER_RATIO, GRID_PAD_RATIO));
   print_message("  worst peak error      %+.4f %% (tolerance 0.5 %%) at %s\n", 100 * g->worst_peak, g->where_peak);
   print_message("  worst p(tmax) error   %+.4f %% (tolerance 1 %%)   at %s\n", 100 * g->worst_p, g->where_p);
   print_message("  worst tmax-t0 error   %+.4f %% (tolerance 1 %%)   at %s\n", 100 * g->worst_rise,
@@ -171,17 +148,6 @@ static void test_closed_form_free(void **state) {
   assert_true(fabs(g.worst_rise) < 1e-2);
 }
 
-/* Peak of a reference trace (fine samples, so the sample maximum is the peak to ~1e-7). */
-static double trace_max(const phys_trace *tr, double *at) {
-  double best = -INFINITY;
-  for (size_t i = 0; i < tr->n; i++)
-    if (tr->force[i] > best) {
-      best = tr->force[i];
-      if (at) *at = tr->time[i];
-    }
-  return best;
-}
-
 static void reference_run(const phys_model *m, const phys_options *o, double duration, phys_trace *out,
                           ref_result *rr) {
   ref_options ro;
@@ -202,7 +168,7 @@ static void test_bumper_mass_convergence(void **state) {
     phys_model m;
     phys_options o;
     phys_result r = {0};
-    series_model(&m, mass, k, 0.0, v, ratios[i], 1.0);
+    model_series(&m, mass, k, 0.0, v, ratios[i], 1.0);
     closed_form_options(&o);
     simulate(&m, &o, NULL, &r);
     double peak = v * sqrt(k * mass), rise = 0.5 * PI * sqrt(mass / k);
@@ -212,9 +178,9 @@ static void test_bumper_mass_convergence(void **state) {
     phys_trace ref = {0};
     ref_result rr;
     reference_run(&m, &o, o.approach_time + 4 * rise, &ref, &rr);
-    double ref_peak = trace_max(&ref, NULL);
+    double ref_peak = model_trace_max(&ref, NULL);
     e_ref[i] = rel_err(ref_peak, peak);
-    double a = ripple_amplitude(ratios[i], 1.0);
+    double a = model_ripple_amplitude(ratios[i], 1.0);
     print_message("m_B/m = %.0e (ripple bound %.3f %%): Bullet peak %+.4f %%, p(tmax) %+.4f %%, tmax-t0 %+.4f %%; "
                   "RK4 reference peak %+.4f %%; Bullet vs RK4 %+.4f %% (dt %.3g s, %ld steps)\n",
                   ratios[i], 100 * a, 100 * e_peak[i], 100 * e_p[i], 100 * e_rise[i], 100 * e_ref[i],
@@ -238,29 +204,6 @@ static void test_bumper_mass_convergence(void **state) {
 
 /* --- the full damped model against the RK4 reference --- */
 
-static void two_mass_model(phys_model *m) {
-  phys_model_default(m);
-  m->drive_mass = 4.0;
-  m->link_mass = 6.0;
-  m->joint_stiffness = 5e5; /* 500 N/mm at the contact point */
-  m->joint_damping = 100.0;
-  m->speed = 0.3;
-  m->pad_law = PHYS_PAD_KELVIN_VOIGT;
-  m->pad_stiffness = 1e5;
-  m->pad_damping = 200.0;
-  m->bumper_mass = 0.2;
-  m->spring_stiffness = 25e3;
-  m->free_mass = 0.0;
-  m->guide_friction = 0.0;
-}
-
-static void hunt_crossley(phys_model *m) {
-  m->pad_law = PHYS_PAD_HUNT_CROSSLEY;
-  m->pad_exponent = 1.5;
-  m->pad_stiffness = 1.5e6; /* N/m^1.5: a tangent stiffness of about 1e5 N/m at 2 mm */
-  m->pad_damping = 1.0e6;   /* N s/m^2.5: d_D d' / c_D = 0.2 at 0.3 m/s */
-}
-
 /* Compares a phys_simulate run with the reference: peak within 0.5 %, RMS over the contact within 1 %. */
 static void compare_with_reference(const char *name, const phys_model *m) {
   phys_options o;
@@ -274,18 +217,11 @@ static void compare_with_reference(const char *name, const phys_model *m) {
   ro.gap = m->speed * o.approach_time;
   ro.duration = r.end_time;
   assert_int_equal(ref_rk4_simulate(m, &ro, &ref, NULL, NULL, &rr), 0);
-  double ref_t = NAN, ref_peak = trace_max(&ref, &ref_t);
+  double ref_t = NAN, ref_peak = model_trace_max(&ref, &ref_t);
   double t_from = rr.contact_time, t_to = isnan(rr.separation_time) ? r.end_time : rr.separation_time;
   if (t_to > r.end_time) t_to = r.end_time;
-  double sum = 0;
   size_t count = 0;
-  for (size_t i = 0; i < ref.n; i++) {
-    if (ref.time[i] < t_from || ref.time[i] > t_to) continue;
-    double diff = phys_trace_at(&r.load_cell, ref.time[i]) - ref.force[i];
-    sum += diff * diff;
-    count++;
-  }
-  double rms = sqrt(sum / (double)(count ? count : 1)) / ref_peak;
+  double rms = model_rms_difference(&r.load_cell, &ref, t_from, t_to, &count) / ref_peak;
   double e_peak = rel_err(r.features.peak_force, ref_peak);
   print_message("%s: peak Bullet %.4f N, RK4 %.4f N (%+.4f %%, tolerance 0.5 %%), peak time %.5f vs %.5f s; "
                 "RMS over the contact [%.4f, %.4f] s: %.4f %% of the peak (tolerance 1 %%); energy error %.2e "
@@ -299,45 +235,24 @@ static void compare_with_reference(const char *name, const phys_model *m) {
   phys_result_free(&r);
 }
 
-static void test_reference_two_mass_fixed(void **state) {
-  (void)state;
+/* The two-mass model, with a free PFMD of free_mass kg (0: fixed), guide friction [N], optionally Hunt-Crossley. */
+static void compare_two_mass(const char *name, double free_mass, double friction, int hunt_crossley) {
   phys_model m;
-  two_mass_model(&m);
-  compare_with_reference("two-mass, Kelvin-Voigt, fixed", &m);
+  model_two_mass(&m);
+  if (hunt_crossley) model_hunt_crossley(&m);
+  m.free_mass = free_mass;
+  m.guide_friction = friction; /* reference: Coulomb regularised with tanh(v / 1e-4 m/s) */
+  compare_with_reference(name, &m);
 }
 
-static void test_reference_two_mass_free(void **state) {
-  (void)state;
-  phys_model m;
-  two_mass_model(&m);
-  m.free_mass = 17.0;
-  compare_with_reference("two-mass, Kelvin-Voigt, free 17 kg", &m);
-}
-
+static void test_reference_two_mass_fixed(void **state) { (void)state, compare_two_mass("two-mass, Kelvin-Voigt, fixed", 0, 0, 0); }
+static void test_reference_two_mass_free(void **state) { (void)state, compare_two_mass("two-mass, Kelvin-Voigt, free 17 kg", 17, 0, 0); }
 static void test_reference_two_mass_free_friction(void **state) {
-  (void)state;
-  phys_model m;
-  two_mass_model(&m);
-  m.free_mass = 4.0;
-  m.guide_friction = 2.0; /* reference: Coulomb regularised with tanh(v / 1e-4 m/s) */
-  compare_with_reference("two-mass, Kelvin-Voigt, free 4 kg, friction 2 N", &m);
+  (void)state, compare_two_mass("two-mass, Kelvin-Voigt, free 4 kg, friction 2 N", 4, 2, 0);
 }
-
-static void test_reference_hunt_crossley_fixed(void **state) {
-  (void)state;
-  phys_model m;
-  two_mass_model(&m);
-  hunt_crossley(&m);
-  compare_with_reference("two-mass, Hunt-Crossley, fixed", &m);
-}
-
+static void test_reference_hunt_crossley_fixed(void **state) { (void)state, compare_two_mass("two-mass, Hunt-Crossley, fixed", 0, 0, 1); }
 static void test_reference_hunt_crossley_free(void **state) {
-  (void)state;
-  phys_model m;
-  two_mass_model(&m);
-  hunt_crossley(&m);
-  m.free_mass = 10.0;
-  compare_with_reference("two-mass, Hunt-Crossley, free 10 kg", &m);
+  (void)state, compare_two_mass("two-mass, Hunt-Crossley, free 10 kg", 10, 0, 1);
 }
 
 static void test_reference_rigid_damped(void **state) {
@@ -351,22 +266,6 @@ static void test_reference_rigid_damped(void **state) {
 }
 
 /* --- energy balance, unilateral pad, separation --- */
-
-/* Mechanical energy [J] (kinetic + elastic) of a state, from the documented laws (not physics/ code). */
-static double mechanical_energy(const phys_model *m, const double *x, const double *v) {
-  double e = 0.5 * m->link_mass * v[PHYS_LINK] * v[PHYS_LINK] + 0.5 * m->bumper_mass * v[PHYS_BUMPER] * v[PHYS_BUMPER];
-  if (m->drive_mass > 0) {
-    double j = x[PHYS_LINK] - x[PHYS_DRIVE];
-    e += 0.5 * m->drive_mass * v[PHYS_DRIVE] * v[PHYS_DRIVE] + 0.5 * m->joint_stiffness * j * j;
-  }
-  if (m->free_mass > 0) e += 0.5 * (m->free_mass - m->bumper_mass) * v[PHYS_CARRIER] * v[PHYS_CARRIER];
-  double s = x[PHYS_BUMPER] - x[PHYS_CARRIER], d = x[PHYS_LINK] - x[PHYS_BUMPER];
-  e += 0.5 * m->spring_stiffness * s * s;
-  if (d > 0)
-    e += m->pad_law == PHYS_PAD_HUNT_CROSSLEY ? m->pad_stiffness * pow(d, m->pad_exponent + 1) / (m->pad_exponent + 1)
-                                              : 0.5 * m->pad_stiffness * d * d;
-  return e;
-}
 
 /* One passive run: the self-reported energy balance (result.energy_error), the warnings, and the true
  * energy of the Bullet trajectory: the mechanical energy of its final state against the RK4 reference's
@@ -388,7 +287,7 @@ static int check_energy_at(const char *name, const phys_model *m, double dt, dou
   ro.duration = s.time;
   assert_int_equal(ref_rk4_simulate(m, &ro, &ref, NULL, NULL, &rr), 0);
   double e0 = 0.5 * phys_model_robot_mass(m) * m->speed * m->speed;
-  double true_err = (mechanical_energy(m, s.position, s.velocity) - mechanical_energy(m, rr.position, rr.velocity)) / e0;
+  double true_err = (model_mechanical_energy(m, s.position, s.velocity) - model_mechanical_energy(m, rr.position, rr.velocity)) / e0;
   int ok = isfinite(r.energy_error) && r.energy_error < tolerance && fabs(true_err) < tolerance &&
            !(r.warnings & (PHYS_WARN_NO_SEPARATION | PHYS_WARN_TIME_LIMIT | PHYS_WARN_DIVERGED | PHYS_WARN_NO_CONTACT)) &&
            isfinite(r.features.contact_duration) && r.features.contact_duration > 0;
@@ -414,13 +313,13 @@ static void test_energy_balance_undamped(void **state) {
   phys_model m;
   double worst = 0, worst_true = 0;
   int ok = 1;
-  series_model(&m, 10, 25e3, 0, 0.3, 1e-3, 1.0);
+  model_series(&m, 10, 25e3, 0, 0.3, 1e-3, 1.0);
   ok &= check_energy("rigid 10 kg, fixed", &m, &worst, &worst_true);
-  series_model(&m, 60, 150e3, 0.6, 1.0, 1e-3, 1.0);
+  model_series(&m, 60, 150e3, 0.6, 1.0, 1e-3, 1.0);
   ok &= check_energy("rigid 60 kg, free 0.6 kg, 1 m/s", &m, &worst, &worst_true);
-  series_model(&m, 1, 10e3, 75, 0.05, 1e-3, 4.0);
+  model_series(&m, 1, 10e3, 75, 0.05, 1e-3, 4.0);
   ok &= check_energy("rigid 1 kg, free 75 kg, 0.05 m/s", &m, &worst, &worst_true);
-  two_mass_model(&m);
+  model_two_mass(&m);
   m.joint_damping = 0;
   m.pad_damping = 0;
   ok &= check_energy("two-mass, fixed", &m, &worst, &worst_true);
@@ -437,18 +336,18 @@ static void test_energy_balance_damped(void **state) {
   phys_model m;
   double worst = 0, worst_true = 0;
   int ok = 1;
-  two_mass_model(&m);
+  model_two_mass(&m);
   ok &= check_energy("two-mass KV, fixed", &m, &worst, &worst_true);
   m.free_mass = 17;
   ok &= check_energy("two-mass KV, free 17 kg", &m, &worst, &worst_true);
   m.guide_friction = 2;
   m.free_mass = 4;
   ok &= check_energy("two-mass KV, free 4 kg, friction 2 N", &m, &worst, &worst_true);
-  two_mass_model(&m);
+  model_two_mass(&m);
   m.pad_damping = 0;
   ok &= check_energy("two-mass, joint damping only, fixed", &m, &worst, &worst_true);
-  two_mass_model(&m);
-  hunt_crossley(&m);
+  model_two_mass(&m);
+  model_hunt_crossley(&m);
   ok &= check_energy("two-mass Hunt-Crossley, fixed", &m, &worst, &worst_true);
   m.pad_damping = 5e6; /* strongly damped */
   ok &= check_energy("two-mass Hunt-Crossley, fixed, d_D 5e6", &m, &worst, &worst_true);
@@ -471,7 +370,7 @@ static void test_energy_balance_fine_step(void **state) {
   phys_model m;
   double worst = 0, worst_true = 0;
   int ok = 1;
-  two_mass_model(&m);
+  model_two_mass(&m);
   ok &= check_energy_at("two-mass KV, fixed", &m, 1e-5, 1e-3, &worst, &worst_true);
   phys_model_default(&m);
   ok &= check_energy_at("default model", &m, 1e-5, 1e-3, &worst, &worst_true);
@@ -501,7 +400,7 @@ static void test_heavy_pad_damping_auto_step(void **state) {
     phys_trace ref = {0};
     ref_result rr;
     reference_run(&m, &o, r.end_time > 0.1 ? r.end_time : 0.1, &ref, &rr);
-    double ref_peak = trace_max(&ref, NULL), e = rel_err(r.features.peak_force, ref_peak);
+    double ref_peak = model_trace_max(&ref, NULL), e = rel_err(r.features.peak_force, ref_peak);
     double mu_pad = m.link_mass * m.bumper_mass / (m.link_mass + m.bumper_mass);
     int good = !(r.warnings & PHYS_WARN_DIVERGED) && fabs(e) < 5e-3;
     print_message("%s d_D %.0f N s/m: automatic dt %.3g s, d_D dt / mu_pad = %.2f; peak %.2f N vs RK4 %.2f N "
@@ -519,7 +418,7 @@ static void test_heavy_pad_damping_auto_step(void **state) {
 static void test_reference_energy(void **state) {
   (void)state;
   phys_model m;
-  two_mass_model(&m);
+  model_two_mass(&m);
   m.free_mass = 4;
   m.guide_friction = 2;
   phys_trace tr = {0};
@@ -533,7 +432,7 @@ static void test_reference_energy(void **state) {
                 rr.energy_error, rr.dissipated, e0);
   assert_true(rr.energy_error < 1e-6);
   assert_true(rr.dissipated > 0 && rr.dissipated < e0);
-  hunt_crossley(&m);
+  model_hunt_crossley(&m);
   assert_int_equal(ref_rk4_simulate(&m, &ro, &tr, NULL, NULL, &rr), 0);
   print_message("RK4 reference (Hunt-Crossley): energy error %.2e\n", rr.energy_error);
   assert_true(rr.energy_error < 1e-6);
@@ -549,7 +448,7 @@ static void test_pad_force_unilateral(void **state) {
   double worst_law = 0, worst_lin = 0, worst_energy = 0;
   for (int law = 0; law < 2; law++) {
     phys_model_default(&m);
-    if (law) hunt_crossley(&m);
+    if (law) model_hunt_crossley(&m);
     else m.pad_damping = 500;
     for (int i = -20; i <= 200; i++) {
       double d = 1e-4 * i; /* -2 mm ... 20 mm */
@@ -762,7 +661,7 @@ static void test_device_saturation(void **state) {
   phys_result r = {0};
   dev.range_max = 500;
   simulate(&m, &o, &dev, &r);
-  double rec_max = trace_max(&r.recorded, NULL);
+  double rec_max = model_trace_max(&r.recorded, NULL);
   print_message("impact peak %.1f N recorded by a 2 kHz 500 N device: recorded max %.1f N, warnings 0x%x\n",
                 r.features.peak_force, rec_max, r.warnings);
   assert_true(r.features.peak_force > 500);
@@ -905,7 +804,7 @@ static void test_stop_drive(void **state) {
   ro.duration = stop.end_time;
   ro.trip = REF_TRIP_PAD; /* the robot senses its contact force, as physics/simulate.c does */
   assert_int_equal(ref_rk4_simulate(&m, &ro, &ref, NULL, NULL, &rr), 0);
-  double ref_peak = trace_max(&ref, NULL), ref_final = ref.force[ref.n - 1];
+  double ref_peak = model_trace_max(&ref, NULL), ref_final = ref.force[ref.n - 1];
   double final = stop.load_cell.force[stop.load_cell.n - 1];
   print_message("stop drive (50 N, 10 ms, 10 m/s^2): passive peak %.2f N; stop peak %.2f N, final %.2f N at "
                 "%.3f s, warnings 0x%x; RK4 reference peak %.2f N (%+.3f %%), final %.2f N (%+.3f %%), trip at "
@@ -913,8 +812,8 @@ static void test_stop_drive(void **state) {
                 passive.features.peak_force, stop.features.peak_force, final, stop.end_time, stop.warnings,
                 ref_peak, 100 * rel_err(stop.features.peak_force, ref_peak), ref_final,
                 100 * rel_err(final, ref_final), rr.trip_time, f_estimate);
-  /* the stop drive acts on step boundaries (trip seen one step late, braking ramp held over each step), a
-   * first-order error in dt: at dt = 1e-5 s the run must agree with the reference to 0.5 % */
+  /* the stop drive acts on step boundaries (the trip interpolated between steps, the braking ramp's mean
+   * over each step): at dt = 1e-5 s the run must agree with the reference to 0.5 % */
   phys_result fine = {0};
   phys_options fine_o = o;
   fine_o.dt = 1e-5;
@@ -941,11 +840,122 @@ static void test_stop_drive(void **state) {
   assert_false(passive_warnings & (PHYS_WARN_NO_SEPARATION | PHYS_WARN_TIME_LIMIT));
   assert_true(final > 0.9 * stop_peak); /* clamped: the force is held, not released */
   assert_true(fabs(rel_err(ref_final, f_estimate)) < 0.05);
-  /* At the default step the stop drive is within 1 %, and on the safe side (a higher force): the drive
-   * follows its braking profile exactly at each step, but the trip is seen on the step grid, an error
-   * first order in dt (+0.02 % at dt = 1e-5 s, checked above with 0.5 %). */
+  /* At the default step the stop drive is within 0.1 % below and 1 % above the reference: the drive follows
+   * its braking profile exactly at each step, and the automatic step resolves the pad force's ringing, on
+   * which the trip time depends (-0.04 % at the default step, -0.000 % at dt = 1e-5 s). */
   assert_true(rel_err(stop_peak, ref_peak) > -1e-3 && rel_err(stop_peak, ref_peak) < 1e-2);
   assert_true(rel_err(final, ref_final) > -1e-3 && rel_err(final, ref_final) < 1e-2);
+}
+
+/* --- the automatic step: the peers' cases and the test matrix against the RK4 reference (issues 16, 18) --- */
+
+/* Runs model m at the automatic step (with stop rule `stop`) against the reference; prints the errors and
+ * returns 1 when peak and p are within 1e-3 and no warning came. */
+static int accurate(const char *name, const phys_model *m, phys_stop_rule stop, ref_accuracy *a) {
+  phys_options o;
+  phys_options_default(&o);
+  o.stop = stop;
+  char msg[256] = "";
+  if (ref_accuracy_run(world, m, &o, a, msg, sizeof msg) != 0) fail_msg("%s: %s", name, msg);
+  int ok = fabs(a->peak_error) <= 1e-3 && fabs(a->momentum_error) <= 1e-3 && a->warnings == 0;
+  print_message("%s %-64s peak %+.4f %%, p %+.4f %%, peak time %+.3f ms; dt %.3g s, %ld steps\n", ok ? "  ok" : "FAIL",
+                name, 100 * a->peak_error, 100 * a->momentum_error, 1e3 * a->peak_time_error, a->dt, a->steps);
+  return ok;
+}
+
+/* The peers' cases B and C: the RK4 reference gives the peers' values (to their printed digits; their p
+ * runs from first contact), and the automatic step, whole contact or stopped once the features are
+ * certain, is within 1e-3 of it in peak and p (from t0, analysed alike) and 0.1 % of the rise in peak time. */
+static void test_peer_cases(void **state) {
+  (void)state;
+  const double contact = 1e-3; /* the default approach time: contact in the trace */
+  for (int c = 0; c < 2; c++) {
+    peer_case pc;
+    peer_case_get(c ? 'C' : 'B', &pc);
+    ref_accuracy a, stopped;
+    int ok = accurate(c ? "peer case C" : "peer case B", &pc.model, PHYS_STOP_AFTER_CONTACT, &a);
+    ok &= accurate(c ? "peer case C, features" : "peer case B, features", &pc.model, PHYS_STOP_FEATURES_CERTAIN, &stopped);
+    print_message("  reference %s: peak %.4f N (peers %.4f) at %.3f ms (%.3f), p from contact %.5f N s (%.5f)\n",
+                  pc.name, a.reference.peak_force, pc.peak_force, 1e3 * (a.reference.peak_time - contact),
+                  1e3 * pc.peak_time, a.reference_momentum_from_contact, pc.momentum);
+    assert_true(fabs(a.reference.peak_force / pc.peak_force - 1) < 1e-6);
+    assert_true(fabs(a.reference.peak_time - contact - pc.peak_time) < 1.5e-6);
+    assert_true(fabs(a.reference_momentum_from_contact / pc.momentum - 1) < 1e-5);
+    assert_true(ok && fabs(a.peak_time_error) < 1e-3 * pc.peak_time && stopped.steps < a.steps);
+  }
+}
+
+/* Issue 16's test matrix (tests/reference/matrix.h): every automatic step within 1e-3 in peak and p. */
+static void test_step_matrix(void **state) {
+  (void)state;
+  int failures = 0;
+  double worst_peak = 0, worst_p = 0, steps = 0;
+  for (int i = 0; i < STEP_MATRIX_SIZE; i++) {
+    phys_model m;
+    char name[160];
+    ref_accuracy a;
+    step_matrix_model(i, &m, name, sizeof name);
+    failures += !accurate(name, &m, PHYS_STOP_AFTER_CONTACT, &a);
+    worst_peak = fmax(worst_peak, fabs(a.peak_error)), worst_p = fmax(worst_p, fabs(a.momentum_error));
+    steps += (double)a.steps / STEP_MATRIX_SIZE;
+  }
+  print_message("step matrix: %d impacts, worst peak %.4f %%, worst p %.4f %% (tolerance 0.1 %%), %.0f steps on average\n",
+                STEP_MATRIX_SIZE, 100 * worst_peak, 100 * worst_p, steps);
+  assert_int_equal(failures, 0);
+}
+
+/* PHYS_STOP_FEATURES_CERTAIN ends a run early with the same peak, peak time, t0, p and p_app (its trace is
+ * the start of the whole one), also as a device records them; a stop drive or gravity ends as before
+ * (tests/reference/models.h). */
+static void test_feature_stop(void **state) {
+  (void)state;
+  phys_device dev;
+  phys_device_default(&dev);
+  dev.sample_rate = 2000;
+  for (int i = 0; i < MODEL_STOP_CASES; i++) {
+    phys_model m;
+    phys_options o;
+    phys_result whole = {0}, early = {0};
+    model_stop_case(i, &m);
+    phys_options_default(&o);
+    simulate(&m, &o, &dev, &whole);
+    o.stop = PHYS_STOP_FEATURES_CERTAIN;
+    simulate(&m, &o, &dev, &early);
+    const phys_trace_features *a = &whole.features, *b = &early.features;
+    print_message("case %d: %ld steps to %.1f ms, features certain after %ld steps (%.1f ms); peak %.4f N at %.3f ms, "
+                  "device peak %.4f N vs %.4f N\n", i, whole.steps, 1e3 * whole.end_time, early.steps,
+                  1e3 * early.end_time, b->peak_force, 1e3 * b->peak_time, early.recorded_features.peak_force,
+                  whole.recorded_features.peak_force);
+    assert_true(a->peak_force == b->peak_force && a->peak_time == b->peak_time && a->contact_start == b->contact_start);
+    assert_true(a->momentum == b->momentum && a->momentum_triangle == b->momentum_triangle);
+    assert_true(whole.recorded_features.peak_force == early.recorded_features.peak_force);
+    assert_int_equal(whole.warnings, early.warnings);
+    if (i < MODEL_STOP_BOUNDED) assert_true(early.steps < whole.steps && isnan(b->contact_duration));
+    else assert_int_equal(early.steps, whole.steps);
+    phys_result_free(&whole);
+    phys_result_free(&early);
+  }
+}
+
+/* The contact's modes against the closed form of a rigid robot on pad, bumper and spring (fixed), undamped. */
+static void test_contact_modes(void **state) {
+  (void)state;
+  phys_model m;
+  phys_modes modes;
+  double slow, fast;
+  phys_model_default(&m);
+  m.pad_damping = 0;
+  phys_model_modes(&m, &modes);
+  model_rigid_modes(&m, &slow, &fast);
+  print_message("modes: %.4f and %.4f rad/s (closed form %.4f, %.4f), decay %g, %g; load shares %g, %g\n",
+                modes.frequency[0], modes.frequency[1], slow, fast, modes.decay[0], modes.decay[1], modes.load_share[0],
+                modes.load_share[1]);
+  assert_int_equal(modes.count, 2);
+  assert_true(fabs(modes.frequency[0] / slow - 1) < 1e-12 && fabs(modes.frequency[1] / fast - 1) < 1e-12);
+  assert_true(modes.decay[0] == 0 && modes.decay[1] == 0 && modes.load_share[0] == 1);
+  m.free_mass = 4.4; /* the free PFMD's rigid motion is not a mode */
+  phys_model_modes(&m, &modes);
+  assert_int_equal(modes.count, 2);
 }
 
 int main(void) {
@@ -971,6 +981,10 @@ int main(void) {
       cmocka_unit_test(test_device_noise),
       cmocka_unit_test(test_trace_half_sine),
       cmocka_unit_test(test_stop_drive),
+      cmocka_unit_test(test_peer_cases),
+      cmocka_unit_test(test_step_matrix),
+      cmocka_unit_test(test_feature_stop),
+      cmocka_unit_test(test_contact_modes),
   };
   return cmocka_run_group_tests(tests, group_setup, group_teardown);
 }
