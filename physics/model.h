@@ -122,7 +122,8 @@ typedef struct {
   double dt;               /* [s] simulation step; 0 picks one for `accuracy` from the contact's modes  */
   double accuracy;         /* with dt = 0: relative error of the peak force and of p the step aims at [-] */
   double dt_max;           /* [s] with dt = 0: the largest step chosen (a safety net)                  */
-  double approach_time;    /* [s] the impactor starts this long before contact, so t0 lies in the trace */
+  double approach_time;    /* [s] contact is this long after the trace's start, so t0 lies in the trace
+                              (the approach is free flight: its zero samples are not stepped)         */
   double max_duration;     /* [s] a run stops here at the latest (warning PHYS_WARN_TIME_LIMIT)         */
   double settle_time;      /* [s] drive STOP: once at rest and past the peak, stop after this long      */
   double onset_fraction;   /* contact start t0: first crossing of onset_fraction x peak force [-]       */

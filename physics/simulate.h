@@ -1,4 +1,5 @@
-/* physics/simulate.h: one impact, from approach to separation, and what it returns. */
+/* physics/simulate.h: one impact, from contact to separation (or, with PHYS_STOP_FEATURES_CERTAIN, to
+ * the point where its features are certain), and what it returns. */
 #ifndef PHYS_SIMULATE_H
 #define PHYS_SIMULATE_H
 
@@ -31,8 +32,8 @@ typedef struct {
                             E_in = initial kinetic energy + work of the drive [-]                       */
   double max_pad_compression;    /* [m] */
   double dt;                     /* [s] the step used */
-  long steps;
-  double end_time;               /* [s] */
+  long steps;                    /* Bullet steps taken (the approach before contact takes none)          */
+  double end_time;               /* [s] time of the trace's last sample                                 */
   unsigned warnings;             /* PHYS_WARN_* bits */
 } phys_result;
 

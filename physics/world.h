@@ -5,14 +5,19 @@
  * phys_world_free. A world holds the state and scratch of one run; the phys_model stays read-only.
  *
  * Every body is a btRigidBody restricted to the x axis; none takes part in collision detection, so a step
- * is Bullet's step without its collision pipeline (gravity, the sequential-impulse solver, Bullet's
- * transform integration). Every spring is a one-row Bullet constraint along x whose impulse bounds are the
- * spring-damper impulse of the state at the start of the step, so the solver applies exactly that (a
- * symplectic Euler step). The pad is such a spring, re-parameterised before each step from
- * phys_pad_coefficients() and disabled while it is not pushing (unilateral). Guide friction and the
- * stop-mode drive are one-row velocity motors against a static body, bounded by the friction force
- * (Coulomb friction, with stiction) or effectively unbounded (a velocity-controlled drive); they are
- * solved after the springs, so one solver iteration is exact.
+ * is Bullet's step without its collision pipeline (gravity, the sequential-impulse solver, the positions
+ * advanced by the new velocities). Every spring is a one-row Bullet constraint along x whose impulse bounds
+ * are the spring-damper impulse of the state at the start of the step, so the solver applies exactly that:
+ * a symplectic Euler (leapfrog) step, in which Bullet's velocities are those of the half steps. The damper
+ * therefore takes the rate at the start of the step extrapolated from the last two half-step rates,
+ * (3 r_now - r_before) / 2, which makes damping second-order accurate, while the step allows it
+ * (phys_model_extrapolates_damping; else the latest rate). The pad is such a spring, re-parameterised before
+ * each step from phys_pad_coefficients() and disabled while it is not pushing (unilateral); in the step it
+ * starts to push, its impulse is weighted by the part of the step after contact (1/2 at a run's start, which
+ * is contact: a Kelvin-Voigt pad's force jumps to d_D v there). Guide friction and the stop-mode drive are
+ * one-row velocity motors against a static body, bounded by the friction force (Coulomb friction, with
+ * stiction) or effectively unbounded (a velocity-controlled drive); they are solved after the springs, so
+ * one solver iteration is exact.
  */
 #ifndef PHYS_WORLD_H
 #define PHYS_WORLD_H
