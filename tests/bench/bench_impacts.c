@@ -76,8 +76,10 @@ static double time_impacts(phys_world *w, const phys_model *m, const phys_option
 static double time_bare(phys_world *w, const phys_model *m, double dt, int reps, long steps) {
   double t[64];
   char msg[256];
+  phys_options o;
+  phys_options_default(&o);
   for (int k = 0; k < reps; k++) {
-    if (phys_world_setup(w, m, dt, 0.0, 0.0, 10, msg, sizeof msg) != PHYS_OK) die("setup", msg);
+    if (phys_world_setup(w, m, dt, 0.0, 0.0, o.solver_iterations, msg, sizeof msg) != PHYS_OK) die("setup", msg);
     double t0 = now();
     if (phys_world_step_engine_only(w, steps) != PHYS_OK) die("bare", "step failed");
     t[k] = (now() - t0) / steps;
