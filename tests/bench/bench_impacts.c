@@ -4,11 +4,12 @@
  * Not a timed test: it prints figures. Each figure is the median of several repetitions in one run, so
  * ratios between rows are meaningful on a shared, noisy machine.
  *   build/tests/bench_impacts [repetitions]
- *   build/tests/bench_impacts --peer-study [--mujoco PATH] [--cpu N] [--rounds R]
+ *   build/tests/bench_impacts --peer-study [--mujoco PATH] [--mujoco-runs K] [--cpu N] [--rounds R]
  * --peer-study pins itself to one core (N, default 1) and runs the peers' study (tests/reference/peers.h):
  * 1500 impacts, cases B and C alternating, v = 0.05 ... 0.65 m/s, at the automatic step the way a sweep
  * runs them, against the fine-step RK4 reference; with --mujoco it runs the MuJoCo peer's `study` (PATH is
- * its binary) pinned to the same core between its own two halves of rounds, and prints both.
+ * its binary) K times (default 3) pinned to the same core between groups of its own rounds, and prints
+ * both (the peer's rows: medians over its K runs).
  */
 #define _GNU_SOURCE
 #include <math.h>
@@ -243,7 +244,38 @@ static int study_runs(study_run *runs) {
   return 3;
 }
 
-static int peer_study(const char *mujoco, int cpu, int rounds) {
+#define PEER_MAX_RUNS 8
+
+/* Times `rounds` rounds of each run in mujoco_runs + 1 groups, with a run of the MuJoCo peer (mujoco may
+ * be NULL: no peer, one group) between each two, so that load on the shared machine falls on both; fills
+ * peers with each row's median over the peer's runs. */
+static void time_side_by_side(phys_world *w, study_run *runs, int n, int rounds, const char *mujoco, int mujoco_runs,
+                              int cpu, peer_row peers[2]) {
+  peer_row got[PEER_MAX_RUNS][2];
+  int groups = mujoco ? mujoco_runs + 1 : 1;
+  phys_result r = {0};
+  for (int g = 0; g < groups; g++) {
+    for (int j = rounds * g / groups; j < rounds * (g + 1) / groups; j++)
+      for (int k = 0; k < n; k++) runs[k].seconds[runs[k].rounds++] = study_time(w, &runs[k], &r);
+    if (g + 1 < groups) {
+      memset(got[g], 0, sizeof got[g]);
+      run_mujoco(mujoco, cpu, got[g]);
+    }
+  }
+  phys_result_free(&r);
+  for (int row = 0; mujoco && row < 2; row++) {
+    double ips[PEER_MAX_RUNS], us[PEER_MAX_RUNS];
+    int found = 0;
+    for (int g = 0; g < mujoco_runs; g++)
+      if (got[g][row].found) ips[found] = got[g][row].impacts_per_s, us[found++] = got[g][row].us_per_step;
+    if (!found) continue;
+    peers[row] = got[0][row]; /* step, steps and error are the same in every run */
+    peers[row].impacts_per_s = median(ips, found);
+    peers[row].us_per_step = median(us, found);
+  }
+}
+
+static int peer_study(const char *mujoco, int mujoco_runs, int cpu, int rounds) {
   cpu_set_t set;
   CPU_ZERO(&set);
   CPU_SET(cpu, &set);
@@ -256,18 +288,13 @@ static int peer_study(const char *mujoco, int cpu, int rounds) {
   study_reference ref;
   study_reference_make(&ref, &runs[0].options);
   for (int k = 0; k < n; k++) study_accuracy(w, &ref, &runs[k]); /* also the warm-up */
-  phys_result r = {0};
   peer_row peers[2] = {{.found = 0}, {.found = 0}};
-  for (int half = 0; half < 2; half++) {
-    for (int j = 0; j < (half ? rounds / 2 : rounds - rounds / 2); j++)
-      for (int k = 0; k < n; k++) runs[k].seconds[runs[k].rounds++] = study_time(w, &runs[k], &r);
-    if (half == 0 && mujoco) run_mujoco(mujoco, cpu, peers);
-  }
-  phys_result_free(&r);
+  time_side_by_side(w, runs, n, rounds, mujoco, mujoco_runs, cpu, peers);
   phys_world_free(w);
-  printf("\npeers' study: %d impacts, B and C alternating, v = %.2f ... %.2f m/s, core %d, median of %d rounds%s\n",
-         PEER_STUDY_IMPACTS, PEER_STUDY_SPEED_MIN, PEER_STUDY_SPEED_MAX, cpu, rounds,
-         mujoco ? " (MuJoCo's 9, run between its halves)" : "");
+  printf("\npeers' study: %d impacts, B and C alternating, v = %.2f ... %.2f m/s, core %d, median of %d rounds",
+         PEER_STUDY_IMPACTS, PEER_STUDY_SPEED_MIN, PEER_STUDY_SPEED_MAX, cpu, rounds);
+  if (mujoco) printf(" (MuJoCo: median of %d runs of its 9 rounds, run between ours)", mujoco_runs);
+  printf("\n");
   printf("%-44s %10s %8s %8s %11s %9s %7s\n", "system", "impacts/s", "us/step", "steps", "max peak %", "max p %",
          "ratio");
   double base = peers[0].found ? peers[0].impacts_per_s : 0, headline = 0;
@@ -294,16 +321,19 @@ static int peer_study(const char *mujoco, int cpu, int rounds) {
 
 int main(int argc, char **argv) {
   const char *mujoco = NULL;
-  int study = 0, cpu = 1, rounds = 9;
+  int study = 0, cpu = 1, rounds = 9, mujoco_runs = 3;
   for (int i = 1; i < argc; i++) {
     if (!strcmp(argv[i], "--peer-study")) study = 1;
     else if (!strcmp(argv[i], "--mujoco") && i + 1 < argc) mujoco = argv[++i];
     else if (!strcmp(argv[i], "--cpu") && i + 1 < argc) cpu = atoi(argv[++i]);
     else if (!strcmp(argv[i], "--rounds") && i + 1 < argc) rounds = atoi(argv[++i]);
-    else if (argv[i][0] == '-') die(argv[i], "unknown option (--peer-study, --mujoco PATH, --cpu N, --rounds R)");
+    else if (!strcmp(argv[i], "--mujoco-runs") && i + 1 < argc) mujoco_runs = atoi(argv[++i]);
+    else if (argv[i][0] == '-')
+      die(argv[i], "unknown option (--peer-study, --mujoco PATH, --mujoco-runs K, --cpu N, --rounds R)");
   }
   if (rounds < 1 || rounds > STUDY_MAX_ROUNDS) die("--rounds", "must lie in [1, 32]");
-  if (study || mujoco) return peer_study(mujoco, cpu, rounds);
+  if (mujoco_runs < 1 || mujoco_runs > PEER_MAX_RUNS || mujoco_runs >= rounds) die("--mujoco-runs", "must lie in [1, 8] and below --rounds");
+  if (study || mujoco) return peer_study(mujoco, mujoco_runs, cpu, rounds);
   int reps = argc > 1 ? atoi(argv[1]) : 9;
   if (reps < 1 || reps > 64) reps = 9;
   char msg[256];
