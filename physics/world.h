@@ -4,12 +4,20 @@
  * configuration costs tens of milliseconds), phys_world_setup per scenario, phys_world_step until done,
  * phys_world_free. A world holds the state and scratch of one run; the phys_model stays read-only.
  *
- * Every body is a btRigidBody restricted to the x axis. Every spring is a btGeneric6DofSpring2Constraint
- * whose only active row is the spring row (all other axes free), set to apply exactly the spring-damper
- * impulse of the state at the start of the step. The pad is such a spring, re-parameterised before each
- * step from phys_pad_coefficients() and disabled while it is not pushing (unilateral). Guide friction and
- * the stop-mode drive are 6DoF velocity motors against a static body, bounded by the friction force
- * (Coulomb friction, with stiction) or effectively unbounded (a velocity-controlled drive).
+ * Every body is a btRigidBody restricted to the x axis; none takes part in collision detection, so a step
+ * is Bullet's step without its collision pipeline (gravity, the sequential-impulse solver, the positions
+ * advanced by the new velocities). Every spring is a one-row Bullet constraint along x whose impulse bounds
+ * are the spring-damper impulse of the state at the start of the step, so the solver applies exactly that:
+ * a symplectic Euler (leapfrog) step, in which Bullet's velocities are those of the half steps. The damper
+ * therefore takes the rate at the start of the step extrapolated from the last two half-step rates,
+ * (3 r_now - r_before) / 2, which makes damping second-order accurate, while the step allows it
+ * (phys_model_extrapolates_damping; else the latest rate). The pad is such a spring, re-parameterised before
+ * each step from phys_pad_coefficients() and disabled while it is not pushing (unilateral); in the step it
+ * starts to push, its impulse is weighted by the part of the step after contact (1/2 at a run's start, which
+ * is contact: a Kelvin-Voigt pad's force jumps to d_D v there). Guide friction and the stop-mode drive are
+ * one-row velocity motors against a static body, bounded by the friction force (Coulomb friction, with
+ * stiction) or effectively unbounded (a velocity-controlled drive); they are solved after the springs, so
+ * one solver iteration is exact.
  */
 #ifndef PHYS_WORLD_H
 #define PHYS_WORLD_H
@@ -32,6 +40,12 @@ typedef struct {
   double friction_impulse;      /* [N s] impulse of the guide friction on the carrier during the step     */
   double drive_impulse;         /* [N s] impulse of the stop-mode drive on the drive body during the step */
   int pad_active;               /* 1 when the pad pushed during the step                                 */
+  double pad_force;             /* [N] the pad's force at this state by its law, with the rate the next
+                                   step takes                                                            */
+  double pad_damping_force;     /* [N] damping part of the pad's force during the step (its energy loss is
+                                   this times the change of compression)                                 */
+  double joint_damping_force;   /* [N] damping part of the joint's force during the step, c_T times the
+                                   rate of x_L - x_D it used                                              */
 } phys_state;
 
 typedef struct phys_world phys_world;
@@ -44,9 +58,10 @@ void phys_world_free(phys_world *world);
 
 /* Builds the bodies and constraints of `model` at the start of a run (impactor approaching at
  * `model->speed`, `gap` [m] before contact; with gravity it starts slower and nearer so as to meet the
- * bumper at model->speed after gap / speed seconds) with step dt [s]. The model must outlive the run and have
- * passed phys_model_check(). Returns PHYS_OK or an error with a message. */
-phys_status phys_world_setup(phys_world *world, const phys_model *model, double dt, double gap,
+ * bumper at model->speed after gap / speed seconds) with step dt [s]; the world's clock starts at
+ * start_time [s]. The model must outlive the run and have passed phys_model_check(). Returns PHYS_OK or an
+ * error with a message. */
+phys_status phys_world_setup(phys_world *world, const phys_model *model, double dt, double gap, double start_time,
                              int solver_iterations, char *msg, size_t msg_size);
 
 /* Sets the velocity [m/s] the stop-mode drive holds from the next step on; ignored in passive mode. */

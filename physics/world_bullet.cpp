@@ -4,6 +4,7 @@
 
 #include <btBulletDynamicsCommon.h>
 
+#include <cfloat>
 #include <cmath>
 #include <cstdio>
 #include <exception>
@@ -12,37 +13,108 @@
 
 namespace {
 
-// A 6-DoF constraint with every axis free except row 0 (x), which carries a spring or a velocity motor.
-// USE_INFINITE_ERROR makes the solver apply exactly the spring-damper impulse (k e + c e') dt computed
-// from the state at the start of the step, whatever the masses (see btGeneric6DofSpring2Constraint).
-class AxisRow : public btGeneric6DofSpring2Constraint {
+// One constraint row along the impact axis between bodies A and B, as Bullet's sequential-impulse solver
+// takes it from any joint (btTypedConstraint: getInfo1 counts the rows, getInfo2 fills them): Jacobian +x
+// on A and -x on B, a target for v_A - v_B, and bounds on the impulse λ (A gets +λ, B gets -λ).
+//  - a spring, rest where the origins coincide: both bounds are the impulse -w (k e + c r) dt, e = x_A - x_B
+//    at the start of the step, r the rate of e there (advance_rate), w the onset weight (1 but in the step
+//    a pad starts to push). The solver applies exactly that, in its first iteration and in any order.
+//    (btGeneric6DofSpring2Constraint with USE_INFINITE_ERROR gives the same row at six axes' cost, except
+//    that it applies the damping part alone when that opposes the elastic part and is larger.)
+//  - a velocity motor: the target `velocity`, bounds +-max_force dt (Coulomb friction with stiction, or
+//    a velocity-controlled drive).
+class AxisRow : public btTypedConstraint {
  public:
-  AxisRow(btRigidBody &a, btRigidBody &b)
-      : btGeneric6DofSpring2Constraint(a, b, btTransform::getIdentity(), btTransform::getIdentity()) {
-    m_flags |= BT_6DOF_FLAGS_USE_INFINITE_ERROR;
-    setLinearLowerLimit(btVector3(1, 1, 1));  // lower > upper: the axis is free
-    setLinearUpperLimit(btVector3(0, 0, 0));
-    setAngularLowerLimit(btVector3(1, 1, 1));
-    setAngularUpperLimit(btVector3(0, 0, 0));
-    enableFeedback(true);
+  AxisRow(btRigidBody &a, btRigidBody &b) : btTypedConstraint(SLIDER_CONSTRAINT_TYPE, a, b) { enableFeedback(true); }
+
+  void set_spring(double stiffness, double damping, double weight) {
+    motor_ = false;
+    stiffness_ = stiffness;
+    damping_ = damping;
+    weight_ = weight;
   }
-  // A linear spring along x: equilibrium where the two bodies' origins coincide.
-  void set_spring(double stiffness, double damping) {
-    enableSpring(0, true);
-    setStiffness(0, stiffness, false);  // false: no silent stiffness limiting by Bullet
-    setDamping(0, damping, false);
-    setEquilibriumPoint(0, 0.0);
-  }
-  // A velocity motor along x: drives v_A - v_B to `velocity` with at most `max_force`.
   void set_motor(double velocity, double max_force) {
-    enableMotor(0, true);
-    setTargetVelocity(0, velocity);
-    setMaxMotorForce(0, max_force);
+    motor_ = true;
+    velocity_ = velocity;
+    max_force_ = max_force;
   }
+  void set_target_velocity(double velocity) { velocity_ = velocity; }
+
+  // The rate r of e = x_A - x_B the coming step's damping takes [m/s]. Bullet's velocities are those of
+  // the half steps around the positions (a symplectic Euler step is a leapfrog), so the rate at the
+  // start of the step is extrapolated from the last two, (3 v_now - v_before) / 2: the damping force is
+  // then second-order accurate in dt, not first. Unless `extrapolate` (steps too long for it to be stable)
+  // or at the first step: the latest rate.
+  double advance_rate(bool extrapolate) {
+    rate_ = next_rate(extrapolate);
+    previous_ = m_rbA.getLinearVelocity().x() - m_rbB.getLinearVelocity().x();
+    return rate_;
+  }
+  // The rate the next advance_rate() will take, without advancing [m/s].
+  double next_rate(bool extrapolate) const {
+    const double now = m_rbA.getLinearVelocity().x() - m_rbB.getLinearVelocity().x();
+    return (extrapolate && !std::isnan(previous_)) ? 1.5 * now - 0.5 * previous_ : now;
+  }
+  // The damping part w c r of the spring's force in the coming step [N].
+  double damping_force() const { return motor_ ? 0.0 : weight_ * damping_ * rate_; }
+
+  void getInfo1(btConstraintInfo1 *info) override {
+    info->m_numConstraintRows = 1;
+    info->nub = 0;
+  }
+  void getInfo2(btConstraintInfo2 *info) override {
+    const double dt = 1.0 / info->fps;
+    info->m_J1linearAxis[0] = 1;  // the solver cleared the row: every other entry is 0
+    info->m_J2linearAxis[0] = -1;
+    if (motor_) {
+      info->m_constraintError[0] = velocity_;
+      info->m_lowerLimit[0] = -max_force_ * dt;
+      info->m_upperLimit[0] = max_force_ * dt;
+    } else {
+      const double e = m_rbA.getCenterOfMassPosition().x() - m_rbB.getCenterOfMassPosition().x();
+      const double impulse = -weight_ * (stiffness_ * e + damping_ * rate_) * dt;
+      info->m_constraintError[0] = 0;
+      info->m_lowerLimit[0] = impulse;
+      info->m_upperLimit[0] = impulse;
+    }
+  }
+  void setParam(int, btScalar, int) override {}
+  btScalar getParam(int, int) const override { return 0; }
+
+ private:
+  bool motor_ = false;
+  double stiffness_ = 0, damping_ = 0, weight_ = 1, velocity_ = 0, max_force_ = 0;
+  double rate_ = 0, previous_ = NAN;
 };
 
-struct Body {
-  std::unique_ptr<btRigidBody> rb;
+// A dynamics world for bodies that never collide (none has a shape that takes part): a step is Bullet's
+// own step without its collision pipeline. btDiscreteDynamicsWorld::stepSimulation spends most of its
+// time on things these bodies do not need: the broadphase and AABB updates, predictive contacts, islands,
+// sorting constraints into them, the CCD prediction of transforms, motion states and profiling. What
+// remains is what moves the bodies, in Bullet's order: gravity as a force, the sequential-impulse
+// solver over all bodies and constraint rows as one island (it also applies the forces), the positions
+// advanced by the new velocities, forces cleared.
+class AxisWorld : public btDiscreteDynamicsWorld {
+ public:
+  using btDiscreteDynamicsWorld::btDiscreteDynamicsWorld;
+
+  void step(btScalar dt) {
+    btRigidBody **bodies = m_nonStaticRigidBodies.size() ? &m_nonStaticRigidBodies[0] : nullptr;
+    const int count = m_nonStaticRigidBodies.size();
+    for (int i = 0; i < count; i++) bodies[i]->applyGravity();
+    m_solverInfo.m_timeStep = dt;
+    m_constraintSolver->prepareSolve(count, 0);
+    m_constraintSolver->solveGroup(reinterpret_cast<btCollisionObject **>(bodies), count, nullptr, 0,
+                                   m_constraints.size() ? &m_constraints[0] : nullptr, m_constraints.size(),
+                                   m_solverInfo, nullptr, m_dispatcher1);
+    m_constraintSolver->allSolved(m_solverInfo, nullptr);
+    // Bullet's integrateTransform moves the origin by v dt; these bodies cannot turn (angular factor 0),
+    // so its quaternion round trip (a quarter of the step) leaves the rotation as it is: translate only.
+    for (int i = 0; i < count; i++) {
+      bodies[i]->translate(bodies[i]->getLinearVelocity() * dt);
+      bodies[i]->clearForces();
+    }
+  }
 };
 
 }  // namespace
@@ -52,15 +124,19 @@ struct phys_world {
   btCollisionDispatcher dispatcher{&config};
   btDbvtBroadphase broadphase;
   btSequentialImpulseConstraintSolver solver;
-  btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
+  AxisWorld world{&dispatcher, &broadphase, &solver, &config};
   btEmptyShape shape;
 
   const phys_model *model = nullptr;
   double dt = 0;
+  double start_time = 0;  // [s] the clock at setup
   long steps = 0;
   std::unique_ptr<btRigidBody> ground, drive, link, bumper, carrier;
   std::unique_ptr<AxisRow> joint, pad, spring, friction, motor;
   btRigidBody *drive_body = nullptr;  // the drive, or the link of a rigid robot
+  bool extrapolate = false;           // damping rates extrapolated (AxisRow::advance_rate)
+  double last_compression = 0;        // [m] pad compression at the start of the last step
+  bool pad_was_active = false;        // the pad pushed in the last step
 };
 
 namespace {
@@ -95,6 +171,8 @@ std::unique_ptr<btRigidBody> make_body(phys_world *w, double mass, double x, dou
   body->setLinearFactor(btVector3(1, 0, 0));  // the impact axis only
   body->setAngularFactor(0);
   body->setActivationState(DISABLE_DEACTIVATION);
+  // no rotation: the implicit gyroscopic term (on by default) would only cost time
+  body->setFlags(body->getFlags() & ~BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY);
   body->setLinearVelocity(btVector3(v, 0, 0));
   w->world.addRigidBody(body.get(), 0, 0);  // group and mask 0: no collision detection at all
   return body;
@@ -123,23 +201,25 @@ void build(phys_world *w, const phys_model *m, double gap) {
     w->drive->setGravity(btVector3(g, 0, 0));
     w->drive_body = w->drive.get();
     w->joint = make_row(w, *w->drive, *w->link);
-    w->joint->set_spring(m->joint_stiffness, m->joint_damping);
+    w->joint->set_spring(m->joint_stiffness, m->joint_damping, 1.0);
   }
   w->bumper = make_body(w, m->bumper_mass, 0, 0);
   w->pad = make_row(w, *w->link, *w->bumper);
-  w->pad->set_spring(0, 0);
+  w->pad->set_spring(0, 0, 1.0);
   w->pad->setEnabled(false);
   btRigidBody *base = w->ground.get();
   if (m->free_mass > 0) {
     w->carrier = make_body(w, m->free_mass - m->bumper_mass, 0, 0);
     base = w->carrier.get();
-    if (m->guide_friction > 0) {
-      w->friction = make_row(w, *w->carrier, *w->ground);
-      w->friction->set_motor(0, m->guide_friction);  // Coulomb: hold still with at most the friction force
-    }
   }
   w->spring = make_row(w, *w->bumper, *base);
-  w->spring->set_spring(m->spring_stiffness, 0);
+  w->spring->set_spring(m->spring_stiffness, 0, 1.0);
+  // The velocity motors come after every spring row: a spring row applies its fixed impulse whatever the
+  // order, and a motor solved after them sees the velocities they leave, so one solver iteration is exact.
+  if (m->free_mass > 0 && m->guide_friction > 0) {
+    w->friction = make_row(w, *w->carrier, *w->ground);
+    w->friction->set_motor(0, m->guide_friction);  // Coulomb: hold still with at most the friction force
+  }
   if (m->drive == PHYS_DRIVE_STOP) {
     w->motor = make_row(w, *w->drive_body, *w->ground);
     w->motor->set_motor(v, 1e9);  // a velocity-controlled drive: far stronger than any contact force
@@ -149,17 +229,26 @@ void build(phys_world *w, const phys_model *m, double gap) {
 double x_of(const btRigidBody *b) { return b->getCenterOfMassPosition().x(); }
 double v_of(const btRigidBody *b) { return b->getLinearVelocity().x(); }
 
-// Re-parameterises the pad from the state at the start of the step; off while it would pull.
+// Re-parameterises the pad from the state at the start of the step; off while it would pull. At the
+// instant of contact (d = 0 and closing: a run starts there) the pad pushes with the law's limit from
+// inside, d -> 0+ (a Kelvin-Voigt pad's d_D v). In the step it starts to push, its impulse is weighted:
+// a step's impulse stands for the force over [t - dt/2, t + dt/2], and the force acts only since contact
+// (interpolated between the steps), so the weight is 1/2 + (t - t_contact) / dt.
 void update_pad(phys_world *w) {
-  double d = x_of(w->link.get()) - x_of(w->bumper.get());
-  double rate = v_of(w->link.get()) - v_of(w->bumper.get());
-  double k, c;
-  int active = phys_pad_coefficients(w->model, d, rate, &k, &c);
-  if (active) {
-    w->pad->setStiffness(0, k, false);
-    w->pad->setDamping(0, c, false);
+  const double d = x_of(w->link.get()) - x_of(w->bumper.get());
+  const double rate = w->pad->advance_rate(w->extrapolate);
+  if (w->joint) w->joint->advance_rate(w->extrapolate);
+  double k = 0, c = 0, weight = 1;
+  const bool touching = d > 0 || (d == 0 && rate > 0);
+  const bool active = touching && phys_pad_coefficients(w->model, d > 0 ? d : DBL_MIN, rate, &k, &c);
+  if (active && !w->pad_was_active && w->last_compression <= 0) {
+    const double since = (d > 0 && w->steps > 0) ? w->dt * d / (d - w->last_compression) : 0.0;
+    weight = 0.5 + since / w->dt;
   }
-  w->pad->setEnabled(active != 0);
+  if (active) w->pad->set_spring(k, c, weight);
+  w->pad->setEnabled(active);
+  w->last_compression = d;
+  w->pad_was_active = active;
 }
 
 }  // namespace
@@ -189,9 +278,9 @@ void phys_world_free(phys_world *w) {
   }
 }
 
-phys_status phys_world_setup(phys_world *w, const phys_model *m, double dt, double gap, int iterations, char *msg,
-                             size_t msg_size) {
-  if (!w || !m || !(dt > 0) || !(gap >= 0) || iterations < 1) {
+phys_status phys_world_setup(phys_world *w, const phys_model *m, double dt, double gap, double start_time,
+                             int iterations, char *msg, size_t msg_size) {
+  if (!w || !m || !(dt > 0) || !(gap >= 0) || !std::isfinite(start_time) || iterations < 1) {
     put(msg, msg_size, "phys_world_setup: invalid arguments");
     return PHYS_ERR_INVALID;
   }
@@ -199,8 +288,12 @@ phys_status phys_world_setup(phys_world *w, const phys_model *m, double dt, doub
     clear(w);
     w->model = m;
     w->dt = dt;
+    w->start_time = start_time;
     w->steps = 0;
     w->world.getSolverInfo().m_numIterations = iterations;
+    w->extrapolate = phys_model_extrapolates_damping(m, dt) != 0;
+    w->last_compression = -gap;
+    w->pad_was_active = false;
     build(w, m, gap);
     return PHYS_OK;
   } catch (const std::bad_alloc &) {
@@ -215,13 +308,13 @@ phys_status phys_world_setup(phys_world *w, const phys_model *m, double dt, doub
 }
 
 void phys_world_set_drive_velocity(phys_world *w, double velocity) {
-  if (w && w->motor) w->motor->setTargetVelocity(0, velocity);
+  if (w && w->motor) w->motor->set_target_velocity(velocity);
 }
 
 void phys_world_state(const phys_world *w, phys_state *s) {
   *s = phys_state{};
   if (!w || !w->link) return;
-  s->time = (double)w->steps * w->dt;
+  s->time = w->start_time + (double)w->steps * w->dt;
   const btRigidBody *bodies[PHYS_NBODY] = {w->drive_body, w->link.get(), w->bumper.get(), w->carrier.get()};
   for (int i = 0; i < PHYS_NBODY; i++) {
     s->position[i] = bodies[i] ? x_of(bodies[i]) : 0.0;
@@ -231,12 +324,17 @@ void phys_world_state(const phys_world *w, phys_state *s) {
   s->friction_impulse = w->friction ? w->friction->getAppliedImpulse() : 0.0;
   s->drive_impulse = w->motor ? w->motor->getAppliedImpulse() : 0.0;
   s->pad_active = w->pad && w->pad->isEnabled();
+  if (w->pad)
+    s->pad_force = phys_pad_force(w->model, s->position[PHYS_LINK] - s->position[PHYS_BUMPER],
+                                  w->pad->next_rate(w->extrapolate));
+  s->pad_damping_force = s->pad_active ? w->pad->damping_force() : 0.0;
+  s->joint_damping_force = w->joint ? -w->joint->damping_force() : 0.0;  // the joint row's e is x_D - x_L
 }
 
 phys_status phys_world_step(phys_world *w, phys_state *s, char *msg, size_t msg_size) {
   try {
     update_pad(w);
-    w->world.stepSimulation(w->dt, 0, w->dt);  // maxSubSteps 0: exactly one step of dt
+    w->world.step(w->dt);
     w->steps++;
     phys_world_state(w, s);
     return PHYS_OK;
@@ -250,7 +348,7 @@ phys_status phys_world_step(phys_world *w, phys_state *s, char *msg, size_t msg_
 
 phys_status phys_world_step_engine_only(phys_world *w, long steps) {
   try {
-    for (long i = 0; i < steps; i++) w->world.stepSimulation(w->dt, 0, w->dt);
+    for (long i = 0; i < steps; i++) w->world.step(w->dt);
     w->steps += steps;
     return PHYS_OK;
   } catch (...) {
