@@ -3,7 +3,9 @@
 
 #include "base/error.h"
 
+#include <dirent.h>
 #include <errno.h>
+#include <signal.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -133,4 +135,39 @@ static int write_span(FILE *out, void *data, char *msg, size_t size) {
 int outfile_write_bytes(const char *path, const void *bytes, size_t n, char *msg, size_t size) {
   byte_span b = {bytes, n};
   return outfile_write(path, write_span, &b, msg, size);
+}
+
+/* The PID of a temporary file's name "NAME.tmp.PID" (as outfile_open makes them), or 0 for any other name. */
+static long leftover_pid(const char *name) {
+  const char *mark = NULL;
+  for (const char *p = strstr(name, ".tmp."); p; p = strstr(p + 1, ".tmp.")) mark = p;
+  if (!mark || mark == name) return 0;
+  const char *digits = mark + strlen(".tmp.");
+  if (!*digits || strspn(digits, "0123456789") != strlen(digits) || strlen(digits) > 9) return 0;
+  return strtol(digits, NULL, 10);
+}
+
+/* 1 when process `pid` runs (kill(pid, 0) succeeds or is refused for permission), other than this one. */
+static int other_process_runs(long pid) {
+  if (pid == (long)getpid()) return 0;
+  return kill((pid_t)pid, 0) == 0 || errno == EPERM;
+}
+
+size_t outfile_remove_leftovers(const char *dir) {
+  DIR *d = opendir(dir);
+  if (!d) return 0;
+  size_t removed = 0;
+  for (struct dirent *e; (e = readdir(d)) != NULL;) {
+    long pid = leftover_pid(e->d_name);
+    if (pid <= 0 || other_process_runs(pid)) continue;
+    size_t n = strlen(dir) + strlen(e->d_name) + 2;
+    char *path = malloc(n);
+    struct stat st;
+    if (!path) break;
+    snprintf(path, n, "%s/%s", dir, e->d_name);
+    if (lstat(path, &st) == 0 && S_ISREG(st.st_mode) && unlink(path) == 0) removed++;
+    free(path);
+  }
+  closedir(d);
+  return removed;
 }

@@ -46,4 +46,10 @@ int outfile_write_bytes(const char *path, const void *bytes, size_t n, char *msg
 /* Creates the folder `dir` and its missing parents (like mkdir -p). Returns 0 or -1 with errno set. */
 int outfile_make_dirs(const char *dir);
 
+/* Removes the temporary files ("NAME.tmp.PID", regular files) that a killed or crashed process left in the
+ * folder `dir` (not below it): those of processes no longer running, and this process's own (a PID used
+ * again), so call it before this process writes into dir; those of other running processes stay. Returns
+ * the number removed: 0 when there are none or dir cannot be read. */
+size_t outfile_remove_leftovers(const char *dir);
+
 #endif
