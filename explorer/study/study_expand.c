@@ -3,6 +3,7 @@
 #include "explorer/study/study_expand.h"
 
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 
 size_t cases_campaign_speed_count(const cases_campaign *cp) {
@@ -41,6 +42,27 @@ size_t cases_study_count(const cases_study *study, size_t *fixed, size_t *free_c
   if (fixed) *fixed = n_fixed;
   if (free_count) *free_count = n_free;
   return n_fixed + n_free;
+}
+
+/* The scenarios of one study (not its companions), in double: a huge study's count may not fit a size_t. */
+static double own_scenarios(const cases_study *study) {
+  double n = 0;
+  for (size_t k = 0; k < study->campaign_count; k++) {
+    const cases_campaign *cp = &study->campaigns[k];
+    for (size_t d = 0; d < cp->device_count; d++) {
+      size_t masses = 0;
+      cases_campaign_free_masses(cp, cp->devices[d], &masses);
+      n += (double)cp->payload_count * (double)cp->body_area_count * (double)((cp->run_fixed ? 1 : 0) + masses) *
+           (double)cases_campaign_speed_count(cp);
+    }
+  }
+  return n;
+}
+
+size_t cases_study_scenario_count(const cases_study *study) {
+  double n = own_scenarios(study);
+  for (size_t i = 0; i < study->companion_count; i++) n += own_scenarios(&study->companions[i]);
+  return n < (double)SIZE_MAX ? (size_t)n : SIZE_MAX;
 }
 
 /* Appends the fixed and free combinations of one payload x device x body area at out[*n]. */

@@ -24,6 +24,10 @@ const double *cases_campaign_free_masses(const cases_campaign *campaign, const c
 /* Counts a study's fixed and free combinations (either pointer may be NULL); returns their sum. */
 size_t cases_study_count(const cases_study *study, size_t *fixed, size_t *free_count);
 
+/* Number of scenarios (combinations x speeds) of a study, its companions' included, counted without
+ * expanding it; SIZE_MAX when the count does not fit. */
+size_t cases_study_scenario_count(const cases_study *study);
+
 /* Expands a study into *out (malloc'd, caller frees; NULL when empty) and *count, in file order:
  * campaign, payload, device, body area, then fixed before each free mass. Returns CASES_OK or
  * CASES_ERR_NOMEM. Neither pointer may be NULL. */

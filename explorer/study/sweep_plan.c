@@ -8,6 +8,14 @@
 #include <stdlib.h>
 #include <string.h>
 
+void sweep_plan_estimate_study(const cases_study *study, sweep_plan_estimate *e) {
+  double n = (double)cases_study_scenario_count(study);
+  e->scenarios = cases_study_scenario_count(study);
+  e->core_seconds = 2.1e-3 * n;
+  e->memory_bytes = n * (double)(sizeof(sweep_point) + 2 * sizeof(size_t)); /* the points, the to-do and pending lists */
+  e->disk_bytes = 600.0 * n;
+}
+
 /* 1 when a and b differ only in the free mass (same robot, payload, device, body area). */
 static int same_setup(const cases_combination *a, const cases_combination *b) {
   return a->robot == b->robot && a->payload == b->payload && a->device == b->device &&

@@ -33,6 +33,22 @@ typedef struct {
   size_t point_count_total;
 } sweep_plan;
 
+/* The largest study (scenarios, its companions' included) a sweep runs unless told otherwise: a bigger
+ * one is most likely a mistake in its ranges (21.6 million scenarios took 9 GB of memory). */
+#define SWEEP_PLAN_DEFAULT_MAX_SCENARIOS ((size_t)1000000)
+
+/* What sweeping a study (its companions' included) would take, estimated before anything is built. */
+typedef struct {
+  size_t scenarios;      /* cases_study_scenario_count */
+  double core_seconds;   /* [s] of one core: about 2.1 ms per scenario, root finding and exports included
+                            (the default study, tests/bench/bench_sweep); rougher for other steps dt */
+  double memory_bytes;   /* [B] the plan's points and the sweep's work lists, held in memory throughout */
+  double disk_bytes;     /* [B] results.sqlite: about 600 bytes per scenario, conversions and speeds included */
+} sweep_plan_estimate;
+
+/* Estimates what sweeping `study` would take (sweep_plan_estimate). */
+void sweep_plan_estimate_study(const cases_study *study, sweep_plan_estimate *estimate);
+
 /* Expands `study` into *plan (zero-initialised), with the kinematic masses of campaigns that ask for them.
  * Returns 0, or -1 with one line in msg. */
 int sweep_plan_build(const cases_study *study, sweep_plan *plan, char *msg, size_t msg_size);
