@@ -91,12 +91,13 @@ int cmd_chart(int argc, char **argv) {
     cases_free(&set);
     return 2;
   }
-  size_t charts = 0;
-  rc = sweep_redraw(&study, dir, threads, &charts, msg, sizeof msg);
+  size_t charts = 0, companion_charts = 0;
+  rc = sweep_redraw(&study, dir, threads, &charts, &companion_charts, msg, sizeof msg);
   if (rc) fprintf(stderr, "pfmd-explorer chart: %s\n", msg);
   else {
     printf("%zu charts in %s/charts/", charts, dir);
-    for (size_t i = 0; i < study.companion_count; i++) printf(" and %s/%s/charts/", dir, study.companions[i].name);
+    if (study.companion_count) printf(" and %zu of the companion studies in", companion_charts);
+    for (size_t i = 0; i < study.companion_count; i++) printf("%s %s/%s/charts/", i ? "," : "", dir, study.companions[i].name);
     printf(", report in %s/report.html\n", dir);
   }
   cases_study_free(&study);

@@ -3,33 +3,59 @@
 #include <getopt.h>
 #include <math.h>
 #include <signal.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include "explorer/study/cases.h"
 #include "base/version.h"
+#include "explorer/cli/progress.h"
 #include "explorer/commands/commands.h"
 #include "explorer/io/outfile.h"
 #include "explorer/report/published.h"
 #include "explorer/store/store.h"
 #include "explorer/study/layout.h"
+#include "explorer/study/sweep_plan.h"
 #include "explorer/sweep/sweep.h"
 
 #define PROG "pfmd-explorer sweep"
 #define DEFAULT_STUDY "seed_test_plan"
 
+/* The signal that asked the sweep to stop (SIGINT, SIGTERM); 0: none. */
 static volatile sig_atomic_t stop_flag = 0;
 
-/* First Ctrl-C: finish what is running, store it and stop; a second one ends the process at once. */
-static void on_sigint(int sig) {
-  stop_flag = 1;
-  signal(sig, SIG_DFL);
+/* What a second SIGINT or SIGTERM does: end the process at once. Filled before the handler is set. */
+static struct sigaction default_action;
+
+/* First SIGINT (Ctrl-C) or SIGTERM: every phase stops within moments after storing what has finished; a
+ * second one ends the process at once. Only async-signal-safe calls. */
+static void on_stop_signal(int sig) {
+  stop_flag = sig;
+  sigaction(SIGINT, &default_action, NULL);
+  sigaction(SIGTERM, &default_action, NULL);
+}
+
+/* Sets the handler of SIGINT and SIGTERM, keeping the previous ones in previous[2]. */
+static void catch_stop_signals(struct sigaction previous[2]) {
+  struct sigaction act;
+  memset(&act, 0, sizeof act);
+  memset(&default_action, 0, sizeof default_action);
+  default_action.sa_handler = SIG_DFL;
+  sigemptyset(&default_action.sa_mask);
+  act.sa_handler = on_stop_signal;
+  sigemptyset(&act.sa_mask);
+  act.sa_flags = SA_RESTART; /* a write or fsync under way goes on instead of failing with EINTR */
+  stop_flag = 0;
+  sigaction(SIGINT, &act, &previous[0]);
+  sigaction(SIGTERM, &act, &previous[1]);
 }
 
 static void print_help(void) {
   printf("Usage: " PROG " [STUDY] [--threads N] [--output DIR] [--fresh] [--quiet] [--no-charts] [--cases DIR]\n"
+         "                           [--max-scenarios N]\n"
          "Runs every fixed and free impact of a study in Bullet, converts each fixed result into the free\n"
          "force (seed Eq. 2.1), and finds per configuration the permissible speed of each method: fixed,\n"
          "free, converted (p), converted_triangle (p_app) and iso_annex_a.\n\n"
@@ -38,18 +64,24 @@ static void print_help(void) {
          "  --threads N     worker threads (default: all cores); results do not depend on it\n"
          "  --output DIR    where results go (default: the study's output option)\n"
          "  --fresh         discard stored results and start over (default: continue where it stopped)\n"
-         "  --quiet         no progress bar\n"
+         "  --quiet         no progress (default: a bar on a terminal, else a line every %.0f s on stderr)\n"
          "  --no-charts     skip the charts and report.html (numbers and exports only)\n"
-         "  --cases DIR     the cases/ folder (default: $PFMD_CASES, else the installed cases)\n\n"
+         "  --cases DIR     the cases/ folder (default: $PFMD_CASES, else the installed cases)\n"
+         "  --max-scenarios N  run a study of up to N scenarios, its companions' included (default %zu);\n"
+         "                  a bigger one is refused with its estimated time, memory and disk\n\n"
          "Writes DIR/results.sqlite (every scenario, impact, conversion and speed; read it with\n"
-         "'sqlite3'), results.csv, permissible_speeds.csv, summary.json, charts/ and report.html. Ctrl-C stops after storing what\n"
-         "has finished; run the same command again to continue. Exit status: 0 done, 130 interrupted,\n"
-         "1 runtime failure, 2 bad input.\n");
+         "'sqlite3'), results.csv, permissible_speeds.csv, summary.json, charts/ and report.html. Ctrl-C\n"
+         "(SIGINT) or SIGTERM stops any phase within a second after storing what has finished, says what is\n"
+         "stored and records the run as interrupted; run the same command again to continue (a second\n"
+         "signal ends it at once). Exit status: 0 done, 130 stopped by SIGINT, 143 by SIGTERM, 1 runtime\n"
+         "failure, 2 bad input.\n",
+         PROGRESS_LINE_INTERVAL, SWEEP_PLAN_DEFAULT_MAX_SCENARIOS);
 }
 
 typedef struct {
   const char *study;
   const char *cases_dir;
+  size_t max_scenarios;
   sweep_options run;
 } sweep_args;
 
@@ -64,14 +96,27 @@ static int parse_threads(const char *text, int *out) {
   return 0;
 }
 
+static int parse_max_scenarios(const char *text, size_t *out) {
+  char *end;
+  errno = 0;
+  unsigned long long n = strtoull(text, &end, 10);
+  if (end == text || *end || errno || n < 1 || text[0] == '-' || n > (unsigned long long)SIZE_MAX) {
+    fprintf(stderr, PROG ": --max-scenarios: expected a whole number of at least 1, not '%s'\n", text);
+    return 2;
+  }
+  *out = (size_t)n;
+  return 0;
+}
+
 /* Returns 0, 2 (bad usage) or -1 (help shown). */
 static int collect(int argc, char **argv, sweep_args *a) {
-  enum { O_THREADS = 256, O_OUTPUT, O_FRESH, O_QUIET, O_NO_CHARTS, O_CASES, O_HELP };
+  enum { O_THREADS = 256, O_OUTPUT, O_FRESH, O_QUIET, O_NO_CHARTS, O_CASES, O_MAX_SCENARIOS, O_HELP };
   static const struct option options[] = {
       {"threads", required_argument, NULL, O_THREADS}, {"output", required_argument, NULL, O_OUTPUT},
       {"fresh", no_argument, NULL, O_FRESH},           {"quiet", no_argument, NULL, O_QUIET},
       {"no-charts", no_argument, NULL, O_NO_CHARTS},
       {"cases", required_argument, NULL, O_CASES},     {"help", no_argument, NULL, O_HELP},
+      {"max-scenarios", required_argument, NULL, O_MAX_SCENARIOS},
       {NULL, 0, NULL, 0}};
   opterr = 0;
   optind = 1;
@@ -84,6 +129,7 @@ static int collect(int argc, char **argv, sweep_args *a) {
       case O_QUIET: a->run.progress = 0; break;
       case O_NO_CHARTS: a->run.no_charts = 1; break;
       case O_CASES: a->cases_dir = optarg; break;
+      case O_MAX_SCENARIOS: if (parse_max_scenarios(optarg, &a->max_scenarios)) return 2; break;
       case O_HELP: print_help(); return -1;
       case ':': fprintf(stderr, PROG ": %s: missing value\n", argv[optind - 1]); return 2;
       default: fprintf(stderr, PROG ": unknown option '%s' (run '" PROG " --help')\n", argv[optind - 1]); return 2;
@@ -160,11 +206,93 @@ static void print_summary(const cases_study *study, const sweep_report *r) {
   if (r->charts) printf(", report.html and %zu charts in charts/", r->charts);
   for (size_t i = 0; i < study->companion_count; i++)
     printf("%s %s/", i ? "," : "; companion studies in", study->companions[i].name);
+  if (r->companion_charts) printf(" (with %zu charts of their own)", r->companion_charts);
   printf("\n");
 }
 
+/* "45 s", "12 min", "3.4 h" or "2.1 days" for a duration of s seconds, into buf. */
+static const char *duration_text(double s, char *buf, size_t size) {
+  if (s < 90) snprintf(buf, size, "%.0f s", s);
+  else if (s < 5400) snprintf(buf, size, "%.0f min", s / 60);
+  else if (s < 172800) snprintf(buf, size, "%.1f h", s / 3600);
+  else snprintf(buf, size, "%.1f days", s / 86400);
+  return buf;
+}
+
+/* "450 MB" or "9.3 GB" for b bytes, into buf. */
+static const char *bytes_text(double b, char *buf, size_t size) {
+  if (b < 1e9) snprintf(buf, size, "%.0f MB", b / 1e6);
+  else snprintf(buf, size, "%.1f GB", b / 1e9);
+  return buf;
+}
+
+/* Refuses a study above the scenario limit with its estimated cost. Returns 0, or 2 with a message printed. */
+static int check_size(const cases_study *study, size_t limit, int threads) {
+  sweep_plan_estimate e;
+  sweep_plan_estimate_study(study, &e);
+  if (e.scenarios <= limit) return 0;
+  long cores = threads > 0 ? threads : sysconf(_SC_NPROCESSORS_ONLN);
+  if (cores < 1) cores = 1;
+  char one[32], all[32], memory[32], disk[32];
+  fprintf(stderr, PROG ": study %s has %zu scenarios%s, more than the limit of %zu: it would take roughly %s of one "
+          "core (%s on %ld threads), %s of memory and %s of disk; check its speeds and lists, or raise the "
+          "limit with --max-scenarios %zu\n", study->name, e.scenarios,
+          study->companion_count ? " with its companions" : "", limit, duration_text(e.core_seconds, one, sizeof one),
+          duration_text(e.core_seconds / (double)cores, all, sizeof all), cores,
+          bytes_text(e.memory_bytes, memory, sizeof memory), bytes_text(e.disk_bytes, disk, sizeof disk), e.scenarios);
+  return 2;
+}
+
+/* One line on stderr: which signal stopped the sweep, in which phase of which study, and what is stored. */
+static void print_interrupted(const cases_study *study, const sweep_report *r, int sig) {
+  const sweep_stop *t = &r->stopped;
+  const char *name = t->study ? t->study : study->name;
+  fprintf(stderr, PROG ": interrupted by %s ", sig == SIGTERM ? "SIGTERM" : "SIGINT");
+  switch (t->phase) {
+    case SWEEP_PHASE_IMPACTS:
+      fprintf(stderr, "while simulating the impacts of %s: %zu of its %zu scenarios are stored", name, t->stored,
+              t->scenarios);
+      break;
+    case SWEEP_PHASE_SPEEDS:
+      fprintf(stderr, "while finding the permissible speeds of %s: its %zu scenarios are stored, of its "
+              "permissible speeds those found", name, t->scenarios);
+      break;
+    case SWEEP_PHASE_EXPORTS:
+      fprintf(stderr, "while writing the exports of %s: its %zu scenarios and their permissible speeds are stored",
+              name, t->scenarios);
+      break;
+    default:
+      fprintf(stderr, "while drawing the charts of %s: its %zu scenarios and their permissible speeds are stored, "
+              "%zu of its %zu charts drawn, its report.html not written", name, t->scenarios, t->charts,
+              t->chart_total);
+  }
+  if (strcmp(name, study->name) != 0) fprintf(stderr, "; %s has not started", study->name);
+  fprintf(stderr, "; the run is recorded as interrupted; run the same command again to continue\n");
+}
+
+/* Runs the loaded study with SIGINT and SIGTERM caught; prints the outcome. Returns the exit status. */
+static int run_study(const cases_study *study, sweep_args *a) {
+  struct sigaction previous[2];
+  char msg[768];
+  sweep_report report;
+  a->run.stop = &stop_flag;
+  catch_stop_signals(previous);
+  int rc = sweep_run(study, &a->run, &report, msg, sizeof msg);
+  sigaction(SIGINT, &previous[0], NULL);
+  sigaction(SIGTERM, &previous[1], NULL);
+  if (rc) {
+    fprintf(stderr, PROG ": %s\n", msg);
+  } else if (report.interrupted) {
+    print_interrupted(study, &report, stop_flag ? stop_flag : SIGINT);
+    rc = 128 + (stop_flag ? stop_flag : SIGINT);
+  } else {
+    print_summary(study, &report);
+  }
+  return rc;
+}
+
 int cmd_sweep(int argc, char **argv) {
-  sweep_args a = {.study = DEFAULT_STUDY};
+  sweep_args a = {.study = DEFAULT_STUDY, .max_scenarios = SWEEP_PLAN_DEFAULT_MAX_SCENARIOS};
   sweep_options_default(&a.run);
   a.run.progress = 1;
   a.run.program_version = PFMD_VERSION;
@@ -178,22 +306,8 @@ int cmd_sweep(int argc, char **argv) {
     return 2;
   }
   rc = load_study(&set, a.study, &study, &a.run.study_path);
-  if (rc == 0) {
-    stop_flag = 0;
-    a.run.stop = &stop_flag;
-    void (*previous)(int) = signal(SIGINT, on_sigint);
-    sweep_report report;
-    rc = sweep_run(&study, &a.run, &report, msg, sizeof msg);
-    signal(SIGINT, previous);
-    if (rc) fprintf(stderr, PROG ": %s\n", msg);
-    else if (report.interrupted) {
-      fprintf(stderr, PROG ": interrupted: %zu of %zu scenarios are stored; run the same command again to "
-              "continue\n", report.resumed + report.computed, report.scenarios);
-      rc = 130;
-    } else {
-      print_summary(&study, &report);
-    }
-  }
+  if (rc == 0) rc = check_size(&study, a.max_scenarios, a.run.threads);
+  if (rc == 0) rc = run_study(&study, &a);
   cases_study_free(&study);
   cases_free(&set);
   return rc;

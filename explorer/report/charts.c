@@ -32,38 +32,54 @@ static int save_png(vis_figure *fig, const char *path, char *msg, size_t size) {
   return rc;
 }
 
-/* A file-name-safe copy of text: letters, digits, '.', '-' kept, the rest '_'. */
-static void safe(const char *text, char *out, size_t size) {
+/* Longest robot or device name part of a chart file name, and what a changed one keeps before its hash. */
+enum { NAME_PART = 47, NAME_KEPT = 38, SETUP_SIZE = 136 };
+
+/* FNV-1a 32 of text (not a security hash): tells apart names that sanitising made equal. */
+static unsigned name_hash(const char *text) {
+  unsigned h = 2166136261u;
+  for (; *text; text++) h = (h ^ (unsigned char)*text) * 16777619u;
+  return h;
+}
+
+/* A file-name-safe copy of text (charts.h): letters, digits, '.', '-', '_' kept; when another character
+ * was replaced by '_' or the text is longer than NAME_PART, cut to NAME_KEPT and "-HASH" added. */
+static void safe(const char *text, char out[NAME_PART + 1]) {
   size_t i = 0;
-  for (; text[i] && i + 1 < size; i++) {
+  int changed = 0;
+  for (; text[i] && i < NAME_PART; i++) {
     char ch = text[i];
-    int ok = (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') || ch == '.' || ch == '-';
+    int ok = (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') || ch == '.' ||
+             ch == '-' || ch == '_';
     out[i] = ok ? ch : '_';
+    changed |= !ok;
   }
   out[i] = '\0';
+  size_t at = i < NAME_KEPT ? i : NAME_KEPT;
+  if (changed || text[i]) snprintf(out + at, NAME_PART + 1 - at, "-%08x", name_hash(text));
 }
 
 static void setup_name(const cases_combination *c, char *out, size_t size) {
-  char robot[48], device[48];
-  safe(c->robot->name, robot, sizeof robot);
-  safe(c->device->name, device, sizeof device);
+  char robot[NAME_PART + 1], device[NAME_PART + 1];
+  safe(c->robot->name, robot);
+  safe(c->device->name, device);
   snprintf(out, size, "%s_%gkg_%s_area%d", robot, c->payload->mass, device, c->body_area->id);
 }
 
 void charts_force_speed_name(const cases_combination *c, char name[CHARTS_NAME_SIZE]) {
-  char setup[120];
+  char setup[SETUP_SIZE];
   setup_name(c, setup, sizeof setup);
   snprintf(name, CHARTS_NAME_SIZE, "force_speed_%s_free%gkg.png", setup, c->free_mass);
 }
 
 void charts_overview_name(const cases_combination *c, char name[CHARTS_NAME_SIZE]) {
-  char setup[120];
+  char setup[SETUP_SIZE];
   setup_name(c, setup, sizeof setup);
   snprintf(name, CHARTS_NAME_SIZE, "force_speed_%s.png", setup);
 }
 
 void charts_map_name(const cases_combination *c, char name[CHARTS_NAME_SIZE]) {
-  char setup[120];
+  char setup[SETUP_SIZE];
   setup_name(c, setup, sizeof setup);
   snprintf(name, CHARTS_NAME_SIZE, "conservativeness_%s.png", setup);
 }
@@ -405,13 +421,18 @@ typedef struct {
   int kind; /* 0 force-speed, 1 map, 2 histograms, 3 overview of a set-up */
 } chart_task;
 
-static int draw_task(const sweep_plan *p, const comb_speeds *speeds, const char *dir, const chart_task *t, char *msg,
-                     size_t size) {
-  char name[CHARTS_NAME_SIZE], path[1400];
+/* The file name of task t into name. */
+static void task_name(const sweep_plan *p, const chart_task *t, char name[CHARTS_NAME_SIZE]) {
   if (t->kind == 0) charts_force_speed_name(&p->combs[t->comb], name);
   else if (t->kind == 1) charts_map_name(&p->combs[t->comb], name);
   else if (t->kind == 3) charts_overview_name(&p->combs[t->comb], name);
-  else snprintf(name, sizeof name, "error_histograms.png");
+  else snprintf(name, CHARTS_NAME_SIZE, "error_histograms.png");
+}
+
+static int draw_task(const sweep_plan *p, const comb_speeds *speeds, const char *dir, const chart_task *t, char *msg,
+                     size_t size) {
+  char name[CHARTS_NAME_SIZE], path[1400];
+  task_name(p, t, name);
   layout_chart_path(dir, name, path, sizeof path);
   if (t->kind == 0) return draw_force_speed(p, speeds, t->comb, path, msg, size);
   if (t->kind == 1) return draw_map(p, t->comb, path, msg, size);
@@ -429,32 +450,92 @@ static size_t list_chart_tasks(const sweep_plan *p, chart_task *tasks) {
   return n;
 }
 
-int charts_write_sweep(const sweep_plan *p, store *db, const char *dir, int threads, size_t *written, char *msg,
-                       size_t size) {
+size_t charts_sweep_count(const sweep_plan *p) {
+  size_t n = 1;
+  for (size_t c = 0; c < p->comb_count; c++) n += 1 + (p->combs[c].free_mass == 0 && charts_free_mass_count(p, c) > 0);
+  return n;
+}
+
+/* A chart file name and the task it belongs to, to find two tasks with one name. */
+typedef struct {
+  char name[CHARTS_NAME_SIZE];
+  size_t task;
+} named_task;
+
+static int by_name(const void *a, const void *b) {
+  return strcmp(((const named_task *)a)->name, ((const named_task *)b)->name);
+}
+
+/* "UR10e 10.2 kg, PRMS?, area 8, free 15 kg": the configuration of a task, for messages. */
+static void describe(const cases_combination *c, char *out, size_t size) {
+  snprintf(out, size, "%s %g kg, %s, area %d, %s %g kg", c->robot->name, c->payload->mass, c->device->name,
+           c->body_area->id, c->free_mass > 0 ? "free" : "fixed", c->free_mass);
+}
+
+/* Refuses two tasks whose charts would have one file name (one set-up's chart would replace the other's).
+ * Returns 0, or -1 with msg. */
+static int check_names(const sweep_plan *p, const chart_task *tasks, size_t n, char *msg, size_t size) {
+  named_task *names = malloc((n + 1) * sizeof *names);
+  if (!names) return out_of_memory(msg, size);
+  for (size_t k = 0; k < n; k++) {
+    task_name(p, &tasks[k], names[k].name);
+    names[k].task = k;
+  }
+  qsort(names, n, sizeof *names, by_name);
+  int rc = 0;
+  for (size_t k = 1; k < n && rc == 0; k++) {
+    if (strcmp(names[k - 1].name, names[k].name) != 0) continue;
+    char a[320], b[320];
+    describe(&p->combs[tasks[names[k - 1].task].comb], a, sizeof a);
+    describe(&p->combs[tasks[names[k].task].comb], b, sizeof b);
+    rc = err_set(msg, size, -1, "the charts of %s and of %s would both be charts/%s; rename a robot or device so "
+                 "their names differ", a, b, names[k].name);
+  }
+  free(names);
+  return rc;
+}
+
+void charts_sweep_options_default(charts_sweep_options *o) {
+  *o = (charts_sweep_options){.threads = 1, .stop = NULL, .on_chart = NULL, .context = NULL};
+}
+
+/* Draws tasks[0..n) on o->threads threads, each started only while no stop is asked; counts the charts
+ * written into *count. Returns 0, or -1 with msg. */
+static int draw_tasks(const sweep_plan *p, const comb_speeds *speeds, const char *dir, const chart_task *tasks,
+                      size_t n, const charts_sweep_options *o, size_t *count, char *msg, size_t size) {
+  int failed = 0;
+#pragma omp parallel for schedule(dynamic, 1) num_threads(o->threads > 0 ? o->threads : 1)
+  for (long k = 0; k < (long)n; k++) {
+    char why[512] = "";
+    int rc = failed || (o->stop && *o->stop) ? 1 : draw_task(p, speeds, dir, &tasks[k], why, sizeof why);
+#pragma omp critical(charts)
+    {
+      if (rc < 0 && !failed) failed = 1, err_set(msg, size, -1, "%s", why);
+      *count += rc == 0;
+      if (o->on_chart) o->on_chart(o->context);
+    }
+  }
+  return failed ? -1 : 0;
+}
+
+int charts_write_sweep(const sweep_plan *p, store *db, const char *dir, const charts_sweep_options *o,
+                       size_t *written, char *msg, size_t size) {
   comb_speeds *speeds = malloc((p->comb_count + 1) * sizeof *speeds);
   chart_task *tasks = malloc((2 * p->comb_count + 1) * sizeof *tasks);
-  int failed = 0;
+  int rc = -1;
   size_t count = 0;
   if (!speeds || !tasks) {
-    failed = out_of_memory(msg, size) != 0;
+    out_of_memory(msg, size);
   } else {
-    read_speeds(p, db, speeds);
     size_t n = list_chart_tasks(p, tasks);
-#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
-    for (long k = 0; k < (long)n; k++) {
-      char why[512] = "";
-      int rc = failed ? 1 : draw_task(p, speeds, dir, &tasks[k], why, sizeof why);
-#pragma omp critical(charts)
-      {
-        if (rc < 0 && !failed) failed = 1, err_set(msg, size, -1, "%s", why);
-        count += rc == 0;
-      }
-    }
+    rc = check_names(p, tasks, n, msg, size);
+    if (rc == 0) read_speeds(p, db, speeds);
+    if (rc == 0) rc = draw_tasks(p, speeds, dir, tasks, n, o, &count, msg, size);
   }
   free(speeds);
   free(tasks);
   if (written) *written = count;
-  return failed ? -1 : 0;
+  return rc;
 }
 
 /* ---- sensitivity maps of the formula (seed Figs. 5, 6) ---- */

@@ -9,6 +9,7 @@
 #ifndef EXPLORER_CHARTS_H
 #define EXPLORER_CHARTS_H
 
+#include <signal.h>
 #include <stddef.h>
 
 #include "explorer/store/store.h"
@@ -16,7 +17,13 @@
 #include "physics/trace.h"
 
 /* Longest chart file name (without folder), with its NUL. */
-#define CHARTS_NAME_SIZE 160
+#define CHARTS_NAME_SIZE 200
+
+/* The chart file names below are made of the set-up's robot, payload, device and body area. A robot or
+ * device name is kept as it is when it has only letters, digits, '.', '-' and '_' and at most 47 of them
+ * ("force_speed_UR10e_10.2kg_PRMS_area8_free15kg.png"); otherwise its other characters become '_', it is
+ * cut to 38 and "-" and 8 hex digits of a hash of the whole name follow, so that "PRMS?" and "PRMS!", or
+ * two names that differ after their 47th character, get different files. */
 
 /* File name (in charts/) of the force–speed chart of combination c. */
 void charts_force_speed_name(const cases_combination *c, char name[CHARTS_NAME_SIZE]);
@@ -31,10 +38,25 @@ size_t charts_free_mass_count(const sweep_plan *plan, size_t fixed);
 /* File name (in charts/) of the conservativeness map of the set-up of fixed combination c. */
 void charts_map_name(const cases_combination *c, char name[CHARTS_NAME_SIZE]);
 
-/* Draws every chart of a sweep into dir/charts/ (the permissible speeds read from db), on `threads`
- * threads. Sets *written (may be NULL). Returns 0, or -1 with one line in msg. */
-int charts_write_sweep(const sweep_plan *plan, store *db, const char *dir, int threads, size_t *written,
-                       char *msg, size_t msg_size);
+/* How to draw the charts of a sweep. Fill with charts_sweep_options_default(). */
+typedef struct {
+  int threads;                  /* drawing threads; 0: OpenMP's default */
+  volatile sig_atomic_t *stop;  /* when set (e.g. by SIGINT), no further chart is started; may be NULL */
+  void (*on_chart)(void *context); /* called after each chart, one call at a time; may be NULL */
+  void *context;                /* passed to on_chart */
+} charts_sweep_options;
+
+/* Fills *options: OpenMP's threads, no stop flag, no callback. */
+void charts_sweep_options_default(charts_sweep_options *options);
+
+/* Number of charts charts_write_sweep draws for `plan` at most (a map it cannot draw is left out). */
+size_t charts_sweep_count(const sweep_plan *plan);
+
+/* Draws every chart of a sweep into dir/charts/ (the permissible speeds read from db). Refuses, before
+ * drawing anything, a plan in which two charts would get the same file name. Sets *written (may be
+ * NULL). Returns 0 (all drawn, or fewer when *options->stop was set), or -1 with one line in msg. */
+int charts_write_sweep(const sweep_plan *plan, store *db, const char *dir, const charts_sweep_options *options,
+                       size_t *written, char *msg, size_t msg_size);
 
 /* Draws the sensitivity maps of the conversion (seed Figs. 5 and 6) into dir/sensitivity_factor.png and
  * dir/sensitivity_apparent_mass.png over m_H in [m_h_min, m_h_max] x m_R* in [m_r_min, m_r_max] [kg] and

@@ -38,6 +38,8 @@ typedef struct {
   size_t pending_count;
   double last_commit;    /* [s] monotonic time of the last commit */
   progress bar;
+  sweep_phase phase;     /* the phase running, SWEEP_PHASE_DONE once all ran */
+  size_t chart_total;    /* the charts the charts phase draws */
 } sweep_ctx;
 
 void sweep_options_default(sweep_options *o) {
@@ -146,7 +148,7 @@ static size_t resume(sweep_ctx *x, size_t *todo) {
 }
 
 static void run_grid(sweep_ctx *x, const size_t *todo, size_t n) {
-  progress_start(&x->bar, "impacts", n, x->opt->progress);
+  progress_start(&x->bar, x->study->name, "impacts", n, x->opt->progress);
 #pragma omp parallel num_threads(x->threads)
   {
     char msg[ERR - 64];
@@ -338,7 +340,7 @@ static void run_speeds(sweep_ctx *x) {
   size_t n = list_tasks(&x->plan, tasks), m = 0;
   for (size_t i = 0; i < n; i++)
     if (!speed_stored(x, &tasks[i])) tasks[m++] = tasks[i];
-  progress_start(&x->bar, "permissible speeds", m, x->opt->progress);
+  progress_start(&x->bar, x->study->name, "permissible speeds", m, x->opt->progress);
 #pragma omp parallel num_threads(x->threads)
   {
     speed_eval e = {.x = x, .world = phys_world_create(NULL, 0)};
@@ -407,10 +409,12 @@ static void setup_physics(sweep_ctx *x) {
   x->physics.onset_fraction = x->study->options.onset_fraction;
 }
 
-static void draw(sweep_ctx *x, const char *dir, sweep_report *rep);
+static int draw(sweep_ctx *x, const char *dir, sweep_report *rep);
 
-/* Grid, conversions, speeds, exports and charts; stops early on an error or a stop request. */
+/* Grid, conversions, speeds, exports and charts; stops early on an error or a stop request, leaving
+ * x->phase at the phase it stopped in (SWEEP_PHASE_DONE when all ran). */
 static void run_phases(sweep_ctx *x, const char *dir, sweep_report *rep) {
+  x->phase = SWEEP_PHASE_IMPACTS;
   size_t *todo = malloc((x->plan.point_count_total + 1) * sizeof *todo);
   if (!todo) {
     set_error(x, "%s", "out of memory");
@@ -424,28 +428,58 @@ static void run_phases(sweep_ctx *x, const char *dir, sweep_report *rep) {
   if (!x->failed) run_grid(x, todo, n);
   free(todo);
   free(x->pending);
-  rep->interrupted = x->opt->stop && *x->opt->stop;
   if (!x->failed) store_conversions(x);
   if (stop_requested(x)) return;
+  x->phase = SWEEP_PHASE_SPEEDS;
   run_speeds(x);
-  rep->interrupted = x->opt->stop && *x->opt->stop;
+  if (stop_requested(x)) return;
+  x->phase = SWEEP_PHASE_EXPORTS;
   char msg[ERR - 64];
-  if (!stop_requested(x) && summary_write(x->db, x->study, dir, msg, sizeof msg) != 0)
-    set_error(x, "%s", msg);
-  if (!stop_requested(x) && !x->opt->no_charts) draw(x, dir, rep);
+  if (summary_write(x->db, x->study, dir, msg, sizeof msg) != 0) set_error(x, "%s", msg);
+  if (stop_requested(x)) return;
+  x->phase = SWEEP_PHASE_CHARTS;
+  if (x->opt->no_charts || draw(x, dir, rep)) x->phase = SWEEP_PHASE_DONE;
 }
 
-/* The charts (charts/) and report.html of the finished sweep. */
-static void draw(sweep_ctx *x, const char *dir, sweep_report *rep) {
+/* Steps the charts' progress: charts_sweep_options.on_chart. */
+static void chart_drawn(void *context) { progress_step(&((sweep_ctx *)context)->bar, 1); }
+
+/* The charts (charts/) and report.html of the finished sweep, each chart started only while no stop is
+ * asked. Returns 1 when all are written, 0 when a stop request or an error cut it short. */
+static int draw(sweep_ctx *x, const char *dir, sweep_report *rep) {
   static const double m_h[2] = {1, 80}, m_r[2] = {1, 60}, v[2] = {0.05, 0.65}, p[2] = {0.5, 20};
   char msg[ERR - 64], charts[1100];
+  charts_sweep_options co;
+  charts_sweep_options_default(&co);
+  co.threads = x->threads;
+  co.stop = x->opt->stop;
+  co.on_chart = chart_drawn;
+  co.context = x;
+  x->chart_total = charts_sweep_count(&x->plan) + 2; /* and the two sensitivity maps */
   snprintf(charts, sizeof charts, "%s/charts", dir);
-  if (charts_write_sweep(&x->plan, x->db, dir, x->threads, &rep->charts, msg, sizeof msg) != 0 ||
-      charts_write_sensitivity(charts, m_h, m_r, v, p, msg, sizeof msg) != 0 ||
-      report_write(&x->plan, x->db, x->study, dir, msg, sizeof msg) != 0)
-    set_error(x, "%s", msg);
-  else
-    rep->charts += 2; /* the sensitivity maps */
+  /* an earlier run's report would sit beside charts half redrawn if this one is stopped */
+  if (layout_path(dir, LAYOUT_REPORT, msg, sizeof msg) == 0) remove(msg);
+  progress_start(&x->bar, x->study->name, "charts", x->chart_total, x->opt->progress);
+  int rc = charts_write_sweep(&x->plan, x->db, dir, &co, &rep->charts, msg, sizeof msg), done = 0;
+  if (rc == 0 && !stop_requested(x)) {
+    rc = charts_write_sensitivity(charts, m_h, m_r, v, p, msg, sizeof msg);
+    if (rc == 0) rep->charts += 2;
+    progress_step(&x->bar, 2);
+  }
+  progress_end(&x->bar);
+  if (rc == 0 && !stop_requested(x)) {
+    rc = report_write(&x->plan, x->db, x->study, dir, msg, sizeof msg);
+    done = rc == 0;
+  }
+  if (rc != 0) set_error(x, "%s", msg);
+  return done;
+}
+
+/* Removes the temporary files that a killed run left in the output folder dir and its charts/. */
+static void remove_leftovers(const char *dir) {
+  char charts[1100];
+  outfile_remove_leftovers(dir);
+  if (layout_chart_path(dir, "", charts, sizeof charts) == 0) outfile_remove_leftovers(charts);
 }
 
 /* Runs one study (not its companions) into its folder. */
@@ -459,7 +493,12 @@ static int run_one(const cases_study *study, const sweep_options *o, sweep_repor
   if (sweep_plan_build(study, &x.plan, msg, size) != 0) return 1;
   rep->scenarios = x.plan.point_count_total;
   int64_t run_id = 0;
+  remove_leftovers(dir);
   if (open_store(&x, dir, &run_id) == 0) run_phases(&x, dir, rep);
+  rep->interrupted = !x.failed && x.phase != SWEEP_PHASE_DONE && o->stop && *o->stop;
+  if (rep->interrupted)
+    rep->stopped = (sweep_stop){study->name, x.phase, rep->scenarios, rep->resumed + x.computed, rep->charts,
+                                x.chart_total};
   if (x.db) {
     store_run_status status = x.failed ? STORE_RUN_FAILED : rep->interrupted ? STORE_RUN_INTERRUPTED : STORE_RUN_FINISHED;
     store_run_finish(x.db, run_id, status, NULL, 0);
@@ -482,14 +521,16 @@ static int companion_failed(const cases_study *companion, char *msg, size_t size
   return 1;
 }
 
-/* Adds what one run did to the totals. */
-static void add_report(sweep_report *total, const sweep_report *part) {
+/* Adds what one run did (a companion's when `companion`) to the totals. */
+static void add_report(sweep_report *total, const sweep_report *part, int companion) {
   total->scenarios += part->scenarios;
   total->computed += part->computed;
   total->resumed += part->resumed;
   total->rejected += part->rejected;
   total->simulations += part->simulations;
-  total->charts += part->charts;
+  if (companion) total->companion_charts += part->charts;
+  else total->charts += part->charts;
+  if (part->interrupted) total->stopped = part->stopped;
   total->interrupted |= part->interrupted;
 }
 
@@ -508,11 +549,11 @@ int sweep_run(const cases_study *study, const sweep_options *o, sweep_report *re
     co.study_path = study->companions[i].path;
     if (run_one(&study->companions[i], &co, &part, msg, size) != 0)
       return companion_failed(&study->companions[i], msg, size);
-    add_report(rep, &part);
+    add_report(rep, &part, 1);
   }
   if (!rep->interrupted) {
     if (run_one(study, o, &part, msg, size) != 0) return 1;
-    add_report(rep, &part);
+    add_report(rep, &part, 0);
   }
   snprintf(rep->output_dir, sizeof rep->output_dir, "%s", dir);
   rep->seconds = progress_now() - start;
@@ -535,6 +576,7 @@ static int redraw_one(const cases_study *study, const char *dir, int threads, si
     set_error(&x, "%s", why);
   } else {
     resume(&x, todo);
+    remove_leftovers(dir);
     if (!x.failed) draw(&x, dir, &rep);
   }
   free(todo);
@@ -545,7 +587,8 @@ static int redraw_one(const cases_study *study, const char *dir, int threads, si
   return x.failed ? 1 : 0;
 }
 
-int sweep_redraw(const cases_study *study, const char *dir, int threads, size_t *charts, char *msg, size_t size) {
+int sweep_redraw(const cases_study *study, const char *dir, int threads, size_t *charts, size_t *companion_charts,
+                 char *msg, size_t size) {
   size_t total = 0, n = 0;
   char sub[1100];
   for (size_t i = 0; i < study->companion_count; i++) {
@@ -554,7 +597,9 @@ int sweep_redraw(const cases_study *study, const char *dir, int threads, size_t 
       return companion_failed(&study->companions[i], msg, size);
     total += n;
   }
+  n = 0;
   int rc = redraw_one(study, dir, threads, &n, msg, size);
-  if (charts) *charts = total + n;
+  if (charts) *charts = n;
+  if (companion_charts) *companion_charts = total;
   return rc;
 }

@@ -19,15 +19,36 @@
 typedef struct {
   int threads;                      /* worker threads; 0: all cores                                  */
   int fresh;                        /* 1: discard stored results and start over                      */
-  int progress;                     /* 1: draw a progress bar on stderr                              */
+  int progress;                     /* 1: show each phase's progress on stderr (cli/progress.h)      */
   int no_charts;                    /* 1: skip the charts and report.html                             */
   double commit_interval;           /* [s] finished scenarios are committed at least this often; a kill -9
                                        loses at most those of the last interval and those in flight     */
   const char *output_dir;           /* where results go; NULL: the study's output option             */
   const char *study_path;           /* the study file (for the run's metadata and hash)             */
   const char *program_version;
-  volatile sig_atomic_t *stop;      /* set (e.g. by SIGINT) to stop after storing what has finished; may be NULL */
+  volatile sig_atomic_t *stop;      /* set (e.g. by SIGINT) to stop every phase within moments, after storing
+                                       what has finished: no new scenario, speed or chart is started; may
+                                       be NULL */
 } sweep_options;
+
+/* The phases of a study's run, in their order. */
+typedef enum {
+  SWEEP_PHASE_IMPACTS,  /* simulating the scenarios (and storing their conversions) */
+  SWEEP_PHASE_SPEEDS,   /* finding the permissible speeds */
+  SWEEP_PHASE_EXPORTS,  /* writing results.csv, permissible_speeds.csv and summary.json */
+  SWEEP_PHASE_CHARTS,   /* drawing the charts and writing report.html */
+  SWEEP_PHASE_DONE      /* all of it */
+} sweep_phase;
+
+/* Where a stop request cut a sweep short: the study (or companion) it was running and what of it is done. */
+typedef struct {
+  const char *study;    /* its name (points into the study); NULL when the sweep was not stopped */
+  sweep_phase phase;    /* the phase it stopped in */
+  size_t scenarios;     /* its scenarios */
+  size_t stored;        /* of them in its store */
+  size_t charts;        /* its charts this run drew */
+  size_t chart_total;   /* of those it draws (0 before the charts phase) */
+} sweep_stop;
 
 /* What a sweep did. */
 typedef struct {
@@ -36,8 +57,10 @@ typedef struct {
   size_t resumed;        /* found in the store */
   size_t rejected;       /* simulated now but rejected by the physics checks (stored with the reason) */
   size_t simulations;    /* all simulations, the root finding's included */
-  size_t charts;         /* PNG charts written */
-  int interrupted;       /* 1: stopped by *stop before the end */
+  size_t charts;         /* PNG charts written into the study's own charts/ */
+  size_t companion_charts; /* PNG charts written into its companions' folders */
+  int interrupted;       /* 1: stopped by *stop before the end (run recorded as interrupted) */
+  sweep_stop stopped;    /* with interrupted: where */
   double seconds;        /* wall time */
   char output_dir[1024];
 } sweep_report;
@@ -47,16 +70,18 @@ typedef struct {
 void sweep_options_default(sweep_options *options);
 
 /* Runs `study` (its cases set must outlive the call): first each of its companions into OUTPUT/NAME,
- * then the study itself, whose report shows their results; the report adds up all runs. Returns 0 on
- * success (check report->interrupted) or 1 on a runtime failure (store, files, engine) with one line in
- * msg. report may be NULL. */
+ * then the study itself, whose report shows their results; the report adds up all runs. Each run first
+ * removes the temporary files a killed run left in its folder and charts/ (io/outfile.h). Returns 0 on
+ * success (check report->interrupted: a stop request cut it short, the store records the run as
+ * interrupted) or 1 on a runtime failure (store, files, engine) with one line in msg. report may be NULL. */
 int sweep_run(const cases_study *study, const sweep_options *options, sweep_report *report, char *msg,
               size_t msg_size);
 
 /* Draws the charts and report.html of `study` (and its companions, in dir/NAME) again from the stores
- * without simulating (what a store lacks is left out). Sets *charts (may be NULL). Returns 0, or 1 with
- * one line in msg. */
-int sweep_redraw(const cases_study *study, const char *dir, int threads, size_t *charts, char *msg,
-                 size_t msg_size);
+ * without simulating (what a store lacks is left out). Sets *charts to the number in dir/charts/ and
+ * *companion_charts to those in the companions' folders (either may be NULL). Returns 0, or 1 with one
+ * line in msg. */
+int sweep_redraw(const cases_study *study, const char *dir, int threads, size_t *charts, size_t *companion_charts,
+                 char *msg, size_t msg_size);
 
 #endif

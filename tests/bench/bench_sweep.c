@@ -104,11 +104,11 @@ int main(int argc, char **argv) {
     size_t charts = 0;
     for (int k = 0; k < reps; k++) {
       double start = now();
-      if (sweep_redraw(study, dir, threads, &charts, msg, sizeof msg) != 0) die("chart", msg);
+      if (sweep_redraw(study, dir, threads, &charts, NULL, msg, sizeof msg) != 0) die("chart", msg);
       t[k] = now() - start;
     }
     qsort(t, reps, sizeof *t, cmp);
-    printf("%8d %10.2f %8zu\n", threads, t[reps / 2], charts + 2);
+    printf("%8d %10.2f %8zu\n", threads, t[reps / 2], charts);
   }
   if (memory) memory_run(&set, dir);
   cases_free(&set);
