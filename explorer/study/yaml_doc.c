@@ -8,10 +8,14 @@
 #include <errno.h>
 #include <math.h>
 #include <stdarg.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
+
+/* Deepest nesting of lists and mappings a file may have (the case files need five levels). */
+#define YDOC_MAX_DEPTH 64
 
 /* Largest Levenshtein distance at which a misspelt name still gets a suggestion. */
 #define SUGGEST_MAX_DISTANCE 3
@@ -136,12 +140,41 @@ static cases_status check_single_document(ydoc *c, yaml_parser_t *p) {
   return st;
 }
 
-/* Parses the file's single document into c->doc. */
-static cases_status load_document(ydoc *c, FILE *f) {
+/* Checks, from libyaml's events, that no list or mapping lies more than YDOC_MAX_DEPTH inside others: the
+ * check stops at the first one too deep, before any document is built (libyaml's loader took 38 s over a
+ * file nested 100 000 deep). Reports a syntax error the way the loader would. */
+static cases_status check_depth(ydoc *c, const unsigned char *text, size_t n) {
   yaml_parser_t parser;
   if (!yaml_parser_initialize(&parser)) return ydoc_no_memory(c);
-  yaml_parser_set_input_file(&parser, f);
+  yaml_parser_set_input_string(&parser, text, n);
   cases_status st = CASES_OK;
+  for (int depth = 0, end = 0; st == CASES_OK && !end;) {
+    yaml_event_t e;
+    if (!yaml_parser_parse(&parser, &e)) {
+      st = parser_error(c, &parser);
+      break;
+    }
+    if (e.type == YAML_SEQUENCE_START_EVENT || e.type == YAML_MAPPING_START_EVENT) depth++;
+    if (e.type == YAML_SEQUENCE_END_EVENT || e.type == YAML_MAPPING_END_EVENT) depth--;
+    if (depth > YDOC_MAX_DEPTH)
+      st = ydoc_fail_at(c->msg, c->msg_size, c->path,
+                        (cases_loc){(int)e.start_mark.line + 1, (int)e.start_mark.column + 1},
+                        "lists and mappings nested more than %d deep; a cases or study file needs a few levels",
+                        YDOC_MAX_DEPTH);
+    end = e.type == YAML_STREAM_END_EVENT;
+    yaml_event_delete(&e);
+  }
+  yaml_parser_delete(&parser);
+  return st;
+}
+
+/* Parses the file's single document, text[0..n), into c->doc. */
+static cases_status load_document(ydoc *c, const unsigned char *text, size_t n) {
+  cases_status st = check_depth(c, text, n);
+  if (st != CASES_OK) return st;
+  yaml_parser_t parser;
+  if (!yaml_parser_initialize(&parser)) return ydoc_no_memory(c);
+  yaml_parser_set_input_string(&parser, text, n);
   if (!yaml_parser_load(&parser, &c->doc)) st = parser_error(c, &parser);
   else c->loaded = 1;
   if (st == CASES_OK && !yaml_document_get_root_node(&c->doc))
@@ -151,6 +184,29 @@ static cases_status load_document(ydoc *c, FILE *f) {
   return st;
 }
 
+/* Reads all of f into a new buffer *text of *n bytes (one more, a NUL, allocated). Returns 0 or errno. */
+static int read_all(FILE *f, unsigned char **text, size_t *n) {
+  size_t cap = 1 << 16, used = 0;
+  unsigned char *buf = malloc(cap);
+  while (buf) {
+    used += fread(buf + used, 1, cap - used - 1, f);
+    if (used < cap - 1) break;
+    unsigned char *bigger = cap < SIZE_MAX / 2 ? realloc(buf, cap * 2) : NULL;
+    if (!bigger) free(buf);
+    buf = bigger;
+    cap *= 2;
+  }
+  if (!buf) return ENOMEM;
+  if (ferror(f)) {
+    free(buf);
+    return errno ? errno : EIO;
+  }
+  buf[used] = '\0';
+  *text = buf;
+  *n = used;
+  return 0;
+}
+
 /* Opens and parses `path`; on success c->doc has a root node. Always pair with ydoc_close(). */
 cases_status ydoc_open(ydoc *c, const char *path, char *msg, size_t size) {
   *c = (ydoc){.path = path, .loaded = 0, .c_locale = (locale_t)0, .msg = msg, .msg_size = size};
@@ -158,8 +214,14 @@ cases_status ydoc_open(ydoc *c, const char *path, char *msg, size_t size) {
   if (c->c_locale == (locale_t)0) return ydoc_no_memory(c);
   FILE *f = fopen(path, "rb");
   if (!f) return err_set(msg, size, CASES_ERR_IO, "%s: cannot open: %s", path, strerror(errno));
-  cases_status st = load_document(c, f);
+  unsigned char *text = NULL;
+  size_t n = 0;
+  int err = read_all(f, &text, &n);
   fclose(f);
+  if (err == ENOMEM) return ydoc_no_memory(c);
+  if (err) return err_set(msg, size, CASES_ERR_IO, "%s: cannot read: %s", path, strerror(err));
+  cases_status st = load_document(c, text, n);
+  free(text);
   return st;
 }
 
