@@ -36,7 +36,7 @@ static cases_status check_device(ydoc *c, const yaml_node_t *n, const cases_devi
     if (dev->free_masses[i] <= dev->bumper_mass)
       return ydoc_fail(c, ydoc_list_item(c, masses, i), "free mass %g kg must exceed the bumper mass %g kg",
                        dev->free_masses[i], dev->bumper_mass);
-  return CASES_OK;
+  return ydoc_check_distinct(c, masses, "free_masses_kg", dev->free_masses, dev->free_mass_count);
 }
 
 /* Reads devices[i], a PFMD, and rejects a repeated name. */

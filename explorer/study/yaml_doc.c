@@ -532,6 +532,47 @@ cases_status ydoc_get_text_list(ydoc *c, const yaml_node_t *map, const char *key
   return CASES_OK;
 }
 
+/* A number and its item's index, to sort a list's numbers. */
+typedef struct {
+  double v;
+  size_t i;
+} indexed_number;
+
+static int by_value(const void *a, const void *b) {
+  double x = ((const indexed_number *)a)->v, y = ((const indexed_number *)b)->v;
+  return (x > y) - (x < y);
+}
+
+/* 1 when a and b print alike with 6 significant digits or lie within 1e-6 of each other, relative. */
+static int one_value(double a, double b) {
+  char ta[32], tb[32];
+  snprintf(ta, sizeof ta, "%.6g", a);
+  snprintf(tb, sizeof tb, "%.6g", b);
+  return strcmp(ta, tb) == 0 || fabs(a - b) <= 1e-6 * fmax(fabs(a), fabs(b));
+}
+
+cases_status ydoc_check_distinct(ydoc *c, const yaml_node_t *seq, const char *key, const double *values, size_t n) {
+  if (n < 2) return CASES_OK;
+  indexed_number *sorted = malloc(n * sizeof *sorted);
+  if (!sorted) return ydoc_no_memory(c);
+  for (size_t k = 0; k < n; k++) sorted[k] = (indexed_number){values[k], k};
+  /* sorted, a pair of one value sits side by side; of all pairs the one whose later item comes first */
+  qsort(sorted, n, sizeof *sorted, by_value);
+  size_t first = n, later = n;
+  for (size_t k = 1; k < n; k++) {
+    size_t i = sorted[k - 1].i, j = sorted[k].i;
+    size_t a = i < j ? i : j, b = i < j ? j : i;
+    if (one_value(sorted[k - 1].v, sorted[k].v) && b < later) first = a, later = b;
+  }
+  free(sorted);
+  if (later == n) return CASES_OK;
+  cases_loc at = ydoc_loc(ydoc_list_item(c, seq, first));
+  return ydoc_fail(c, ydoc_list_item(c, seq, later),
+                   "'%s' lists %.15g and %.15g (line %d, column %d): they agree to 6 significant digits or within "
+                   "1e-6, so the results store would take them for one; give each value once",
+                   key, values[later], values[first], at.line, at.column);
+}
+
 /* Checks that `n` holds at least one item. */
 cases_status ydoc_need_items(ydoc *c, const yaml_node_t *n, const char *key) {
   if (ydoc_list_length(n) > 0) return CASES_OK;

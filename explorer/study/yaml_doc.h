@@ -160,6 +160,11 @@ cases_status ydoc_get_text_list(ydoc *c, const yaml_node_t *map, const char *key
 
 /* ---- Lists ---- */
 
+/* Checks that no two of the numbers values[0..n), read from the items of list `seq` (the value of `key`),
+ * are one value to the results store: equal in their first 6 significant digits (its keys print them so)
+ * or within 1e-6 of each other, relative. Reports the later of the first such pair at its item. */
+cases_status ydoc_check_distinct(ydoc *c, const yaml_node_t *seq, const char *key, const double *values, size_t n);
+
 /* Checks that n (the value of `key`) is a list. */
 cases_status ydoc_need_list(ydoc *c, const yaml_node_t *n, const char *key);
 
