@@ -105,3 +105,14 @@ if(NOT PFMD_SANITIZE)
 endif()
 # libFuzzer harnesses: only with -DPFMD_FUZZ=ON and CC=clang (tests/fuzz/CMakeLists.txt)
 add_subdirectory(fuzz)
+
+# issue 14, the sweep you can trust: SIGINT/SIGTERM stop every phase within a second and are recorded,
+# leftover temporary files, the scenario limit, YAML depth, duplicate free masses, unique chart names,
+# progress on a non-terminal, the charts counted per study
+add_executable(test_trust_sweep test_trust_sweep.c)
+target_include_directories(test_trust_sweep PRIVATE ${CMOCKA_INCLUDE_DIR})
+target_link_libraries(test_trust_sweep PRIVATE pfmd_commands ${CMOCKA_LIBRARIES})
+add_test(NAME trust_sweep COMMAND test_trust_sweep)
+add_test(NAME cli_trust_sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_trust_sweep.sh $<TARGET_FILE:pfmd-explorer>
+         ${PROJECT_SOURCE_DIR}/cases)
+set_tests_properties(cli_trust_sweep PROPERTIES TIMEOUT 600)
