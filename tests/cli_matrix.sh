@@ -232,7 +232,7 @@ rows=(
   "2|'to_mm_s' must lie in (0, 100000] (got 1e+300)|sweep @T@/toofast.yaml"
   "2|'step_mm_s' (0.001) gives 1e+08 speeds from 1 to 100000 mm/s; at most 1000000 per campaign|sweep @T@/finestep.yaml"
   "2|unknown robot 'UR?10e'|sweep @T@/multiline.yaml"
-  "2|folder.csv:1:1: not valid YAML|sweep @T@/folder.csv"
+  "2|folder.csv: cannot read: Is a directory|sweep @T@/folder.csv"
   "2|cannot open the cases directory|sweep --cases @T@/missing"
   "2|body_areas.yaml:2:1: not valid YAML|sweep --cases @T@/badcases"
   "2|devices.yaml:|sweep --cases @T@/keycases"
