@@ -98,10 +98,10 @@ static void test_long_names_give_distinct_names(void **state) {
 static void test_colliding_names_refused(void **state) {
   (void)state;
   setup s[2];
-  make_setup(&s[0], "A", 1, "B_2kg_C", 8, 0);
-  make_setup(&s[1], "A_1kg_B", 2, "C", 8, 0);
+  make_setup(&s[0], "A", 1, "B_2kg_C", 8, 15);
+  make_setup(&s[1], "A_1kg_B", 2, "C", 8, 15);
   cases_combination combs[2] = {s[0].comb, s[1].comb};
-  size_t fixed[2] = {0, 1}, first[2] = {0, 0}, count[2] = {0, 0};
+  size_t fixed[2] = {SWEEP_NONE, SWEEP_NONE}, first[2] = {0, 0}, count[2] = {0, 0};
   sweep_plan plan = {.combs = combs, .comb_count = 2, .fixed_comb = fixed, .first_point = first, .point_count = count};
   charts_sweep_options o;
   charts_sweep_options_default(&o);
@@ -109,7 +109,7 @@ static void test_colliding_names_refused(void **state) {
   size_t written = 99;
   assert_int_equal(charts_write_sweep(&plan, NULL, "/nonexistent/pfmd", &o, &written, msg, sizeof msg), -1);
   assert_int_equal(written, 0);
-  assert_non_null(strstr(msg, "conservativeness_A_1kg_B_2kg_C_area8.png"));
+  assert_non_null(strstr(msg, "force_speed_A_1kg_B_2kg_C_area8_free15kg.png"));
   assert_non_null(strstr(msg, "B_2kg_C"));
 }
 

@@ -378,9 +378,14 @@ static void map_axes(vis_figure *fig, int col, const char *title, const double *
   vis_contour(ax, x, nx, y, ny, z, &zero, 1, &s, 1);
 }
 
+/* 1 when fixed combination f has a map: two free masses or more, 2 to 256 speeds. */
+static int has_map(const sweep_plan *p, size_t f) {
+  return charts_free_mass_count(p, f) >= 2 && p->point_count[f] >= 2 && p->point_count[f] <= 256;
+}
+
 static int draw_map(const sweep_plan *p, size_t f, const char *path, char *msg, size_t size) {
   size_t frees[64], nf = free_of(p, f, frees), nx = p->point_count[f];
-  if (nf < 2 || nx < 2) return 1; /* not a map */
+  if (!has_map(p, f)) return 1; /* not a map */
   double x[256], y[64], *zp = malloc(nx * nf * sizeof *zp), *zt = malloc(nx * nf * sizeof *zt);
   if (!zp || !zt || nx > 256) return free(zp), free(zt), 1;
   for (size_t j = 0; j < nf; j++) {
@@ -440,21 +445,26 @@ static int draw_task(const sweep_plan *p, const comb_speeds *speeds, const char 
   return draw_histograms(p, path, msg, size);
 }
 
+/* The charts of a plan: per free combination its force-speed chart, per fixed one its map (when it has
+ * one) and its overview (when it has a free mass), and the histograms. tasks: NULL to count only. */
 static size_t list_chart_tasks(const sweep_plan *p, chart_task *tasks) {
   size_t n = 0;
   for (size_t c = 0; c < p->comb_count; c++) {
-    tasks[n++] = (chart_task){c, p->combs[c].free_mass > 0 ? 0 : 1};
-    if (p->combs[c].free_mass == 0 && charts_free_mass_count(p, c) > 0) tasks[n++] = (chart_task){c, 3};
+    int fixed = p->combs[c].free_mass == 0;
+    if (!fixed || has_map(p, c)) {
+      if (tasks) tasks[n] = (chart_task){c, fixed ? 1 : 0};
+      n++;
+    }
+    if (fixed && charts_free_mass_count(p, c) > 0) {
+      if (tasks) tasks[n] = (chart_task){c, 3};
+      n++;
+    }
   }
-  tasks[n++] = (chart_task){0, 2};
-  return n;
+  if (tasks) tasks[n] = (chart_task){0, 2};
+  return n + 1;
 }
 
-size_t charts_sweep_count(const sweep_plan *p) {
-  size_t n = 1;
-  for (size_t c = 0; c < p->comb_count; c++) n += 1 + (p->combs[c].free_mass == 0 && charts_free_mass_count(p, c) > 0);
-  return n;
-}
+size_t charts_sweep_count(const sweep_plan *p) { return list_chart_tasks(p, NULL); }
 
 /* A chart file name and the task it belongs to, to find two tasks with one name. */
 typedef struct {

@@ -49,7 +49,7 @@ typedef struct {
 /* Fills *options: OpenMP's threads, no stop flag, no callback. */
 void charts_sweep_options_default(charts_sweep_options *options);
 
-/* Number of charts charts_write_sweep draws for `plan` at most (a map it cannot draw is left out). */
+/* Number of charts charts_write_sweep draws for `plan`. */
 size_t charts_sweep_count(const sweep_plan *plan);
 
 /* Draws every chart of a sweep into dir/charts/ (the permissible speeds read from db). Refuses, before
