@@ -438,6 +438,8 @@ static void run_phases(sweep_ctx *x, const char *dir, sweep_report *rep) {
   if (summary_write(x->db, x->study, dir, msg, sizeof msg) != 0) set_error(x, "%s", msg);
   if (stop_requested(x)) return;
   x->phase = SWEEP_PHASE_CHARTS;
+  /* an earlier run's report (of other numbers, maybe) would sit beside charts half redrawn after a stop */
+  if (!x->opt->no_charts && layout_path(dir, LAYOUT_REPORT, msg, sizeof msg) == 0) remove(msg);
   if (x->opt->no_charts || draw(x, dir, rep)) x->phase = SWEEP_PHASE_DONE;
 }
 
@@ -457,8 +459,6 @@ static int draw(sweep_ctx *x, const char *dir, sweep_report *rep) {
   co.context = x;
   x->chart_total = charts_sweep_count(&x->plan) + 2; /* and the two sensitivity maps */
   snprintf(charts, sizeof charts, "%s/charts", dir);
-  /* an earlier run's report would sit beside charts half redrawn if this one is stopped */
-  if (layout_path(dir, LAYOUT_REPORT, msg, sizeof msg) == 0) remove(msg);
   progress_start(&x->bar, x->study->name, "charts", x->chart_total, x->opt->progress);
   int rc = charts_write_sweep(&x->plan, x->db, dir, &co, &rep->charts, msg, sizeof msg), done = 0;
   if (rc == 0 && !stop_requested(x)) {
