@@ -115,3 +115,14 @@ add_test(NAME vision COMMAND test_vision)
 add_executable(vis_demo vision/vis_demo.c)
 target_link_libraries(vis_demo PRIVATE pfmd_vision ${MATH_LIBRARY})
 add_test(NAME vision_demo COMMAND vis_demo ${CMAKE_CURRENT_BINARY_DIR}/vision_demo)
+
+# issue 14, the sweep you can trust: SIGINT/SIGTERM stop every phase within a second and are recorded,
+# leftover temporary files, the scenario limit, YAML depth, duplicate free masses, unique chart names,
+# progress on a non-terminal, the charts counted per study
+add_executable(test_trust_sweep test_trust_sweep.c)
+target_include_directories(test_trust_sweep PRIVATE ${CMOCKA_INCLUDE_DIR})
+target_link_libraries(test_trust_sweep PRIVATE pfmd_commands ${CMOCKA_LIBRARIES})
+add_test(NAME trust_sweep COMMAND test_trust_sweep)
+add_test(NAME cli_trust_sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_trust_sweep.sh $<TARGET_FILE:pfmd-explorer>
+         ${PROJECT_SOURCE_DIR}/cases)
+set_tests_properties(cli_trust_sweep PROPERTIES TIMEOUT 600)
