@@ -26,8 +26,8 @@ pfmd_layer(pfmd_io io/outfile.c io/json.c io/trace_csv.c io/trace_read.c)
 target_link_libraries(pfmd_io PUBLIC pfmd_base pfmd_physics cjson PRIVATE ${MATH_LIBRARY})
 
 # the SQLite results store: schema, transactions, rows, exports
-pfmd_layer(pfmd_store store/method.c store/store_sql.c store/store_schema.c store/store_rows.c store/store_keys.c
-  store/store_export.c)
+pfmd_layer(pfmd_store store/method.c store/hash.c store/store_sql.c store/store_schema.c store/store_open.c
+  store/store_rows.c store/store_plan.c store/store_keys.c store/store_export.c store/store_lock.c)
 target_link_libraries(pfmd_store PUBLIC pfmd_io PRIVATE SQLite::SQLite3 ${MATH_LIBRARY})
 
 # cases/ files and studies (study/README.md), scenarios, the plan of a sweep, the fit's forward model, the

@@ -131,7 +131,7 @@ campaigns:
      speeds: {from_mm_s: 100, to_mm_s: 200, step_mm_s: 100}, fixed: true, free: false}
 EOF
 "$exe" sweep "$T/tiny.yaml" --output "$T/norun" --threads 1 --quiet --no-charts >/dev/null 2>&1 &&
-  sqlite3 "$T/norun/results.sqlite" "delete from runs" 2>/dev/null || echo "note: no store without runs (sqlite3?)"
+  sqlite3 "$T/norun/results.sqlite" "pragma foreign_keys = on; delete from runs" 2>/dev/null || echo "note: no store without runs (sqlite3?)"
 
 # ---- the matrix -----------------------------------------------------------------------------------
 rows=(

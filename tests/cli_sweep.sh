@@ -32,7 +32,7 @@ check "24 fixed + 96 x 4 permissible speeds" '[[ $(rows "$tmp/a/permissible_spee
 check "summary over 1200 conversions" \
   'python3 -c "import json; d=json.load(open(\"$tmp/a/summary.json\")); assert d[\"conversions\"] == 1200 and 0 <= d[\"momentum\"][\"share_conservative\"] <= 1"'
 check "permissible speeds header" \
-  '[[ $(head -1 "$tmp/a/permissible_speeds.csv") == "robot,payload_kg,device,body_area,free_mass_kg,method,permissible_speed_mm_s" ]]'
+  '[[ $(head -1 "$tmp/a/permissible_speeds.csv") == "robot,payload_kg,device,body_area,free_mass_kg,method,permissible_speed_mm_s,extrapolated,conservative" ]]'
 # every method appears with a speed where the body area allows transient contact
 check "five methods" '[[ $(cut -d, -f6 "$tmp/a/permissible_speeds.csv" | sort -u | grep -vc method) -eq 5 ]]'
 

@@ -13,7 +13,7 @@
 
 #include "explorer/study/cases.h"
 #include "explorer/report/published.h"
-#include "explorer/study/scenario.h"
+#include "explorer/study/sweep_plan.h"
 #include "explorer/store/method.h"
 #include "explorer/store/store.h"
 
@@ -39,20 +39,22 @@ static int teardown(void **state) {
   return 0;
 }
 
-/* Stores the permissible speed [mm/s] of `method` for the seed_fig2 combination with `free_mass`. */
+/* Stores the permissible speed [mm/s] of `method` for the seed_fig2 combination with `free_mass` (and its
+ * configuration, under the keys the sweep gives them). */
 static void put_speed(store *db, double free_mass, store_method method, double mm_s) {
-  cases_combination *combs = NULL;
-  size_t n = 0;
-  assert_int_equal(cases_study_expand(fig2, &combs, &n), CASES_OK);
-  for (size_t i = 0; i < n; i++) {
-    if (combs[i].free_mass != free_mass) continue;
-    char key[SCENARIO_KEY_SIZE];
-    scenario_config_key(&combs[i], key);
-    store_speed_row row = {key, combs[i].robot->name, combs[i].payload->mass, combs[i].device->name,
-                           combs[i].body_area->id, free_mass, method, mm_s, NULL};
+  sweep_plan plan;
+  assert_int_equal(sweep_plan_build(fig2, &plan, msg, sizeof msg), 0);
+  for (size_t i = 0; i < plan.comb_count; i++) {
+    if (plan.combs[i].free_mass != free_mass) continue;
+    static store_configuration config;
+    sweep_plan_configuration(&plan, i, &config);
+    assert_int_equal(store_put_configuration(db, &config, NULL, msg, sizeof msg), STORE_OK);
+    store_speed_row row = {.speeds_key = plan.speeds_keys[i], .config_key = plan.config_keys[i], .method = method,
+                           .permissible_speed_mm_s = mm_s, .extrapolated = 0, .force_limit_N = NAN,
+                           .speed_from_mm_s = NAN, .speed_to_mm_s = NAN, .speed_step_mm_s = NAN};
     assert_int_equal(store_put_speed(db, &row, NULL, msg, sizeof msg), STORE_OK);
   }
-  free(combs);
+  sweep_plan_free(&plan);
 }
 
 /* Compares seed_fig2 with what db holds; expects its four rows in file order. */

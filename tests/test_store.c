@@ -1,6 +1,7 @@
-/* tests/test_store.c: the results store (explorer/store/store.h): schema and version, inserts and read-back,
- * resume semantics (done keys, no duplicates), transactions (rollback, kill -9 mid-transaction), reset
- * (--fresh), read-only and failing opens, the CSV exports parsed back, and the summary figures. */
+/* tests/test_store.c: the results store (explorer/store/store.h): schema, inserts and read-back, resume
+ * semantics (done keys, no duplicates), transactions (rollback, kill -9 mid-transaction), reset (--fresh),
+ * read-only and failing opens, the CSV exports parsed back, and the summary figures. Versions, foreign
+ * files, integrity, the plan of a run and the lock: test_store_trust.c. */
 #include <errno.h>
 #include <ftw.h>
 #include <locale.h>
@@ -74,20 +75,50 @@ static void close_store(store *s) {
   CHECK(store_close(s, msg, sizeof msg));
 }
 
-/* A scenario row and the keys it is stored under (built like explorer/study/scenario.c, but any text works). */
+/* A scenario row, its configuration and the keys they are stored under (readable texts here; the sweep
+ * hashes its parameters, explorer/study/scenario.c, but any text works). */
 typedef struct {
-  char key[512], config_key[192];
+  char key[512], config_key[STORE_KEY_TEXT_SIZE];
+  store_configuration config;
   store_scenario_row row;
 } test_scenario;
+
+/* A configuration with one parameter, keyed `key`. */
+static void make_configuration(store_configuration *c, const char *key, const char *robot, double payload,
+                               const char *device, int area, double free_mass) {
+  memset(c, 0, sizeof *c);
+  snprintf(c->key, sizeof c->key, "%s", key);
+  snprintf(c->label, sizeof c->label, "%s", key);
+  snprintf(c->robot, sizeof c->robot, "%s", robot);
+  snprintf(c->device, sizeof c->device, "%s", device);
+  c->payload_kg = payload, c->body_area = area, c->free_mass_kg = free_mass;
+  c->parameter_count = 1;
+  snprintf(c->parameters[0].name, sizeof c->parameters[0].name, "free_mass_kg");
+  c->parameters[0].value = free_mass;
+}
 
 static void make_scenario(test_scenario *t, const char *robot, double payload, const char *device, int area,
                           double free_mass, double speed) {
   snprintf(t->config_key, sizeof t->config_key, "%s|%.6g kg|%s|area %d|free %.6g kg", robot, payload, device,
            area, free_mass);
   snprintf(t->key, sizeof t->key, "%s|%.6f mm/s", t->config_key, speed);
-  t->row = (store_scenario_row){.key = t->key, .config_key = t->config_key, .robot = robot,
-                                .payload_kg = payload, .device = device, .body_area = area,
-                                .free_mass_kg = free_mass, .speed_mm_s = speed};
+  make_configuration(&t->config, t->config_key, robot, payload, device, area, free_mass);
+  t->row = (store_scenario_row){.key = t->key, .config_key = t->config_key, .speed_mm_s = speed};
+}
+
+/* A permissible speed of the configuration `config_key` (its search keyed the same), no flags. */
+static store_speed_row make_speed(const char *config_key, store_method method, double mm_s, const char *note) {
+  return (store_speed_row){.speeds_key = config_key, .config_key = config_key, .method = method,
+                           .permissible_speed_mm_s = mm_s, .extrapolated = -1, .note = note, .force_limit_N = NAN,
+                           .speed_from_mm_s = NAN, .speed_to_mm_s = NAN, .speed_step_mm_s = NAN};
+}
+
+/* What a run records, for the tests. */
+static store_run_info make_run_info(void) {
+  return (store_run_info){.study_name = "seed_test_plan", .study_path = "cases/studies/seed_test_plan.yaml",
+                          .study_hash = "sha256:abc123", .cases_dir = "cases", .cases_hash = "sha256:def456",
+                          .program_version = "0.1.0", .command_line = "pfmd-explorer sweep", .physics_version = 1,
+                          .threads = 2};
 }
 
 /* An impact whose numbers derive from `seed`, so rows differ and can be checked. */
@@ -124,6 +155,7 @@ static void store_point(store *s, const test_scenario *t, const store_impact_row
   char msg[512] = "";
   bool existed = true;
   CHECK(store_begin(s, msg, sizeof msg));
+  CHECK(store_put_configuration(s, &t->config, NULL, msg, sizeof msg));
   CHECK(store_insert_scenario(s, &t->row, &existed, msg, sizeof msg));
   assert_false(existed);
   CHECK(store_insert_impact(s, t->key, impact, &existed, msg, sizeof msg));
@@ -149,16 +181,6 @@ static int64_t raw_pragma(const char *path, const char *sql) {
   assert_int_equal(sqlite3_finalize(st), SQLITE_OK);
   assert_int_equal(sqlite3_close(db), SQLITE_OK);
   return v;
-}
-
-/* Runs SQL on a file with plain SQLite (to make foreign or future databases). */
-static void raw_exec(const char *path, const char *sql) {
-  sqlite3 *db = NULL;
-  assert_int_equal(sqlite3_open(path, &db), SQLITE_OK);
-  char *error = NULL;
-  int rc = sqlite3_exec(db, sql, NULL, NULL, &error);
-  if (rc != SQLITE_OK) fail_msg("%s: %s", sql, error ? error : "?");
-  assert_int_equal(sqlite3_close(db), SQLITE_OK);
 }
 
 /* ---- a small CSV reader (RFC 4180 quoting, no line breaks inside cells) ----------------------- */
@@ -286,7 +308,7 @@ static void test_creates_schema_in_wal_and_reopens(void **state) {
   close_store(s);
   assert_int_equal(raw_pragma(f->db, "PRAGMA user_version"), STORE_SCHEMA_VERSION);
   assert_int_equal(raw_pragma(f->db, "PRAGMA application_id"), STORE_APPLICATION_ID);
-  assert_int_equal(raw_pragma(f->db, "SELECT count(*) FROM sqlite_master WHERE type = 'table'"), 5);
+  assert_int_equal(raw_pragma(f->db, "SELECT count(*) FROM sqlite_master WHERE type = 'table'"), 9);
   /* ...and a self-contained file once closed: no -wal or -shm left, even after a read-only open */
   assert_string_equal(journal_mode(f->db), "delete");
   store *ro = NULL;
@@ -322,9 +344,7 @@ static void test_insert_and_read_back_after_reopen(void **state) {
   bool existed = true;
   CHECK(store_insert_conversion(s, free6.key, fixed.key, &conv, &existed, msg, sizeof msg));
   assert_false(existed);
-  store_speed_row speed = {.config_key = fixed.config_key, .robot = "UR10e", .payload_kg = 3.6,
-                           .device = "KOLROBOT", .body_area = 10, .free_mass_kg = 0,
-                           .method = STORE_METHOD_FIXED, .permissible_speed_mm_s = 212.5, .note = NULL};
+  store_speed_row speed = make_speed(fixed.config_key, STORE_METHOD_FIXED, 212.5, NULL);
   CHECK(store_put_speed(s, &speed, &existed, msg, sizeof msg));
   assert_false(existed);
   close_store(s);
@@ -390,6 +410,7 @@ static void test_resume_keys_and_no_duplicates(void **state) {
   }
   bool existed = true;
   /* a scenario stored without its impact is not done */
+  CHECK(store_put_configuration(s, &t[3].config, NULL, msg, sizeof msg));
   CHECK(store_insert_scenario(s, &t[3].row, &existed, msg, sizeof msg));
   assert_false(existed);
   close_store(s);
@@ -453,6 +474,7 @@ static void test_rollback_and_unfinished_transaction_leave_nothing(void **state)
   CHECK(store_begin(s, msg, sizeof msg));
   assert_true(store_in_transaction(s));
   assert_int_equal(store_begin(s, msg, sizeof msg), STORE_ERR_INVALID); /* no nesting */
+  CHECK(store_put_configuration(s, &t.config, NULL, msg, sizeof msg));
   CHECK(store_insert_scenario(s, &t.row, NULL, msg, sizeof msg));
   CHECK(store_insert_impact(s, t.key, &r, NULL, msg, sizeof msg));
   assert_int_equal(counts_of(s).impacts, 1); /* visible inside the transaction */
@@ -466,6 +488,7 @@ static void test_rollback_and_unfinished_transaction_leave_nothing(void **state)
 
   /* closing with an open transaction rolls it back */
   CHECK(store_begin(s, msg, sizeof msg));
+  CHECK(store_put_configuration(s, &t.config, NULL, msg, sizeof msg));
   CHECK(store_insert_scenario(s, &t.row, NULL, msg, sizeof msg));
   close_store(s);
   s = open_store(f->db);
@@ -487,7 +510,8 @@ static void test_kill_9_loses_only_the_point_in_flight(void **state) {
       test_scenario t;
       make_scenario(&t, "UR3e", 2.1, "KOLROBOT", 10, 0, 50.0 * (i + 1));
       store_impact_row r = make_impact(i, "");
-      if (store_begin(s, msg, sizeof msg) || store_insert_scenario(s, &t.row, NULL, msg, sizeof msg) ||
+      if (store_begin(s, msg, sizeof msg) || store_put_configuration(s, &t.config, NULL, msg, sizeof msg) ||
+          store_insert_scenario(s, &t.row, NULL, msg, sizeof msg) ||
           store_insert_impact(s, t.key, &r, NULL, msg, sizeof msg))
         _exit(4);
       if (i == 2) raise(SIGKILL); /* the third point is in flight */
@@ -509,7 +533,7 @@ static void test_reset_deletes_rows_and_keeps_schema(void **state) {
   fixture *f = *state;
   char msg[512] = "";
   store *s = open_store(f->db);
-  store_run_info info = {"seed_test_plan", "cases/studies/seed_test_plan.yaml", "abc123", "0.1.0", 2};
+  store_run_info info = make_run_info();
   CHECK(store_run_start(s, &info, NULL, msg, sizeof msg));
   test_scenario t;
   make_scenario(&t, "UR10e", 10.2, "KOLROBOT", 8, 0, 600);
@@ -520,46 +544,12 @@ static void test_reset_deletes_rows_and_keeps_schema(void **state) {
   CHECK(store_rollback(s, msg, sizeof msg));
   CHECK(store_reset(s, msg, sizeof msg));
   store_counts c = counts_of(s);
-  assert_int_equal(c.runs + c.scenarios + c.impacts + c.conversions + c.permissible_speeds, 0);
+  assert_int_equal(c.runs + c.configurations + c.scenarios + c.impacts + c.conversions + c.permissible_speeds, 0);
   store_point(s, &t, &r); /* the schema is still there */
   close_store(s);
   assert_int_equal(raw_pragma(f->db, "PRAGMA user_version"), STORE_SCHEMA_VERSION);
   assert_int_equal(raw_pragma(f->db, "SELECT count(*) FROM impacts"), 1);
   assert_int_equal(raw_pragma(f->db, "SELECT count(*) FROM impacts WHERE run_id IS NULL"), 1);
-}
-
-static void test_refuses_newer_schema_and_foreign_files(void **state) {
-  fixture *f = *state;
-  char msg[512] = "";
-  store *s = open_store(f->db);
-  close_store(s);
-  raw_exec(f->db, "PRAGMA user_version = 99");
-  s = (store *)1;
-  assert_int_equal(store_open(f->db, &s, msg, sizeof msg), STORE_ERR_VERSION);
-  assert_null(s);
-  assert_non_null(strstr(msg, "99"));
-  assert_non_null(strstr(msg, "newer"));
-  assert_non_null(strstr(msg, f->db));
-  assert_int_equal(store_open_readonly(f->db, &s, msg, sizeof msg), STORE_ERR_VERSION);
-
-  /* an SQLite database of something else is refused and left as it was (not even switched to WAL) */
-  char other[160];
-  snprintf(other, sizeof other, "%s/other.sqlite", f->dir);
-  raw_exec(other, "CREATE TABLE t (x); INSERT INTO t VALUES (1);");
-  assert_int_equal(store_open(other, &s, msg, sizeof msg), STORE_ERR_NOT_STORE);
-  assert_non_null(strstr(msg, "not a pfmd-explorer results store"));
-  assert_int_equal(raw_pragma(other, "SELECT count(*) FROM sqlite_master"), 1);
-  assert_int_equal(raw_pragma(other, "PRAGMA user_version"), 0);
-
-  /* a text file is not a database */
-  char text[160];
-  snprintf(text, sizeof text, "%s/notes.txt", f->dir);
-  FILE *fp = fopen(text, "w");
-  assert_non_null(fp);
-  for (int i = 0; i < 200; i++) fputs("this is not a database\n", fp);
-  fclose(fp);
-  assert_int_equal(store_open(text, &s, msg, sizeof msg), STORE_ERR_NOT_STORE);
-  assert_non_null(strstr(msg, "not an SQLite database"));
 }
 
 static void test_read_only_store_and_failing_opens(void **state) {
@@ -617,6 +607,9 @@ static void test_invalid_rows_and_unknown_keys(void **state) {
   store *s = open_store(f->db);
   test_scenario t;
   make_scenario(&t, "UR3e", 2.1, "KOLROBOT", 25, 0, 100);
+  assert_int_equal(store_insert_scenario(s, &t.row, NULL, msg, sizeof msg), STORE_ERR_NOT_FOUND); /* no configuration */
+  assert_non_null(strstr(msg, "no configuration"));
+  CHECK(store_put_configuration(s, &t.config, NULL, msg, sizeof msg));
   t.row.speed_mm_s = NAN;
   assert_int_equal(store_insert_scenario(s, &t.row, NULL, msg, sizeof msg), STORE_ERR_INVALID);
   t.row.speed_mm_s = 100;
@@ -631,8 +624,7 @@ static void test_invalid_rows_and_unknown_keys(void **state) {
   store_conversion_row conv = {0};
   assert_int_equal(store_insert_conversion(s, t.key, "missing fixed", &conv, NULL, msg, sizeof msg),
                    STORE_ERR_NOT_FOUND);
-  store_speed_row speed = {.config_key = t.config_key, .robot = "UR3e", .device = "KOLROBOT",
-                           .method = (store_method)17};
+  store_speed_row speed = make_speed(t.config_key, (store_method)17, 100, NULL);
   assert_int_equal(store_put_speed(s, &speed, NULL, msg, sizeof msg), STORE_ERR_INVALID);
   assert_int_equal(store_run_finish(s, 42, STORE_RUN_FINISHED, msg, sizeof msg), STORE_ERR_NOT_FOUND);
   assert_int_equal(counts_of(s).scenarios, 1);
@@ -648,9 +640,8 @@ static void test_run_metadata(void **state) {
   bool found = true;
   CHECK(store_last_run(s, &run, &found, msg, sizeof msg));
   assert_false(found);
-  store_run_info info = {.study_name = "seed_test_plan", .study_path = "cases/studies/seed_test_plan.yaml",
-                         .study_hash = "9f86d081884c7d659a2feaa0c55ad015a3bf4f1b2b0b822cd15d6c15b0f00a08",
-                         .program_version = "0.1.0", .threads = 2};
+  store_run_info info = make_run_info();
+  info.study_hash = "sha256:9f86d081884c7d659a2feaa0c55ad015a3bf4f1b2b0b822cd15d6c15b0f00a08";
   int64_t id = 0;
   CHECK(store_run_start(s, &info, &id, msg, sizeof msg));
   assert_true(id > 0);
@@ -673,6 +664,10 @@ static void test_run_metadata(void **state) {
   assert_int_equal(run.threads, 2);
   assert_string_equal(run.study_path, info.study_path);
   assert_string_equal(run.program_version, "0.1.0");
+  assert_string_equal(run.cases_dir, "cases");
+  assert_string_equal(run.cases_hash, "sha256:def456");
+  assert_string_equal(run.command_line, "pfmd-explorer sweep");
+  assert_int_equal(run.physics_version, 1);
   close_store(s);
   char sql[96];
   snprintf(sql, sizeof sql, "SELECT count(*) FROM impacts WHERE run_id = %lld", (long long)id);
@@ -704,6 +699,8 @@ static void make_export_data(export_data *d) {
 /* Stores the export data; `reverse` stores the points in the opposite order. */
 static void store_export_data(store *s, const export_data *d, bool reverse) {
   char msg[512] = "";
+  store_run_info info = make_run_info();
+  CHECK(store_run_start(s, &info, NULL, msg, sizeof msg)); /* the exports show this run's plan */
   store_impact_row fixed = make_impact(0, "");
   fixed.peak_force_N = 1.0 / 3.0; /* needs 17 digits to read back */
   if (!reverse) store_point(s, &d->fixed, &fixed);
@@ -717,18 +714,15 @@ static void store_export_data(store *s, const export_data *d, bool reverse) {
   }
   const store_method methods[] = {STORE_METHOD_ISO_ANNEX_A, STORE_METHOD_CONVERTED, STORE_METHOD_FIXED};
   for (int k = 0; k < 3; k++) {
-    store_speed_row row = {.config_key = d->fixed.config_key, .robot = "UR10e", .payload_kg = 3.6,
-                           .device = "KOLROBOT", .body_area = 10, .free_mass_kg = 0,
-                           .method = methods[reverse ? 2 - k : k],
-                           .permissible_speed_mm_s = methods[reverse ? 2 - k : k] == STORE_METHOD_CONVERTED
-                                                         ? NAN : 250.5,
-                           .note = "a note"};
+    store_method m = methods[reverse ? 2 - k : k];
+    store_speed_row row = make_speed(d->fixed.config_key, m, m == STORE_METHOD_CONVERTED ? NAN : 250.5, "a note");
     CHECK(store_put_speed(s, &row, NULL, msg, sizeof msg));
   }
-  /* a body area whose quotes need care in CSV */
-  store_speed_row quoted = {.config_key = "robot \"X\", v2", .robot = "robot \"X\", v2", .payload_kg = 0.5,
-                            .device = "PRMS", .body_area = 1, .free_mass_kg = 4,
-                            .method = STORE_METHOD_FREE, .permissible_speed_mm_s = NAN, .note = "none"};
+  /* a robot whose quotes need care in CSV */
+  static store_configuration odd;
+  make_configuration(&odd, "robot \"X\", v2", "robot \"X\", v2", 0.5, "PRMS", 1, 4);
+  CHECK(store_put_configuration(s, &odd, NULL, msg, sizeof msg));
+  store_speed_row quoted = make_speed(odd.key, STORE_METHOD_FREE, NAN, "none");
   CHECK(store_put_speed(s, &quoted, NULL, msg, sizeof msg));
 }
 
@@ -814,11 +808,11 @@ static void test_export_permissible_speeds_csv(void **state) {
   char *text = read_file(path);
   assert_non_null(text);
   const char *expected =
-      "robot,payload_kg,device,body_area,free_mass_kg,method,permissible_speed_mm_s\n"
-      "UR10e,3.6,KOLROBOT,10,0,fixed,250.5\n"
-      "UR10e,3.6,KOLROBOT,10,0,converted,\n"
-      "UR10e,3.6,KOLROBOT,10,0,iso_annex_a,250.5\n"
-      "\"robot \"\"X\"\", v2\",0.5,PRMS,1,4,free,\n";
+      "robot,payload_kg,device,body_area,free_mass_kg,method,permissible_speed_mm_s,extrapolated,conservative\n"
+      "UR10e,3.6,KOLROBOT,10,0,fixed,250.5,,\n"
+      "UR10e,3.6,KOLROBOT,10,0,converted,,,\n"
+      "UR10e,3.6,KOLROBOT,10,0,iso_annex_a,250.5,,\n"
+      "\"robot \"\"X\"\", v2\",0.5,PRMS,1,4,free,,,\n";
   assert_string_equal(text, expected);
   free(text);
   csv_table t;
@@ -930,7 +924,7 @@ static void test_export_locale_and_failure(void **state) {
   setlocale(LC_NUMERIC, "C");
   if (!set) print_message("(no decimal-comma locale installed: checked in the C locale only)\n");
   char *text = read_file(path);
-  assert_non_null(strstr(text, ",250.5\n"));
+  assert_non_null(strstr(text, ",250.5,,\n"));
   free(text);
 
   /* the parent "folder" is a regular file: the export fails with a message and writes nothing */
@@ -974,7 +968,6 @@ int main(void) {
       cmocka_unit_test_setup_teardown(test_rollback_and_unfinished_transaction_leave_nothing, setup, teardown),
       cmocka_unit_test_setup_teardown(test_kill_9_loses_only_the_point_in_flight, setup, teardown),
       cmocka_unit_test_setup_teardown(test_reset_deletes_rows_and_keeps_schema, setup, teardown),
-      cmocka_unit_test_setup_teardown(test_refuses_newer_schema_and_foreign_files, setup, teardown),
       cmocka_unit_test_setup_teardown(test_read_only_store_and_failing_opens, setup, teardown),
       cmocka_unit_test_setup_teardown(test_invalid_rows_and_unknown_keys, setup, teardown),
       cmocka_unit_test_setup_teardown(test_run_metadata, setup, teardown),

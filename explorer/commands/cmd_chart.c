@@ -4,6 +4,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "explorer/study/cases.h"
 #include "explorer/report/charts.h"
@@ -20,10 +21,11 @@ static void folder_of(const char *path, char *out, size_t size) {
   else snprintf(out, size, "%.*s", (int)(slash - path), path);
 }
 
-/* The study path recorded by the store's last run. Returns 0 or 2 with a message printed. */
-static int recorded_study(const char *db_path, char *study, size_t size) {
+/* The study path and the cases folder recorded by the store's last run (the store is checked on opening:
+ * a damaged one is refused). Returns 0 or 2 with a message printed. */
+static int recorded_study(const char *db_path, char *study, char *cases, size_t size) {
   store *db = NULL;
-  store_run_row run;
+  static store_run_row run;
   bool found = false;
   char msg[768];
   if (store_open_readonly(db_path, &db, msg, sizeof msg) != STORE_OK ||
@@ -38,6 +40,7 @@ static int recorded_study(const char *db_path, char *study, size_t size) {
     return 2;
   }
   snprintf(study, size, "%s", run.study_path);
+  snprintf(cases, size, "%s", run.cases_dir);
   return 0;
 }
 
@@ -54,7 +57,9 @@ int cmd_chart(int argc, char **argv) {
     if (code == 'h') {
       printf("Usage: pfmd-explorer chart RESULTS.sqlite [--threads N] [--cases DIR]\n"
              "Draws the charts (charts/) and report.html of a sweep again from its results store, without\n"
-             "simulating; the study is the one the store's last run recorded.\n");
+             "simulating; the study and the cases folder are the ones the store's last run recorded (--cases:\n"
+             "another). Only results of exactly the parameters the study and case files give are shown; a\n"
+             "damaged store is refused.\n");
       return 0;
     }
     if (code == 't') {
@@ -79,10 +84,14 @@ int cmd_chart(int argc, char **argv) {
     return 2;
   }
   const char *db_path = argv[optind];
-  char study_path[4096], dir[4096], msg[768];
-  int rc = recorded_study(db_path, study_path, sizeof study_path);
+  char study_path[4096], run_cases[4096], dir[4096], msg[768];
+  int rc = recorded_study(db_path, study_path, run_cases, sizeof study_path);
   if (rc) return rc;
   folder_of(db_path, dir, sizeof dir);
+  struct stat info;
+  /* the run's own case files, unless --cases says otherwise or they are gone: the same parameters, the
+   * same keys, so the charts find the run's results */
+  if (!cases_arg && run_cases[0] && stat(run_cases, &info) == 0 && S_ISDIR(info.st_mode)) cases_arg = run_cases;
   cases_set set = {0};
   cases_study study = {0};
   if (cases_load_all(cases_dir(cases_arg), &set, msg, sizeof msg) != CASES_OK ||

@@ -13,6 +13,7 @@
 #include "explorer/commands/commands.h"
 #include "explorer/io/outfile.h"
 #include "explorer/report/published.h"
+#include "explorer/store/method.h"
 #include "explorer/store/store.h"
 #include "explorer/study/layout.h"
 #include "explorer/sweep/sweep.h"
@@ -37,14 +38,18 @@ static void print_help(void) {
          "                  the seed's test plan)\n"
          "  --threads N     worker threads (default: all cores); results do not depend on it\n"
          "  --output DIR    where results go (default: the study's output option)\n"
-         "  --fresh         discard stored results and start over (default: continue where it stopped)\n"
+         "  --fresh         discard stored results and start over (default: continue where it stopped);\n"
+         "                  also replaces a damaged store, or one of an older pfmd-explorer\n"
          "  --quiet         no progress bar\n"
          "  --no-charts     skip the charts and report.html (numbers and exports only)\n"
          "  --cases DIR     the cases/ folder (default: $PFMD_CASES, else the installed cases)\n\n"
          "Writes DIR/results.sqlite (every scenario, impact, conversion and speed; read it with\n"
          "'sqlite3'), results.csv, permissible_speeds.csv, summary.json, charts/ and report.html. Ctrl-C stops after storing what\n"
-         "has finished; run the same command again to continue. Exit status: 0 done, 130 interrupted,\n"
-         "1 runtime failure, 2 bad input.\n");
+         "has finished; run the same command again to continue. A rerun reuses exactly the stored results\n"
+         "whose parameters (study options and case-file values, resolved) are unchanged and simulates the\n"
+         "rest; the exports and the report hold the current study only. One sweep per output folder: a\n"
+         "second one stops at once (results.lock names the process). Exit status: 0 done, 130 interrupted,\n"
+         "1 runtime failure (also: the folder in use, a damaged store), 2 bad input.\n");
 }
 
 typedef struct {
@@ -134,6 +139,25 @@ static void print_comparison(const cases_study *study, store *db, const char *di
   free(rows);
 }
 
+/* "warning: 32 of 96 converted (p) speeds lie above the free PFMD's ..." and the speeds found above the
+ * studied range, when there are any. */
+static void print_flags(store *db) {
+  store_speed_flags flags[STORE_METHOD_COUNT];
+  if (store_speed_flags_count(db, flags, NULL, 0) != STORE_OK) return;
+  size_t above = 0;
+  for (int m = 0; m < STORE_METHOD_COUNT; m++) {
+    above += flags[m].extrapolated;
+    const store_method_info *info = store_method_info_of((store_method)m);
+    if (info->conversion && flags[m].not_conservative)
+      printf("warning: %zu of %zu %s speeds lie above the free PFMD's: the conversion is not conservative there "
+             "(conservative = no in permissible_speeds.csv)\n", flags[m].not_conservative, flags[m].with_speed,
+             info->text);
+  }
+  if (above)
+    printf("note: %zu permissible speeds lie above the speeds studied, found by simulating beyond them "
+           "(extrapolated = yes)\n", above);
+}
+
 static void print_summary(const cases_study *study, const sweep_report *r) {
   char path[1100];
   layout_path(r->output_dir, LAYOUT_STORE, path, sizeof path);
@@ -154,6 +178,7 @@ static void print_summary(const cases_study *study, const sweep_report *r) {
            100 * s.triangle.mean_dx_rel, s.triangle.mean_dx_abs_N, 100 * s.triangle.share_conservative,
            s.triangle.count);
   }
+  if (db) print_flags(db);
   if (db) print_comparison(study, db, r->output_dir);
   store_close(db, NULL, 0);
   printf("results in %s/: results.sqlite, results.csv, permissible_speeds.csv, summary.json", r->output_dir);
@@ -163,11 +188,28 @@ static void print_summary(const cases_study *study, const sweep_report *r) {
   printf("\n");
 }
 
+/* The command as typed, "pfmd-explorer sweep ...", for the run's record; words with a character a shell
+ * would take apart are single-quoted. */
+static void command_line(int argc, char **argv, char *out, size_t size) {
+  size_t used = (size_t)snprintf(out, size, "pfmd-explorer");
+  for (int i = 0; i < argc && used < size; i++) {
+    const char *w = argv[i];
+    int plain = *w && strspn(w, "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789-_./=:,+@%") == strlen(w);
+    used += (size_t)snprintf(out + used, size - used, plain ? " %s" : " '", w);
+    for (const char *c = w; !plain && *c && used < size; c++)
+      used += (size_t)snprintf(out + used, size - used, *c == '\'' ? "'\\''" : "%c", *c);
+    if (!plain && used < size) used += (size_t)snprintf(out + used, size - used, "'");
+  }
+}
+
 int cmd_sweep(int argc, char **argv) {
   sweep_args a = {.study = DEFAULT_STUDY};
   sweep_options_default(&a.run);
   a.run.progress = 1;
   a.run.program_version = PFMD_VERSION;
+  char typed[4096];
+  command_line(argc, argv, typed, sizeof typed); /* before getopt reorders argv */
+  a.run.command_line = typed;
   int rc = collect(argc, argv, &a);
   if (rc) return rc < 0 ? 0 : rc;
   cases_set set = {0};
@@ -178,6 +220,7 @@ int cmd_sweep(int argc, char **argv) {
     return 2;
   }
   rc = load_study(&set, a.study, &study, &a.run.study_path);
+  a.run.cases = &set;
   if (rc == 0) {
     stop_flag = 0;
     a.run.stop = &stop_flag;

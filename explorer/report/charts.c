@@ -81,20 +81,21 @@ static vis_axes *axes(vis_figure *fig, int row, int col, const char *title, cons
 
 /* ---- force over speed per configuration ---- */
 
-/* Permissible speeds [mm/s] of every combination and method, read before drawing in parallel. */
+/* Permissible speeds [mm/s] of every combination and method, read before drawing in parallel, and
+ * whether each lies above the speeds studied (store_speed_result.extrapolated). */
 typedef struct {
   double v[STORE_METHOD_COUNT];
+  int above[STORE_METHOD_COUNT];
 } comb_speeds;
 
 static void read_speeds(const sweep_plan *p, store *db, comb_speeds *out) {
   for (size_t c = 0; c < p->comb_count; c++) {
-    char key[SCENARIO_KEY_SIZE];
-    scenario_config_key(&p->combs[c], key);
     for (int m = 0; m < STORE_METHOD_COUNT; m++) {
       bool found = false;
-      out[c].v[m] = NAN;
-      store_get_speed(db, key, (store_method)m, &out[c].v[m], NULL, 0, &found, NULL, 0);
-      if (!found) out[c].v[m] = NAN;
+      store_speed_result r;
+      if (store_get_speed_result(db, p->speeds_keys[c], (store_method)m, &r, &found, NULL, 0) != STORE_OK) found = false;
+      out[c].v[m] = found ? r.speed_mm_s : NAN;
+      out[c].above[m] = found && r.extrapolated == 1;
     }
   }
 }
@@ -288,9 +289,8 @@ size_t charts_free_mass_count(const sweep_plan *p, size_t fixed) {
 
 /* ---- one set-up, every free mass: fixed, free and converted (p) over speed (seed Fig. 2) ---- */
 
-/* "490" or "1006*" when the speed lies above the study's fastest speed `top` [mm/s]; counts those in *above. */
-static const char *speed_text(double v, double top, char buf[24], int *above) {
-  int beyond = isfinite(v) && v > top + 0.5;
+/* "490", or "1006*" for a speed above the study's fastest (`beyond`); counts those in *above. */
+static const char *speed_text(double v, int beyond, char buf[24], int *above) {
   *above += beyond;
   snprintf(buf, 24, "%.0f%s", v, beyond ? "*" : "");
   return buf;
@@ -300,17 +300,19 @@ static const char *speed_text(double v, double top, char buf[24], int *above) {
  * (+120 %)", with speeds above the studied range starred and explained. */
 static void overview_note(const comb_speeds *s, size_t f, const size_t *frees, size_t nf, const sweep_plan *p,
                           char *out, size_t size) {
-  double base = s[f].v[STORE_METHOD_FIXED], top = p->combs[f].campaign->speed_to * 1e3;
+  double base = s[f].v[STORE_METHOD_FIXED], top = sweep_plan_top_speed(p, f) * 1e3;
   char a[24], b[24];
   int above = 0;
-  size_t used = (size_t)snprintf(out, size, "permissible speeds: fixed %s mm/s", speed_text(base, top, a, &above));
+  size_t used = (size_t)snprintf(out, size, "permissible speeds: fixed %s mm/s",
+                                 speed_text(base, s[f].above[STORE_METHOD_FIXED], a, &above));
   for (size_t j = 0; j < nf && used < size; j++) {
-    const double *v = s[frees[j]].v;
+    const comb_speeds *q = &s[frees[j]];
     used += (size_t)snprintf(out + used, size - used, "\n%g kg: free %s (%+.0f %%), conv. p %s (%+.0f %%)",
-                             p->combs[frees[j]].free_mass, speed_text(v[STORE_METHOD_FREE], top, a, &above),
-                             100 * (v[STORE_METHOD_FREE] / base - 1),
-                             speed_text(v[STORE_METHOD_CONVERTED], top, b, &above),
-                             100 * (v[STORE_METHOD_CONVERTED] / base - 1));
+                             p->combs[frees[j]].free_mass,
+                             speed_text(q->v[STORE_METHOD_FREE], q->above[STORE_METHOD_FREE], a, &above),
+                             100 * (q->v[STORE_METHOD_FREE] / base - 1),
+                             speed_text(q->v[STORE_METHOD_CONVERTED], q->above[STORE_METHOD_CONVERTED], b, &above),
+                             100 * (q->v[STORE_METHOD_CONVERTED] / base - 1));
   }
   if (above && used < size)
     snprintf(out + used, size - used, "\n* above the studied %.0f mm/s (simulated there, not plotted)", top);

@@ -9,21 +9,19 @@
 #include "base/error.h"
 #include "explorer/store/method.h"
 #include "explorer/study/layout.h"
-#include "explorer/study/scenario.h"
+#include "explorer/study/sweep_plan.h"
 
 /* The stored permissible speed [m/s] of method m for the study's combination with `free_mass` (0: the
  * fixed PFMD); NAN when none is stored. Returns 0, or -1 with msg on a store failure. */
-static int stored_speed(store *db, const cases_combination *combs, size_t n, double free_mass, store_method m,
-                        double *speed, char *msg, size_t size) {
+static int stored_speed(store *db, const sweep_plan *plan, double free_mass, store_method m, double *speed, char *msg,
+                        size_t size) {
   *speed = NAN;
   if (!db) return 0;
-  for (size_t i = 0; i < n; i++) {
-    if (fabs(combs[i].free_mass - free_mass) > 1e-9) continue;
-    char key[SCENARIO_KEY_SIZE];
+  for (size_t i = 0; i < plan->comb_count; i++) {
+    if (fabs(plan->combs[i].free_mass - free_mass) > 1e-9) continue;
     bool found = false;
     double mm_s = NAN;
-    scenario_config_key(&combs[i], key);
-    if (store_get_speed(db, key, m, &mm_s, NULL, 0, &found, msg, size) != STORE_OK) return -1;
+    if (store_get_speed(db, plan->speeds_keys[i], m, &mm_s, NULL, 0, &found, msg, size) != STORE_OK) return -1;
     if (found) *speed = mm_s * 1e-3;
     return 0;
   }
@@ -42,23 +40,23 @@ static void judge(published_row *r) {
 }
 
 /* The row of one published speed, gain or claim. */
-static int speed_row(const cases_study *s, store *db, const cases_combination *combs, size_t n,
-                     const cases_published_speed *ps, published_row *r, char *msg, size_t size) {
+static int speed_row(const cases_study *s, store *db, const sweep_plan *plan, const cases_published_speed *ps,
+                     published_row *r, char *msg, size_t size) {
   const cases_published *pub = &s->published;
   *r = (published_row){.study = s, .method = ps->method, .note = ps->note, .free_mass = ps->free_mass,
                        .speed = NAN, .base_speed = NAN};
   double v = NAN;
   store_method m = STORE_METHOD_FIXED;
   if (db && !store_method_from_name(ps->method, &m)) return err_set(msg, size, -1, "unknown method '%s'", ps->method);
-  if (stored_speed(db, combs, n, ps->free_mass, m, &v, msg, size) != 0) return -1;
+  if (stored_speed(db, plan, ps->free_mass, m, &v, msg, size) != 0) return -1;
   if (!isnan(ps->speed)) {
     r->kind = PUBLISHED_SPEED, r->published = ps->speed, r->reproduced = v, r->tolerance = pub->tol_speed;
   } else if (!isnan(ps->gain)) {
-    if (stored_speed(db, combs, n, 0, STORE_METHOD_FIXED, &r->base_speed, msg, size) != 0) return -1;
+    if (stored_speed(db, plan, 0, STORE_METHOD_FIXED, &r->base_speed, msg, size) != 0) return -1;
     r->kind = PUBLISHED_GAIN, r->published = ps->gain, r->speed = v, r->tolerance = pub->tol_gain;
     r->reproduced = v / r->base_speed - 1;
   } else {
-    if (stored_speed(db, combs, n, ps->faster_than, m, &r->base_speed, msg, size) != 0) return -1;
+    if (stored_speed(db, plan, ps->faster_than, m, &r->base_speed, msg, size) != 0) return -1;
     r->kind = PUBLISHED_FASTER, r->other_mass = ps->faster_than, r->published = 1, r->speed = v;
     r->tolerance = NAN;
     r->reproduced = isnan(v) || isnan(r->base_speed) ? NAN : v > r->base_speed;
@@ -92,24 +90,25 @@ static void accuracy_rows(const cases_study *s, const cases_published_accuracy *
 int published_compare(const cases_study *study, store *db, published_row **rows, size_t *count, char *msg,
                       size_t size) {
   const cases_published *pub = &study->published;
-  size_t max = pub->speed_count + 3 * pub->accuracy_count, n = 0, ncomb = 0;
-  cases_combination *combs = NULL;
+  size_t max = pub->speed_count + 3 * pub->accuracy_count, n = 0;
+  sweep_plan plan = {0};
   *rows = NULL;
   *count = 0;
   if (max == 0) return 0;
   published_row *out = calloc(max, sizeof *out);
-  if (!out || cases_study_expand(study, &combs, &ncomb) != CASES_OK) {
+  if (!out) return err_set(msg, size, -1, "out of memory comparing with the published figures");
+  if (pub->speed_count && sweep_plan_build(study, &plan, msg, size) != 0) {
     free(out);
-    return err_set(msg, size, -1, "out of memory comparing with the published figures");
+    return -1;
   }
   int rc = 0;
   for (size_t i = 0; rc == 0 && i < pub->speed_count; i++)
-    rc = speed_row(study, db, combs, ncomb, &pub->speeds[i], &out[n++], msg, size);
+    rc = speed_row(study, db, &plan, &pub->speeds[i], &out[n++], msg, size);
   store_error_summary none = {0, NAN, NAN, NAN};
   store_summary sum = {0, none, none};
   if (rc == 0 && db && pub->accuracy_count) rc = store_summary_compute(db, NULL, &sum, msg, size) == STORE_OK ? 0 : -1;
   for (size_t i = 0; rc == 0 && i < pub->accuracy_count; i++) accuracy_rows(study, &pub->accuracy[i], &sum, out, &n);
-  free(combs);
+  sweep_plan_free(&plan);
   if (rc != 0) {
     free(out);
     return -1;

@@ -34,31 +34,51 @@ static void head(FILE *f, const char *study) {
         "img{max-width:100%;border:1px solid #ddd;margin:6px 0}.pair{display:flex;gap:10px;flex-wrap:wrap}\n"
         ".pair img{width:calc(50% - 8px)}.note{color:#444;font-size:14px}\n"
         "td.within{color:#006400}td.outside{color:#b00000;font-weight:bold}td.not{color:#666}\n"
+        "td.extrapolated{background:#fff1c7}td.notconservative{color:#b00000;font-weight:bold;background:#fde3e3}\n"
+        "table.params td{font-size:13px;padding:2px 6px}td.code{font-family:monospace;font-size:12px;word-break:break-all}\n"
         "@media print{body{margin:0;max-width:none}section{break-inside:avoid}h2{break-before:page}}\n"
         "</style></head><body>\n",
         f);
 }
 
+/* One row "<tr><th>NAME</th><td>VALUE</td></tr>", the value escaped, in `cls` when given. */
+static void meta_row(FILE *f, const char *name, const char *value, const char *cls) {
+  fprintf(f, "<tr><th>%s</th><td%s%s%s>", name, cls ? " class=\"" : "", cls ? cls : "", cls ? "\"" : "");
+  esc(f, value && *value ? value : "(not recorded)");
+  fputs("</td></tr>\n", f);
+}
+
+/* The run's record: where its numbers come from (study, case files, program, command) and when. */
 static void metadata(FILE *f, store *db) {
-  store_run_row run;
+  store_run_row *run = calloc(1, sizeof *run);
   bool found = false;
-  store_last_run(db, &run, &found, NULL, 0);
+  if (run) store_last_run(db, run, &found, NULL, 0);
   fputs("<h1>pfmd-explorer report: ", f);
-  esc(f, found ? run.study_name : "?");
+  esc(f, found ? run->study_name : "?");
   fputs("</h1>\n<table>\n", f);
   if (!found) {
     fputs("<tr><td>no run recorded</td></tr></table>\n", f);
+    free(run);
     return;
   }
-  const char *rows[][2] = {{"study file", run.study_path},     {"study file hash", run.study_hash},
-                           {"program version", run.program_version}, {"started (UTC)", run.started_utc},
-                           {"finished (UTC)", run.finished_utc}, {"status", store_run_status_name(run.status)}};
-  for (size_t i = 0; i < sizeof rows / sizeof rows[0]; i++) {
-    fprintf(f, "<tr><th>%s</th><td>", rows[i][0]);
-    esc(f, rows[i][1]);
-    fputs("</td></tr>\n", f);
-  }
-  fprintf(f, "<tr><th>threads</th><td>%d</td></tr>\n</table>\n", run.threads);
+  char physics[32], threads[32];
+  snprintf(physics, sizeof physics, "%d", run->physics_version);
+  snprintf(threads, sizeof threads, "%d", run->threads);
+  meta_row(f, "study file", run->study_path, NULL);
+  meta_row(f, "study file hash", run->study_hash, "code");
+  meta_row(f, "cases folder", run->cases_dir, NULL);
+  meta_row(f, "cases hash (body_areas, materials, devices, robots)", run->cases_hash, "code");
+  meta_row(f, "program version", run->program_version, NULL);
+  meta_row(f, "physics version", physics, NULL);
+  meta_row(f, "command line", run->command_line, "code");
+  meta_row(f, "started (UTC)", run->started_utc, NULL);
+  meta_row(f, "finished (UTC)", run->finished_utc, NULL);
+  meta_row(f, "status", store_run_status_name(run->status), NULL);
+  meta_row(f, "threads", threads, NULL);
+  fputs("</table>\n<p class=note>Every number below comes from the parameters in &ldquo;Parameters of every "
+        "configuration&rdquo; at the end; results.sqlite holds all of them (table configuration_parameters) and "
+        "summary.json lists them.</p>\n", f);
+  free(run);
 }
 
 /* The study's published accuracy of `method`, or NULL. */
@@ -165,21 +185,23 @@ static void comparison_row(FILE *f, const published_row *r, const char *previous
   fputs("</td></tr>\n", f);
 }
 
-static void speed_cell(FILE *f, store *db, const cases_combination *c, store_method m) {
-  char key[SCENARIO_KEY_SIZE], note[256] = "";
-  double v = NAN;
+/* One permissible speed of combination k by method m: "341", "1006*" above the speeds studied, "560&dagger;"
+ * for a conversion above the free PFMD's speed (not conservative), a dash for none. */
+static void speed_cell(FILE *f, store *db, const sweep_plan *p, size_t k, store_method m) {
+  store_speed_result r;
   bool found = false;
-  scenario_config_key(c, key);
-  store_get_speed(db, key, m, &v, note, sizeof note, &found, NULL, 0);
-  double top = c->campaign->speed_to * 1e3;
-  if (found && isfinite(v) && v > top + 0.5)
-    fprintf(f, "<td class=n title=\"above the studied speeds (up to %.0f mm/s): simulated there\">%.0f*</td>", top, v);
-  else if (found && isfinite(v)) fprintf(f, "<td class=n>%.0f</td>", v);
-  else {
+  if (store_get_speed_result(db, p->speeds_keys[k], m, &r, &found, NULL, 0) != STORE_OK) found = false;
+  if (!found || !isfinite(r.speed_mm_s)) {
     fputs("<td title=\"", f);
-    esc(f, found ? note : "not computed");
+    esc(f, found ? r.note : "not computed");
     fputs("\">&mdash;</td>", f);
+    return;
   }
+  int above = r.extrapolated == 1, unsafe = r.conservative == 0;
+  fprintf(f, "<td class=\"n%s%s\" title=\"", above ? " extrapolated" : "", unsafe ? " notconservative" : "");
+  if (above) fprintf(f, "above the studied speeds (up to %.0f mm/s): found by simulating beyond them. ", 1e3 * sweep_plan_top_speed(p, k));
+  if (unsafe) fputs("above the free PFMD's permissible speed: the conversion is not conservative here.", f);
+  fprintf(f, "\">%.0f%s%s</td>", r.speed_mm_s, above ? "*" : "", unsafe ? "&dagger;" : "");
 }
 
 /* One PFMD set-up: the table of permissible speeds by free mass and method, the overview, the map and the
@@ -201,8 +223,8 @@ static void setup_section(FILE *f, const sweep_plan *p, store *db, size_t fixed,
   for (size_t k = 0; k < p->comb_count; k++) {
     if (p->fixed_comb[k] != fixed || p->combs[k].free_mass == 0) continue;
     fprintf(f, "<tr><th>%g kg</th>", p->combs[k].free_mass);
-    speed_cell(f, db, c, STORE_METHOD_FIXED);
-    for (int m = 1; m < STORE_METHOD_COUNT; m++) speed_cell(f, db, &p->combs[k], (store_method)m);
+    speed_cell(f, db, p, fixed, STORE_METHOD_FIXED);
+    for (int m = 1; m < STORE_METHOD_COUNT; m++) speed_cell(f, db, p, k, (store_method)m);
     fputs("</tr>\n", f);
   }
   fputs("</table>\n", f);
@@ -273,6 +295,83 @@ static void companion_section(FILE *f, const cases_study *c, const char *dir) {
   store_close(db, NULL, 0);
 }
 
+/* In words: how many speeds lie above the studied range, how many conversions are not conservative. */
+static void speed_flags(FILE *f, store *db) {
+  store_speed_flags flags[STORE_METHOD_COUNT];
+  if (store_speed_flags_count(db, flags, NULL, 0) != STORE_OK) return;
+  size_t above = 0;
+  for (int m = 0; m < STORE_METHOD_COUNT; m++) above += flags[m].extrapolated;
+  fprintf(f, "<p><span class=extrapolated>%zu permissible speed%s</span> lie above the speeds studied (*).", above,
+          above == 1 ? "" : "s");
+  for (int m = 0; m < STORE_METHOD_COUNT; m++) {
+    const store_method_info *info = store_method_info_of((store_method)m);
+    if (!info->conversion || flags[m].count == 0) continue;
+    fprintf(f, " <span class=notconservative>%zu of %zu</span> %s speeds are above the free PFMD's: not "
+            "conservative (&dagger;).", flags[m].not_conservative, flags[m].with_speed, info->html_title);
+  }
+  fputs("</p>\n", f);
+}
+
+/* The columns of the parameter table: a parameter's name in the store, its head, the factor to the head's
+ * unit (0: a text). */
+static const struct {
+  const char *name, *head;
+  double scale;
+} PARAMETER_COLUMNS[] = {
+    {"link_mass_kg", "m<sub>L</sub> [kg]", 1},          {"drive_mass_kg", "m<sub>D</sub> [kg]", 1},
+    {"joint_stiffness_N_per_m", "c<sub>T</sub> [N/mm]", 1e-3}, {"pad_law", "pad law", 0},
+    {"pad_stiffness_N_per_m", "c<sub>D</sub> [N/mm]", 1e-3}, {"pad_damping_N_s_per_m", "d<sub>D</sub> [N s/m]", 1},
+    {"spring_stiffness_N_per_m", "c<sub>S</sub> [N/mm]", 1e-3}, {"bumper_mass_kg", "m<sub>B</sub> [kg]", 1},
+    {"free_mass_kg", "m<sub>H</sub> [kg]", 1},          {"guide_friction_N", "friction [N]", 1},
+    {"drive", "drive", 0},                              {"dt_s", "step [s] (0: auto)", 1},
+    {"onset_fraction", "onset [-]", 1},                 {"trace", "trace", 0}};
+#define PARAMETER_COLUMN_COUNT (sizeof PARAMETER_COLUMNS / sizeof PARAMETER_COLUMNS[0])
+
+/* One cell of the parameter table: the parameter `column` of configuration c, or a dash. */
+static void parameter_cell(FILE *f, const store_configuration *c, size_t column) {
+  for (size_t i = 0; i < c->parameter_count; i++) {
+    const store_parameter *q = &c->parameters[i];
+    if (strcmp(q->name, PARAMETER_COLUMNS[column].name) != 0) continue;
+    if (q->text[0]) {
+      fputs("<td>", f);
+      esc(f, q->text);
+      fputs("</td>", f);
+    } else {
+      fprintf(f, "<td class=n>%.6g</td>", q->value * PARAMETER_COLUMNS[column].scale);
+    }
+    return;
+  }
+  fputs("<td>&mdash;</td>", f);
+}
+
+/* The resolved parameters of every configuration of this run, as the store recorded them. */
+static void parameters(FILE *f, store *db) {
+  store_configuration *list = NULL;
+  size_t n = 0;
+  fputs("<h2>Parameters of every configuration</h2>\n<p class=note>As this run resolved them from the case files "
+        "(cases folder and hash above) and the study, and as the store keeps them with each result: a result is "
+        "reused only for exactly these parameters. The table shows the main ones; summary.json "
+        "(&ldquo;configurations&rdquo;) and the table configuration_parameters of results.sqlite have all.</p>\n",
+        f);
+  if (store_plan_configurations(db, &list, &n, NULL, 0) != STORE_OK || n == 0) {
+    fputs("<p>None recorded.</p>\n", f);
+    free(list);
+    return;
+  }
+  fputs("<table class=params><tr><th>configuration</th>", f);
+  for (size_t k = 0; k < PARAMETER_COLUMN_COUNT; k++) fprintf(f, "<th>%s</th>", PARAMETER_COLUMNS[k].head);
+  fputs("</tr>\n", f);
+  for (size_t i = 0; i < n; i++) {
+    fputs("<tr><td>", f);
+    esc(f, list[i].label);
+    fputs("</td>", f);
+    for (size_t k = 0; k < PARAMETER_COLUMN_COUNT; k++) parameter_cell(f, &list[i], k);
+    fputs("</tr>\n", f);
+  }
+  fputs("</table>\n", f);
+  free(list);
+}
+
 static void body(FILE *f, const sweep_plan *p, store *db, const cases_study *study, const char *dir) {
   metadata(f, db);
   comparison(f, study, db, dir);
@@ -280,18 +379,24 @@ static void body(FILE *f, const sweep_plan *p, store *db, const cases_study *stu
   fputs("<h2>Permissible speeds</h2>\n<p class=note>The speed at which each method's peak force reaches the body "
         "area's transient limit (2 &times; the quasi-static limit of ISO/TS 15066 Table A.2), found by root "
         "finding on simulated forces to 0.5 mm/s and never above the true crossing. &mdash;: none (hover for "
-        "why); *: above the study's fastest speed (simulated there, beyond the charts' data). Annex A uses "
+        "why); <span class=extrapolated>*</span>: above the study's fastest speed, found by simulating beyond "
+        "it (beyond the charts' data; permissible_speeds.csv: extrapolated = yes); "
+        "<span class=notconservative>&dagger;</span>: a converted speed above the free PFMD's, so the "
+        "conversion is not conservative there (conservative = no). Annex A uses "
         "Table A.3's spring constant, the free mass as m<sub>H</sub> and m<sub>R</sub> = M/2 + payload. Per "
         "set-up: the fixed PFMD with every free mass (as seed Fig. 2), then one chart per free mass with both "
         "conversions (as seed Figs. 4 and 10).</p>\n",
         f);
+  speed_flags(f, db);
   for (size_t c = 0; c < p->comb_count; c++)
     if (p->combs[c].free_mass == 0) setup_section(f, p, db, c, "charts");
   for (size_t i = 0; i < study->companion_count; i++) companion_section(f, &study->companions[i], dir);
   fputs("<h2>Sensitivity of the conversion</h2>\n<p class=note>As seed Fig. 5 (the factor c over m<sub>H</sub> "
         "and m<sub>R</sub>*) and Fig. 6 (m<sub>R</sub>* over v and p).</p>\n"
         "<img src=\"charts/sensitivity_factor.png\" alt=\"sensitivity of c\">\n"
-        "<img src=\"charts/sensitivity_apparent_mass.png\" alt=\"sensitivity of m_R*\">\n"
+        "<img src=\"charts/sensitivity_apparent_mass.png\" alt=\"sensitivity of m_R*\">\n", f);
+  parameters(f, db);
+  fputs(
         "<h2>Conventions</h2>\n<ul class=note><li>m<sub>R</sub>* = p / v (seed Eq. 2.2); the seed's Eq. 7.1 prints "
         "v / p, a typo.</li><li>The robots' two-mass parameters and the pad parameters of cases/ are not "
         "published: they are calibrated against the seed's measurements where it gives some, and set by the "

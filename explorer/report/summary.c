@@ -12,6 +12,7 @@
 #include "explorer/io/outfile.h"
 #include "explorer/report/published.h"
 #include "explorer/io/json.h"
+#include "explorer/store/method.h"
 #include "explorer/study/layout.h"
 
 
@@ -65,6 +66,79 @@ static int comparisons_json(store *db, const cases_study *study, const char *dir
   return 0;
 }
 
+/* The run's record (store_run_row): where the numbers come from. NULL when none is stored. */
+static cJSON *run_json(store *db, char *msg, size_t size) {
+  store_run_row *r = calloc(1, sizeof *r);
+  bool found = false;
+  if (!r || store_last_run(db, r, &found, msg, size) != STORE_OK || !found) {
+    if (!r) err_set(msg, size, -1, "out of memory writing summary.json");
+    free(r);
+    return NULL;
+  }
+  cJSON *o = cJSON_CreateObject();
+  cJSON_AddStringToObject(o, "study", r->study_name);
+  cJSON_AddStringToObject(o, "study_path", r->study_path);
+  cJSON_AddStringToObject(o, "study_hash", r->study_hash);
+  cJSON_AddStringToObject(o, "cases_dir", r->cases_dir);
+  cJSON_AddStringToObject(o, "cases_hash", r->cases_hash);
+  cJSON_AddStringToObject(o, "program_version", r->program_version);
+  cJSON_AddNumberToObject(o, "physics_version", r->physics_version);
+  cJSON_AddStringToObject(o, "command_line", r->command_line);
+  cJSON_AddStringToObject(o, "started_utc", r->started_utc);
+  cJSON_AddStringToObject(o, "finished_utc", r->finished_utc);
+  cJSON_AddStringToObject(o, "status", store_run_status_name(r->status));
+  cJSON_AddNumberToObject(o, "threads", r->threads);
+  free(r);
+  return o;
+}
+
+/* The configurations of the run with every resolved parameter (names with their units). */
+static int configurations_json(store *db, cJSON *root, char *msg, size_t size) {
+  store_configuration *list = NULL;
+  size_t n = 0;
+  if (store_plan_configurations(db, &list, &n, msg, size) != STORE_OK) return -1;
+  cJSON *array = cJSON_AddArrayToObject(root, "configurations");
+  for (size_t i = 0; i < n; i++) {
+    const store_configuration *c = &list[i];
+    cJSON *o = cJSON_CreateObject(), *params = cJSON_CreateObject();
+    cJSON_AddStringToObject(o, "label", c->label);
+    cJSON_AddStringToObject(o, "key", c->key);
+    cJSON_AddStringToObject(o, "robot", c->robot);
+    cJSON_AddNumberToObject(o, "payload_kg", c->payload_kg);
+    cJSON_AddStringToObject(o, "device", c->device);
+    cJSON_AddNumberToObject(o, "body_area", c->body_area);
+    cJSON_AddNumberToObject(o, "free_mass_kg", c->free_mass_kg);
+    for (size_t k = 0; k < c->parameter_count; k++) {
+      if (c->parameters[k].text[0]) cJSON_AddStringToObject(params, c->parameters[k].name, c->parameters[k].text);
+      else json_number(params, c->parameters[k].name, c->parameters[k].value);
+    }
+    cJSON_AddItemToObject(o, "parameters", params);
+    cJSON_AddItemToArray(array, o);
+  }
+  free(list);
+  return 0;
+}
+
+/* Per method: the permissible speeds of the run, how many lie above the speeds studied and how many
+ * conversions are not conservative. */
+static int speed_flags_json(store *db, cJSON *root, char *msg, size_t size) {
+  store_speed_flags flags[STORE_METHOD_COUNT];
+  if (store_speed_flags_count(db, flags, msg, size) != STORE_OK) return -1;
+  cJSON *o = cJSON_AddObjectToObject(root, "permissible_speeds");
+  for (int m = 0; m < STORE_METHOD_COUNT; m++) {
+    cJSON *e = cJSON_AddObjectToObject(o, store_method_name((store_method)m));
+    cJSON_AddNumberToObject(e, "count", (double)flags[m].count);
+    cJSON_AddNumberToObject(e, "with_speed", (double)flags[m].with_speed);
+    cJSON_AddNumberToObject(e, "extrapolated", (double)flags[m].extrapolated);
+    if (store_method_info_of((store_method)m)->conversion)
+      cJSON_AddNumberToObject(e, "not_conservative", (double)flags[m].not_conservative);
+  }
+  cJSON_AddStringToObject(root, "permissible_speeds_definitions",
+                          "extrapolated: found above the speeds studied, by simulating beyond them; not_conservative: "
+                          "a converted speed above the free PFMD's speed of the same configuration");
+  return 0;
+}
+
 /* Writes the text `data` and a line break. */
 static int write_text_line(FILE *out, void *data, char *msg, size_t size) {
   (void)msg, (void)size;
@@ -75,15 +149,17 @@ static int write_summary(store *db, const cases_study *study, const char *dir, c
                          size_t size) {
   store_summary s;
   if (store_summary_compute(db, NULL, &s, msg, size) != STORE_OK) return -1;
-  cJSON *root = cJSON_CreateObject();
+  cJSON *root = cJSON_CreateObject(), *run = run_json(db, msg, size);
   cJSON_AddStringToObject(root, "study", study->name);
+  if (run) cJSON_AddItemToObject(root, "run", run);
   cJSON_AddNumberToObject(root, "conversions", (double)s.conversions);
   cJSON_AddItemToObject(root, "momentum", errors_json(&s.momentum));
   cJSON_AddItemToObject(root, "triangle", errors_json(&s.triangle));
   cJSON_AddStringToObject(root, "definitions",
                           "dx_rel = F_conv / F_free - 1, dx_abs = F_conv - F_free (seed Eqs. 6.6, 6.7), against "
                           "the free PFMD simulated; conservative: dx_abs >= 0");
-  if (comparisons_json(db, study, dir, root, msg, size) != 0) {
+  if (speed_flags_json(db, root, msg, size) != 0 || configurations_json(db, root, msg, size) != 0 ||
+      comparisons_json(db, study, dir, root, msg, size) != 0) {
     cJSON_Delete(root);
     return -1;
   }

@@ -21,8 +21,12 @@ enum {
   SQL_BEGIN,
   SQL_COMMIT,
   SQL_ROLLBACK,
+  SQL_CONFIG_INSERT,
+  SQL_CONFIG_ID,
+  SQL_PARAM_INSERT,
   SQL_SCENARIO_INSERT,
   SQL_SCENARIO_ID,
+  SQL_PLAN_SCENARIO,
   SQL_IMPACT_INSERT,
   SQL_IMPACT_GET,
   SQL_IMPACT_HAS,
@@ -31,6 +35,7 @@ enum {
   SQL_SPEED_EXISTS,
   SQL_SPEED_UPSERT,
   SQL_SPEED_GET,
+  SQL_PLAN_SPEED,
   SQL_RUN_START,
   SQL_RUN_FINISH,
   SQL_RUN_LAST,
@@ -39,14 +44,22 @@ enum {
   SQL_SUMMARY,
   SQL_EXPORT_RESULTS,
   SQL_EXPORT_SPEEDS,
+  SQL_PLAN_CONFIGS,
+  SQL_CONFIG_PARAMS,
+  SQL_SPEED_FLAGS,
   SQL_STATEMENT_COUNT
 };
+
+/* WAL frames after which a commit copies the WAL into the database (what SQLite's automatic checkpoint
+ * does, but only once the room for it is reserved: store_checkpoint). */
+#define STORE_CHECKPOINT_FRAMES 1000
 
 struct store {
   sqlite3 *db;
   char *path;
   bool read_only;
-  int64_t run_id; /* the run rows are attributed to; 0: none */
+  int64_t run_id;  /* the run rows are attributed to and whose plan inserts join; 0: none */
+  int wal_frames;  /* frames in the WAL after the last commit (the WAL hook sets it) */
   sqlite3_stmt *stmt[SQL_STATEMENT_COUNT];
 };
 
@@ -109,8 +122,30 @@ store_status store_exec(store *s, const char *sql, const char *what, char *msg, 
 /* Reads the single integer that `sql` (a one-off query) returns. */
 store_status store_query_int(store *s, const char *sql, int64_t *value, char *msg, size_t size);
 
-/* Registers on the connection the SQL functions the statements use: pfmd_method_rank(name), the
- * method's store_method value (STORE_METHOD_COUNT for another text), by which the exports sort. */
+/* Registers on the connection the SQL functions the statements use, all from method.c's table:
+ * pfmd_method_rank(name), the method's store_method value (STORE_METHOD_COUNT for another text), by which
+ * the exports sort; pfmd_method_converts(name), 1 for a conversion method; pfmd_free_method(), the name of
+ * the free PFMD's method, which a conversion's speed is compared with. */
 store_status store_register_functions(store *s, char *msg, size_t size);
+
+/* Sets *id to the id of the row with text key `key` by the one-row query `sql_id` (SQL_CONFIG_ID,
+ * SQL_SCENARIO_ID); STORE_ERR_NOT_FOUND ("PATH: what: no NOUN KEY") when there is none. */
+store_status store_row_id(store *s, int sql_id, const char *key, const char *noun, const char *what, int64_t *id,
+                          char *msg, size_t size);
+
+/* ---- schema and safety (store_schema.c, store_open.c) ---- */
+
+/* Creates the schema of STORE_SCHEMA_VERSION in a new database, unless another process did it first. */
+store_status store_create_schema(store *s, char *msg, size_t size);
+
+/* Checks that an existing database is a results store of this version with every table: STORE_OK, or
+ * STORE_ERR_NOT_STORE / _VERSION / _CORRUPT with a message. `user_version` and `application_id` are its
+ * header's. */
+store_status store_check_header(store *s, int64_t user_version, int64_t application_id, char *msg, size_t size);
+
+/* Copies the WAL into the database file once the room for the whole database is reserved in it (so that a
+ * full disk cannot leave it half-copied); with `all`, every frame (waiting for readers up to the busy
+ * timeout), else what readers allow. Returns true when the room was reserved and the copy ran. */
+bool store_checkpoint(store *s, bool all);
 
 #endif

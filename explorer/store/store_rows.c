@@ -5,6 +5,8 @@
 #include "base/error.h"
 
 #include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 static const char *const RUN_STATUS_NAMES[] = {"running", "finished", "interrupted", "failed"};
@@ -16,20 +18,30 @@ const char *store_run_status_name(store_run_status status) {
 
 /* ---- runs --------------------------------------------------------------------------------------- */
 
+/* Binds a text that may be empty but not NULL (the run's columns are NOT NULL). */
+static void bind_run_text(store_binder *b, int i, const char *text) {
+  if (b->rc == SQLITE_OK) b->rc = sqlite3_bind_text(b->st, i, text, -1, SQLITE_TRANSIENT);
+}
+
 store_status store_run_start(store *s, const store_run_info *info, int64_t *run_id, char *msg, size_t size) {
-  if (!s || !info || !info->study_name || !info->study_path || !info->study_hash || !info->program_version)
+  if (!s || !info || !info->study_name || !info->study_path || !info->study_hash || !info->program_version ||
+      !info->cases_dir || !info->cases_hash || !info->command_line)
     return store_invalid(s, "run start: missing run information", msg, size);
   if (info->threads < 1) return store_invalid(s, "run start: threads must be >= 1", msg, size);
+  if (info->physics_version < 1) return store_invalid(s, "run start: physics version must be >= 1", msg, size);
   sqlite3_stmt *st;
   store_status status = store_statement(s, SQL_RUN_START, &st, msg, size);
   if (status != STORE_OK) return status;
   store_binder b = {st, SQLITE_OK};
-  /* empty strings are stored as such (the columns are NOT NULL) */
-  if (b.rc == SQLITE_OK) b.rc = sqlite3_bind_text(st, 1, info->study_name, -1, SQLITE_TRANSIENT);
-  if (b.rc == SQLITE_OK) b.rc = sqlite3_bind_text(st, 2, info->study_path, -1, SQLITE_TRANSIENT);
-  if (b.rc == SQLITE_OK) b.rc = sqlite3_bind_text(st, 3, info->study_hash, -1, SQLITE_TRANSIENT);
-  if (b.rc == SQLITE_OK) b.rc = sqlite3_bind_text(st, 4, info->program_version, -1, SQLITE_TRANSIENT);
-  store_bind_int(&b, 5, info->threads);
+  bind_run_text(&b, 1, info->study_name);
+  bind_run_text(&b, 2, info->study_path);
+  bind_run_text(&b, 3, info->study_hash);
+  bind_run_text(&b, 4, info->cases_dir);
+  bind_run_text(&b, 5, info->cases_hash);
+  bind_run_text(&b, 6, info->program_version);
+  bind_run_text(&b, 7, info->command_line);
+  store_bind_int(&b, 8, info->physics_version);
+  store_bind_int(&b, 9, info->threads);
   status = store_run_write(s, &b, "record the run start", msg, size);
   if (status != STORE_OK) return status;
   s->run_id = (int64_t)sqlite3_last_insert_rowid(s->db);
@@ -62,73 +74,83 @@ store_status store_last_run(store *s, store_run_row *row, bool *found, char *msg
   sqlite3_stmt *st;
   store_status status = store_query_row(s, SQL_RUN_LAST, NULL, NULL, &st, "read the last run", msg, size);
   if (!st) return status;
-  store_run_row r = {0};
-  r.id = sqlite3_column_int64(st, 0);
-  bool ok = store_column_text(s, st, 1, r.study_name, sizeof r.study_name) &&
-            store_column_text(s, st, 2, r.study_path, sizeof r.study_path) &&
-            store_column_text(s, st, 3, r.study_hash, sizeof r.study_hash) &&
-            store_column_text(s, st, 4, r.program_version, sizeof r.program_version) &&
-            store_column_text(s, st, 5, r.started_utc, sizeof r.started_utc) &&
-            store_column_text(s, st, 6, r.finished_utc, sizeof r.finished_utc);
-  r.threads = sqlite3_column_int(st, 7);
+  store_run_row *r = calloc(1, sizeof *r); /* 17 kB: not on the stack */
+  if (!r) {
+    store_release_statement(st);
+    return store_no_memory(s, "last run", msg, size);
+  }
+  r->id = sqlite3_column_int64(st, 0);
+  bool ok = store_column_text(s, st, 1, r->study_name, sizeof r->study_name) &&
+            store_column_text(s, st, 2, r->study_path, sizeof r->study_path) &&
+            store_column_text(s, st, 3, r->study_hash, sizeof r->study_hash) &&
+            store_column_text(s, st, 4, r->cases_dir, sizeof r->cases_dir) &&
+            store_column_text(s, st, 5, r->cases_hash, sizeof r->cases_hash) &&
+            store_column_text(s, st, 6, r->program_version, sizeof r->program_version) &&
+            store_column_text(s, st, 7, r->command_line, sizeof r->command_line) &&
+            store_column_text(s, st, 9, r->started_utc, sizeof r->started_utc) &&
+            store_column_text(s, st, 10, r->finished_utc, sizeof r->finished_utc);
+  r->physics_version = sqlite3_column_int(st, 8);
+  r->threads = sqlite3_column_int(st, 11);
   char name[32] = "";
-  ok = ok && store_column_text(s, st, 8, name, sizeof name);
+  ok = ok && store_column_text(s, st, 12, name, sizeof name);
   bool known = false;
   for (unsigned i = 0; i < RUN_STATUS_COUNT; i++)
-    if (strcmp(name, RUN_STATUS_NAMES[i]) == 0) r.status = (store_run_status)i, known = true;
+    if (strcmp(name, RUN_STATUS_NAMES[i]) == 0) r->status = (store_run_status)i, known = true;
   if (!ok) {
     status = store_no_memory(s, "last run", msg, size);
   } else if (!known) {
     status = err_set(msg, size, STORE_ERR_CORRUPT, "%s: last run: unknown status '%s'", s->path, name);
   } else {
-    *row = r;
+    *row = *r;
     *found = true;
   }
+  free(r);
   store_release_statement(st);
   return status;
 }
 
 /* ---- inserts ------------------------------------------------------------------------------------ */
 
+/* Sets *id to the id of the stored scenario `key`; STORE_ERR_NOT_FOUND when it is not stored. */
+static store_status stored_scenario(store *s, const char *key, const char *what, int64_t *id, char *msg,
+                                    size_t size) {
+  return store_row_id(s, SQL_SCENARIO_ID, key, "scenario", what, id, msg, size);
+}
+
+/* Adds scenario `id` to the plan of the run in progress. */
+static store_status plan_scenario(store *s, int64_t id, char *msg, size_t size) {
+  sqlite3_stmt *st;
+  store_status status = store_statement(s, SQL_PLAN_SCENARIO, &st, msg, size);
+  if (status != STORE_OK) return status;
+  store_binder b = {st, SQLITE_OK};
+  store_bind_int(&b, 1, s->run_id);
+  store_bind_int(&b, 2, id);
+  return store_run_write(s, &b, "add the scenario to the run's plan", msg, size);
+}
+
 store_status store_insert_scenario(store *s, const store_scenario_row *row, bool *existed, char *msg,
                                    size_t size) {
   if (existed) *existed = false;
   if (!s || !row) return store_invalid(s, "insert scenario: no store or no row", msg, size);
-  if (!store_text_given(row->key) || !store_text_given(row->config_key) || !store_text_given(row->robot) ||
-      !store_text_given(row->device))
-    return store_invalid(s, "insert scenario: key, config_key, robot and device must not be empty", msg, size);
-  if (!isfinite(row->payload_kg) || !isfinite(row->free_mass_kg) || !isfinite(row->speed_mm_s)) {
-    return err_set(msg, size, STORE_ERR_INVALID, "%s: insert scenario %s: payload, free mass and speed must be finite",
-                   s->path, row->key);
-  }
+  if (!store_text_given(row->key) || !store_text_given(row->config_key))
+    return store_invalid(s, "insert scenario: key and config_key must not be empty", msg, size);
+  if (!isfinite(row->speed_mm_s))
+    return err_set(msg, size, STORE_ERR_INVALID, "%s: insert scenario %s: the speed must be finite", s->path, row->key);
+  int64_t config = 0, id = 0;
+  store_status status = store_row_id(s, SQL_CONFIG_ID, row->config_key, "configuration", "insert scenario", &config,
+                                     msg, size);
   sqlite3_stmt *st;
-  store_status status = store_statement(s, SQL_SCENARIO_INSERT, &st, msg, size);
+  if (status == STORE_OK) status = store_statement(s, SQL_SCENARIO_INSERT, &st, msg, size);
   if (status != STORE_OK) return status;
   store_binder b = {st, SQLITE_OK};
   store_bind_text(&b, 1, row->key);
-  store_bind_text(&b, 2, row->config_key);
-  store_bind_text(&b, 3, row->robot);
-  store_bind_real(&b, 4, row->payload_kg);
-  store_bind_text(&b, 5, row->device);
-  store_bind_int(&b, 6, row->body_area);
-  store_bind_real(&b, 7, row->free_mass_kg);
-  store_bind_real(&b, 8, row->speed_mm_s);
+  store_bind_int(&b, 2, config);
+  store_bind_real(&b, 3, row->speed_mm_s);
   status = store_run_write(s, &b, "insert scenario", msg, size);
   if (status == STORE_OK && existed) *existed = sqlite3_changes(s->db) == 0;
-  return status;
-}
-
-/* Sets *id to the id of the stored scenario `key`; STORE_ERR_NOT_FOUND ("PATH: what: no scenario KEY")
- * when it is not stored. */
-static store_status stored_scenario(store *s, const char *key, const char *what, int64_t *id, char *msg,
-                                    size_t size) {
-  sqlite3_stmt *st;
-  store_status status = store_query_row(s, SQL_SCENARIO_ID, key, NULL, &st, "look up scenario", msg, size);
-  if (status != STORE_OK) return status;
-  if (!st) return err_set(msg, size, STORE_ERR_NOT_FOUND, "%s: %s: no scenario %s", s->path, what, key);
-  *id = sqlite3_column_int64(st, 0);
-  store_release_statement(st);
-  return STORE_OK;
+  if (status != STORE_OK || s->run_id == 0) return status;
+  status = stored_scenario(s, row->key, "plan scenario", &id, msg, size);
+  return status == STORE_OK ? plan_scenario(s, id, msg, size) : status;
 }
 
 store_status store_insert_impact(store *s, const char *key, const store_impact_row *row, bool *existed,
@@ -202,34 +224,51 @@ static store_status exists_query(store *s, int id, const char *p1, const char *p
   return status;
 }
 
+store_status store_plan_speed(store *s, const char *speeds_key, store_method method, char *msg, size_t size) {
+  const char *name = store_method_name(method);
+  if (!s || !store_text_given(speeds_key) || !name) return store_invalid(s, "plan speed: missing argument", msg, size);
+  if (s->run_id == 0) return store_invalid(s, "plan speed: no run in progress", msg, size);
+  sqlite3_stmt *st;
+  store_status status = store_statement(s, SQL_PLAN_SPEED, &st, msg, size);
+  if (status != STORE_OK) return status;
+  store_binder b = {st, SQLITE_OK};
+  store_bind_int(&b, 1, s->run_id);
+  store_bind_text(&b, 2, speeds_key);
+  store_bind_text(&b, 3, name);
+  return store_run_write(s, &b, "add the permissible speed to the run's plan", msg, size);
+}
+
 store_status store_put_speed(store *s, const store_speed_row *row, bool *existed, char *msg, size_t size) {
   if (existed) *existed = false;
   if (!s || !row) return store_invalid(s, "put permissible speed: no store or no row", msg, size);
   const char *method = store_method_name(row->method);
   if (!method) return store_invalid(s, "put permissible speed: unknown method", msg, size);
-  if (!store_text_given(row->config_key) || !store_text_given(row->robot) || !store_text_given(row->device))
-    return store_invalid(s, "put permissible speed: config_key, robot and device must not be empty", msg, size);
-  if (!isfinite(row->payload_kg) || !isfinite(row->free_mass_kg))
-    return store_invalid(s, "put permissible speed: payload and free mass must be finite", msg, size);
+  if (!store_text_given(row->speeds_key) || !store_text_given(row->config_key))
+    return store_invalid(s, "put permissible speed: speeds_key and config_key must not be empty", msg, size);
   bool was = false;
-  store_status status =
-      exists_query(s, SQL_SPEED_EXISTS, row->config_key, method, &was, "look up permissible speed", msg, size);
-  if (status != STORE_OK) return status;
+  int64_t config = 0;
+  store_status status = store_row_id(s, SQL_CONFIG_ID, row->config_key, "configuration", "put permissible speed",
+                                     &config, msg, size);
+  if (status == STORE_OK)
+    status = exists_query(s, SQL_SPEED_EXISTS, row->speeds_key, method, &was, "look up permissible speed", msg, size);
   sqlite3_stmt *st;
-  if ((status = store_statement(s, SQL_SPEED_UPSERT, &st, msg, size)) != STORE_OK) return status;
+  if (status == STORE_OK) status = store_statement(s, SQL_SPEED_UPSERT, &st, msg, size);
+  if (status != STORE_OK) return status;
   store_binder b = {st, SQLITE_OK};
-  store_bind_text(&b, 1, row->config_key);
-  store_bind_text(&b, 2, row->robot);
-  store_bind_real(&b, 3, row->payload_kg);
-  store_bind_text(&b, 4, row->device);
-  store_bind_int(&b, 5, row->body_area);
-  store_bind_real(&b, 6, row->free_mass_kg);
-  store_bind_text(&b, 7, method);
-  store_bind_real(&b, 8, row->permissible_speed_mm_s);
-  store_bind_text(&b, 9, row->note); /* NULL or "" -> NULL */
-  store_bind_run(&b, 10, s->run_id);
+  store_bind_text(&b, 1, row->speeds_key);
+  store_bind_int(&b, 2, config);
+  store_bind_text(&b, 3, method);
+  store_bind_real(&b, 4, row->permissible_speed_mm_s);
+  if (row->extrapolated >= 0 && isfinite(row->permissible_speed_mm_s)) store_bind_int(&b, 5, row->extrapolated != 0);
+  store_bind_text(&b, 6, row->note); /* NULL or "" -> NULL */
+  store_bind_real(&b, 7, row->force_limit_N);
+  store_bind_real(&b, 8, row->speed_from_mm_s);
+  store_bind_real(&b, 9, row->speed_to_mm_s);
+  store_bind_real(&b, 10, row->speed_step_mm_s);
+  store_bind_run(&b, 11, s->run_id);
   status = store_run_write(s, &b, "store permissible speed", msg, size);
   if (status == STORE_OK && existed) *existed = was;
+  if (status == STORE_OK && s->run_id) status = store_plan_speed(s, row->speeds_key, row->method, msg, size);
   return status;
 }
 
@@ -300,21 +339,37 @@ store_status store_get_conversion(store *s, const char *free_key, store_conversi
   return status;
 }
 
-store_status store_get_speed(store *s, const char *config_key, store_method method, double *speed_mm_s,
-                             char *note, size_t note_size, bool *found, char *msg, size_t size) {
+store_status store_get_speed_result(store *s, const char *speeds_key, store_method method,
+                                    store_speed_result *result, bool *found, char *msg, size_t size) {
   const char *name = store_method_name(method);
-  if (!s || !store_text_given(config_key) || !name || !speed_mm_s || !found)
+  if (!s || !store_text_given(speeds_key) || !name || !result || !found)
     return store_invalid(s, "get permissible speed: missing argument or unknown method", msg, size);
   *found = false;
   sqlite3_stmt *st;
-  store_status status = store_query_row(s, SQL_SPEED_GET, config_key, name, &st, "read permissible speed", msg, size);
+  store_status status = store_query_row(s, SQL_SPEED_GET, speeds_key, name, &st, "read permissible speed", msg, size);
   if (!st) return status;
-  if (store_column_text(s, st, 1, note, note_size)) {
-    *speed_mm_s = store_column_real(st, 0);
+  store_speed_result r;
+  if (store_column_text(s, st, 1, r.note, sizeof r.note)) {
+    r.speed_mm_s = store_column_real(st, 0);
+    r.extrapolated = sqlite3_column_type(st, 2) == SQLITE_NULL ? -1 : sqlite3_column_int(st, 2);
+    r.conservative = sqlite3_column_type(st, 3) == SQLITE_NULL ? -1 : sqlite3_column_int(st, 3);
+    *result = r;
     *found = true;
   } else {
     status = store_no_memory(s, "get permissible speed", msg, size);
   }
   store_release_statement(st);
+  return status;
+}
+
+store_status store_get_speed(store *s, const char *speeds_key, store_method method, double *speed_mm_s, char *note,
+                             size_t note_size, bool *found, char *msg, size_t size) {
+  if (!speed_mm_s) return store_invalid(s, "get permissible speed: missing argument", msg, size);
+  store_speed_result r;
+  store_status status = store_get_speed_result(s, speeds_key, method, &r, found, msg, size);
+  if (status == STORE_OK && *found) {
+    *speed_mm_s = r.speed_mm_s;
+    if (note && note_size) snprintf(note, note_size, "%s", r.note);
+  }
   return status;
 }

@@ -3,21 +3,43 @@
 #include "explorer/store/store_internal.h"
 
 #include "base/error.h"
+#include "explorer/store/method.h"
 
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 
 #define UTC_NOW "strftime('%Y-%m-%dT%H:%M:%fZ', 'now')"
+/* The run whose plan exports, summaries and reads of the plan show: the latest. */
+#define LATEST_RUN "(SELECT max(id) FROM runs)"
+/* The free PFMD's speed of the same search as permissible speed p, as f. */
+#define FREE_SPEED_JOIN \
+  " LEFT JOIN permissible_speeds f ON f.speeds_key = p.speeds_key AND f.method = pfmd_free_method() "
+/* Whether a conversion's speed p is conservative: 1 when at most the free PFMD's, 0 when above it, NULL
+ * for the other methods or when either speed is unknown. The one definition (store.h). */
+#define CONSERVATIVE                                                                                    \
+  "(CASE WHEN pfmd_method_converts(p.method) AND p.permissible_speed_mm_s IS NOT NULL AND "            \
+  "f.permissible_speed_mm_s IS NOT NULL THEN p.permissible_speed_mm_s <= f.permissible_speed_mm_s END)"
+/* The permissible speeds of the latest run's plan, as p (with FREE_SPEED_JOIN's f and the configuration g). */
+#define PLAN_SPEEDS                                                                                     \
+  " FROM run_speeds r JOIN permissible_speeds p ON p.speeds_key = r.speeds_key AND p.method = r.method " \
+  "JOIN configurations g ON g.id = p.configuration_id" FREE_SPEED_JOIN "WHERE r.run_id = " LATEST_RUN
 
 static const char *const STATEMENT_SQL[SQL_STATEMENT_COUNT] = {
     [SQL_BEGIN] = "BEGIN IMMEDIATE",
     [SQL_COMMIT] = "COMMIT",
     [SQL_ROLLBACK] = "ROLLBACK",
+    [SQL_CONFIG_INSERT] =
+        "INSERT INTO configurations (key, label, robot, payload_kg, device, body_area, free_mass_kg) "
+        "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7) ON CONFLICT (key) DO NOTHING",
+    [SQL_CONFIG_ID] = "SELECT id FROM configurations WHERE key = ?1",
+    [SQL_PARAM_INSERT] =
+        "INSERT INTO configuration_parameters (configuration_id, position, name, value, text) "
+        "VALUES (?1, ?2, ?3, ?4, ?5)",
     [SQL_SCENARIO_INSERT] =
-        "INSERT INTO scenarios (key, config_key, robot, payload_kg, device, body_area, free_mass_kg, "
-        "speed_mm_s) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8) ON CONFLICT (key) DO NOTHING",
+        "INSERT INTO scenarios (key, configuration_id, speed_mm_s) VALUES (?1, ?2, ?3) ON CONFLICT (key) DO NOTHING",
     [SQL_SCENARIO_ID] = "SELECT id FROM scenarios WHERE key = ?1",
+    [SQL_PLAN_SCENARIO] = "INSERT OR IGNORE INTO run_scenarios (run_id, scenario_id) VALUES (?1, ?2)",
     [SQL_IMPACT_INSERT] =
         "INSERT INTO impacts (scenario_id, run_id, peak_force_N, peak_time_s, contact_start_s, "
         "momentum_Ns, momentum_triangle_Ns, contact_duration_s, energy_error, sampled_peak_force_N, "
@@ -40,37 +62,43 @@ static const char *const STATEMENT_SQL[SQL_STATEMENT_COUNT] = {
         "c.dx_rel_triangle, c.dx_abs_triangle_N, x.key FROM conversions c "
         "JOIN scenarios f ON f.id = c.free_scenario_id JOIN scenarios x ON x.id = c.fixed_scenario_id "
         "WHERE f.key = ?1",
-    [SQL_SPEED_EXISTS] = "SELECT 1 FROM permissible_speeds WHERE config_key = ?1 AND method = ?2",
+    [SQL_SPEED_EXISTS] = "SELECT 1 FROM permissible_speeds WHERE speeds_key = ?1 AND method = ?2",
     [SQL_SPEED_UPSERT] =
-        "INSERT INTO permissible_speeds (config_key, robot, payload_kg, device, body_area, free_mass_kg, "
-        "method, permissible_speed_mm_s, note, run_id) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10) "
-        "ON CONFLICT (config_key, method) DO UPDATE SET robot = excluded.robot, "
-        "payload_kg = excluded.payload_kg, device = excluded.device, body_area = excluded.body_area, "
-        "free_mass_kg = excluded.free_mass_kg, permissible_speed_mm_s = excluded.permissible_speed_mm_s, "
-        "note = excluded.note, run_id = excluded.run_id",
+        "INSERT INTO permissible_speeds (speeds_key, configuration_id, method, permissible_speed_mm_s, "
+        "extrapolated, note, force_limit_N, speed_from_mm_s, speed_to_mm_s, speed_step_mm_s, run_id) "
+        "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11) "
+        "ON CONFLICT (speeds_key, method) DO UPDATE SET configuration_id = excluded.configuration_id, "
+        "permissible_speed_mm_s = excluded.permissible_speed_mm_s, extrapolated = excluded.extrapolated, "
+        "note = excluded.note, force_limit_N = excluded.force_limit_N, "
+        "speed_from_mm_s = excluded.speed_from_mm_s, speed_to_mm_s = excluded.speed_to_mm_s, "
+        "speed_step_mm_s = excluded.speed_step_mm_s, run_id = excluded.run_id",
     [SQL_SPEED_GET] =
-        "SELECT permissible_speed_mm_s, note FROM permissible_speeds WHERE config_key = ?1 AND method = ?2",
+        "SELECT p.permissible_speed_mm_s, p.note, p.extrapolated, " CONSERVATIVE " FROM permissible_speeds p"
+        FREE_SPEED_JOIN "WHERE p.speeds_key = ?1 AND p.method = ?2",
+    [SQL_PLAN_SPEED] = "INSERT OR IGNORE INTO run_speeds (run_id, speeds_key, method) VALUES (?1, ?2, ?3)",
     [SQL_RUN_START] =
-        "INSERT INTO runs (study_name, study_path, study_hash, program_version, started_utc, finished_utc, "
-        "threads, status) VALUES (?1, ?2, ?3, ?4, " UTC_NOW ", NULL, ?5, 'running')",
+        "INSERT INTO runs (study_name, study_path, study_hash, cases_dir, cases_hash, program_version, "
+        "command_line, physics_version, started_utc, finished_utc, threads, status) "
+        "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, " UTC_NOW ", NULL, ?9, 'running')",
     [SQL_RUN_FINISH] = "UPDATE runs SET finished_utc = " UTC_NOW ", status = ?2 WHERE id = ?1",
     [SQL_RUN_LAST] =
-        "SELECT id, study_name, study_path, study_hash, program_version, started_utc, finished_utc, "
-        "threads, status FROM runs ORDER BY id DESC LIMIT 1",
+        "SELECT id, study_name, study_path, study_hash, cases_dir, cases_hash, program_version, command_line, "
+        "physics_version, started_utc, finished_utc, threads, status FROM runs ORDER BY id DESC LIMIT 1",
     [SQL_DONE_KEYS] =
         "SELECT s.key FROM scenarios s JOIN impacts i ON i.scenario_id = s.id ORDER BY s.key",
     [SQL_COUNTS] =
-        "SELECT (SELECT count(*) FROM runs), (SELECT count(*) FROM scenarios), "
-        "(SELECT count(*) FROM impacts), (SELECT count(*) FROM conversions), "
+        "SELECT (SELECT count(*) FROM runs), (SELECT count(*) FROM configurations), "
+        "(SELECT count(*) FROM scenarios), (SELECT count(*) FROM impacts), (SELECT count(*) FROM conversions), "
         "(SELECT count(*) FROM permissible_speeds)",
     [SQL_SUMMARY] =
-        "SELECT c.dx_rel, c.dx_abs_N, c.dx_rel_triangle, c.dx_abs_triangle_N FROM conversions c "
-        "JOIN scenarios s ON s.id = c.free_scenario_id "
-        "WHERE (?1 IS NULL OR s.robot = ?1) AND (?2 IS NULL OR s.device = ?2) "
-        "AND (?3 = 0 OR s.body_area = ?3) ORDER BY s.key",
+        "SELECT c.dx_rel, c.dx_abs_N, c.dx_rel_triangle, c.dx_abs_triangle_N FROM run_scenarios r "
+        "JOIN conversions c ON c.free_scenario_id = r.scenario_id JOIN scenarios s ON s.id = r.scenario_id "
+        "JOIN configurations g ON g.id = s.configuration_id WHERE r.run_id = " LATEST_RUN
+        " AND (?1 IS NULL OR g.robot = ?1) AND (?2 IS NULL OR g.device = ?2) "
+        "AND (?3 = 0 OR g.body_area = ?3) ORDER BY s.key",
     [SQL_EXPORT_RESULTS] =
-        "SELECT s.robot AS robot, s.payload_kg AS payload_kg, s.device AS device, "
-        "s.body_area AS body_area, s.free_mass_kg AS free_mass_kg, s.speed_mm_s AS speed_mm_s, "
+        "SELECT g.robot AS robot, g.payload_kg AS payload_kg, g.device AS device, "
+        "g.body_area AS body_area, g.free_mass_kg AS free_mass_kg, s.speed_mm_s AS speed_mm_s, "
         "i.peak_force_N AS peak_force_N, i.peak_time_s AS peak_time_s, "
         "i.contact_start_s AS contact_start_s, i.momentum_Ns AS momentum_Ns, "
         "i.momentum_triangle_Ns AS momentum_triangle_Ns, i.contact_duration_s AS contact_duration_s, "
@@ -82,15 +110,28 @@ static const char *const STATEMENT_SQL[SQL_STATEMENT_COUNT] = {
         "c.converted_force_triangle_N AS converted_force_triangle_N, c.free_force_N AS free_force_N, "
         "c.dx_rel AS dx_rel, c.dx_abs_N AS dx_abs_N, c.dx_rel_triangle AS dx_rel_triangle, "
         "c.dx_abs_triangle_N AS dx_abs_triangle_N "
-        "FROM scenarios s LEFT JOIN impacts i ON i.scenario_id = s.id "
+        "FROM run_scenarios r JOIN scenarios s ON s.id = r.scenario_id "
+        "JOIN configurations g ON g.id = s.configuration_id LEFT JOIN impacts i ON i.scenario_id = s.id "
         "LEFT JOIN conversions c ON c.free_scenario_id = s.id "
-        "LEFT JOIN impacts x ON x.scenario_id = c.fixed_scenario_id "
-        "ORDER BY s.robot, s.payload_kg, s.device, s.body_area, s.free_mass_kg, s.speed_mm_s, s.key",
+        "LEFT JOIN impacts x ON x.scenario_id = c.fixed_scenario_id WHERE r.run_id = " LATEST_RUN
+        " ORDER BY g.robot, g.payload_kg, g.device, g.body_area, g.free_mass_kg, s.speed_mm_s, s.key",
     [SQL_EXPORT_SPEEDS] =
-        "SELECT robot AS robot, payload_kg AS payload_kg, device AS device, body_area AS body_area, "
-        "free_mass_kg AS free_mass_kg, method AS method, permissible_speed_mm_s AS permissible_speed_mm_s "
-        "FROM permissible_speeds ORDER BY robot, payload_kg, device, body_area, free_mass_kg, "
-        "pfmd_method_rank(method), config_key",
+        "SELECT g.robot AS robot, g.payload_kg AS payload_kg, g.device AS device, g.body_area AS body_area, "
+        "g.free_mass_kg AS free_mass_kg, p.method AS method, p.permissible_speed_mm_s AS permissible_speed_mm_s, "
+        "CASE p.extrapolated WHEN 1 THEN 'yes' WHEN 0 THEN 'no' END AS extrapolated, "
+        "CASE " CONSERVATIVE " WHEN 1 THEN 'yes' WHEN 0 THEN 'no' END AS conservative" PLAN_SPEEDS
+        " ORDER BY g.robot, g.payload_kg, g.device, g.body_area, g.free_mass_kg, pfmd_method_rank(p.method), "
+        "p.speeds_key",
+    [SQL_PLAN_CONFIGS] =
+        "SELECT g.id, g.key, g.label, g.robot, g.payload_kg, g.device, g.body_area, g.free_mass_kg "
+        "FROM configurations g WHERE g.id IN (SELECT s.configuration_id FROM run_scenarios r "
+        "JOIN scenarios s ON s.id = r.scenario_id WHERE r.run_id = " LATEST_RUN ") "
+        "ORDER BY g.robot, g.payload_kg, g.device, g.body_area, g.free_mass_kg, g.key",
+    [SQL_CONFIG_PARAMS] =
+        "SELECT name, value, text FROM configuration_parameters WHERE configuration_id = ?1 ORDER BY position",
+    [SQL_SPEED_FLAGS] =
+        "SELECT p.method, count(*), count(p.permissible_speed_mm_s), total(p.extrapolated = 1), "
+        "total(" CONSERVATIVE " = 0)" PLAN_SPEEDS " GROUP BY p.method",
 };
 
 /* ---- messages and status ---------------------------------------------------------------------- */
@@ -122,7 +163,8 @@ store_status store_sql_fail(store *s, int rc, const char *what, char *msg, size_
   store_status st = store_sql_status(rc);
   if (st == STORE_OK) st = STORE_ERR_SQL; /* a step that returned an unexpected ROW or DONE */
   const char *detail = (rc == SQLITE_ROW || rc == SQLITE_DONE) ? "unexpected result" : sqlite3_errmsg(s->db);
-  return err_set(msg, size, st, "%s: %s: %s", s->path, what, detail);
+  int err = st == STORE_ERR_IO ? sqlite3_system_errno(s->db) : 0; /* "disk I/O error" says too little */
+  return err_set(msg, size, st, "%s: %s: %s%s%s", s->path, what, detail, err ? ": " : "", err ? strerror(err) : "");
 }
 
 store_status store_invalid(const store *s, const char *what, char *msg, size_t size) {
@@ -153,23 +195,51 @@ const char *store_status_name(store_status status) {
 
 /* ---- SQL functions ---------------------------------------------------------------------------- */
 
+/* The method named by argv[0]; false for NULL or another text (and on a failed conversion, reported). */
+static bool method_arg(sqlite3_context *ctx, sqlite3_value **argv, store_method *m) {
+  const char *name = (const char *)sqlite3_value_text(argv[0]);
+  if (!name && sqlite3_value_type(argv[0]) != SQLITE_NULL) {
+    sqlite3_result_error_nomem(ctx);
+    return false;
+  }
+  return store_method_from_name(name, m);
+}
+
 /* pfmd_method_rank(name): the method's store_method value, so that the exports list the methods in the
  * order of the enum (and of method.c's table); STORE_METHOD_COUNT for NULL or another text. */
 static void method_rank(sqlite3_context *ctx, int argc, sqlite3_value **argv) {
   (void)argc;
-  const char *name = (const char *)sqlite3_value_text(argv[0]);
-  if (!name && sqlite3_value_type(argv[0]) != SQLITE_NULL) {
-    sqlite3_result_error_nomem(ctx);
-    return;
-  }
   store_method m;
-  sqlite3_result_int(ctx, store_method_from_name(name, &m) ? (int)m : STORE_METHOD_COUNT);
+  sqlite3_result_int(ctx, method_arg(ctx, argv, &m) ? (int)m : STORE_METHOD_COUNT);
+}
+
+/* pfmd_method_converts(name): 1 for a method that converts the fixed PFMD's peak, else 0. */
+static void method_converts(sqlite3_context *ctx, int argc, sqlite3_value **argv) {
+  (void)argc;
+  store_method m;
+  sqlite3_result_int(ctx, method_arg(ctx, argv, &m) && store_method_info_of(m)->conversion);
+}
+
+/* pfmd_free_method(): the free PFMD's method name. */
+static void free_method(sqlite3_context *ctx, int argc, sqlite3_value **argv) {
+  (void)argc, (void)argv;
+  sqlite3_result_text(ctx, store_method_name(STORE_METHOD_FREE), -1, SQLITE_STATIC);
 }
 
 store_status store_register_functions(store *s, char *msg, size_t size) {
-  int rc = sqlite3_create_function_v2(s->db, "pfmd_method_rank", 1, SQLITE_UTF8 | SQLITE_DETERMINISTIC, NULL,
-                                      method_rank, NULL, NULL, NULL);
-  return rc == SQLITE_OK ? STORE_OK : store_sql_fail(s, rc, "register SQL functions", msg, size);
+  static const struct {
+    const char *name;
+    int args;
+    void (*fn)(sqlite3_context *, int, sqlite3_value **);
+  } functions[] = {{"pfmd_method_rank", 1, method_rank},
+                   {"pfmd_method_converts", 1, method_converts},
+                   {"pfmd_free_method", 0, free_method}};
+  for (size_t i = 0; i < sizeof functions / sizeof functions[0]; i++) {
+    int rc = sqlite3_create_function_v2(s->db, functions[i].name, functions[i].args,
+                                        SQLITE_UTF8 | SQLITE_DETERMINISTIC, NULL, functions[i].fn, NULL, NULL, NULL);
+    if (rc != SQLITE_OK) return store_sql_fail(s, rc, "register SQL functions", msg, size);
+  }
+  return STORE_OK;
 }
 
 /* ---- statements, binding and columns ---------------------------------------------------------- */
@@ -281,4 +351,15 @@ store_status store_query_int(store *s, const char *sql, int64_t *value, char *ms
     status = store_sql_fail(s, rc, "read the database header", msg, size);
   (void)sqlite3_finalize(st); /* repeats the step's code, handled above */
   return status;
+}
+
+store_status store_row_id(store *s, int sql_id, const char *key, const char *noun, const char *what, int64_t *id,
+                          char *msg, size_t size) {
+  sqlite3_stmt *st;
+  store_status status = store_query_row(s, sql_id, key, NULL, &st, what, msg, size);
+  if (status != STORE_OK) return status;
+  if (!st) return err_set(msg, size, STORE_ERR_NOT_FOUND, "%s: %s: no %s %s", s->path, what, noun, key);
+  *id = sqlite3_column_int64(st, 0);
+  store_release_statement(st);
+  return STORE_OK;
 }

@@ -5,6 +5,7 @@
  *   DIR/permissible_speeds.csv  one row per configuration and method
  *   DIR/summary.json            the study's figures
  *   DIR/report.html             the report; its images come from DIR/charts/
+ *   DIR/results.lock            held (flock) by the sweep writing into DIR, with its process ID
  *   DIR/charts/NAME.png         the charts
  *   DIR/COMPANION/...           each companion study, with the same layout
  *
@@ -23,7 +24,8 @@ typedef enum {
   LAYOUT_RESULTS_CSV,  /* results.csv */
   LAYOUT_SPEEDS_CSV,   /* permissible_speeds.csv */
   LAYOUT_SUMMARY,      /* summary.json */
-  LAYOUT_REPORT        /* report.html */
+  LAYOUT_REPORT,       /* report.html */
+  LAYOUT_LOCK          /* results.lock */
 } layout_file;
 
 /* The name of `file` inside its folder ("results.sqlite"); never NULL. */

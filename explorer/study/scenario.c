@@ -1,4 +1,5 @@
-/* explorer/study/scenario.c: from cases/ to the physics model of one simulation. */
+/* explorer/study/scenario.c: from cases/ to the physics of one simulation, and the identities of its
+ * results (scenario.h). */
 #include "explorer/study/scenario.h"
 
 #include <math.h>
@@ -31,16 +32,150 @@ void scenario_model(const cases_combination *c, double speed, phys_drive_mode dr
   d->noise_std = c->device->noise_std;
 }
 
-void scenario_config_key(const cases_combination *c, char key[SCENARIO_KEY_SIZE]) {
-  snprintf(key, SCENARIO_KEY_SIZE, "%s|%.6g kg|%s|area %d|free %.6g kg", c->robot->name, c->payload->mass,
+void scenario_setup_of(const cases_combination *c, const cases_study_options *o, scenario_setup *s) {
+  memset(s, 0, sizeof *s);
+  scenario_model(c, 0.0, o->drive, &s->model, &s->device);
+  phys_options_default(&s->options);
+  s->options.dt = o->dt;
+  s->options.onset_fraction = o->onset_fraction;
+  s->device_trace = o->device_trace;
+}
+
+/* ---- the parameters and the identities ---------------------------------------------------------- */
+
+/* Appends a number parameter. */
+static void number(store_parameter *out, size_t *n, const char *name, double value) {
+  store_parameter *p = &out[(*n)++];
+  snprintf(p->name, sizeof p->name, "%s", name);
+  p->value = value;
+  p->text[0] = '\0';
+}
+
+/* Appends a text parameter. */
+static void text(store_parameter *out, size_t *n, const char *name, const char *value) {
+  store_parameter *p = &out[(*n)++];
+  snprintf(p->name, sizeof p->name, "%s", name);
+  p->value = NAN;
+  snprintf(p->text, sizeof p->text, "%s", value);
+}
+
+/* The robot, its drive, the pad and the PFMD of a model (the speed is the scenario's, not here). */
+static void model_parameters(const phys_model *m, store_parameter *out, size_t *n) {
+  int hunt_crossley = m->pad_law == PHYS_PAD_HUNT_CROSSLEY;
+  number(out, n, "link_mass_kg", m->link_mass);
+  number(out, n, "drive_mass_kg", m->drive_mass);
+  number(out, n, "joint_stiffness_N_per_m", m->joint_stiffness);
+  number(out, n, "joint_damping_N_s_per_m", m->joint_damping);
+  text(out, n, "drive", m->drive == PHYS_DRIVE_STOP ? "stop" : "passive");
+  number(out, n, "force_threshold_N", m->force_threshold);
+  number(out, n, "reaction_time_s", m->reaction_time);
+  number(out, n, "brake_deceleration_m_per_s2", m->brake_deceleration);
+  text(out, n, "pad_law", hunt_crossley ? "hunt_crossley" : "kelvin_voigt");
+  number(out, n, hunt_crossley ? "pad_stiffness_N_per_m^n" : "pad_stiffness_N_per_m", m->pad_stiffness);
+  number(out, n, hunt_crossley ? "pad_damping_N_s_per_m^(n+1)" : "pad_damping_N_s_per_m", m->pad_damping);
+  if (hunt_crossley) number(out, n, "pad_exponent", m->pad_exponent);
+  number(out, n, "bumper_mass_kg", m->bumper_mass);
+  number(out, n, "spring_stiffness_N_per_m", m->spring_stiffness);
+  number(out, n, "free_mass_kg", m->free_mass);
+  number(out, n, "guide_friction_N", m->guide_friction);
+  number(out, n, "gravity_m_per_s2", m->gravity);
+}
+
+size_t scenario_parameters(const scenario_setup *s, store_parameter out[STORE_MAX_PARAMETERS]) {
+  const phys_options *o = &s->options;
+  size_t n = 0;
+  model_parameters(&s->model, out, &n);
+  number(out, &n, "dt_s", o->dt); /* 0: chosen from the stiffest mode */
+  number(out, &n, "steps_per_period", o->steps_per_period);
+  number(out, &n, "dt_max_s", o->dt_max);
+  number(out, &n, "damping_fraction", o->damping_fraction);
+  number(out, &n, "approach_time_s", o->approach_time);
+  number(out, &n, "max_duration_s", o->max_duration);
+  number(out, &n, "settle_time_s", o->settle_time);
+  number(out, &n, "onset_fraction", o->onset_fraction);
+  number(out, &n, "onset_force_N", o->onset_force);
+  number(out, &n, "solver_iterations", o->solver_iterations);
+  text(out, &n, "trace", s->device_trace ? "device" : "simulation");
+  number(out, &n, "device_sample_rate_Hz", s->device.sample_rate);
+  number(out, &n, "device_range_max_N", s->device.range_max);
+  number(out, &n, "device_noise_std_N", s->device.noise_std);
+  number(out, &n, "device_noise_seed", (double)s->device.seed);
+  return n;
+}
+
+/* Adds "name=value\n" with the value in %.17g. */
+static void hash_number(store_hash *h, const char *name, double value) {
+  char line[STORE_PARAMETER_NAME_SIZE + 40];
+  snprintf(line, sizeof line, "%s=%.17g\n", name, value);
+  store_hash_add_text(h, line);
+}
+
+/* Adds "name=text\n". */
+static void hash_text(store_hash *h, const char *name, const char *value) {
+  store_hash_add_text(h, name);
+  store_hash_add_text(h, "=");
+  store_hash_add_text(h, value);
+  store_hash_add_text(h, "\n");
+}
+
+void scenario_config_key(const scenario_setup *s, char key[SCENARIO_KEY_SIZE]) {
+  store_parameter p[STORE_MAX_PARAMETERS];
+  size_t n = scenario_parameters(s, p);
+  store_hash h;
+  store_hash_init(&h);
+  store_hash_add_text(&h, "pfmd-explorer configuration\n");
+  hash_number(&h, "physics_version", SCENARIO_PHYSICS_VERSION);
+  for (size_t i = 0; i < n; i++) {
+    if (p[i].text[0]) hash_text(&h, p[i].name, p[i].text);
+    else hash_number(&h, p[i].name, p[i].value);
+  }
+  store_hash_hex(&h, key);
+}
+
+void scenario_key(const char *config_key, double speed, char key[SCENARIO_KEY_SIZE]) {
+  store_hash h;
+  store_hash_init(&h);
+  store_hash_add_text(&h, "pfmd-explorer scenario\n");
+  hash_text(&h, "configuration", config_key);
+  hash_number(&h, "speed_m_per_s", speed);
+  store_hash_hex(&h, key);
+}
+
+void scenario_speeds_key(const cases_combination *c, const char *config_key, char key[SCENARIO_KEY_SIZE]) {
+  const cases_campaign *cp = c->campaign;
+  store_hash h;
+  store_hash_init(&h);
+  store_hash_add_text(&h, "pfmd-explorer permissible speeds\n");
+  hash_text(&h, "configuration", config_key);
+  hash_number(&h, "transient_force_limit_N", cases_transient_force_limit(c->body_area));
+  hash_number(&h, "iso_spring_stiffness_N_per_m", c->body_area->region ? c->body_area->region->spring_stiffness : NAN);
+  hash_number(&h, "iso_moving_mass_kg", c->robot->moving_mass);
+  hash_number(&h, "payload_kg", c->payload->mass);
+  hash_number(&h, "speed_from_m_per_s", cp->speed_from);
+  hash_number(&h, "speed_to_m_per_s", cp->speed_to);
+  hash_number(&h, "speed_step_m_per_s", cp->speed_step);
+  store_hash_hex(&h, key);
+}
+
+void scenario_label(const cases_combination *c, char label[SCENARIO_LABEL_SIZE]) {
+  snprintf(label, SCENARIO_LABEL_SIZE, "%.60s|%.6g kg|%.60s|area %d|free %.6g kg", c->robot->name, c->payload->mass,
            c->device->name, c->body_area->id, c->free_mass);
 }
 
-void scenario_key(const cases_combination *c, double speed, char key[SCENARIO_KEY_SIZE]) {
-  char config[SCENARIO_KEY_SIZE];
-  scenario_config_key(c, config);
-  snprintf(key, SCENARIO_KEY_SIZE, "%.120s|%.6f mm/s", config, speed * 1e3);
+void scenario_configuration(const cases_combination *c, const scenario_setup *s, const char *config_key,
+                            store_configuration *out) {
+  memset(out, 0, sizeof *out);
+  snprintf(out->key, sizeof out->key, "%s", config_key);
+  scenario_label(c, out->label);
+  snprintf(out->robot, sizeof out->robot, "%s", c->robot->name);
+  snprintf(out->device, sizeof out->device, "%s", c->device->name);
+  out->payload_kg = c->payload->mass;
+  out->body_area = c->body_area->id;
+  out->free_mass_kg = c->free_mass;
+  out->parameter_count = scenario_parameters(s, out->parameters);
 }
+
+/* ---- kinematic masses --------------------------------------------------------------------------- */
 
 int scenario_kinematic_masses(const cases_combination *c, double *link_mass, double *drive_mass, char *msg,
                               size_t size) {

@@ -1,6 +1,7 @@
 /* explorer/study/sweep_plan.c: combinations × speeds, and which fixed scenario each free one converts from. */
 #include "explorer/study/sweep_plan.h"
 
+#include "base/error.h"
 #include "physics/conversion.h"
 
 #include <math.h>
@@ -37,19 +38,27 @@ static void fill_points(sweep_plan *p) {
       pt->speed = cases_campaign_speed(cp, k);
       size_t f = p->fixed_comb[c];
       pt->fixed_point = f == SWEEP_NONE ? SWEEP_NONE : p->first_point[f] + k;
-      scenario_key(&p->combs[c], pt->speed, pt->key);
+      scenario_key(p->config_keys[c], pt->speed, pt->key);
     }
   }
   p->point_count_total = n;
 }
 
-/* m_L and m_D of every combination whose campaign takes them from the kinematics. */
-static int kinematic_masses(sweep_plan *p, char *msg, size_t size) {
+/* Every combination's set-up under the study's options, with m_L and m_D from the kinematics where its
+ * campaign asks for them, and its keys. */
+static int setups(sweep_plan *p, const cases_study_options *options, char *msg, size_t size) {
   for (size_t c = 0; c < p->comb_count; c++) {
     p->link_mass[c] = p->drive_mass[c] = NAN;
     if (p->combs[c].campaign->kinematic_masses &&
         scenario_kinematic_masses(&p->combs[c], &p->link_mass[c], &p->drive_mass[c], msg, size) != 0)
       return -1;
+    scenario_setup_of(&p->combs[c], options, &p->setups[c]);
+    if (isfinite(p->link_mass[c])) {
+      p->setups[c].model.link_mass = p->link_mass[c];
+      p->setups[c].model.drive_mass = p->drive_mass[c];
+    }
+    scenario_config_key(&p->setups[c], p->config_keys[c]);
+    scenario_speeds_key(&p->combs[c], p->config_keys[c], p->speeds_keys[c]);
   }
   return 0;
 }
@@ -69,27 +78,27 @@ int sweep_plan_build(const cases_study *study, sweep_plan *p, char *msg, size_t 
   p->points = malloc((total ? total : 1) * sizeof *p->points);
   p->link_mass = malloc(n * sizeof *p->link_mass);
   p->drive_mass = malloc(n * sizeof *p->drive_mass);
-  if (!p->fixed_comb || !p->first_point || !p->point_count || !p->points || !p->link_mass || !p->drive_mass) {
+  p->setups = malloc(n * sizeof *p->setups);
+  p->config_keys = malloc(n * sizeof *p->config_keys);
+  p->speeds_keys = malloc(n * sizeof *p->speeds_keys);
+  if (!p->fixed_comb || !p->first_point || !p->point_count || !p->points || !p->link_mass || !p->drive_mass ||
+      !p->setups || !p->config_keys || !p->speeds_keys) {
     sweep_plan_free(p);
     snprintf(msg, size, "out of memory expanding the study");
     return -1;
   }
   link_fixed(p);
-  fill_points(p);
-  if (kinematic_masses(p, msg, size) != 0) {
+  if (setups(p, &study->options, msg, size) != 0) {
     sweep_plan_free(p);
     return -1;
   }
+  fill_points(p);
   return 0;
 }
 
-void sweep_plan_model(const sweep_plan *p, size_t c, double speed, phys_drive_mode drive, phys_model *model,
-                      phys_device *device) {
-  scenario_model(&p->combs[c], speed, drive, model, device);
-  if (isfinite(p->link_mass[c])) {
-    model->link_mass = p->link_mass[c];
-    model->drive_mass = p->drive_mass[c];
-  }
+void sweep_plan_model(const sweep_plan *p, size_t c, double speed, phys_model *model) {
+  *model = p->setups[c].model;
+  model->speed = speed;
 }
 
 void sweep_plan_free(sweep_plan *p) {
@@ -101,21 +110,24 @@ void sweep_plan_free(sweep_plan *p) {
   free(p->points);
   free(p->link_mass);
   free(p->drive_mass);
+  free(p->setups);
+  free(p->config_keys);
+  free(p->speeds_keys);
   memset(p, 0, sizeof *p);
 }
 
-store_scenario_row sweep_plan_scenario_row(const sweep_plan *p, size_t i, char config[SCENARIO_KEY_SIZE]) {
+store_scenario_row sweep_plan_scenario_row(const sweep_plan *p, size_t i) {
   const sweep_point *pt = &p->points[i];
-  const cases_combination *c = &p->combs[pt->comb];
-  scenario_config_key(c, config);
-  return (store_scenario_row){.key = pt->key,
-                              .config_key = config,
-                              .robot = c->robot->name,
-                              .payload_kg = c->payload->mass,
-                              .device = c->device->name,
-                              .body_area = c->body_area->id,
-                              .free_mass_kg = c->free_mass,
-                              .speed_mm_s = pt->speed * 1e3};
+  return (store_scenario_row){.key = pt->key, .config_key = p->config_keys[pt->comb], .speed_mm_s = pt->speed * 1e3};
+}
+
+void sweep_plan_configuration(const sweep_plan *p, size_t c, store_configuration *out) {
+  scenario_configuration(&p->combs[c], &p->setups[c], p->config_keys[c], out);
+}
+
+double sweep_plan_top_speed(const sweep_plan *p, size_t c) {
+  size_t n = p->point_count[c];
+  return n ? p->points[p->first_point[c] + n - 1].speed : NAN;
 }
 
 int sweep_plan_conversion(const sweep_plan *p, size_t i, store_conversion_row *row) {
@@ -151,4 +163,46 @@ double sweep_plan_force(const sweep_plan *p, size_t i, store_method method) {
   store_conversion_row row;
   if (sweep_plan_conversion(p, i, &row) != 0) return NAN;
   return method == STORE_METHOD_CONVERTED ? row.converted_force_N : row.converted_force_triangle_N;
+}
+
+size_t sweep_plan_methods(const sweep_plan *p, size_t c, store_method out[STORE_METHOD_COUNT]) {
+  size_t n = 0;
+  if (p->combs[c].free_mass == 0) {
+    out[n++] = STORE_METHOD_FIXED;
+    return n;
+  }
+  out[n++] = STORE_METHOD_FREE;
+  if (p->fixed_comb[c] != SWEEP_NONE) {
+    out[n++] = STORE_METHOD_CONVERTED;
+    out[n++] = STORE_METHOD_CONVERTED_TRIANGLE;
+  }
+  out[n++] = STORE_METHOD_ISO_ANNEX_A;
+  return n;
+}
+
+/* Stores combination c's configuration, scenarios and permissible speeds into the run's plan. */
+static store_status record_combination(const sweep_plan *p, size_t c, store *db, char *msg, size_t size) {
+  store_configuration *config = malloc(sizeof *config);
+  if (!config) return err_set(msg, size, STORE_ERR_NOMEM, "out of memory recording the plan");
+  sweep_plan_configuration(p, c, config);
+  store_status st = store_put_configuration(db, config, NULL, msg, size);
+  free(config);
+  for (size_t k = 0; st == STORE_OK && k < p->point_count[c]; k++) {
+    store_scenario_row row = sweep_plan_scenario_row(p, p->first_point[c] + k);
+    st = store_insert_scenario(db, &row, NULL, msg, size);
+  }
+  store_method methods[STORE_METHOD_COUNT];
+  size_t n = sweep_plan_methods(p, c, methods);
+  for (size_t m = 0; st == STORE_OK && m < n; m++) st = store_plan_speed(db, p->speeds_keys[c], methods[m], msg, size);
+  return st;
+}
+
+int sweep_plan_record(const sweep_plan *p, store *db, char *msg, size_t size) {
+  store_status st = store_begin(db, msg, size);
+  for (size_t c = 0; st == STORE_OK && c < p->comb_count; c++) st = record_combination(p, c, db, msg, size);
+  if (st == STORE_OK) st = store_commit(db, msg, size);
+  if (st == STORE_OK) return 0;
+  char ignored[8]; /* the first error is the one reported */
+  (void)store_rollback(db, ignored, sizeof ignored);
+  return -1;
 }

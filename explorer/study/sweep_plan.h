@@ -24,6 +24,9 @@ typedef struct {
 typedef struct {
   cases_combination *combs;
   size_t comb_count;
+  scenario_setup *setups;              /* per combination: what it runs with, kinematic masses applied */
+  char (*config_keys)[SCENARIO_KEY_SIZE]; /* per combination: its configuration's identity */
+  char (*speeds_keys)[SCENARIO_KEY_SIZE]; /* per combination: the identity of its permissible speeds */
   size_t *fixed_comb;    /* per combination: its fixed-PFMD combination (itself when fixed; SWEEP_NONE) */
   size_t *first_point;   /* per combination: index of its first point */
   size_t *point_count;   /* per combination: number of points (speeds) */
@@ -33,20 +36,36 @@ typedef struct {
   size_t point_count_total;
 } sweep_plan;
 
-/* Expands `study` into *plan (zero-initialised), with the kinematic masses of campaigns that ask for them.
- * Returns 0, or -1 with one line in msg. */
+/* Expands `study` into *plan (zero-initialised), with the kinematic masses of campaigns that ask for them,
+ * each combination's set-up under the study's options and the keys of every configuration, scenario and
+ * search (explorer/study/scenario.h). Returns 0, or -1 with one line in msg. */
 int sweep_plan_build(const cases_study *study, sweep_plan *plan, char *msg, size_t msg_size);
 
-/* The model and device of combination c at speed v (scenario_model with the plan's kinematic masses). */
-void sweep_plan_model(const sweep_plan *plan, size_t c, double speed, phys_drive_mode drive, phys_model *model,
-                      phys_device *device);
+/* The model of combination c at speed v [m/s]: its set-up's, at that speed. */
+void sweep_plan_model(const sweep_plan *plan, size_t c, double speed, phys_model *model);
 
 /* Frees what a plan holds; NULL is allowed. */
 void sweep_plan_free(sweep_plan *plan);
 
-/* The store's scenario row of point i; its strings point into the plan, the cases set and `config`,
- * which receives the configuration key. */
-store_scenario_row sweep_plan_scenario_row(const sweep_plan *plan, size_t i, char config[SCENARIO_KEY_SIZE]);
+/* The store's scenario row of point i; its strings point into the plan. */
+store_scenario_row sweep_plan_scenario_row(const sweep_plan *plan, size_t i);
+
+/* The store's configuration row of combination c with its parameters. */
+void sweep_plan_configuration(const sweep_plan *plan, size_t c, store_configuration *out);
+
+/* The methods whose permissible speeds combination c has, in store_method order, into out: the fixed
+ * PFMD's for a fixed combination; for a free one the free PFMD's, both conversions (when it has a fixed
+ * counterpart) and Annex A. Returns how many. */
+size_t sweep_plan_methods(const sweep_plan *plan, size_t c, store_method out[STORE_METHOD_COUNT]);
+
+/* Records the plan in db as the plan of the run in progress (store_run_start): every configuration with
+ * its parameters, every scenario and every permissible speed it consists of, in one transaction. Returns
+ * 0, or -1 with one line in msg (nothing recorded). */
+int sweep_plan_record(const sweep_plan *plan, store *db, char *msg, size_t msg_size);
+
+/* The last speed [m/s] studied for combination c (its campaign's fastest); a permissible speed above it
+ * was found by simulating beyond the study's speeds. */
+double sweep_plan_top_speed(const sweep_plan *plan, size_t c);
 
 /* The conversion of free point i from the fixed point at its speed (seed Eqs. 2.1, 6.6, 6.7). Returns 0,
  * or -1 when i is not a free point or an impact is missing or not convertible. */

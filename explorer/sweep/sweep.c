@@ -2,6 +2,7 @@
 #include "explorer/sweep/sweep.h"
 
 #include <errno.h>
+#include <limits.h>
 #include <math.h>
 #include <omp.h>
 #include <stdio.h>
@@ -10,12 +11,14 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "base/error.h"
 #include "explorer/report/charts.h"
 #include "explorer/io/outfile.h"
 #include "explorer/report/report.h"
 #include "explorer/cli/progress.h"
 #include "explorer/study/layout.h"
 #include "explorer/sweep/speed_search.h"
+#include "explorer/store/hash.h"
 #include "explorer/store/store.h"
 #include "explorer/report/summary.h"
 #include "explorer/study/sweep_plan.h"
@@ -29,7 +32,6 @@ typedef struct {
   const sweep_options *opt;
   sweep_plan plan;
   store *db;
-  phys_options physics;  /* step and onset rule of the study */
   int threads;
   int failed;            /* set once; workers then stop taking new work */
   char error[ERR];
@@ -37,6 +39,8 @@ typedef struct {
   size_t *pending;       /* finished points not yet committed */
   size_t pending_count;
   double last_commit;    /* [s] monotonic time of the last commit */
+  int64_t run_id;        /* this run in the store; 0 before it is recorded */
+  int finished;          /* 1 once the run is recorded as finished (before its exports and report) */
   progress bar;
 } sweep_ctx;
 
@@ -85,10 +89,10 @@ static store_impact_row impact_row(const phys_result *r, int device_trace) {
 /* Simulates combination c at speed v in world w into *r. Returns the physics status, with msg. */
 static phys_status simulate(const sweep_ctx *x, phys_world *w, const cases_combination *c, double v,
                             phys_result *r, char *msg, size_t size) {
+  size_t k = (size_t)(c - x->plan.combs);
   phys_model model;
-  phys_device device;
-  sweep_plan_model(&x->plan, (size_t)(c - x->plan.combs), v, x->study->options.drive, &model, &device);
-  return phys_simulate(w, &model, &x->physics, &device, r, msg, size);
+  sweep_plan_model(&x->plan, k, v, &model);
+  return phys_simulate(w, &model, &x->plan.setups[k].options, &x->plan.setups[k].device, r, msg, size);
 }
 
 /* The impact row of a scenario the physics rejects (e.g. a study's dt too coarse for its stiffness):
@@ -101,17 +105,15 @@ static store_impact_row rejected_row(const char *why) {
 
 /* ---- the grid: every scenario, one transaction each ---- */
 
-/* Stores the finished points x->pending[0..n) (scenario and impact rows) in one transaction and marks
- * them done. Returns 0 or -1 with x->error. */
+/* Stores the impacts of the finished points x->pending[0..n) (their scenarios are stored with the plan)
+ * in one transaction and marks them done. Returns 0 or -1 with x->error. */
 static int flush_points(sweep_ctx *x) {
-  char msg[ERR - 64] = "", config[SCENARIO_KEY_SIZE];
+  char msg[ERR - 64] = "";
   int ok = x->pending_count == 0 || store_begin(x->db, msg, sizeof msg) == STORE_OK;
   for (size_t k = 0; ok && k < x->pending_count; k++) {
     size_t i = x->pending[k];
-    store_scenario_row scenario = sweep_plan_scenario_row(&x->plan, i, config);
-    ok = store_insert_scenario(x->db, &scenario, NULL, msg, sizeof msg) == STORE_OK &&
-         store_insert_impact(x->db, x->plan.points[i].key, &x->plan.points[i].impact, NULL, msg, sizeof msg) ==
-             STORE_OK;
+    ok = store_insert_impact(x->db, x->plan.points[i].key, &x->plan.points[i].impact, NULL, msg, sizeof msg) ==
+         STORE_OK;
   }
   if (ok && x->pending_count) ok = store_commit(x->db, msg, sizeof msg) == STORE_OK;
   if (!ok) {
@@ -277,30 +279,33 @@ static void solve_task(speed_eval *e, speed_task *t) {
   free(fs);
 }
 
-/* The tasks: per fixed combination its fixed speed; per free one free, both conversions and Annex A. */
+/* The tasks: each combination's methods (sweep_plan_methods). */
 static size_t list_tasks(const sweep_plan *p, speed_task *tasks) {
   size_t n = 0;
   for (size_t c = 0; c < p->comb_count; c++) {
-    if (p->combs[c].free_mass == 0) {
-      tasks[n++] = (speed_task){c, STORE_METHOD_FIXED, NAN, NULL, 0};
-      continue;
-    }
-    tasks[n++] = (speed_task){c, STORE_METHOD_FREE, NAN, NULL, 0};
-    if (p->fixed_comb[c] != SWEEP_NONE) {
-      tasks[n++] = (speed_task){c, STORE_METHOD_CONVERTED, NAN, NULL, 0};
-      tasks[n++] = (speed_task){c, STORE_METHOD_CONVERTED_TRIANGLE, NAN, NULL, 0};
-    }
-    tasks[n++] = (speed_task){c, STORE_METHOD_ISO_ANNEX_A, NAN, NULL, 0};
+    store_method methods[STORE_METHOD_COUNT];
+    size_t count = sweep_plan_methods(p, c, methods);
+    for (size_t m = 0; m < count; m++) tasks[n++] = (speed_task){c, methods[m], NAN, NULL, 0};
   }
   return n;
 }
 
 static void store_speed(sweep_ctx *x, const speed_task *t) {
-  const cases_combination *c = &x->plan.combs[t->comb];
-  char config[SCENARIO_KEY_SIZE], msg[ERR - 64];
-  scenario_config_key(c, config);
-  store_speed_row row = {config, c->robot->name, c->payload->mass, c->device->name, c->body_area->id,
-                         c->free_mass, t->method, t->speed * 1e3, t->note};
+  const sweep_plan *p = &x->plan;
+  const cases_campaign *cp = p->combs[t->comb].campaign;
+  char msg[ERR - 64];
+  /* above the fastest speed studied: found by simulating beyond the study's speeds (not Annex A's formula) */
+  int extrapolated = t->method == STORE_METHOD_ISO_ANNEX_A ? -1 : t->speed > sweep_plan_top_speed(p, t->comb);
+  store_speed_row row = {.speeds_key = p->speeds_keys[t->comb],
+                         .config_key = p->config_keys[t->comb],
+                         .method = t->method,
+                         .permissible_speed_mm_s = t->speed * 1e3,
+                         .extrapolated = extrapolated,
+                         .note = t->note,
+                         .force_limit_N = cases_transient_force_limit(p->combs[t->comb].body_area),
+                         .speed_from_mm_s = cp->speed_from * 1e3,
+                         .speed_to_mm_s = cp->speed_to * 1e3,
+                         .speed_step_mm_s = cp->speed_step * 1e3};
   if (store_put_speed(x->db, &row, NULL, msg, sizeof msg) != STORE_OK) set_error(x, "results store: %s", msg);
 }
 
@@ -321,16 +326,14 @@ static void store_speeds(sweep_ctx *x, const speed_task *tasks, size_t n) {
 
 /* 1 when the store has this task's speed already (a resumed run). */
 static int speed_stored(sweep_ctx *x, const speed_task *t) {
-  char config[SCENARIO_KEY_SIZE];
-  scenario_config_key(&x->plan.combs[t->comb], config);
   double v;
   bool found = false;
-  store_get_speed(x->db, config, t->method, &v, NULL, 0, &found, NULL, 0);
+  store_get_speed(x->db, x->plan.speeds_keys[t->comb], t->method, &v, NULL, 0, &found, NULL, 0);
   return found;
 }
 
 static void run_speeds(sweep_ctx *x) {
-  speed_task *tasks = malloc((4 * x->plan.comb_count + 1) * sizeof *tasks);
+  speed_task *tasks = malloc((STORE_METHOD_COUNT * x->plan.comb_count + 1) * sizeof *tasks);
   if (!tasks) {
     set_error(x, "%s", "out of memory");
     return;
@@ -361,50 +364,78 @@ static void run_speeds(sweep_ctx *x) {
 
 /* ---- the run ---- */
 
-/* FNV-1a 64 of the study file: identifies the study a store was filled from (not a security hash). */
-static void study_hash(const char *path, char out[32]) {
-  FILE *f = path ? fopen(path, "rb") : NULL;
-  unsigned long long h = 1469598103934665603ull;
-  int ch;
-  while (f && (ch = fgetc(f)) != EOF) h = (h ^ (unsigned char)ch) * 1099511628211ull;
-  if (f) fclose(f);
-  snprintf(out, 32, "fnv1a64:%016llx", h);
+/* "sha256:HEX" of the file `path`, "" when there is none or it cannot be read. */
+static void file_hash(const char *path, char out[80]) {
+  store_hash h;
+  char hex[STORE_HASH_HEX_SIZE];
+  store_hash_init(&h);
+  out[0] = '\0';
+  if (path && *path && store_hash_add_file(&h, path) == 0) {
+    store_hash_hex(&h, hex);
+    snprintf(out, 80, "sha256:%s", hex);
+  }
 }
 
-/* Opens (or starts afresh) the store in the output folder and records the run. */
+/* "sha256:HEX" of the case files' contents: each file's name and hash, in the order they load; "" without
+ * a cases set. */
+static void cases_hash(const cases_set *set, char out[80]) {
+  const char *paths[4] = {NULL, NULL, NULL, NULL};
+  if (set) paths[0] = set->body_areas_path, paths[1] = set->materials_path, paths[2] = set->devices_path,
+           paths[3] = set->robots_path;
+  store_hash h;
+  char hex[STORE_HASH_HEX_SIZE], one[80];
+  store_hash_init(&h);
+  out[0] = '\0';
+  for (int i = 0; set && i < 4; i++) {
+    const char *slash = paths[i] ? strrchr(paths[i], '/') : NULL;
+    file_hash(paths[i], one);
+    store_hash_add_text(&h, slash ? slash + 1 : paths[i] ? paths[i] : "");
+    store_hash_add_text(&h, " ");
+    store_hash_add_text(&h, one);
+    store_hash_add_text(&h, "\n");
+  }
+  if (!set) return;
+  store_hash_hex(&h, hex);
+  snprintf(out, 80, "sha256:%s", hex);
+}
+
+/* The run's record: study (its absolute path when it resolves), case files, program, command. */
+static store_run_info run_info(const sweep_ctx *x, char study[80], char cases[80], char path[PATH_MAX]) {
+  const cases_set *set = x->opt->cases;
+  file_hash(x->opt->study_path, study);
+  cases_hash(set, cases);
+  if (!x->opt->study_path || !realpath(x->opt->study_path, path))
+    snprintf(path, PATH_MAX, "%s", x->opt->study_path ? x->opt->study_path : "");
+  return (store_run_info){.study_name = x->study->name,
+                          .study_path = path,
+                          .study_hash = study,
+                          .cases_dir = set && set->dir ? set->dir : "",
+                          .cases_hash = cases,
+                          .program_version = x->opt->program_version,
+                          .command_line = x->opt->command_line ? x->opt->command_line : "",
+                          .physics_version = SCENARIO_PHYSICS_VERSION,
+                          .threads = x->threads};
+}
+
+/* Opens (or starts afresh) the store in the output folder, records the run and its plan. */
 static int open_store(sweep_ctx *x, const char *dir, int64_t *run_id) {
-  char path[1200], msg[ERR - 64], hash[32];
-  if (outfile_make_dirs(dir) != 0) {
-    snprintf(msg, sizeof msg, "cannot create the output folder %s: %s", dir, strerror(errno));
-    set_error(x, "%s", msg);
-    return -1;
-  }
-  /* the store, its journal and the exports all go there: say so now, not as an SQLite open error */
-  if (access(dir, W_OK) != 0) {
-    snprintf(msg, sizeof msg, "cannot write in the output folder %s: %s", dir, strerror(errno));
-    set_error(x, "%s", msg);
-    return -1;
-  }
+  char path[1200], msg[ERR - 64], study[80], cases[80], study_path[PATH_MAX];
   layout_path(dir, LAYOUT_STORE, path, sizeof path);
-  if (store_open(path, &x->db, msg, sizeof msg) != STORE_OK) {
+  store_options so;
+  store_options_default(&so);
+  so.replace_unusable = x->opt->fresh; /* --fresh starts over even from a damaged or older store */
+  if (store_open_options(path, &so, &x->db, msg, sizeof msg) != STORE_OK) {
     set_error(x, "%s", msg);
     return -1;
   }
-  study_hash(x->opt->study_path, hash);
-  store_run_info info = {x->study->name, x->opt->study_path ? x->opt->study_path : "", hash,
-                         x->opt->program_version, x->threads};
+  store_run_info info = run_info(x, study, cases, study_path);
   if ((x->opt->fresh && store_reset(x->db, msg, sizeof msg) != STORE_OK) ||
-      store_run_start(x->db, &info, run_id, msg, sizeof msg) != STORE_OK) {
+      store_run_start(x->db, &info, run_id, msg, sizeof msg) != STORE_OK ||
+      sweep_plan_record(&x->plan, x->db, msg, sizeof msg) != 0) {
     set_error(x, "results store: %s", msg);
     return -1;
   }
   return 0;
-}
-
-static void setup_physics(sweep_ctx *x) {
-  phys_options_default(&x->physics);
-  x->physics.dt = x->study->options.dt;
-  x->physics.onset_fraction = x->study->options.onset_fraction;
 }
 
 static void draw(sweep_ctx *x, const char *dir, sweep_report *rep);
@@ -429,9 +460,15 @@ static void run_phases(sweep_ctx *x, const char *dir, sweep_report *rep) {
   if (stop_requested(x)) return;
   run_speeds(x);
   rep->interrupted = x->opt->stop && *x->opt->stop;
+  if (stop_requested(x)) return;
+  /* every number is stored: the run is finished, and its exports and report say so */
   char msg[ERR - 64];
-  if (!stop_requested(x) && summary_write(x->db, x->study, dir, msg, sizeof msg) != 0)
-    set_error(x, "%s", msg);
+  if (store_run_finish(x->db, x->run_id, STORE_RUN_FINISHED, msg, sizeof msg) != STORE_OK) {
+    set_error(x, "results store: %s", msg);
+    return;
+  }
+  x->finished = 1;
+  if (summary_write(x->db, x->study, dir, msg, sizeof msg) != 0) set_error(x, "%s", msg);
   if (!stop_requested(x) && !x->opt->no_charts) draw(x, dir, rep);
 }
 
@@ -453,18 +490,16 @@ static int run_one(const cases_study *study, const sweep_options *o, sweep_repor
   memset(rep, 0, sizeof *rep);
   double start = progress_now();
   sweep_ctx x = {.study = study, .opt = o, .threads = o->threads > 0 ? o->threads : omp_get_num_procs()};
-  setup_physics(&x);
   const char *dir = o->output_dir ? o->output_dir : study->options.output;
   snprintf(rep->output_dir, sizeof rep->output_dir, "%s", dir);
   if (sweep_plan_build(study, &x.plan, msg, size) != 0) return 1;
   rep->scenarios = x.plan.point_count_total;
-  int64_t run_id = 0;
-  if (open_store(&x, dir, &run_id) == 0) run_phases(&x, dir, rep);
-  if (x.db) {
+  if (open_store(&x, dir, &x.run_id) == 0) run_phases(&x, dir, rep);
+  if (x.db && x.run_id > 0 && (x.failed || !x.finished)) {
     store_run_status status = x.failed ? STORE_RUN_FAILED : rep->interrupted ? STORE_RUN_INTERRUPTED : STORE_RUN_FINISHED;
-    store_run_finish(x.db, run_id, status, NULL, 0);
-    store_close(x.db, NULL, 0);
+    store_run_finish(x.db, x.run_id, status, NULL, 0);
   }
+  store_close(x.db, NULL, 0);
   rep->computed = x.computed;
   rep->rejected = x.rejected;
   rep->simulations = x.simulations;
@@ -493,13 +528,41 @@ static void add_report(sweep_report *total, const sweep_report *part) {
   total->interrupted |= part->interrupted;
 }
 
-int sweep_run(const cases_study *study, const sweep_options *o, sweep_report *report, char *msg, size_t size) {
-  sweep_report local, part;
-  sweep_report *rep = report ? report : &local;
-  double start = progress_now();
-  const char *dir = o->output_dir ? o->output_dir : study->options.output;
+/* Creates the output folder `dir` if missing, checks that it can be written, and takes its lock (one
+ * sweep per folder). Returns 0, or 1 with one line in msg. */
+static int prepare_folder(const char *dir, store_lock **lock, char *msg, size_t size) {
+  char path[1200], why[ERR - 64];
+  if (outfile_make_dirs(dir) != 0)
+    return err_set(msg, size, 1, "cannot create the output folder %s: %s", dir, strerror(errno));
+  /* the store, its journal and the exports all go there: say so now, not as an SQLite open error */
+  if (access(dir, W_OK) != 0) return err_set(msg, size, 1, "cannot write in the output folder %s: %s", dir, strerror(errno));
+  layout_path(dir, LAYOUT_LOCK, path, sizeof path);
+  store_status st = store_lock_take(path, lock, why, sizeof why);
+  if (st == STORE_ERR_BUSY)
+    return err_set(msg, size, 1, "the output folder %s is in use by another sweep (%s): wait for it to end, or use "
+                   "another --output", dir, why);
+  return st == STORE_OK ? 0 : err_set(msg, size, 1, "%s", why);
+}
+
+/* Takes the locks of the study's folder and its companions' (locks[0..1 + companions)), before anything
+ * runs, so that a second sweep into the same folder stops at once. Returns 0, or 1 with msg (none held). */
+static int lock_folders(const cases_study *study, const char *dir, store_lock **locks, char *msg, size_t size) {
   char sub[1100];
-  memset(rep, 0, sizeof *rep);
+  int rc = prepare_folder(dir, &locks[0], msg, size);
+  for (size_t i = 0; rc == 0 && i < study->companion_count; i++) {
+    layout_companion_dir(dir, &study->companions[i], sub, sizeof sub);
+    if ((rc = prepare_folder(sub, &locks[i + 1], msg, size)) != 0) companion_failed(&study->companions[i], msg, size);
+  }
+  if (rc != 0)
+    for (size_t i = 0; i <= study->companion_count; i++) store_lock_release(locks[i]), locks[i] = NULL;
+  return rc;
+}
+
+/* The study's companions, then the study itself (the locks are held). */
+static int run_all(const cases_study *study, const sweep_options *o, const char *dir, sweep_report *rep, char *msg,
+                   size_t size) {
+  sweep_report part;
+  char sub[1100];
   /* Companions first: the study's report shows their results. */
   for (size_t i = 0; i < study->companion_count && !rep->interrupted; i++) {
     sweep_options co = *o;
@@ -514,9 +577,24 @@ int sweep_run(const cases_study *study, const sweep_options *o, sweep_report *re
     if (run_one(study, o, &part, msg, size) != 0) return 1;
     add_report(rep, &part);
   }
+  return 0;
+}
+
+int sweep_run(const cases_study *study, const sweep_options *o, sweep_report *report, char *msg, size_t size) {
+  sweep_report local;
+  sweep_report *rep = report ? report : &local;
+  double start = progress_now();
+  const char *dir = o->output_dir ? o->output_dir : study->options.output;
+  memset(rep, 0, sizeof *rep);
+  store_lock **locks = calloc(study->companion_count + 1, sizeof *locks);
+  if (!locks) return err_set(msg, size, 1, "out of memory");
+  int rc = lock_folders(study, dir, locks, msg, size);
+  if (rc == 0) rc = run_all(study, o, dir, rep, msg, size);
+  for (size_t i = 0; i <= study->companion_count; i++) store_lock_release(locks[i]);
+  free(locks);
   snprintf(rep->output_dir, sizeof rep->output_dir, "%s", dir);
   rep->seconds = progress_now() - start;
-  return 0;
+  return rc;
 }
 
 static int redraw_one(const cases_study *study, const char *dir, int threads, size_t *charts, char *msg, size_t size) {

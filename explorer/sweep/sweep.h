@@ -26,6 +26,9 @@ typedef struct {
   const char *output_dir;           /* where results go; NULL: the study's output option             */
   const char *study_path;           /* the study file (for the run's metadata and hash)             */
   const char *program_version;
+  const char *command_line;         /* the command as typed, for the run's record; NULL: none       */
+  const cases_set *cases;           /* the set the study was loaded against: its folder and the hash of
+                                       its case files go into the run's record; NULL: not recorded     */
   volatile sig_atomic_t *stop;      /* set (e.g. by SIGINT) to stop after storing what has finished; may be NULL */
 } sweep_options;
 
@@ -47,9 +50,10 @@ typedef struct {
 void sweep_options_default(sweep_options *options);
 
 /* Runs `study` (its cases set must outlive the call): first each of its companions into OUTPUT/NAME,
- * then the study itself, whose report shows their results; the report adds up all runs. Returns 0 on
- * success (check report->interrupted) or 1 on a runtime failure (store, files, engine) with one line in
- * msg. report may be NULL. */
+ * then the study itself, whose report shows their results; the report adds up all runs. The folders are
+ * locked first (results.lock, explorer/study/layout.h): while another sweep holds one, this one stops at
+ * once. Returns 0 on success (check report->interrupted) or 1 on a runtime failure (a folder in use,
+ * store, files, engine) with one line in msg. report may be NULL. */
 int sweep_run(const cases_study *study, const sweep_options *options, sweep_report *report, char *msg,
               size_t msg_size);
 
