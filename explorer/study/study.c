@@ -291,6 +291,18 @@ static cases_status parse_companions(ydoc *c, const yaml_node_t *seq, study_data
 /* ------------------------------------------------------------------------------------------------ */
 /* The study file                                                                                   */
 
+/* Checks that a study's name is a plain name: it names the study's output folder, and a companion's
+ * folder inside its study's, so it must never lead out of it (".", "..", a path). */
+static cases_status check_name(ydoc *c, const yaml_node_t *n, const char *name) {
+  if (!name[0] || strcmp(name, ".") == 0 || strcmp(name, "..") == 0 || strpbrk(name, "/\\"))
+    return ydoc_fail(c, n, "'name' must be a plain name (letters, digits, '_', '-', ...), not '%s': it names the "
+                     "study's output folder", name);
+  for (const char *p = name; *p; p++)
+    if ((unsigned char)*p < 0x20 || *p == 0x7f)
+      return ydoc_fail(c, n, "'name' must be a plain name, without control characters");
+  return CASES_OK;
+}
+
 /* Reads a study file: name, options over their defaults, campaigns. */
 static cases_status parse_study_file(ydoc *c, void *data) {
   study_data *d = data;
@@ -299,6 +311,7 @@ static cases_status parse_study_file(ydoc *c, void *data) {
   void *mem;
   YDOC_TRY(ydoc_check_mapping(c, root, "the study file", STUDY_KEYS));
   YDOC_TRY(ydoc_get_text(c, root, "name", &s->name));
+  YDOC_TRY(check_name(c, ydoc_find(c, root, "name"), s->name));
   YDOC_TRY(ydoc_get_text(c, root, "description", &s->description));
   YDOC_TRY(default_options(c, s));
   const yaml_node_t *options = ydoc_find(c, root, "options");
