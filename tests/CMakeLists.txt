@@ -105,3 +105,14 @@ if(NOT PFMD_SANITIZE)
 endif()
 # libFuzzer harnesses: only with -DPFMD_FUZZ=ON and CC=clang (tests/fuzz/CMakeLists.txt)
 add_subdirectory(fuzz)
+
+# issue 14, results you can trust: identities of parameters, the plan of a run, extrapolated and
+# conservative marks, integrity and version checks, the folder lock (cmocka); and end to end (bash):
+# stale results after an edit, narrowing, provenance, report status, two sweeps, a damaged store, a full disk
+add_executable(test_store_trust test_store_trust.c)
+target_include_directories(test_store_trust PRIVATE ${CMOCKA_INCLUDE_DIR})
+target_link_libraries(test_store_trust PRIVATE pfmd_commands SQLite::SQLite3 ${CMOCKA_LIBRARIES} ${MATH_LIBRARY})
+add_test(NAME store_trust COMMAND test_store_trust)
+add_test(NAME cli_trust_store COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_trust_store.sh $<TARGET_FILE:pfmd-explorer>
+         ${PROJECT_SOURCE_DIR}/cases)
+set_tests_properties(cli_trust_store PROPERTIES TIMEOUT 600)
