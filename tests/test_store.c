@@ -22,45 +22,9 @@
 #include <sqlite3.h>
 
 #include "explorer/store/store.h"
-
-/* Per-test state: a fresh temporary folder and the database path in it. */
-typedef struct {
-  char dir[64];
-  char db[128];
-} fixture;
-
-static int remove_entry(const char *path, const struct stat *sb, int flag, struct FTW *ftw) {
-  (void)sb, (void)flag, (void)ftw;
-  return remove(path);
-}
-
-static int setup(void **state) {
-  fixture *f = calloc(1, sizeof *f);
-  if (!f) return -1;
-  snprintf(f->dir, sizeof f->dir, "/tmp/test_store.XXXXXX");
-  if (!mkdtemp(f->dir)) {
-    free(f);
-    return -1;
-  }
-  snprintf(f->db, sizeof f->db, "%s/results.sqlite", f->dir);
-  *state = f;
-  return 0;
-}
-
-static int teardown(void **state) {
-  fixture *f = *state;
-  nftw(f->dir, remove_entry, 16, FTW_DEPTH | FTW_PHYS);
-  free(f);
-  return 0;
-}
+#include "store_fixture.h"
 
 /* ---- helpers ---------------------------------------------------------------------------------- */
-
-#define CHECK(call)                                                                                     \
-  do {                                                                                                  \
-    store_status st_ = (call);                                                                          \
-    if (st_ != STORE_OK) fail_msg("%s -> %s: %s", #call, store_status_name(st_), msg);                  \
-  } while (0)
 
 static store *open_store(const char *path) {
   char msg[512] = "";
