@@ -35,7 +35,7 @@ static void head(FILE *f, const char *study) {
         ".pair img{width:calc(50% - 8px)}.note{color:#444;font-size:14px}\n"
         "td.within{color:#006400}td.outside{color:#b00000;font-weight:bold}td.not{color:#666}\n"
         "td.extrapolated{background:#fff1c7}td.notconservative{color:#b00000;font-weight:bold;background:#fde3e3}\n"
-        "table.params td{font-size:13px;padding:2px 6px}td.code{font-family:monospace;font-size:12px;word-break:break-all}\n"
+        "table.params td{font-size:13px;padding:2px 6px}td.label{min-width:150px}td.code{font-family:monospace;font-size:12px;word-break:break-all}\n"
         "@media print{body{margin:0;max-width:none}section{break-inside:avoid}h2{break-before:page}}\n"
         "</style></head><body>\n",
         f);
@@ -323,7 +323,7 @@ static const struct {
     {"pad_stiffness_N_per_m", "c<sub>D</sub> [N/mm]", 1e-3}, {"pad_damping_N_s_per_m", "d<sub>D</sub> [N s/m]", 1},
     {"spring_stiffness_N_per_m", "c<sub>S</sub> [N/mm]", 1e-3}, {"bumper_mass_kg", "m<sub>B</sub> [kg]", 1},
     {"free_mass_kg", "m<sub>H</sub> [kg]", 1},          {"guide_friction_N", "friction [N]", 1},
-    {"drive", "drive", 0},                              {"dt_s", "step [s] (0: auto)", 1},
+    {"drive", "drive", 0},                              {"dt_s", "dt [s]", 1},
     {"onset_fraction", "onset [-]", 1},                 {"trace", "trace", 0}};
 #define PARAMETER_COLUMN_COUNT (sizeof PARAMETER_COLUMNS / sizeof PARAMETER_COLUMNS[0])
 
@@ -350,7 +350,8 @@ static void parameters(FILE *f, store *db) {
   size_t n = 0;
   fputs("<h2>Parameters of every configuration</h2>\n<p class=note>As this run resolved them from the case files "
         "(cases folder and hash above) and the study, and as the store keeps them with each result: a result is "
-        "reused only for exactly these parameters. The table shows the main ones; summary.json "
+        "reused only for exactly these parameters (dt 0: the step chosen from the stiffest mode). The table "
+        "shows the main ones; summary.json "
         "(&ldquo;configurations&rdquo;) and the table configuration_parameters of results.sqlite have all.</p>\n",
         f);
   if (store_plan_configurations(db, &list, &n, NULL, 0) != STORE_OK || n == 0) {
@@ -362,8 +363,11 @@ static void parameters(FILE *f, store *db) {
   for (size_t k = 0; k < PARAMETER_COLUMN_COUNT; k++) fprintf(f, "<th>%s</th>", PARAMETER_COLUMNS[k].head);
   fputs("</tr>\n", f);
   for (size_t i = 0; i < n; i++) {
-    fputs("<tr><td>", f);
-    esc(f, list[i].label);
+    fputs("<tr><td class=label>", f);
+    for (const char *ch = list[i].label; *ch; ch++) { /* "UR10e|3.6 kg|..." as "UR10e, 3.6 kg, ..." */
+      char one[2] = {*ch, '\0'};
+      esc(f, *ch == '|' ? ", " : one);
+    }
     fputs("</td>", f);
     for (size_t k = 0; k < PARAMETER_COLUMN_COUNT; k++) parameter_cell(f, &list[i], k);
     fputs("</tr>\n", f);
