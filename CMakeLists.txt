@@ -46,6 +46,7 @@ find_package(cJSON REQUIRED)
 find_package(cmocka REQUIRED)  # sets CMOCKA_INCLUDE_DIR, CMOCKA_LIBRARIES
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
+pkg_check_modules(NETTLE REQUIRED IMPORTED_TARGET nettle)  # SHA-256 of the results' identities
 # UDUNITS-2 ships neither a CMake config nor a pkg-config file in Debian.
 find_path(UDUNITS2_INCLUDE_DIR udunits2.h REQUIRED)
 find_library(UDUNITS2_LIBRARY udunits2 REQUIRED)

@@ -126,3 +126,14 @@ add_test(NAME trust_sweep COMMAND test_trust_sweep)
 add_test(NAME cli_trust_sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_trust_sweep.sh $<TARGET_FILE:pfmd-explorer>
          ${PROJECT_SOURCE_DIR}/cases)
 set_tests_properties(cli_trust_sweep PROPERTIES TIMEOUT 600)
+
+# issue 14, results you can trust: identities of parameters, the plan of a run, extrapolated and
+# conservative marks, integrity and version checks, the folder lock (cmocka); and end to end (bash):
+# stale results after an edit, narrowing, provenance, report status, two sweeps, a damaged store, a full disk
+add_executable(test_store_trust test_store_trust.c)
+target_include_directories(test_store_trust PRIVATE ${CMOCKA_INCLUDE_DIR})
+target_link_libraries(test_store_trust PRIVATE pfmd_commands SQLite::SQLite3 ${CMOCKA_LIBRARIES} ${MATH_LIBRARY})
+add_test(NAME store_trust COMMAND test_store_trust)
+add_test(NAME cli_trust_store COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_trust_store.sh $<TARGET_FILE:pfmd-explorer>
+         ${PROJECT_SOURCE_DIR}/cases)
+set_tests_properties(cli_trust_store PROPERTIES TIMEOUT 600)

@@ -4,6 +4,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "explorer/cli/cli.h"
 #include "explorer/commands/commands.h"
@@ -20,10 +21,11 @@ static void folder_of(const char *path, char *out, size_t size) {
 
 #define PROG "pfmd-explorer chart"
 
-/* The study path recorded by the store's last run. Returns 0, or 2 with err. */
-static int recorded_study(const char *db_path, char *study, size_t size, char *err) {
+/* The study path and the cases folder recorded by the store's last run (the store is checked on opening:
+ * a damaged one is refused). Returns 0, or 2 with err. */
+static int recorded_study(const char *db_path, char *study, char *cases, size_t size, char *err) {
   store *db = NULL;
-  store_run_row run;
+  static store_run_row run;
   bool found = false;
   if (store_open_readonly(db_path, &db, err, CLI_ERR_SIZE) != STORE_OK ||
       store_last_run(db, &run, &found, err, CLI_ERR_SIZE) != STORE_OK) {
@@ -33,6 +35,7 @@ static int recorded_study(const char *db_path, char *study, size_t size, char *e
   store_close(db, NULL, 0);
   if (!found) return cli_fail(err, "%s records no run, so no study to draw", db_path);
   snprintf(study, size, "%s", run.study_path);
+  snprintf(cases, size, "%s", run.cases_dir);
   return 0;
 }
 
@@ -50,7 +53,9 @@ static int collect(int argc, char **argv, int *threads, const char **cases_arg, 
     if (code == 'h') {
       printf("Usage: " PROG " RESULTS.sqlite [--threads N] [--cases DIR]\n"
              "Draws the charts (charts/) and report.html of a sweep again from its results store, without\n"
-             "simulating; the study is the one the store's last run recorded.\n");
+             "simulating; the study and the cases folder are the ones the store's last run recorded (--cases:\n"
+             "another). Only results of exactly the parameters the study and case files give are shown; a\n"
+             "damaged store is refused.\n");
       return -1;
     }
     if (code == 't') {
@@ -74,11 +79,15 @@ static int collect(int argc, char **argv, int *threads, const char **cases_arg, 
 static int redraw(int argc, char **argv, char *err) {
   int threads = 0;
   const char *cases_arg = NULL, *db_path = NULL;
-  char study_path[4096], dir[4096];
+  char study_path[4096], run_cases[4096], dir[4096];
   int rc = collect(argc, argv, &threads, &cases_arg, &db_path, err);
-  if (!rc) rc = recorded_study(db_path, study_path, sizeof study_path, err);
+  if (!rc) rc = recorded_study(db_path, study_path, run_cases, sizeof study_path, err);
   if (rc) return rc;
   folder_of(db_path, dir, sizeof dir);
+  struct stat info;
+  /* the run's own case files, unless --cases says otherwise or they are gone: the same parameters, the
+   * same keys, so the charts find the run's results */
+  if (!cases_arg && run_cases[0] && stat(run_cases, &info) == 0 && S_ISDIR(info.st_mode)) cases_arg = run_cases;
   cases_set set = {0};
   cases_study study = {0};
   if (cases_load_all(cases_dir(cases_arg), &set, err, CLI_ERR_SIZE) != CASES_OK ||

@@ -18,6 +18,7 @@
 #include "explorer/commands/commands.h"
 #include "explorer/io/outfile.h"
 #include "explorer/report/published.h"
+#include "explorer/store/method.h"
 #include "explorer/store/store.h"
 #include "explorer/study/layout.h"
 #include "explorer/study/sweep_plan.h"
@@ -65,18 +66,22 @@ static void print_help(void) {
          "                  the seed's test plan)\n"
          "  --threads N     worker threads (default: all cores); results do not depend on it\n"
          "  --output DIR    where results go (default: the study's output option)\n"
-         "  --fresh         discard stored results and start over (default: continue where it stopped)\n"
+         "  --fresh         discard stored results and start over (default: continue where it stopped);\n"
+         "                  also replaces a damaged store, or one of an older pfmd-explorer\n"
          "  --quiet         no progress (default: a bar on a terminal, else a line every %.0f s on stderr)\n"
          "  --no-charts     skip the charts and report.html (numbers and exports only)\n"
          "  --cases DIR     the cases/ folder (default: $PFMD_CASES, else the installed cases)\n"
          "  --max-scenarios N  run a study of up to N scenarios, its companions' included (default %zu);\n"
          "                  a bigger one is refused with its estimated time, memory and disk\n\n"
          "Writes DIR/results.sqlite (every scenario, impact, conversion and speed; read it with\n"
-         "'sqlite3'), results.csv, permissible_speeds.csv, summary.json, charts/ and report.html. Ctrl-C\n"
+         "'sqlite3'), results.csv, permissible_speeds.csv, summary.json, charts/ and report.html. A rerun\n"
+         "reuses exactly the stored results whose parameters (study options and case-file values, resolved)\n"
+         "are unchanged and simulates the rest; the exports and the report hold the current study only. One\n"
+         "sweep per output folder: a second one stops at once (results.lock names the process). Ctrl-C\n"
          "(SIGINT) or SIGTERM stops any phase within a second after storing what has finished, says what is\n"
          "stored and records the run as interrupted; run the same command again to continue (a second\n"
          "signal ends it at once). Exit status: 0 done, 130 stopped by SIGINT, 143 by SIGTERM, 1 runtime\n"
-         "failure, 2 bad input.\n",
+         "failure (also: the folder in use, a damaged store), 2 bad input.\n",
          PROGRESS_LINE_INTERVAL, SWEEP_PLAN_DEFAULT_MAX_SCENARIOS);
 }
 
@@ -165,6 +170,25 @@ static void print_comparison(const cases_study *study, store *db, const char *di
   free(rows);
 }
 
+/* "warning: 32 of 96 converted (p) speeds lie above the free PFMD's ..." and the speeds found above the
+ * studied range, when there are any. */
+static void print_flags(store *db) {
+  store_speed_flags flags[STORE_METHOD_COUNT];
+  if (store_speed_flags_count(db, flags, NULL, 0) != STORE_OK) return;
+  size_t above = 0;
+  for (int m = 0; m < STORE_METHOD_COUNT; m++) {
+    above += flags[m].extrapolated;
+    const store_method_info *info = store_method_info_of((store_method)m);
+    if (info->conversion && flags[m].not_conservative)
+      printf("warning: %zu of %zu %s speeds lie above the free PFMD's: the conversion is not conservative there "
+             "(conservative = no in permissible_speeds.csv)\n", flags[m].not_conservative, flags[m].with_speed,
+             info->text);
+  }
+  if (above)
+    printf("note: %zu permissible speeds lie above the speeds studied, found by simulating beyond them "
+           "(extrapolated = yes)\n", above);
+}
+
 static void print_summary(const cases_study *study, const sweep_report *r) {
   char path[1100];
   layout_path(r->output_dir, LAYOUT_STORE, path, sizeof path);
@@ -185,6 +209,7 @@ static void print_summary(const cases_study *study, const sweep_report *r) {
            100 * s.triangle.mean_dx_rel, s.triangle.mean_dx_abs_N, 100 * s.triangle.share_conservative,
            s.triangle.count);
   }
+  if (db) print_flags(db);
   if (db) print_comparison(study, db, r->output_dir);
   store_close(db, NULL, 0);
   printf("results in %s/: results.sqlite, results.csv, permissible_speeds.csv, summary.json", r->output_dir);
@@ -276,11 +301,28 @@ static int run_study(const cases_study *study, sweep_args *a) {
   return rc;
 }
 
+/* The command as typed, "pfmd-explorer sweep ...", for the run's record; words with a character a shell
+ * would take apart are single-quoted. */
+static void command_line(int argc, char **argv, char *out, size_t size) {
+  size_t used = (size_t)snprintf(out, size, "pfmd-explorer");
+  for (int i = 0; i < argc && used < size; i++) {
+    const char *w = argv[i];
+    int plain = *w && strspn(w, "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789-_./=:,+@%") == strlen(w);
+    used += (size_t)snprintf(out + used, size - used, plain ? " %s" : " '", w);
+    for (const char *c = w; !plain && *c && used < size; c++)
+      used += (size_t)snprintf(out + used, size - used, *c == '\'' ? "'\\''" : "%c", *c);
+    if (!plain && used < size) used += (size_t)snprintf(out + used, size - used, "'");
+  }
+}
+
 int cmd_sweep(int argc, char **argv) {
   sweep_args a = {.study = DEFAULT_STUDY, .max_scenarios = SWEEP_PLAN_DEFAULT_MAX_SCENARIOS};
   sweep_options_default(&a.run);
   a.run.progress = 1;
   a.run.program_version = PFMD_VERSION;
+  char typed[4096];
+  command_line(argc, argv, typed, sizeof typed); /* before getopt reorders argv */
+  a.run.command_line = typed;
   char msg[CLI_ERR_SIZE] = "";
   int rc = collect(argc, argv, &a, msg);
   if (rc == 2) fprintf(stderr, PROG ": %s\n", msg);
@@ -293,6 +335,7 @@ int cmd_sweep(int argc, char **argv) {
   }
   rc = load_study(&set, a.study, &study, &a.run.study_path, msg);
   if (rc) fprintf(stderr, PROG ": %s\n", msg);
+  a.run.cases = &set;
   if (rc == 0) rc = check_size(&study, a.max_scenarios, a.run.threads);
   if (rc == 0) rc = run_study(&study, &a);
   cases_study_free(&study);
