@@ -692,6 +692,65 @@ static void test_error_encoding(void **state) {
   expect_error("cr_only.csv", "time_s,force_N\r0,0\r1,1\r", TRACE_READ_ERR_ENCODING, 1, "carriage return");
 }
 
+/* A row with more cells than the header, or fewer (even when the columns read are there), is an error at its
+ * line: a fourth cell used to be ignored and the second taken as the force. Headerless files compare with the
+ * first data row. */
+static void test_error_cell_count(void **state) {
+  (void)state;
+  expect_error("extra_cell.csv", "time_s,force_N\n0,0\n0.001,1,5\n", TRACE_READ_ERR_EXTRA_CELL, 3,
+               "the row has 3 cells, the header 2 (delimiter ',')");
+  /* a German export read with the wrong separator: "0,5;12,5;0" is three cells under a two-cell header */
+  expect_error("de_extra.csv", "Zeit [ms];Kraft [N]\n0;0\n0,5;12,5;0\n", TRACE_READ_ERR_EXTRA_CELL, 3, "3 cells");
+  expect_error("four_cells.csv", "t [ms],F [N],x [mm]\n0,0,0\n1,2,3,4\n", TRACE_READ_ERR_EXTRA_CELL, 3,
+               "4 cells, the header 3");
+  expect_error("short_unused.csv", "t [ms],F [N],x [mm]\n0,0,0\n1,2\n", TRACE_READ_ERR_MISSING_CELL, 3,
+               "the row has 2 cells, the header 3");
+  trace_read_options o = trace_read_options_default();
+  o.time_column = "1";
+  o.force_column = "2";
+  expect_error_with("headerless_extra.csv", "0,0\n1,2\n2,3,4\n", &o, TRACE_READ_ERR_EXTRA_CELL, 3,
+                    "3 cells, the first row 2");
+}
+
+/* Lines, files and sample counts are bounded: a line longer than TRACE_READ_MAX_LINE, /dev/zero (NUL bytes,
+ * no line end), more bytes or rows than the options allow. */
+static void test_error_limits(void **state) {
+  (void)state;
+  size_t n = TRACE_READ_MAX_LINE + 100;
+  char *big = malloc(n + 32);
+  assert_non_null(big);
+  strcpy(big, "time_s,force_N\n0,");
+  size_t used = strlen(big);
+  memset(big + used, '1', n);
+  strcpy(big + used + n, "\n");
+  char want[64];
+  snprintf(want, sizeof want, "line longer than %d bytes", TRACE_READ_MAX_LINE);
+  expect_error("long_line.csv", big, TRACE_READ_ERR_LINE_TOO_LONG, 2, want);
+  /* a comment of exactly TRACE_READ_MAX_LINE bytes (CR LF after it) is still a line */
+  big[0] = '#';
+  memset(big + 1, 'x', TRACE_READ_MAX_LINE - 1);
+  strcpy(big + TRACE_READ_MAX_LINE, "\r\ntime_s,force_N\n0,0\n0.001,1\n");
+  const double t2[] = {0, 0.001}, f2[] = {0, 1};
+  expect_trace("max_line.csv", big, 2, t2, f2);
+  free(big);
+  phys_trace tr = used_trace();
+  char msg[512];
+  assert_int_equal(trace_read_file("/dev/zero", NULL, &tr, NULL, msg, sizeof msg), TRACE_READ_ERR_ENCODING);
+  assert_non_null(strstr(msg, "/dev/zero:1: NUL byte"));
+  assert_int_equal(tr.n, 0);
+  phys_trace_free(&tr);
+  trace_read_options o = trace_read_options_default();
+  o.max_bytes = 40;
+  const char *rows = "time_s,force_N\n0,0\n0.001,1\n0.002,2\n0.003,3\n0.004,4\n";
+  expect_error_with("bytes.csv", rows, &o, TRACE_READ_ERR_TOO_LARGE, 5, "file larger than 40 bytes");
+  o = trace_read_options_default();
+  o.max_samples = 3;
+  expect_error_with("samples.csv", rows, &o, TRACE_READ_ERR_TOO_LARGE, 5, "more than 3 samples");
+  o.max_samples = 5;
+  const double t[] = {0, 0.001, 0.002, 0.003, 0.004}, f[] = {0, 1, 2, 3, 4};
+  expect_trace_opt("samples_ok.csv", rows, &o, 5, t, f, NULL);
+}
+
 /* A long cell is cut in the message, control characters shown as '?', a small buffer is not overrun,
  * and msg may be NULL. */
 static void test_error_message_bounds(void **state) {
@@ -752,6 +811,8 @@ int main(void) {
       cmocka_unit_test(test_error_missing_cell),
       cmocka_unit_test(test_error_encoding),
       cmocka_unit_test(test_error_message_bounds),
+      cmocka_unit_test(test_error_cell_count),
+      cmocka_unit_test(test_error_limits),
   };
   return cmocka_run_group_tests(tests, make_tmp_dir, remove_tmp_dir);
 }

@@ -1,7 +1,8 @@
 /* explorer/io/trace_read.c: force traces F(t), and compression tests F(x), from CSV/TSV files as PFMD software
  * and testing machines export them.
  *
- * The file is read line by line (getline). Numbers are parsed by strtod under a private C locale
+ * The file is read line by line into one buffer of TRACE_READ_MAX_LINE bytes (longer lines, larger files and
+ * more samples than the options allow are errors, so no input grows the memory without bound). Numbers are parsed by strtod under a private C locale
  * (uselocale), after a decimal comma has been replaced by a point in a local copy, so neither the
  * user's locale nor the file's decimal separator can change a value. The trace is filled as rows are
  * read and cleared again on any error, so a caller never sees part of a file.
@@ -15,7 +16,6 @@
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/types.h>
 
 #include "base/error.h"
 
@@ -370,6 +370,8 @@ typedef struct {
   size_t prev_line;
   char prev_text[48];
   size_t first_line;          /* line of the first sample */
+  size_t cells;               /* cells of the header, or of the first data row without one */
+  size_t max_bytes, max_samples;
 } reader;
 
 static const char *const option_name[2] = {"--time-column", "--force-column"};
@@ -564,15 +566,33 @@ static trace_read_status read_cell(reader *r, int which, const cell *c, size_t l
   return TRACE_READ_OK;
 }
 
-static trace_read_status read_row(reader *r, const cell_list *cells, size_t line, phys_trace *trace) {
+/* Checks that a data row has as many cells as the header (or the first data row). */
+static trace_read_status check_cell_count(const reader *r, const cell_list *cells, size_t line) {
+  if (cells->n == r->cells) return TRACE_READ_OK;
+  const char *d = r->delim == '\t' ? "tab" : r->delim == ';' ? "';'" : r->delim == ',' ? "','" : "none";
+  const char *other = r->has_header ? "the header" : "the first row";
+  if (cells->n > r->cells)
+    return fail(&r->rep, TRACE_READ_ERR_EXTRA_CELL, line,
+                "the row has %zu cells, %s %zu (delimiter %s); a cell too many would shift or hide a value: fix "
+                "the row, or the delimiter and decimal separator of the export", cells->n, other, r->cells, d);
   size_t need = (r->col[0] > r->col[1] ? r->col[0] : r->col[1]) + 1;
   if (cells->n < need) {
     int w = r->col[0] >= cells->n ? 0 : 1;
-    const char *d = r->delim == '\t' ? "tab" : r->delim == ';' ? "';'" : r->delim == ',' ? "','" : "none";
     return fail(&r->rep, TRACE_READ_ERR_MISSING_CELL, line,
                 "missing cell: the row has %zu cell%s, so no %s (%s) (delimiter %s)", cells->n,
                 cells->n == 1 ? "" : "s", r->where[w], r->what[w], d);
   }
+  return fail(&r->rep, TRACE_READ_ERR_MISSING_CELL, line, "missing cell: the row has %zu cell%s, %s %zu (delimiter %s)",
+              cells->n, cells->n == 1 ? "" : "s", other, r->cells, d);
+}
+
+static trace_read_status read_row(reader *r, const cell_list *cells, size_t line, phys_trace *trace) {
+  if (r->samples == 0 && !r->has_header) r->cells = cells->n;
+  trace_read_status count = check_cell_count(r, cells, line);
+  if (count != TRACE_READ_OK) return count;
+  if (r->samples == r->max_samples)
+    return fail(&r->rep, TRACE_READ_ERR_TOO_LARGE, line, "more than %zu samples; no PFMD export has that many (is "
+                "this a trace?)", r->max_samples);
   double t, f;
   trace_read_status st = read_cell(r, 0, &cells->v[r->col[0]], line, &t);
   if (st == TRACE_READ_OK) st = read_cell(r, 1, &cells->v[r->col[1]], line, &f);
@@ -602,78 +622,130 @@ static int empty_line(const char *s) {
   return 1;
 }
 
+/* The outcome of next_line. */
+typedef enum { LINE_READ, LINE_END, LINE_TOO_LONG, LINE_FILE_TOO_LARGE } line_result;
+
+/* Reads the next line of `in` into buf (TRACE_READ_MAX_LINE + 2 bytes), without its LF and NUL-terminated;
+ * *len is its length (NUL bytes inside count; a CR before the LF too). Stops reading at a line longer than
+ * TRACE_READ_MAX_LINE bytes before its line end (buf then holds its start) and when *total, the bytes read
+ * so far, passes max_bytes. */
+static line_result next_line(FILE *in, char *buf, size_t *len, size_t *total, size_t max_bytes) {
+  size_t n = 0;
+  int c;
+  while ((c = getc_unlocked(in)) != EOF) {
+    if (++*total > max_bytes) return LINE_FILE_TOO_LARGE;
+    if (c == '\n') break;
+    buf[n++] = (char)c;
+    if (n > TRACE_READ_MAX_LINE && !(n == TRACE_READ_MAX_LINE + 1 && c == '\r')) break;
+  }
+  buf[n] = '\0';
+  *len = n;
+  if (n > TRACE_READ_MAX_LINE && !(n == TRACE_READ_MAX_LINE + 1 && buf[n - 1] == '\r' && c == '\n'))
+    return LINE_TOO_LONG;
+  return c == EOF && n == 0 ? LINE_END : LINE_READ;
+}
+
+/* Checks the encoding of line `lineno` (len bytes; CR LF already cut to its text) and returns where its text
+ * starts (after a UTF-8 byte-order mark), or NULL with *st set. */
+static char *line_text(reader *r, char *line, size_t len, size_t lineno, trace_read_status *st) {
+  const unsigned char *u = (const unsigned char *)line;
+  if (lineno == 1 && len >= 2 && ((u[0] == 0xFF && u[1] == 0xFE) || (u[0] == 0xFE && u[1] == 0xFF))) {
+    *st = fail(&r->rep, TRACE_READ_ERR_ENCODING, lineno, "the file is UTF-16 text; export the trace as UTF-8 or ASCII CSV");
+    return NULL;
+  }
+  if (memchr(line, '\0', len)) {
+    *st = fail(&r->rep, TRACE_READ_ERR_ENCODING, lineno,
+               "NUL byte in the line: not a text file (UTF-16?); export the trace as UTF-8 or ASCII CSV");
+    return NULL;
+  }
+  while (len > 0 && line[len - 1] == '\r') line[--len] = '\0';
+  if (strchr(line, '\r')) {
+    *st = fail(&r->rep, TRACE_READ_ERR_ENCODING, lineno,
+               "carriage return inside the line (old Mac CR-only line endings?); save the file with LF or CRLF line "
+               "endings");
+    return NULL;
+  }
+  return lineno == 1 && len >= 3 && u[0] == 0xEF && u[1] == 0xBB && u[2] == 0xBF ? line + 3 : line;
+}
+
+/* The first line that is neither blank nor a comment: the delimiter, the header or the first data row, and
+ * the columns. Returns 1 when `s` was the header (no data in it), 0 when it is a data row, -1 on error. */
+static int first_line(reader *r, char *s, size_t lineno, const column_option opt[2], const unit_entry *defaults[2],
+                      cell_list *cells, trace_read_status *st) {
+  r->delim = strchr(s, '\t') ? '\t' : strchr(s, ';') ? ';' : strchr(s, ',') ? ',' : 0;
+  if (!r->delim) {
+    *st = fail(&r->rep, TRACE_READ_ERR_NO_COLUMNS, lineno,
+               "one column only (no comma, semicolon or tab in the line); a trace needs a time and a force column");
+    return -1;
+  }
+  if (split_cells(s, r->delim, cells) != 0) {
+    *st = fail(&r->rep, TRACE_READ_ERR_NOMEM, lineno, "out of memory");
+    return -1;
+  }
+  for (size_t i = 0; i < cells->n && !r->has_header; i++)
+    if (!data_like(&cells->v[i], r->delim)) r->has_header = 1;
+  if (r->has_header) r->header_line = lineno, r->cells = cells->n;
+  *st = setup_columns(r, opt, defaults, cells, lineno);
+  return *st != TRACE_READ_OK ? -1 : r->has_header;
+}
+
+/* The error of a line too long for the buffer, or of a file beyond its size limit. */
+static trace_read_status limit_error(reader *r, line_result got, char *line, size_t len, size_t lineno) {
+  trace_read_status st = TRACE_READ_OK;
+  if (got == LINE_TOO_LONG && !line_text(r, line, len, lineno, &st)) return st; /* /dev/zero: NUL bytes */
+  if (got == LINE_TOO_LONG)
+    return fail(&r->rep, TRACE_READ_ERR_LINE_TOO_LONG, lineno, "line longer than %d bytes (is this a trace?)",
+                TRACE_READ_MAX_LINE);
+  return fail(&r->rep, TRACE_READ_ERR_TOO_LARGE, lineno, "file larger than %zu bytes; no PFMD export is that large",
+              r->max_bytes);
+}
+
+/* The error, if any, once the stream has ended after `lineno` lines. */
+static trace_read_status end_error(reader *r, FILE *in, int started, size_t lineno) {
+  if (ferror(in)) return fail(&r->rep, TRACE_READ_ERR_OPEN, 0, "cannot read: %s", strerror(errno ? errno : EIO));
+  if (!started)
+    return fail(&r->rep, TRACE_READ_ERR_EMPTY, lineno,
+                lineno ? "empty file: only blank or comment lines, no header and no data"
+                       : "empty file: no header and no data");
+  if (r->samples == 0) return fail(&r->rep, TRACE_READ_ERR_NO_DATA, r->header_line, "no data rows after the header");
+  if (r->samples == 1)
+    return fail(&r->rep, TRACE_READ_ERR_ONE_SAMPLE, r->first_line, "only one sample; a trace needs at least two");
+  return TRACE_READ_OK;
+}
+
 static trace_read_status read_lines(reader *r, FILE *in, const column_option opt[2],
                                     const unit_entry *defaults[2], phys_trace *trace) {
-  char *line = NULL;
-  size_t cap = 0, lineno = 0;
-  ssize_t len;
+  char *line = malloc(TRACE_READ_MAX_LINE + 2);
+  if (!line) return fail(&r->rep, TRACE_READ_ERR_NOMEM, 0, "out of memory");
+  size_t len = 0, lineno = 0, total = 0;
   cell_list cells = {0};
   trace_read_status st = TRACE_READ_OK;
   int started = 0;
+  line_result got;
   errno = 0;
-  while (st == TRACE_READ_OK && (len = getline(&line, &cap, in)) != -1) {
+  while (st == TRACE_READ_OK && (got = next_line(in, line, &len, &total, r->max_bytes)) != LINE_END) {
     lineno++;
-    const unsigned char *u = (const unsigned char *)line;
-    if (lineno == 1 && len >= 2 && ((u[0] == 0xFF && u[1] == 0xFE) || (u[0] == 0xFE && u[1] == 0xFF))) {
-      st = fail(&r->rep, TRACE_READ_ERR_ENCODING, lineno,
-                "the file is UTF-16 text; export the trace as UTF-8 or ASCII CSV");
+    if (got != LINE_READ) {
+      st = limit_error(r, got, line, len, lineno);
       break;
     }
-    if ((size_t)len != strlen(line)) {
-      st = fail(&r->rep, TRACE_READ_ERR_ENCODING, lineno,
-                "NUL byte in the line: not a text file (UTF-16?); export the trace as UTF-8 or ASCII CSV");
-      break;
-    }
-    while (len > 0 && (line[len - 1] == '\n' || line[len - 1] == '\r')) line[--len] = '\0';
-    if (strchr(line, '\r')) {
-      st = fail(&r->rep, TRACE_READ_ERR_ENCODING, lineno,
-                "carriage return inside the line (old Mac CR-only line endings?); save the file with LF or "
-                "CRLF line endings");
-      break;
-    }
-    char *s = line;
-    if (lineno == 1 && u[0] == 0xEF && u[1] == 0xBB && u[2] == 0xBF) s += 3;
+    char *s = line_text(r, line, len, lineno, &st);
+    if (!s) break;
     if (empty_line(s)) continue;
     const char *p = s;
     while (*p == ' ' || *p == '\t') p++;
     if (*p == '#' || (p[0] == '/' && p[1] == '/')) continue;
     if (!started) {
       started = 1;
-      r->delim = strchr(s, '\t') ? '\t' : strchr(s, ';') ? ';' : strchr(s, ',') ? ',' : 0;
-      if (!r->delim) {
-        st = fail(&r->rep, TRACE_READ_ERR_NO_COLUMNS, lineno,
-                  "one column only (no comma, semicolon or tab in the line); a trace needs a time and a force "
-                  "column");
-        break;
-      }
-      if (split_cells(s, r->delim, &cells) != 0) {
-        st = fail(&r->rep, TRACE_READ_ERR_NOMEM, lineno, "out of memory");
-        break;
-      }
-      for (size_t i = 0; i < cells.n && !r->has_header; i++)
-        if (!data_like(&cells.v[i], r->delim)) r->has_header = 1;
-      if (r->has_header) r->header_line = lineno;
-      st = setup_columns(r, opt, defaults, &cells, lineno);
-      if (st != TRACE_READ_OK || r->has_header) continue;
+      int header = first_line(r, s, lineno, opt, defaults, &cells, &st);
+      if (header) continue; /* the header, or an error */
     } else if (split_cells(s, r->delim, &cells) != 0) {
       st = fail(&r->rep, TRACE_READ_ERR_NOMEM, lineno, "out of memory");
       break;
     }
     st = read_row(r, &cells, lineno, trace);
   }
-  if (st == TRACE_READ_OK && ferror(in))
-    st = fail(&r->rep, TRACE_READ_ERR_OPEN, 0, "cannot read: %s", strerror(errno ? errno : EIO));
-  if (st == TRACE_READ_OK) {
-    if (!started)
-      st = fail(&r->rep, TRACE_READ_ERR_EMPTY, lineno,
-                lineno ? "empty file: only blank or comment lines, no header and no data"
-                       : "empty file: no header and no data");
-    else if (r->samples == 0)
-      st = fail(&r->rep, TRACE_READ_ERR_NO_DATA, r->header_line, "no data rows after the header");
-    else if (r->samples == 1)
-      st = fail(&r->rep, TRACE_READ_ERR_ONE_SAMPLE, r->first_line,
-                "only one sample; a trace needs at least two");
-  }
+  if (st == TRACE_READ_OK) st = end_error(r, in, started, lineno);
   free(cells.v);
   free(line);
   return st;
@@ -683,7 +755,8 @@ static trace_read_status read_lines(reader *r, FILE *in, const column_option opt
 
 trace_read_options trace_read_options_default(void) {
   return (trace_read_options){.time_column = NULL, .force_column = NULL, .time_unit = "s", .force_unit = "N",
-                              .axis = TRACE_READ_TIME};
+                              .axis = TRACE_READ_TIME, .max_bytes = TRACE_READ_MAX_BYTES,
+                              .max_samples = TRACE_READ_MAX_SAMPLES};
 }
 
 /* Checks a column option: NULL, a 1-based number, or a non-empty name. */
@@ -717,7 +790,9 @@ trace_read_status trace_read_stream(FILE *in, const char *name, const trace_read
   int displacement = o.axis == TRACE_READ_DISPLACEMENT;
   reader r = {.rep = {name ? name : "-", msg, msg_size},
               .displacement = displacement,
-              .what = {displacement ? "displacement" : "time", "force"}};
+              .what = {displacement ? "displacement" : "time", "force"},
+              .max_bytes = o.max_bytes ? o.max_bytes : TRACE_READ_MAX_BYTES,
+              .max_samples = o.max_samples ? o.max_samples : TRACE_READ_MAX_SAMPLES};
   if (msg && msg_size) msg[0] = '\0';
   if (info) memset(info, 0, sizeof *info);
   phys_trace_clear(trace);

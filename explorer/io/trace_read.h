@@ -23,6 +23,13 @@
  * (`force_N`, `F [kN]`, `load`). A column so named whose unit is of the wrong kind is passed over when a
  * later one fits. Other columns (a time among them) are ignored; the displacement must increase strictly.
  *
+ * Every data row has as many cells as the header (without a header: as the first data row); a row with
+ * fewer or more is an error at its line, so a cell is never silently dropped or shifted.
+ *
+ * Limits, so that no input (a device such as /dev/zero, a binary file, an endless pipe) can make the reader
+ * use unbounded memory or time: a line holds at most TRACE_READ_MAX_LINE bytes, a file at most
+ * options.max_bytes bytes and options.max_samples data rows.
+ *
  * Errors are one line "FILE:LINE: problem" (LINE 0 when no line is at fault: the file cannot be opened
  * or read, or an option is invalid). Nothing partial: on any error the trace is left empty.
  */
@@ -55,12 +62,21 @@ typedef enum {
                                         no displacement or force column                                   */
   TRACE_READ_ERR_UNIT = 11,          /* the header gives a column an unknown unit, or a displacement none */
   TRACE_READ_ERR_COLUMN = 12,        /* a column option names no column, or is out of range               */
-  TRACE_READ_ERR_MISSING_CELL = 13,  /* a data row is too short to hold the time or force column          */
+  TRACE_READ_ERR_MISSING_CELL = 13,  /* a data row has fewer cells than the header (or the first data row) */
   TRACE_READ_ERR_ENCODING = 14,      /* not UTF-8/ASCII text with LF or CRLF lines (UTF-16, NUL, bare CR) */
   TRACE_READ_ERR_OPTION = 15,        /* an option is invalid (unit not supported, column index 0, a column
                                         option with a compression test) (line 0)                          */
-  TRACE_READ_ERR_NOMEM = 16          /* an allocation failed                                               */
+  TRACE_READ_ERR_NOMEM = 16,         /* an allocation failed                                               */
+  TRACE_READ_ERR_LINE_TOO_LONG = 17, /* a line longer than TRACE_READ_MAX_LINE bytes                       */
+  TRACE_READ_ERR_TOO_LARGE = 18,     /* more than options.max_bytes bytes or options.max_samples data rows  */
+  TRACE_READ_ERR_EXTRA_CELL = 19     /* a data row with more cells than the header (or the first row)      */
 } trace_read_status;
+
+/* Longest line [bytes, without its line ending] the reader accepts. */
+#define TRACE_READ_MAX_LINE 65536
+/* The defaults of options.max_bytes and options.max_samples: far above any PFMD export (10 s at 1 MHz). */
+#define TRACE_READ_MAX_BYTES ((size_t)512 << 20)
+#define TRACE_READ_MAX_SAMPLES ((size_t)10000000)
 
 /* What the first column of a trace is. */
 typedef enum {
@@ -78,6 +94,8 @@ typedef struct {
   const char *force_unit;   /* the same for force: "N", "kN", "daN"; NULL means "N"                     */
   trace_read_axis axis;     /* TRACE_READ_TIME; with TRACE_READ_DISPLACEMENT the columns are found by
                                their names (time_column and force_column must be NULL; time_unit unused) */
+  size_t max_bytes;         /* the file may hold at most this many bytes; 0: TRACE_READ_MAX_BYTES         */
+  size_t max_samples;       /* and at most this many data rows; 0: TRACE_READ_MAX_SAMPLES                 */
 } trace_read_options;
 
 /* What a successful read found, for reports ("read 930 samples: 'Time [ms]' in ms, ..."). With a compression
