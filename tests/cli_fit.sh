@@ -126,7 +126,9 @@ expect_error "wrong force unit" fit "$tmp/kn.csv" --speed 350mm/s "${start[@]}" 
 # Usage errors.
 expect_error "unknown parameter 'stiffness'" fit "$tmp/i200.csv" --speed 200 "${start[@]}" --fit stiffness
 expect_error "give its test after it" fit "$tmp/i200.csv" "${start[@]}" --fit pad_stiffness
-expect_error "comes after the trace" fit --speed 200 "$tmp/i200.csv" "${start[@]}" --fit pad_stiffness
+# a test before the first trace serves every trace without its own: one such, not two
+expect_error "a test before the first trace is already given" fit --speed 200 --speed 300 "$tmp/i200.csv" "${start[@]}" \
+  --fit pad_stiffness
 expect_error "--robot-mass" fit "$tmp/i200.csv" --speed 200 --fit pad_stiffness
 expect_error "pad_exponent only applies" fit "$tmp/i200.csv" --speed 200 "${start[@]}" --fit pad_exponent
 expect_error "give --out" synth --speed 200

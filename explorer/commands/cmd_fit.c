@@ -58,12 +58,17 @@ static const struct option own_options[] = {
     {NULL, 0, NULL, 0},
 };
 
+/* The options that may be given more than once: each trace's test and time offset, and --bound. */
+static const int repeatable[] = {MOPT_CODE(MOPT_SPEED), MOPT_CODE(MOPT_DROP_HEIGHT), MOPT_CODE(MOPT_DROP_SPEED),
+                                 MOPT_CODE(MOPT_COMPRESSION), OPT_TIME_OFFSET, OPT_BOUND, 0};
+
 static void print_help(void) {
   printf(
       "Usage: " PROG " TRACE TEST [TRACE TEST ...] --fit NAME,... [options]\n"
       "Identifies PFMD parameters from measured traces: each trace is compared with the physics scenario\n"
       "(the one 'simulate' runs) at its sample times, and Ceres adjusts the parameters named by --fit.\n"
-      "Several traces are fitted jointly; each takes the TEST option after it:\n"
+      "Several traces are fitted jointly; each takes the TEST option after it (one before the first trace\n"
+      "serves every trace without its own: 'fit --speed 300 --fit ... -- -x.csv'):\n"
       "  --speed V               impact test on the fixed PFMD at V [mm/s] (horizontal: no gravity)\n"
       "  --drop-height H         drop test from H [mm] (arrives at sqrt(2 g H); gravity acts throughout)\n"
       "  --drop-speed V          drop test with the measured impact speed V [mm/s]\n"
@@ -106,15 +111,24 @@ static void print_help(void) {
       "  --json                  print the results as JSON: parameters maps each fitted parameter to\n"
       "                          {value, std_error} in SI units\n"
       "  --help                  show this text\n"
+      "Each option is given once, except the TEST options and --time-offset (one per trace) and --bound;\n"
+      "'--' ends the options (a trace named -x.csv).\n"
       "Standard errors assume independent residuals of equal variance (the RMS of the fit); a warning\n"
       "names parameters the traces cannot tell apart (rank-deficient Jacobian, |correlation| > 0.95).\n"
       "Exit status: 0 success (warnings are printed), 1 runtime failure, 2 bad input.\n");
 }
 
-/* A test option: it describes the last trace, which must not have one yet. Returns 0 or 2. */
+/* A test option: it describes the last trace, which must not have one yet; before the first trace, every
+ * trace without its own. Returns 0 or 2. */
 static int read_test(const units_system *sys, mopt_id id, const char *arg, fitcmd_args *a, char *err) {
   const char *option = mopt_options[id].name;
-  if (a->count == 0) return cli_fail(err, "--%s: comes after the trace it describes", option);
+  if (a->count == 0) {
+    if (a->default_given)
+      return cli_fail(err, "--%s: a test before the first trace is already given (one serves every trace without "
+                      "its own)", option);
+    a->default_given = 1;
+    return mopt_parse_test(sys, id, arg, MOPT_FIT, &a->default_test, err);
+  }
   fitcmd_item *it = &a->items[a->count - 1];
   if (it->kind_given)
     return cli_fail(err, "--%s: trace '%s' has its test already; put each after its trace", option, it->path);
@@ -285,7 +299,7 @@ static int apply_bounds(const units_system *sys, fitcmd_args *a, char *err) {
 }
 
 static int run_fit(const units_system *sys, int argc, char **argv, fitcmd_args *a, fitcmd_run *run, char *err) {
-  int rc = mopt_bench_collect(sys, argc, argv, own_options, PROG, apply_option, a, err);
+  int rc = mopt_bench_collect(sys, argc, argv, own_options, PROG, repeatable, apply_option, a, err);
   if (rc) return rc;
   if (a->count == 0) return cli_fail(err, "no trace given (run '" PROG " --help')");
   if (!a->any_fitted) return cli_fail(err, "give --fit with the parameters to estimate, e.g. --fit pad_stiffness,pad_damping");

@@ -49,7 +49,8 @@ static void print_help(void) {
          "  --payload M         payload with tool [kg], with --robot\n"
          "  --cases DIR         the cases/ folder (default: $PFMD_CASES, else the installed cases)\n"
          "  --json              print the table as JSON\n"
-         "  --help              show this text\n");
+         "  --help              show this text\n"
+         "Each option is given once; '--' ends the options.\n");
 }
 
 
@@ -58,15 +59,21 @@ static int mass(const units_system *sys, const char *option, const char *text, d
   if (units_parse(sys, text, "kg", "kg", out, why, sizeof why) != UNITS_OK) return cli_fail(err, "--%s: %s", option, why);
   if (!(*out > 0) && !(strcmp(option, "payload") == 0 && *out == 0))
     return cli_fail(err, "--%s: must be positive, not '%s'", option, text);
-  return 0;
+  return cli_plausible(option, "kg", *out, text, err);
 }
 
 static int collect(const units_system *sys, int argc, char **argv, limits_args *a, char *err) {
   opterr = 0;
   optind = 1;
   int code;
+  const char *given[OPT_HELP - OPT_BODY_AREA + 1] = {NULL};
   while ((code = getopt_long(argc, argv, ":", long_options, NULL)) != -1) {
     char *end;
+    if (code == '?') return cli_unknown_option(err, PROG, argc, argv, optind, optopt);
+    if (code >= OPT_BODY_AREA && code < OPT_JSON) { /* long_options lists them in the order of their codes */
+      if (cli_value_is_option(argv, optind, optarg)) return cli_fail(err, "%s: missing value", argv[optind - 2]);
+      if (cli_once(&given[code - OPT_BODY_AREA], long_options[code - OPT_BODY_AREA].name, optarg, err)) return 2;
+    }
     switch (code) {
       case OPT_BODY_AREA:
         a->body_area = (int)strtol(optarg, &end, 10);
@@ -79,8 +86,7 @@ static int collect(const units_system *sys, int argc, char **argv, limits_args *
       case OPT_CASES: a->cases_dir = optarg; break;
       case OPT_JSON: a->json = 1; break;
       case OPT_HELP: print_help(); return -1;
-      case ':': return cli_fail(err, "%s: missing value", argv[optind - 1]);
-      default: return cli_fail(err, "unknown option '%s' (run '" PROG " --help')", argv[optind - 1]);
+      default: return cli_fail(err, "%s: missing value", argv[optind - 1]); /* ':' */
     }
   }
   if (optind < argc) return cli_fail(err, "unexpected argument '%s'", argv[optind]);

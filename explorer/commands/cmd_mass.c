@@ -95,6 +95,7 @@ static void print_help(void) {
          "  --json              print the result as JSON\n"
          "  --help              show this text\n\n"
          "A list's unit follows its last value and applies to every value without its own.\n"
+         "Each option is given once; '--' ends the options.\n"
          "Exit status: 0 success (warnings are printed), 1 runtime failure, 2 bad option or value, or a\n"
          "robot without the kinematic data the computation needs.\n");
 }
@@ -104,7 +105,13 @@ static int collect(int argc, char **argv, mass_args *a, char *err) {
   opterr = 0;
   optind = 1;
   int code;
+  const char *given[OPT_HELP - OPT_ROBOT + 1] = {NULL};
   while ((code = getopt_long(argc, argv, ":", long_options, NULL)) != -1) {
+    if (code == '?') return cli_unknown_option(err, PROG, argc, argv, optind, optopt);
+    if (code >= OPT_ROBOT && code < OPT_JSON) { /* long_options lists them in the order of their codes */
+      if (cli_value_is_option(argv, optind, optarg)) return cli_fail(err, "%s: missing value", argv[optind - 2]);
+      if (cli_once(&given[code - OPT_ROBOT], long_options[code - OPT_ROBOT].name, optarg, err)) return 2;
+    }
     switch (code) {
       case OPT_ROBOT: a->robot = optarg; break;
       case OPT_JOINTS: a->joints = optarg; break;
@@ -114,8 +121,7 @@ static int collect(int argc, char **argv, mass_args *a, char *err) {
       case OPT_CASES: a->cases_dir = optarg; break;
       case OPT_JSON: a->json = 1; break;
       case OPT_HELP: print_help(); return -1;
-      case ':': return cli_fail(err, "%s: missing value", argv[optind - 1]);
-      default: return cli_fail(err, "unknown option '%s'", argv[optind - 1]);
+      default: return cli_fail(err, "%s: missing value", argv[optind - 1]); /* ':' */
     }
   }
   if (optind < argc) return cli_fail(err, "unexpected argument '%s'", argv[optind]);
@@ -189,7 +195,7 @@ static int read_payload(const units_system *sys, const char *text, double *out, 
   char why[256];
   if (units_parse(sys, text, "kg", "kg", out, why, sizeof why) != UNITS_OK) return cli_fail(err, "--payload: %s", why);
   if (!(*out >= 0)) return cli_fail(err, "--payload: must be >= 0, not '%s'", text);
-  return 0;
+  return cli_plausible("payload", "kg", *out, text, err);
 }
 
 static int read_direction(const units_system *sys, const char *text, mass_setup *s, char *err) {

@@ -169,16 +169,15 @@ static void setup_default(sim_setup *s) {
 /* ---- collecting the command line ---- */
 
 /* Records the option at index with its value, catching a missing value swallowed from the next option
- * ("--speed --json"). Returns 0 or 2 with err filled. */
-static int record_option(sim_args *args, int index, const char *value, char *err) {
+ * ("--speed --json") and a value given twice. Returns 0 or 2 with err filled. */
+static int record_option(sim_args *args, int index, char **argv, const char *value, char *err) {
   if (kind_of(index) == KIND_FLAG) {
     args->given[index] = "";
     return 0;
   }
-  if (strncmp(value, "--", 2) == 0)
+  if (cli_value_is_option(argv, optind, value))
     return cli_usage(err, spec(index)->name, "missing value (found the option '%s' instead)", value);
-  args->given[index] = value;
-  return 0;
+  return cli_once(&args->given[index], spec(index)->name, value, err);
 }
 
 /* Reads argv with getopt_long (long options only) into *args. Returns 0, or 2 with err filled. */
@@ -200,7 +199,7 @@ static int collect_args(int argc, char **argv, sim_args *args, char *err) {
       if (optopt) return cli_usage(err, NULL, "unknown option '-%c' (options are long: --name)", optopt);
       return cli_usage(err, NULL, "unknown or ambiguous option '%s'", argv[optind - 1]);
     }
-    int rc = record_option(args, c - 256, optarg, err);
+    int rc = record_option(args, c - 256, argv, optarg, err);
     if (rc) return rc;
   }
   if (optind < argc) return cli_usage(err, NULL, "unexpected argument '%s'", argv[optind]);
@@ -612,6 +611,7 @@ static void print_help(const units_system *sys) {
   printf("\nDefaults are illustrative (no public source gives the pad's c_D, d_D). Hunt-Crossley's units\n"
          "N/m^n have a fractional power that UDUNITS-2 cannot express: with --pad-model hunt-crossley give\n"
          "--pad-stiffness and --pad-damping, both as bare SI numbers.\n"
+         "Each option is given once ('--speed 300 --speed 400' is an error); '--' ends the options.\n"
          "Exit status: 0 success (warnings are printed), 1 runtime failure, 2 bad option or value.\n");
 }
 

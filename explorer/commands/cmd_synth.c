@@ -111,6 +111,7 @@ static void print_help(void) {
       "  --out FILE.csv          where to write the trace (required)\n"
       "  --json                  print a summary as JSON\n"
       "  --help                  show this text\n"
+      "Each option is given once; '--' ends the options.\n"
       "Exit status: 0 success, 1 runtime failure, 2 bad option or value.\n");
 }
 
@@ -312,7 +313,7 @@ static void print_summary(const synth_args *a, const phys_result *r, double peak
 
 static int run(const units_system *sys, int argc, char **argv, synth_args *a, char *err) {
   phys_device given = {0};
-  int rc = mopt_bench_collect(sys, argc, argv, own_options, PROG, apply_option, a, err);
+  int rc = mopt_bench_collect(sys, argc, argv, own_options, PROG, NULL, apply_option, a, err);
   if (rc) return rc;
   given = a->device;
   if (!a->out || !a->out[0]) return cli_fail(err, "give --out FILE.csv");

@@ -29,6 +29,8 @@ typedef struct {
 typedef struct {
   fitcmd_item items[FITCMD_MAX_TRACES];
   size_t count;
+  mopt_test default_test;                 /* a test option before the first trace: for traces without one */
+  int default_given;
   phys_model model;                       /* initial values of fitted, values of fixed parameters */
   const char *given_pad_stiffness, *given_pad_damping;
   int fitted[FORWARD_PARAM_COUNT];

@@ -16,6 +16,7 @@ static int read_traces(fitcmd_args *a, char *err) {
   int has_time = 0;
   for (size_t k = 0; k < a->count; k++) {
     fitcmd_item *it = &a->items[k];
+    if (!it->kind_given && a->default_given) it->test = a->default_test, it->kind_given = 1;
     if (!it->kind_given)
       return cli_fail(err, "%s: give its test after it: --speed, --drop-height, --drop-speed or --compression",
                       it->path);

@@ -97,11 +97,12 @@ typedef int (*mopt_apply_fn)(const units_system *sys, void *args, int code, cons
 /* fit and synth: reads argv in order with getopt_long over the options they share — the test and the PFMD
  * under test: speed, drop-height, drop-speed, compression, robot-mass (alias impactor-mass), pad-model,
  * pad-stiffness, pad-damping, pad-exponent, spring, bumper-mass — and their `own` (long options only, at
- * most 40, ended by a zero entry), handing each to apply(sys, args, ...). An unknown option, a missing
- * value, or a value that is the next option ("--speed --json") is an error naming `prog`. Returns 0, 2
- * with err, or apply's -1. */
+ * most 40, ended by a zero entry), handing each to apply(sys, args, ...); the arguments after "--" are
+ * handed over as operands (code 1). An unknown option, a missing value, a value that is the next option
+ * ("--speed --json"), and an option with a value given twice (unless its code is among the 0-terminated
+ * `repeatable`, which may be NULL) are errors naming `prog`. Returns 0, 2 with err, or apply's -1. */
 int mopt_bench_collect(const units_system *sys, int argc, char **argv, const struct option *own, const char *prog,
-                       mopt_apply_fn apply, void *args, char *err);
+                       const int *repeatable, mopt_apply_fn apply, void *args, char *err);
 
 /* Reads `text` of option `option` as a bare, finite, non-negative number (strtod) into *out. Returns 0, or
  * 2 with err in the words of d. */
