@@ -63,6 +63,7 @@ target_link_libraries(pfmd_sweep PUBLIC pfmd_report pfmd_cli PRIVATE OpenMP::Ope
 pfmd_layer(pfmd_commands
   commands/cmd_chart.c
   commands/cmd_convert.c
+  commands/convert_checks.c
   commands/cmd_fit.c
   commands/cmd_init.c
   commands/cmd_limits.c

@@ -753,6 +753,11 @@ static trace_read_status read_lines(reader *r, FILE *in, const column_option opt
 
 /* ----------------------------------------------------------------- API ---- */
 
+const char *trace_read_unit_name(const char *spelling, int force) {
+  const unit_entry *u = spelling ? unit_lookup(spelling) : NULL;
+  return u && u->kind == (force ? KIND_FORCE : KIND_TIME) ? u->canonical : NULL;
+}
+
 trace_read_options trace_read_options_default(void) {
   return (trace_read_options){.time_column = NULL, .force_column = NULL, .time_unit = "s", .force_unit = "N",
                               .axis = TRACE_READ_TIME, .max_bytes = TRACE_READ_MAX_BYTES,

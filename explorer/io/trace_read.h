@@ -115,6 +115,10 @@ typedef struct {
   size_t samples;            /* data rows read (= trace->n)                                               */
 } trace_read_info;
 
+/* The name the reader reports ("ms", "kN") for a spelling of a time unit (force 0: "msec", "\xC2\xB5s") or a
+ * force unit (force 1: "kn") it supports, or NULL. */
+const char *trace_read_unit_name(const char *spelling, int force);
+
 /* The defaults: a time trace, both columns detected, seconds and newtons where the header gives no unit. */
 trace_read_options trace_read_options_default(void);
 
