@@ -40,7 +40,8 @@ if "$exe" fit "${three[@]}" "${start[@]}" --fit pad_stiffness,pad_damping --mate
   --material-name SH70-fitted --material-out "$tmp/fitted.yaml" --cases "$tmp/cases" >/dev/null 2>"$tmp/err" &&
   grep -q "^# Traces" "$tmp/fitted.yaml" && grep -q "illustrative: false" "$tmp/fitted.yaml" &&
   grep -q "shore_A: 70" "$tmp/fitted.yaml"; then
-  grep -v '^materials:' "$tmp/fitted.yaml" >>"$tmp/cases/materials.yaml"
+  # libyaml writes the list at the key's indentation; under the file's "materials:" it goes two spaces in
+  grep -v '^materials:' "$tmp/fitted.yaml" | sed 's/^/  /' >>"$tmp/cases/materials.yaml"
   if "$exe" simulate --cases "$tmp/cases" --body-area 8 --json >/dev/null 2>"$tmp/err"; then pass; else
     fail "the fitted material does not load: $(cat "$tmp/err")"; fi
 else

@@ -22,6 +22,7 @@
 #include "explorer/commands/fit_material.h"
 #include "explorer/commands/fit_report.h"
 #include "explorer/commands/model_options.h"
+#include "explorer/io/yaml_out.h"
 #include "explorer/study/cases.h"
 
 #define PROG FITCMD_PROG
@@ -105,7 +106,7 @@ static void print_help(void) {
       "Input and output:\n"
       "  --time-column C, --force-column C   columns of the trace files (see 'convert --help')\n"
       "  --material-out FILE     write the fitted pad as a cases/materials.yaml file, with its origin\n"
-      "  --material-name NAME    its name (default: --material's, else 'fitted')\n"
+      "  --material-name NAME    its name, any text (default: --material's, else 'fitted')\n"
       "  --shore-a X, --shore-tolerance X    its nominal hardness [Shore A] (default: --material's)\n"
       "  --cases DIR             the cases/ folder (default: $PFMD_CASES, else the installed cases)\n"
       "  --json                  print the results as JSON: parameters maps each fitted parameter to\n"
@@ -162,6 +163,16 @@ static int parse_fit_list(const char *text, fitcmd_args *a, char *err) {
     a->fitted[i] = 1;
   }
   a->any_fitted = 1;
+  return 0;
+}
+
+/* --material-name: any UTF-8 text that fits (the file quotes it as YAML needs). Returns 0 or 2. */
+static int material_name(const char *arg, fitcmd_args *a, char *err) {
+  if (!arg[0]) return cli_fail(err, "--material-name: empty; give the material a name");
+  if (strlen(arg) >= sizeof a->material_out_name)
+    return cli_fail(err, "--material-name: longer than %zu bytes", sizeof a->material_out_name - 1);
+  if (!yaml_out_text_ok(arg)) return cli_fail(err, "--material-name: not UTF-8 text");
+  snprintf(a->material_out_name, sizeof a->material_out_name, "%s", arg);
   return 0;
 }
 
@@ -224,7 +235,7 @@ static int apply_option(const units_system *sys, void *args, int code, const cha
     case OPT_FORCE_COLUMN: a->read.force_column = arg; return 0;
     case OPT_CASES: a->cases_dir = arg; return 0;
     case OPT_MATERIAL_OUT: a->material_out = arg; return 0;
-    case OPT_MATERIAL_NAME: snprintf(a->material_out_name, sizeof a->material_out_name, "%s", arg); return 0;
+    case OPT_MATERIAL_NAME: return material_name(arg, a, err);
     case OPT_SHORE: return mopt_bare_number("shore-a", arg, MOPT_FIT, &a->shore_a, err);
     case OPT_SHORE_TOL: return mopt_bare_number("shore-tolerance", arg, MOPT_FIT, &a->shore_tolerance, err);
     case OPT_JSON: a->json = 1; return 0;

@@ -1,4 +1,6 @@
-/* explorer/commands/fit_material.c: the fitted pad as a cases/materials.yaml file (fit_material.h). */
+/* explorer/commands/fit_material.c: the fitted pad as a cases/materials.yaml file (fit_material.h): its
+ * origin in comments, the material through libyaml's emitter (explorer/io/yaml_out.h), so that a name with
+ * ": ", '#' or a line break reads back as that name instead of adding keys. */
 #include "explorer/commands/fit_material.h"
 
 #include <math.h>
@@ -9,6 +11,7 @@
 #include "explorer/cli/cli.h"
 #include "explorer/commands/fit_report.h"
 #include "explorer/io/outfile.h"
+#include "explorer/io/yaml_out.h"
 
 /* Value and standard error [SI] of model parameter i: the estimate, or the fixed value (error NAN). */
 static void value_of(const fitcmd_run *run, int i, double *value, double *std_error, int *fitted) {
@@ -19,11 +22,13 @@ static void value_of(const fitcmd_run *run, int i, double *value, double *std_er
     if (run->result.estimates[v].model_index == i) *std_error = run->result.estimates[v].std_error, *fitted = 1;
 }
 
-int fitcmd_write_material(const fitcmd_args *a, const fitcmd_run *run, char *err) {
-  outfile f;
-  char why[CLI_ERR_SIZE - 64];
-  if (outfile_open(&f, a->material_out, why, sizeof why) != 0) return err_set(err, CLI_ERR_SIZE, 1, "%s", why);
-  FILE *fp = f.fp;
+/* Writes text into a comment line: control characters (a line break would end the comment) as '?'. */
+static void comment_text(FILE *fp, const char *text) {
+  for (const unsigned char *p = (const unsigned char *)text; *p; p++) fputc(*p < 0x20 || *p == 0x7f ? '?' : *p, fp);
+}
+
+/* The comments: pfmd-explorer, the traces, the scenario, every parameter, the fit's quality. */
+static void write_origin(FILE *fp, const fitcmd_args *a, const fitcmd_run *run) {
   time_t now = time(NULL);
   char date[32];
   strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", gmtime(&now));
@@ -31,7 +36,9 @@ int fitcmd_write_material(const fitcmd_args *a, const fitcmd_run *run, char *err
   fprintf(fp, "# Traces (fitted jointly):\n");
   for (size_t k = 0; k < a->count; k++) {
     const fitcmd_item *it = &a->items[k];
-    fprintf(fp, "#   %s: %s test", it->path, mopt_test_name(it->test.kind));
+    fprintf(fp, "#   ");
+    comment_text(fp, it->path);
+    fprintf(fp, ": %s test", mopt_test_name(it->test.kind));
     if (it->test.kind == FORWARD_COMPRESSION) fprintf(fp, " of the %s", mopt_element_name(it->test.element));
     else fprintf(fp, " at %.6g mm/s", it->test.speed * 1e3);
     if (!isnan(it->test.drop_height)) fprintf(fp, " (drop height %.6g mm)", it->test.drop_height * 1e3);
@@ -54,18 +61,50 @@ int fitcmd_write_material(const fitcmd_args *a, const fitcmd_run *run, char *err
   fprintf(fp, "# RMS residual %.4g N, R^2 %.6f; Ceres: %d iterations, %s.\n", run->result.rms,
           run->result.r_squared, run->result.iterations, fit_stop_name(run->result.stop));
   fprintf(fp, "# The spring and the bumper mass belong to the PFMD, not to the pad: only c_D and d_D are below.\n");
+}
+
+/* One key and its number. */
+static void key_number(yaml_out *y, const char *key, double value) {
+  yaml_out_plain(y, key);
+  yaml_out_number(y, value);
+}
+
+/* The document: materials: [{name, shore_A, ..., illustrative: false}]. */
+static void write_document(yaml_out *y, const fitcmd_args *a, const fitcmd_run *run) {
   double cd, cd_se, dd, dd_se;
   int f1, f2;
   value_of(run, FORWARD_PAD_STIFFNESS, &cd, &cd_se, &f1);
   value_of(run, FORWARD_PAD_DAMPING, &dd, &dd_se, &f2);
-  fprintf(fp, "materials:\n");
-  fprintf(fp, "  - name: %s\n", a->material_out_name[0] ? a->material_out_name : "fitted");
-  fprintf(fp, "    shore_A: %.6g\n", a->shore_a);
-  fprintf(fp, "    shore_tolerance_A: %.6g\n", a->shore_tolerance);
-  fprintf(fp, "    pad_law: kelvin-voigt\n");
-  fprintf(fp, "    stiffness_N_per_mm: %.6g\n", cd * 1e-3);
-  fprintf(fp, "    damping_N_s_per_m: %.6g\n", dd);
-  fprintf(fp, "    illustrative: false\n");
+  yaml_out_map_begin(y);
+  yaml_out_plain(y, "materials");
+  yaml_out_seq_begin(y);
+  yaml_out_map_begin(y);
+  yaml_out_plain(y, "name");
+  yaml_out_string(y, a->material_out_name[0] ? a->material_out_name : "fitted");
+  key_number(y, "shore_A", a->shore_a);
+  key_number(y, "shore_tolerance_A", a->shore_tolerance);
+  yaml_out_plain(y, "pad_law");
+  yaml_out_plain(y, "kelvin-voigt");
+  key_number(y, "stiffness_N_per_mm", cd * 1e-3);
+  key_number(y, "damping_N_s_per_m", dd);
+  yaml_out_plain(y, "illustrative");
+  yaml_out_plain(y, "false");
+  yaml_out_map_end(y);
+  yaml_out_seq_end(y);
+  yaml_out_map_end(y);
+}
+
+int fitcmd_write_material(const fitcmd_args *a, const fitcmd_run *run, char *err) {
+  outfile f;
+  char why[CLI_ERR_SIZE - 64];
+  if (outfile_open(&f, a->material_out, why, sizeof why) != 0) return err_set(err, CLI_ERR_SIZE, 1, "%s", why);
+  write_origin(f.fp, a, run);
+  yaml_out *y = yaml_out_begin(f.fp);
+  write_document(y, a, run);
+  if (yaml_out_end(y, why, sizeof why) != 0) {
+    outfile_abort(&f);
+    return err_set(err, CLI_ERR_SIZE, 1, "cannot write %s: %s", a->material_out, why);
+  }
   if (outfile_commit(&f, why, sizeof why) != 0) return err_set(err, CLI_ERR_SIZE, 1, "%s", why);
   return 0;
 }
