@@ -115,3 +115,10 @@ add_test(NAME vision COMMAND test_vision)
 add_executable(vis_demo vision/vis_demo.c)
 target_link_libraries(vis_demo PRIVATE pfmd_vision ${MATH_LIBRARY})
 add_test(NAME vision_demo COMMAND vis_demo ${CMAKE_CURRENT_BINARY_DIR}/vision_demo)
+
+# issue 14, reading and command lines: units a trace does not name (inferred only without doubt), plausibility
+# warnings, rows with a cell too many, extrapolated speeds, /dev/zero with bounded memory, the fitted
+# material's name as YAML, repeated options, one range for speeds and masses, '--'
+add_test(NAME cli_trust_io COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_trust_io.sh $<TARGET_FILE:pfmd-explorer>
+         ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_trust_io PROPERTIES TIMEOUT 300)

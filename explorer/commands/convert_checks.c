@@ -98,8 +98,9 @@ int convck_infer_time(const phys_trace *raw, const phys_trace_features *f, const
   } else {
     char list[64];
     list_units(time_units, fits, TIME_UNITS, list, sizeof list);
-    snprintf(detail, sizeof detail, "%s all put the samples 1 us to 10 ms apart and the contact at 1 ms to 5 s "
-             "(the steps are %.3g and the contact %.3g in the file's unit)", list, dt, contact);
+    snprintf(detail, sizeof detail, "%s %s put the samples 1 us to 10 ms apart and the contact at 1 ms to 5 s "
+             "(the steps are %.3g and the contact %.3g in the file's unit)", list, count == 2 ? "both" : "all", dt,
+             contact);
   }
   return cli_fail(err, "%s: the time column '%s' names no unit and the data leave it open: %s; give --time-unit "
                   "s, ms, us or ns", path, label, detail);
@@ -126,8 +127,8 @@ int convck_infer_force(const phys_trace_features *f, const convck_range *range, 
     snprintf(detail, sizeof detail, "no unit puts its peak %.4g within 1 %% to 100 %% of the %g N range of %s", peak,
              range->max, range->name);
   else
-    snprintf(detail, sizeof detail, "%s all put its peak %.4g within 1 %% to 100 %% of the %g N range of %s", list,
-             peak, range->max, range->name);
+    snprintf(detail, sizeof detail, "%s %s put its peak %.4g within 1 %% to 100 %% of the %g N range of %s", list,
+             count == 2 ? "both" : "all", peak, range->max, range->name);
   return cli_fail(err, "%s: the force column '%s' names no unit and the data leave it open: %s; give --force-unit "
                   "N, daN or kN", path, label, detail);
 }
