@@ -61,10 +61,11 @@ const char *cli_refused_option(int argc, char **argv, int optind, int optopt) {
 
 int cli_unknown_option(char *err, const char *prog, int argc, char **argv, int optind, int optopt) {
   const char *arg = cli_refused_option(argc, argv, optind, optopt);
-  if (arg[0] == '-' && arg[1] != '-')
-    return cli_fail(err, "unknown option '%s' (run '%s --help'; a file whose name starts with '-' goes after '--')",
-                    arg, prog);
-  return cli_fail(err, "unknown option '%s' (run '%s --help')", arg, prog);
+  int file_like = arg[0] == '-' && arg[1] != '-' && strpbrk(arg, "./"); /* "-x.csv", not "-x" */
+  const char *file_hint = file_like ? "a file whose name starts with '-' goes after '--'" : "";
+  if (!prog)
+    return cli_fail(err, "unknown option '%s'%s%s%s", arg, file_like ? " (" : "", file_hint, file_like ? ")" : "");
+  return cli_fail(err, "unknown option '%s' (run '%s --help'%s%s)", arg, prog, file_like ? "; " : "", file_hint);
 }
 
 int cli_quantity(const units_system *sys, const char *option, const char *text, const char *si, const char *bare,

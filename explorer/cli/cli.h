@@ -45,7 +45,8 @@ int cli_value_is_option(char **argv, int optind, const char *optarg);
 const char *cli_refused_option(int argc, char **argv, int optind, int optopt);
 
 /* The error for that argument: "unknown option '-x.csv' (run 'PROG --help'; a file whose name starts with '-'
- * goes after '--')". Returns 2. */
+ * goes after '--')", the hint on files only for an argument with a '.' or '/'; prog NULL: no "run" hint (the
+ * command adds its own). Returns 2. */
 int cli_unknown_option(char *err, const char *prog, int argc, char **argv, int optind, int optopt);
 
 #endif

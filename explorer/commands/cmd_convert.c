@@ -458,7 +458,8 @@ static int print_json(const convert_args *a, const convert_speeds *sp) {
   for (size_t i = 0; i < a->count; i++)
     for (size_t w = 0; w < a->items[i].warning_count; w++)
       fprintf(stderr, PROG ": warning: %s: %s\n", a->items[i].path, a->items[i].warnings[w]);
-  for (size_t w = 0; a->count > 1 && w < sp->warning_count; w++) fprintf(stderr, PROG ": warning: %s\n", sp->warnings[w]);
+  for (size_t w = 0; a->count > 1 && w < sp->warning_count; w++)
+    fprintf(stderr, PROG ": warning: %s\n", sp->warnings[w]);
   return ok ? 0 : 1;
 }
 

@@ -107,7 +107,7 @@ static int collect(int argc, char **argv, mass_args *a, char *err) {
   int code;
   const char *given[OPT_HELP - OPT_ROBOT + 1] = {NULL};
   while ((code = getopt_long(argc, argv, ":", long_options, NULL)) != -1) {
-    if (code == '?') return cli_unknown_option(err, PROG, argc, argv, optind, optopt);
+    if (code == '?') return cli_unknown_option(err, NULL, argc, argv, optind, optopt); /* HINT follows */
     if (code >= OPT_ROBOT && code < OPT_JSON) { /* long_options lists them in the order of their codes */
       if (cli_value_is_option(argv, optind, optarg)) return cli_fail(err, "%s: missing value", argv[optind - 2]);
       if (cli_once(&given[code - OPT_ROBOT], long_options[code - OPT_ROBOT].name, optarg, err)) return 2;

@@ -2,9 +2,9 @@
  * and testing machines export them.
  *
  * The file is read line by line into one buffer of TRACE_READ_MAX_LINE bytes (longer lines, larger files and
- * more samples than the options allow are errors, so no input grows the memory without bound). Numbers are parsed by strtod under a private C locale
- * (uselocale), after a decimal comma has been replaced by a point in a local copy, so neither the
- * user's locale nor the file's decimal separator can change a value. The trace is filled as rows are
+ * more samples than the options allow are errors, so no input grows the memory without bound). Numbers are
+ * parsed by strtod under a private C locale (uselocale), after a decimal comma has been replaced by a point
+ * in a local copy, so neither the user's locale nor the file's decimal separator can change a value. The trace is filled as rows are
  * read and cleared again on any error, so a caller never sees part of a file.
  */
 #include "explorer/io/trace_read.h"
@@ -650,7 +650,8 @@ static line_result next_line(FILE *in, char *buf, size_t *len, size_t *total, si
 static char *line_text(reader *r, char *line, size_t len, size_t lineno, trace_read_status *st) {
   const unsigned char *u = (const unsigned char *)line;
   if (lineno == 1 && len >= 2 && ((u[0] == 0xFF && u[1] == 0xFE) || (u[0] == 0xFE && u[1] == 0xFF))) {
-    *st = fail(&r->rep, TRACE_READ_ERR_ENCODING, lineno, "the file is UTF-16 text; export the trace as UTF-8 or ASCII CSV");
+    *st = fail(&r->rep, TRACE_READ_ERR_ENCODING, lineno,
+               "the file is UTF-16 text; export the trace as UTF-8 or ASCII CSV");
     return NULL;
   }
   if (memchr(line, '\0', len)) {
