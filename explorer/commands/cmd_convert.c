@@ -302,7 +302,8 @@ static int unit_sources(const convert_args *a, convert_item *it, int unknown[2],
     if (!assumed && a->unit[w] && strcmp(a->unit[w], got) != 0)
       return cli_fail(err, "%s: %s %s contradicts the header: column '%s' is in %s", it->path, option[w], a->unit[w],
                       label, got);
-    snprintf(it->basis[w], BASIS_SIZE, "%s", !assumed ? "from the header" : a->unit[w] ? "given by the option" : "");
+    snprintf(it->basis[w], BASIS_SIZE, "%s%s", !assumed ? "from the header" : a->unit[w] ? "given by " : "",
+             assumed && a->unit[w] ? option[w] : "");
   }
   return 0;
 }
