@@ -137,3 +137,10 @@ add_test(NAME store_trust COMMAND test_store_trust)
 add_test(NAME cli_trust_store COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_trust_store.sh $<TARGET_FILE:pfmd-explorer>
          ${PROJECT_SOURCE_DIR}/cases)
 set_tests_properties(cli_trust_store PROPERTIES TIMEOUT 600)
+
+# issue 14, reading and command lines: units a trace does not name (inferred only without doubt), plausibility
+# warnings, rows with a cell too many, extrapolated speeds, /dev/zero with bounded memory, the fitted
+# material's name as YAML, repeated options, one range for speeds and masses, '--'
+add_test(NAME cli_trust_io COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_trust_io.sh $<TARGET_FILE:pfmd-explorer>
+         ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_trust_io PROPERTIES TIMEOUT 300)

@@ -40,7 +40,8 @@ if "$exe" fit "${three[@]}" "${start[@]}" --fit pad_stiffness,pad_damping --mate
   --material-name SH70-fitted --material-out "$tmp/fitted.yaml" --cases "$tmp/cases" >/dev/null 2>"$tmp/err" &&
   grep -q "^# Traces" "$tmp/fitted.yaml" && grep -q "illustrative: false" "$tmp/fitted.yaml" &&
   grep -q "shore_A: 70" "$tmp/fitted.yaml"; then
-  grep -v '^materials:' "$tmp/fitted.yaml" >>"$tmp/cases/materials.yaml"
+  # libyaml writes the list at the key's indentation; under the file's "materials:" it goes two spaces in
+  grep -v '^materials:' "$tmp/fitted.yaml" | sed 's/^/  /' >>"$tmp/cases/materials.yaml"
   if "$exe" simulate --cases "$tmp/cases" --body-area 8 --json >/dev/null 2>"$tmp/err"; then pass; else
     fail "the fitted material does not load: $(cat "$tmp/err")"; fi
 else
@@ -126,7 +127,9 @@ expect_error "wrong force unit" fit "$tmp/kn.csv" --speed 350mm/s "${start[@]}" 
 # Usage errors.
 expect_error "unknown parameter 'stiffness'" fit "$tmp/i200.csv" --speed 200 "${start[@]}" --fit stiffness
 expect_error "give its test after it" fit "$tmp/i200.csv" "${start[@]}" --fit pad_stiffness
-expect_error "comes after the trace" fit --speed 200 "$tmp/i200.csv" "${start[@]}" --fit pad_stiffness
+# a test before the first trace serves every trace without its own: one such, not two
+expect_error "a test before the first trace is already given" fit --speed 200 --speed 300 "$tmp/i200.csv" "${start[@]}" \
+  --fit pad_stiffness
 expect_error "--robot-mass" fit "$tmp/i200.csv" --speed 200 --fit pad_stiffness
 expect_error "pad_exponent only applies" fit "$tmp/i200.csv" --speed 200 "${start[@]}" --fit pad_exponent
 expect_error "give --out" synth --speed 200
