@@ -149,6 +149,33 @@ got = [float(r["apparent_mass_kg"]) for r in csv.DictReader(open(d + "/kin/resul
 assert got and all(abs(g / want - 1) < 0.02 for g in got), (want, got)
 EOF'
 
+# 6c. run_until: features (the default) stops each impact once its features are certain: the same peaks,
+#     t0, p and p_app as running the whole contact; a fixed PFMD's impact takes fewer steps and has no
+#     contact duration (a free one separates before its features are certain).
+for until in features separation; do
+  sed -e "s#name: kin#name: until_$until#" -e "s#output: $tmp/kin#output: $tmp/u_$until, run_until: $until#" \
+    "$tmp/kin.yaml" >"$tmp/u_$until.yaml"
+  "$exe" sweep "$tmp/u_$until.yaml" --quiet --no-charts >/dev/null 2>&1 || fail "run_until: $until"
+done
+check "run_until: features = separation in every feature, with fewer steps and no contact duration" \
+  'python3 - "$tmp" <<"EOF"
+import csv, sys
+d = sys.argv[1]
+a = list(csv.DictReader(open(d + "/u_features/results.csv")))
+b = list(csv.DictReader(open(d + "/u_separation/results.csv")))
+assert len(a) == len(b) == 6
+same = ["peak_force_N", "peak_time_s", "contact_start_s", "momentum_Ns", "momentum_triangle_Ns", "converted_force_N"]
+for x, y in zip(a, b):
+    assert all(x[k] == y[k] for k in same), (x, y)
+    assert int(x["steps"]) <= int(y["steps"]) and float(y["contact_duration_s"]) > 0
+    assert x["contact_duration_s"] in ("", y["contact_duration_s"]), (x, y)
+    if float(x["free_mass_kg"]) == 0:  # the rebound of a fixed PFMD is what the rule skips
+        assert int(x["steps"]) < int(y["steps"]) and x["contact_duration_s"] == "", (x, y)
+EOF'
+check "run_until: a wrong word names the choices" \
+  'sed "s#run_until: features#run_until: later#" "$tmp/u_features.yaml" >"$tmp/u_bad.yaml";
+   "$exe" sweep "$tmp/u_bad.yaml" --quiet --no-charts 2>"$tmp/err"; [[ $? -eq 2 ]] && grep -q "features" "$tmp/err"'
+
 # 7. Malformed studies: exit 2, FILE:LINE:COLUMN.
 bad() {
   local name="$1" fragment="$2"

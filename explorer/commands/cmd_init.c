@@ -21,6 +21,8 @@ static const char template_text[] =
     "  drive: passive               # passive (no motor force after contact) or stop (brakes at the threshold)\n"
     "  onset_fraction: 0.01         # contact start t0 where the force first exceeds 1 % of its peak\n"
     "  trace: simulation            # analyse the trace at the simulation step, or `device` (as recorded)\n"
+    "  run_until: features          # stop each impact once peak, t0, p, p_app are certain, or `separation`\n"
+    "                               # (the whole contact: results.csv then has contact_duration_s)\n"
     "  output: output/my_study      # where results.sqlite, the exports and the charts go\n"
     "\n"
     "campaigns:                     # each: robot x payloads x devices x body areas x speeds\n"

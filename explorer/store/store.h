@@ -50,7 +50,9 @@
  *   impacts               the result of one simulation; at most one per scenario
  *     scenario_id INTEGER PRIMARY KEY -> scenarios.id, run_id INTEGER -> runs.id (NULL: no run started),
  *     peak_force_N, peak_time_s, contact_start_s, momentum_Ns (p), momentum_triangle_Ns (p_app),
- *     contact_duration_s, energy_error (relative, -), sampled_peak_force_N (as the device records it;
+ *     contact_duration_s (NULL when the run stopped once its features were certain: a study's
+ *     `run_until: features`, the default), energy_error (relative, -, up to where the run stopped),
+ *     sampled_peak_force_N (as the device records it;
  *     NULL without a device) REAL, warnings TEXT (names, comma-separated, '' for none), dt_s REAL,
  *     steps INTEGER
  *   conversions           one per free scenario: its fixed scenario converted and compared with it

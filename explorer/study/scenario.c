@@ -38,6 +38,7 @@ void scenario_setup_of(const cases_combination *c, const cases_study_options *o,
   phys_options_default(&s->options);
   s->options.dt = o->dt;
   s->options.onset_fraction = o->onset_fraction;
+  s->options.stop = o->whole_contact ? PHYS_STOP_AFTER_CONTACT : PHYS_STOP_FEATURES_CERTAIN;
   s->device_trace = o->device_trace;
 }
 

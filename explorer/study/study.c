@@ -17,7 +17,7 @@
 static const ydoc_key STUDY_KEYS[] = {{"name", 1},      {"description", 0}, {"options", 0}, {"campaigns", 1},
                                       {"published", 0}, {"companions", 0},  {NULL, 0}};
 static const ydoc_key OPTION_KEYS[] = {{"dt_s", 0},   {"drive", 0},  {"onset_fraction", 0},
-                                        {"trace", 0},  {"output", 0}, {NULL, 0}};
+                                        {"trace", 0},  {"run_until", 0}, {"output", 0}, {NULL, 0}};
 static const ydoc_key CAMPAIGN_KEYS[] = {{"robot", 1},  {"payloads_kg", 1}, {"devices", 1},
                                          {"body_areas", 1}, {"speeds", 1},  {"fixed", 0},
                                          {"free", 0},   {"free_masses_kg", 0}, {"masses", 0},
@@ -26,6 +26,8 @@ static const ydoc_key SPEED_KEYS[] = {{"from_mm_s", 1}, {"to_mm_s", 1}, {"step_m
 /* In the order of phys_drive_mode. */
 static const char *const DRIVE_MODES[] = {"passive", "stop", NULL};
 static const char *const TRACE_KINDS[] = {"simulation", "device", NULL};
+/* How long each impact runs: cases_study_options.whole_contact 0, 1. */
+static const char *const RUN_UNTIL[] = {"features", "separation", NULL};
 /* Where a campaign's m_L and m_D come from: the payload table of robots.yaml, or the robot's kinematics. */
 static const char *const MASS_SOURCES[] = {"table", "kinematics", NULL};
 
@@ -56,6 +58,9 @@ static cases_status parse_options(ydoc *c, const yaml_node_t *n, cases_study_opt
   int trace = 0;
   YDOC_TRY(ydoc_get_choice(c, n, "trace", TRACE_KINDS, &trace));
   if (ydoc_find(c, n, "trace")) o->device_trace = trace == 1;
+  int until = 0;
+  YDOC_TRY(ydoc_get_choice(c, n, "run_until", RUN_UNTIL, &until));
+  if (ydoc_find(c, n, "run_until")) o->whole_contact = until == 1;
   return ydoc_get_text(c, n, "output", &o->output);
 }
 

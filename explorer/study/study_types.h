@@ -39,6 +39,10 @@ typedef struct {
   double onset_fraction; /* contact start t0 at this fraction of the peak force [-] */
   int device_trace;      /* 1: analyse the trace as the device records it (sampling, range, noise);
                             0: the trace at the simulation step (`trace: simulation`, the default) */
+  int whole_contact;     /* 1: every impact runs until the PFMD lets go (`run_until: separation`), for the
+                            contact duration; 0: until the peak, t0, p and p_app are certain (`run_until:
+                            features`, the default: the rebound after the peak decides nothing a sweep
+                            stores, and skipping it saves about 40 % of the steps) */
   char *output;          /* output directory */
 } cases_study_options;
 
