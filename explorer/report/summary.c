@@ -171,10 +171,14 @@ static int write_summary(store *db, const cases_study *study, const char *dir, c
   return rc;
 }
 
-int summary_write(store *db, const cases_study *study, const char *dir, char *msg, size_t size) {
+int summary_write_results(store *db, const char *dir, char *msg, size_t size) {
   char path[2048];
   layout_path(dir, LAYOUT_RESULTS_CSV, path, sizeof path);
-  if (store_export_results_csv(db, path, msg, size) != STORE_OK) return -1;
+  return store_export_results_csv(db, path, msg, size) == STORE_OK ? 0 : -1;
+}
+
+int summary_write(store *db, const cases_study *study, const char *dir, char *msg, size_t size) {
+  char path[2048];
   layout_path(dir, LAYOUT_SPEEDS_CSV, path, sizeof path);
   if (store_export_permissible_speeds_csv(db, path, msg, size) != STORE_OK) return -1;
   layout_path(dir, LAYOUT_SUMMARY, path, sizeof path);

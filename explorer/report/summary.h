@@ -7,8 +7,12 @@
 #include "explorer/study/cases.h"
 #include "explorer/store/store.h"
 
-/* Writes results.csv, permissible_speeds.csv and summary.json into `dir`, each whole or not at all.
- * Returns 0, or -1 with one line in msg. */
+/* Writes results.csv into `dir`, whole or not at all: the impacts and conversions of the latest run's
+ * plan (a sweep writes it while its permissible speeds are searched). Returns 0, or -1 with one line in msg. */
+int summary_write_results(store *db, const char *dir, char *msg, size_t msg_size);
+
+/* Writes permissible_speeds.csv and summary.json into `dir`, each whole or not at all. Returns 0, or -1
+ * with one line in msg. */
 int summary_write(store *db, const cases_study *study, const char *dir, char *msg, size_t msg_size);
 
 #endif

@@ -39,6 +39,7 @@ typedef struct {
   size_t *pending;       /* finished points not yet committed */
   size_t pending_count;
   double last_commit;    /* [s] monotonic time of the last commit */
+  int recorded;          /* 1 once the run's plan is in the store: impacts are committed only then */
   int64_t run_id;        /* this run in the store; 0 before it is recorded */
   int finished;          /* 1 once the run is recorded as finished (before its exports and report) */
   progress bar;
@@ -149,6 +150,18 @@ static size_t resume(sweep_ctx *x, size_t *todo) {
   return n;
 }
 
+/* Records the run's plan (its scenarios and permissible speeds) while the other threads simulate: no
+ * impact is committed before it is done, and nothing else uses the store meanwhile. */
+static void record_plan(sweep_ctx *x) {
+  char msg[ERR - 64];
+  int rc = sweep_plan_record(&x->plan, x->db, msg, sizeof msg);
+#pragma omp critical(sweep_store)
+  {
+    if (rc != 0) set_error(x, "results store: %s", msg);
+    x->recorded = rc == 0;
+  }
+}
+
 static void run_grid(sweep_ctx *x, const size_t *todo, size_t n) {
   progress_start(&x->bar, x->study->name, "impacts", n, x->opt->progress);
 #pragma omp parallel num_threads(x->threads)
@@ -160,6 +173,8 @@ static void run_grid(sweep_ctx *x, const size_t *todo, size_t n) {
 #pragma omp critical(sweep_store)
       set_error(x, "cannot create a physics world: %s", msg);
     }
+#pragma omp single nowait
+    record_plan(x);
 #pragma omp for schedule(dynamic, 1)
     for (long k = 0; k < (long)n; k++) {
       if (stop_requested(x) || !w) continue;
@@ -171,7 +186,7 @@ static void run_grid(sweep_ctx *x, const size_t *todo, size_t n) {
         if (!x->failed) {
           pt->impact = st == PHYS_OK ? impact_row(&r, x->study->options.device_trace) : rejected_row(msg);
           x->pending[x->pending_count++] = todo[k];
-          if (progress_now() - x->last_commit >= x->opt->commit_interval) flush_points(x);
+          if (x->recorded && progress_now() - x->last_commit >= x->opt->commit_interval) flush_points(x);
           x->rejected += st != PHYS_OK;
           x->simulations++;
           progress_step(&x->bar, 1);
@@ -181,29 +196,37 @@ static void run_grid(sweep_ctx *x, const size_t *todo, size_t n) {
     phys_result_free(&r);
     phys_world_free(w);
   }
-  flush_points(x); /* what finished before a stop request or the end */
+  if (x->recorded) flush_points(x); /* what finished before a stop request or the end */
   progress_end(&x->bar);
 }
 
 /* ---- conversions of free scenarios (seed Eqs. 2.1, 6.6, 6.7) ---- */
 
-static void store_conversions(sweep_ctx *x) {
-  char msg[ERR - 64];
-  if (store_begin(x->db, msg, sizeof msg) != STORE_OK) {
-    set_error(x, "results store: %s", msg);
-    return;
-  }
-  for (size_t i = 0; i < x->plan.point_count_total && !x->failed; i++) {
+/* Stores the conversions in one transaction; returns 0, or -1 with msg. */
+static int store_conversions(sweep_ctx *x, char *msg, size_t size) {
+  if (store_begin(x->db, msg, size) != STORE_OK) return -1;
+  store_status st = STORE_OK;
+  for (size_t i = 0; i < x->plan.point_count_total && st == STORE_OK; i++) {
     const sweep_point *pt = &x->plan.points[i];
     store_conversion_row row;
     if (sweep_plan_conversion(&x->plan, i, &row) != 0) continue;
-    if (store_insert_conversion(x->db, pt->key, x->plan.points[pt->fixed_point].key, &row, NULL, msg, sizeof msg) !=
-        STORE_OK)
-      set_error(x, "results store: %s", msg);
+    st = store_insert_conversion(x->db, pt->key, x->plan.points[pt->fixed_point].key, &row, NULL, msg, size);
   }
-  if (x->failed || store_commit(x->db, msg, sizeof msg) != STORE_OK) {
-    store_rollback(x->db, NULL, 0);
-    set_error(x, "results store: %s", msg);
+  if (st == STORE_OK && store_commit(x->db, msg, size) == STORE_OK) return 0;
+  store_rollback(x->db, NULL, 0);
+  return -1;
+}
+
+/* The conversions and results.csv, which need the impacts only: one thread writes them while the others
+ * search the permissible speeds (the search reads the plan, not the store). */
+static void store_results(sweep_ctx *x, const char *dir) {
+  char msg[ERR - 64];
+  const char *fmt = "results store: %s";
+  int rc = store_conversions(x, msg, sizeof msg);
+  if (rc == 0) fmt = "%s", rc = summary_write_results(x->db, dir, msg, sizeof msg);
+  if (rc != 0) {
+#pragma omp critical(sweep_store)
+    set_error(x, fmt, msg);
   }
 }
 
@@ -334,7 +357,7 @@ static int speed_stored(sweep_ctx *x, const speed_task *t) {
   return found;
 }
 
-static void run_speeds(sweep_ctx *x) {
+static void run_speeds(sweep_ctx *x, const char *dir) {
   speed_task *tasks = malloc((STORE_METHOD_COUNT * x->plan.comb_count + 1) * sizeof *tasks);
   if (!tasks) {
     set_error(x, "%s", "out of memory");
@@ -347,6 +370,8 @@ static void run_speeds(sweep_ctx *x) {
 #pragma omp parallel num_threads(x->threads)
   {
     speed_eval e = {.x = x, .world = phys_world_create(NULL, 0)};
+#pragma omp single nowait
+    store_results(x, dir);
 #pragma omp for schedule(dynamic, 1)
     for (long k = 0; k < (long)m; k++) {
       if (stop_requested(x) || !e.world) continue;
@@ -419,7 +444,7 @@ static store_run_info run_info(const sweep_ctx *x, char study[80], char cases[80
                           .threads = x->threads};
 }
 
-/* Opens (or starts afresh) the store in the output folder, records the run and its plan. */
+/* Opens (or starts afresh) the store in the output folder and records the run (its plan: run_grid). */
 static int open_store(sweep_ctx *x, const char *dir, int64_t *run_id) {
   char path[1200], msg[ERR - 64], study[80], cases[80], study_path[PATH_MAX];
   layout_path(dir, LAYOUT_STORE, path, sizeof path);
@@ -432,8 +457,7 @@ static int open_store(sweep_ctx *x, const char *dir, int64_t *run_id) {
   }
   store_run_info info = run_info(x, study, cases, study_path);
   if ((x->opt->fresh && store_reset(x->db, msg, sizeof msg) != STORE_OK) ||
-      store_run_start(x->db, &info, run_id, msg, sizeof msg) != STORE_OK ||
-      sweep_plan_record(&x->plan, x->db, msg, sizeof msg) != 0) {
+      store_run_start(x->db, &info, run_id, msg, sizeof msg) != STORE_OK) {
     set_error(x, "results store: %s", msg);
     return -1;
   }
@@ -459,10 +483,9 @@ static void run_phases(sweep_ctx *x, const char *dir, sweep_report *rep) {
   if (!x->failed) run_grid(x, todo, n);
   free(todo);
   free(x->pending);
-  if (!x->failed) store_conversions(x);
   if (stop_requested(x)) return;
   x->phase = SWEEP_PHASE_SPEEDS;
-  run_speeds(x);
+  run_speeds(x, dir);
   if (stop_requested(x)) return;
   /* every number is stored: the run is finished, and its exports and report say so (a stop during the
    * charts records it as interrupted again: run_one) */
