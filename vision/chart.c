@@ -318,12 +318,34 @@ vis_status vis_axes_set_legend(vis_axes *ax, vis_legend_position position) {
 vis_status vis_figure_png(vis_figure *fig, unsigned char **png, size_t *size, char *msg, size_t msg_size) {
   if (png) *png = NULL;
   if (size) *size = 0;
-  if (msg && msg_size) msg[0] = '\0';
-  if (!fig || !png || !size) {
+  if (!png || !size) {
     if (msg && msg_size) snprintf(msg, msg_size, "png: figure and output pointers are required");
     return VIS_ERR_INVALID;
   }
-  vis_status st = vis_draw_figure(fig, 1, png, size);
+  return vis_figure_draw(fig, png, size, NULL, NULL, msg, msg_size);
+}
+
+vis_status vis_figure_svg(vis_figure *fig, unsigned char **svg, size_t *size, char *msg, size_t msg_size) {
+  if (svg) *svg = NULL;
+  if (size) *size = 0;
+  if (!svg || !size) {
+    if (msg && msg_size) snprintf(msg, msg_size, "svg: figure and output pointers are required");
+    return VIS_ERR_INVALID;
+  }
+  return vis_figure_draw(fig, NULL, NULL, svg, size, msg, msg_size);
+}
+
+vis_status vis_figure_draw(vis_figure *fig, unsigned char **png, size_t *png_size, unsigned char **svg,
+                           size_t *svg_size, char *msg, size_t msg_size) {
+  if (png) *png = NULL;
+  if (svg) *svg = NULL;
+  if (msg && msg_size) msg[0] = '\0';
+  if (!fig || (!png && !svg) || (png && !png_size) || (svg && !svg_size)) {
+    if (msg && msg_size) snprintf(msg, msg_size, "draw: a figure and at least one pair of output pointers are required");
+    return VIS_ERR_INVALID;
+  }
+  vis_draw_outputs out = {.png = png, .png_size = png_size, .svg = svg, .svg_size = svg_size};
+  vis_status st = vis_draw_figure(fig, &out);
   if (msg && msg_size) snprintf(msg, msg_size, "%s", fig->message);
   return st;
 }
@@ -337,7 +359,8 @@ vis_status vis_figure_render_rgb(vis_figure *fig, unsigned char **rgb, int *widt
     return VIS_ERR_INVALID;
   }
   size_t size = 0;
-  vis_status st = vis_draw_figure(fig, 0, rgb, &size);
+  vis_draw_outputs out = {.rgb = rgb, .rgb_size = &size};
+  vis_status st = vis_draw_figure(fig, &out);
   if (st == VIS_OK) {
     *width = fig->width;
     *height = fig->height;

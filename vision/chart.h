@@ -1,4 +1,4 @@
-/* vision/chart.h: charts for safety documentation, returned as PNG bytes in memory (OpenCV draws them).
+/* vision/chart.h: charts for safety documentation, returned as PNG (OpenCV draws them) or SVG bytes in memory.
  *
  * Life cycle (as SUNDIALS and MuJoCo do it: create, set, draw, free):
  *
@@ -48,7 +48,7 @@ extern "C" {
 #define VIS_COLOR_CONVERTED VIS_OKABE_BLUISH_GREEN          /* conversion with p */
 #define VIS_COLOR_CONVERTED_TRIANGLE VIS_OKABE_REDDISH_PURPLE /* conversion with the triangle p_app */
 #define VIS_COLOR_ISO VIS_OKABE_SKY_BLUE                    /* ISO/TS 15066 Annex A */
-#define VIS_COLOR_LIMIT VIS_OKABE_VERMILLION                /* body-area force limit */
+#define VIS_COLOR_LIMIT VIS_OKABE_BLACK                     /* body-area force limit: no method's colour */
 
 /* Palette colour i (any i >= 0, cycling) for series that are not a method: the Okabe-Ito colours in an
  * order that keeps neighbours distinct, yellow last (weak on white). */
@@ -193,6 +193,13 @@ vis_status vis_note(vis_axes *ax, const char *text);
 /* Draws fig and encodes it as PNG in memory: *png (free it with vis_free) and *size. msg (may be NULL)
  * gets the error, or the warnings of the drawing (points left out), or "". On error *png is NULL. */
 vis_status vis_figure_png(vis_figure *fig, unsigned char **png, size_t *size, char *msg, size_t msg_size);
+/* Draws fig as an SVG document in memory: *svg (NUL-terminated UTF-8, free it with vis_free) and *size (its
+ * length), from the same display list as the PNG: the same geometry, text as <text>. msg as for PNG. */
+vis_status vis_figure_svg(vis_figure *fig, unsigned char **svg, size_t *size, char *msg, size_t msg_size);
+/* Draws fig once into the outputs asked for: PNG (png, png_size) and/or SVG (svg, svg_size); a pair may be
+ * NULL, not both. On error no output is left allocated. msg as for vis_figure_png. */
+vis_status vis_figure_draw(vis_figure *fig, unsigned char **png, size_t *png_size, unsigned char **svg,
+                           size_t *svg_size, char *msg, size_t msg_size);
 /* Draws fig into raw pixels: *rgb (free with vis_free) holds height rows of width x 3 bytes (R, G, B). */
 vis_status vis_figure_render_rgb(vis_figure *fig, unsigned char **rgb, int *width, int *height, char *msg,
                                  size_t msg_size);

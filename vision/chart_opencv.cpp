@@ -64,21 +64,22 @@ std::vector<cv::Point> fixed_points(const vis_point *p, size_t n, double dx, dou
   return out;
 }
 
-// Blends colour c into img through an 8-bit coverage mask placed at `at` (top-left), inside clip.
+// Blends colour c into img through an 8-bit coverage mask placed at `at` (top-left), inside clip. Integer
+// arithmetic (weights in 1/65025): the per-pixel rounding calls were a tenth of a chart's drawing time.
 void blend_mask(cv::Mat &img, const cv::Mat &mask, cv::Point at, vis_color c, double alpha, const cv::Rect &clip) {
   cv::Rect area = cv::Rect(at.x, at.y, mask.cols, mask.rows) & clip;
   if (area.width <= 0 || area.height <= 0) return;
-  const double b = c & 0xFFu, g = (c >> 8) & 0xFFu, r = (c >> 16) & 0xFFu;
-  const double a = std::max(0.0, std::min(1.0, alpha)) / 255.0;
+  const int b = c & 0xFFu, g = (c >> 8) & 0xFFu, r = (c >> 16) & 0xFFu;
+  const int a = static_cast<int>(std::lround(std::max(0.0, std::min(1.0, alpha)) * 255.0));
   for (int yy = area.y; yy < area.y + area.height; ++yy) {
     const unsigned char *m = mask.ptr<unsigned char>(yy - at.y) + (area.x - at.x);
     unsigned char *px = img.ptr<unsigned char>(yy) + 3 * area.x;
     for (int xx = 0; xx < area.width; ++xx, px += 3) {
       if (!m[xx]) continue;
-      const double f = m[xx] * a;
-      px[0] = static_cast<unsigned char>(std::lround(px[0] + f * (b - px[0])));
-      px[1] = static_cast<unsigned char>(std::lround(px[1] + f * (g - px[1])));
-      px[2] = static_cast<unsigned char>(std::lround(px[2] + f * (r - px[2])));
+      const int f = m[xx] * a, keep = 65025 - f;
+      px[0] = static_cast<unsigned char>((px[0] * keep + b * f + 32512) / 65025);
+      px[1] = static_cast<unsigned char>((px[1] * keep + g * f + 32512) / 65025);
+      px[2] = static_cast<unsigned char>((px[2] * keep + r * f + 32512) / 65025);
     }
   }
 }
@@ -243,6 +244,31 @@ extern "C" vis_status vis_backend_text_size(int font, double scale, int thicknes
   }
 }
 
+extern "C" vis_status vis_backend_rgba_png(const unsigned char *rgba, int w, int h, unsigned char **out,
+                                           size_t *out_size) {
+  if (!out || !out_size) return VIS_ERR_INVALID;
+  *out = nullptr;
+  *out_size = 0;
+  if (!rgba || w < 1 || h < 1 || w > 20000 || h > 20000) return VIS_ERR_INVALID;
+  try {
+    cv::Mat src(h, w, CV_8UC4, const_cast<unsigned char *>(rgba)), bgra;
+    cv::cvtColor(src, bgra, cv::COLOR_RGBA2BGRA);
+    std::vector<unsigned char> buf;
+    if (!cv::imencode(".png", bgra, buf, {cv::IMWRITE_PNG_STRATEGY, cv::IMWRITE_PNG_STRATEGY_FILTERED}) || buf.empty())
+      return VIS_ERR_BACKEND;
+    unsigned char *bytes = static_cast<unsigned char *>(std::malloc(buf.size()));
+    if (!bytes) return VIS_ERR_NOMEM;
+    std::memcpy(bytes, buf.data(), buf.size());
+    *out = bytes;
+    *out_size = buf.size();
+    return VIS_OK;
+  } catch (const std::bad_alloc &) {
+    return VIS_ERR_NOMEM;
+  } catch (...) {
+    return VIS_ERR_BACKEND;
+  }
+}
+
 extern "C" vis_status vis_backend_render(const vis_op *ops, size_t count, int width, int height,
                                          vis_color background, int want_png, unsigned char **out,
                                          size_t *out_size, char *msg, size_t msg_size) {
@@ -261,7 +287,10 @@ extern "C" vis_status vis_backend_render(const vis_op *ops, size_t count, int wi
     render(ops, count, img);
     if (want_png) {
       std::vector<unsigned char> buf;
-      const std::vector<int> params{cv::IMWRITE_PNG_COMPRESSION, 6};
+      // No compression level: OpenCV then uses libpng's SUB filter and zlib's fastest level, with this
+      // strategy. Measured on the default study's charts: 5x faster than level 6 with adaptive filters
+      // (which libpng tries row by row), for files about 20 % larger.
+      const std::vector<int> params{cv::IMWRITE_PNG_STRATEGY, cv::IMWRITE_PNG_STRATEGY_FILTERED};
       if (!cv::imencode(".png", img, buf, params) || buf.empty()) {
         put(msg, msg_size, "render: PNG encoding failed");
         return VIS_ERR_BACKEND;

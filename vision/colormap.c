@@ -12,14 +12,14 @@ static const vis_color viridis[] = {0x440154u, 0x48247Au, 0x3B528Bu, 0x2C728Eu, 
 static const vis_color rdbu[] = {0xB2182Bu, 0xD6604Du, 0xF4A582u, 0xFDDBC7u, 0xF7F7F7u,
                                  0xD1E5F0u, 0x92C5DEu, 0x4393C3u, 0x2166ACu};
 
+/* a + f (b - a) per channel, f in [0, 1], rounded (integer arithmetic: called once per heat-map pixel) */
 static vis_color mix(vis_color a, vis_color b, double f) {
+  const int w = (int)(f * 4096.0 + 0.5);
   vis_color out = 0;
   for (int shift = 0; shift <= 16; shift += 8) {
-    double ca = (double)((a >> shift) & 0xFFu), cb = (double)((b >> shift) & 0xFFu);
-    long c = lround(ca + f * (cb - ca));
-    if (c < 0) c = 0;
-    if (c > 255) c = 255;
-    out |= (vis_color)c << shift;
+    int ca = (int)((a >> shift) & 0xFFu), cb = (int)((b >> shift) & 0xFFu);
+    int c = (ca * 4096 + w * (cb - ca) + 2048) >> 12;
+    out |= (vis_color)(c < 0 ? 0 : c > 255 ? 255 : c) << shift;
   }
   return out;
 }

@@ -101,7 +101,28 @@ static vis_status lay_and_draw(vis_ctx *c, vis_layout *L, vis_axes *ax) {
   return VIS_OK;
 }
 
-vis_status vis_draw_figure(vis_figure *fig, int want_png, unsigned char **out, size_t *out_size) {
+/* Renders the display list of c into every output of out; frees what was made when one fails. */
+static vis_status render_outputs(vis_ctx *c, const vis_draw_outputs *out, char *msg, size_t msg_size) {
+  const vis_figure *fig = c->fig;
+  vis_status st = VIS_OK;
+  if (out->rgb)
+    st = vis_backend_render(c->dl.ops, c->dl.count, fig->width, fig->height, fig->theme.background, 0, out->rgb,
+                            out->rgb_size, msg, msg_size);
+  if (st == VIS_OK && out->png)
+    st = vis_backend_render(c->dl.ops, c->dl.count, fig->width, fig->height, fig->theme.background, 1, out->png,
+                            out->png_size, msg, msg_size);
+  if (st == VIS_OK && out->svg)
+    st = vis_svg_render(c->dl.ops, c->dl.count, fig->width, fig->height, fig->theme.background, out->svg,
+                        out->svg_size, msg, msg_size);
+  if (st != VIS_OK) {
+    unsigned char **all[3] = {out->rgb, out->png, out->svg};
+    for (int k = 0; k < 3; k++)
+      if (all[k]) free(*all[k]), *all[k] = NULL;
+  }
+  return st;
+}
+
+vis_status vis_draw_figure(vis_figure *fig, const vis_draw_outputs *out) {
   vis_ctx c;
   ctx_init(&c, fig);
   fig->message[0] = '\0';
@@ -128,8 +149,7 @@ vis_status vis_draw_figure(vis_figure *fig, int want_png, unsigned char **out, s
     return vis_fail(fig, st, "drawing failed (%s)", vis_status_text(st));
   }
   char msg[256];
-  vis_status st = vis_backend_render(c.dl.ops, c.dl.count, fig->width, fig->height, fig->theme.background, want_png,
-                                     out, out_size, msg, sizeof msg);
+  vis_status st = render_outputs(&c, out, msg, sizeof msg);
   if (st != VIS_OK) {
     ctx_release(&c);
     return vis_fail(fig, st, "%s", msg);

@@ -10,9 +10,16 @@
 #include "vision/figure.h"
 #include "vision/ticks.h"
 
-/* Lays the figure out and turns it into pixels: want_png 0 gives RGB rows, 1 gives PNG bytes (*out is
- * malloc'd, *out_size its size). Writes the warnings, or the error, into fig->message. */
-vis_status vis_draw_figure(vis_figure *fig, int want_png, unsigned char **out, size_t *out_size);
+/* What one drawing produces from its display list: each pointer pair that is not NULL gets malloc'd bytes
+ * and their number (RGB rows, PNG, SVG text). */
+typedef struct {
+  unsigned char **rgb, **png, **svg;
+  size_t *rgb_size, *png_size, *svg_size;
+} vis_draw_outputs;
+
+/* Lays the figure out once and turns the display list into every output asked for (on error none is
+ * left allocated). Writes the warnings, or the error, into fig->message. */
+vis_status vis_draw_figure(vis_figure *fig, const vis_draw_outputs *out);
 
 /* The plot rectangle (rect: left, top, right, bottom [px]) and the transforms of ax as the next drawing will
  * lay it out. */

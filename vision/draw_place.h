@@ -10,8 +10,9 @@
 #include "vision/draw_ctx.h"
 
 enum { VIS_OCC_CELL = 4 }; /* px */
-/* Occupancy weights per cell: what a label would hide there. Filled areas matter least. */
-enum { VIS_OCC_AREA = 1, VIS_OCC_CONTOUR = 15, VIS_OCC_LINE = 30, VIS_OCC_REFERENCE = 30, VIS_OCC_MARKER = 40 };
+/* Occupancy weights per cell: what a label would hide there. Filled areas matter least; histogram bars are
+ * data (a note over the tallest bar hides it). */
+enum { VIS_OCC_AREA = 1, VIS_OCC_BAR = 20, VIS_OCC_CONTOUR = 15, VIS_OCC_LINE = 30, VIS_OCC_REFERENCE = 30, VIS_OCC_MARKER = 40 };
 
 /* The occupancy grid of L over its plot, empty; out of memory fails the drawing (and nothing is marked). */
 void vis_occ_init(vis_ctx *c, vis_layout *L);

@@ -180,7 +180,7 @@ static void draw_histogram(vis_ctx *c, vis_layout *L, const vis_series *s, int a
     }
     step[m++] = (vis_point){x0, top};
     step[m++] = (vis_point){x1, top};
-    if (s->counts[k] > 0) vis_occ_box(L, (vis_box){x0, top, x1, base}, VIS_OCC_AREA);
+    if (s->counts[k] > 0) vis_occ_box(L, (vis_box){x0, top, x1, base}, VIS_OCC_BAR);
   }
   if (m < 3) return;
   step[m] = (vis_point){step[m - 1].x, base};

@@ -42,12 +42,15 @@ typedef enum {
   VIS_RUN_STROKE = 1 /* a polyline of a glyph the font lacks */
 } vis_run_kind;
 
-/* One piece of a line of text, placed relative to the left end of the baseline. */
+/* One piece of a line of text, placed relative to the left end of the baseline. A glyph the font lacks is
+ * one or more STROKE runs; the first carries the glyph as text, so that a vector backend can write it. */
 typedef struct {
   vis_run_kind kind;
-  const char *text;        /* TEXT: printable ASCII */
+  const char *text;        /* TEXT: printable ASCII; STROKE: the glyph's UTF-8 on its first stroke, else NULL */
   double scale;            /* TEXT: Hershey font scale */
-  double x, y;             /* TEXT: baseline-left of the run */
+  double x, y;             /* baseline-left of the run (STROKE: of its glyph) */
+  double width;            /* advance of the run (STROKE: of its glyph) [px] */
+  double size;             /* cap height of the run [px] (scripts are smaller) */
   const vis_point *points; /* STROKE: polyline points */
   size_t count;
 } vis_text_run;
@@ -101,6 +104,17 @@ vis_status vis_backend_text_size(int font, double scale, int thickness, const ch
 vis_status vis_backend_render(const vis_op *ops, size_t count, int width, int height, vis_color background,
                               int want_png, unsigned char **out, size_t *out_size, char *msg,
                               size_t msg_size);
+
+/* Encodes w x h RGBA pixels (rows of w * 4 bytes) as PNG: *out malloc'd, *out_size its size. */
+vis_status vis_backend_rgba_png(const unsigned char *rgba, int w, int h, unsigned char **out, size_t *out_size);
+
+/* ---- the SVG backend (svg.c) ---- */
+
+/* Writes ops as an SVG document of width x height px on background: *out malloc'd (NUL-terminated UTF-8),
+ * *out_size its length. Text is <text> (one <tspan> per run, stretched to the raster's measured width), clip
+ * rectangles are clipPaths, images embedded PNGs. */
+vis_status vis_svg_render(const vis_op *ops, size_t count, int width, int height, vis_color background,
+                          unsigned char **out, size_t *out_size, char *msg, size_t msg_size);
 
 /* ---- text layout (text.c) ---- */
 

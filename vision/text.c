@@ -115,6 +115,8 @@ static void flush(builder *b) {
   r->scale = scale;
   r->x = b->pen;
   r->y = shift;
+  r->width = w;
+  r->size = b->cap * rel;
   b->pen += w;
   if (asc - shift > b->ascent) b->ascent = asc - shift;
   if (desc + shift > b->descent) b->descent = desc + shift;
@@ -126,10 +128,16 @@ static void put_ascii(builder *b, char c) {
   b->buf[b->len++] = c;
 }
 
-/* One stroke of a glyph as a STROKE run. */
-static void add_stroke(builder *b, const double *uv, size_t n, double unit, double shift) {
+/* One stroke of a glyph as a STROKE run; the first stroke of a glyph carries its UTF-8 text (else NULL). */
+static void add_stroke(builder *b, const double *uv, size_t n, double unit, double shift, const char *utf8,
+                       double advance) {
   vis_text_run *r = new_run(b);
   if (!r) return;
+  r->text = utf8;
+  r->x = b->pen;
+  r->y = shift;
+  r->width = advance;
+  r->size = unit;
   vis_point *pts = vis_arena_alloc(b->arena, n * sizeof *pts);
   if (!pts) {
     b->ok = 0;
@@ -146,10 +154,21 @@ static void add_stroke(builder *b, const double *uv, size_t n, double unit, doub
   r->count = n;
 }
 
+/* The UTF-8 bytes of code point cp (below U+10000) in the arena; NULL when out of memory. */
+static const char *utf8_of(builder *b, unsigned cp) {
+  char buf[4];
+  if (cp < 0x800) buf[0] = (char)(0xC0 | (cp >> 6)), buf[1] = (char)(0x80 | (cp & 0x3F)), buf[2] = 0;
+  else buf[0] = (char)(0xE0 | (cp >> 12)), buf[1] = (char)(0x80 | ((cp >> 6) & 0x3F)), buf[2] = (char)(0x80 | (cp & 0x3F)), buf[3] = 0;
+  char *out = vis_arena_strdup(b->arena, buf);
+  if (!out) b->ok = 0;
+  return out;
+}
+
 static void put_glyph(builder *b, const glyph *g) {
   flush(b);
   if (!b->ok) return;
   double unit = b->cap * b->size[b->depth], shift = b->shift[b->depth];
+  const char *utf8 = utf8_of(b, g->codepoint);
   const double *s = g->strokes;
   while (!isnan(s[0])) {
     if (s[0] == CIRCLE_TAG) {
@@ -160,14 +179,16 @@ static void put_glyph(builder *b, const glyph *g) {
         uv[2 * k] = cx + rad * cos(a);
         uv[2 * k + 1] = cy + rad * sin(a);
       }
-      add_stroke(b, uv, 17, unit, shift);
+      add_stroke(b, uv, 17, unit, shift, utf8, g->advance * unit);
+      utf8 = NULL;
       s += 6;
       s += 2; /* the END of the circle */
       continue;
     }
     size_t n = 0;
     while (!isnan(s[2 * n])) n++;
-    add_stroke(b, s, n, unit, shift);
+    add_stroke(b, s, n, unit, shift, utf8, g->advance * unit);
+    utf8 = NULL;
     s += 2 * n + 2;
   }
   b->pen += g->advance * unit;

@@ -8,6 +8,7 @@
 
 #include "explorer/cli/cli.h"
 #include "explorer/commands/commands.h"
+#include "explorer/report/charts.h"
 #include "explorer/study/cases.h"
 #include "explorer/store/store.h"
 #include "explorer/sweep/sweep.h"
@@ -39,10 +40,12 @@ static int recorded_study(const char *db_path, char *study, char *cases, size_t 
   return 0;
 }
 
-/* Reads the options into *threads and *cases_arg, the store's path into *db_path. Returns 0, 2 with err, or
+/* Reads the options into *threads, *formats and *cases_arg, the store's path into *db_path. Returns 0, 2 with err, or
  * -1 when the help was printed. */
-static int collect(int argc, char **argv, int *threads, const char **cases_arg, const char **db_path, char *err) {
+static int collect(int argc, char **argv, int *threads, int *formats, const char **cases_arg, const char **db_path,
+                   char *err) {
   static const struct option options[] = {{"threads", required_argument, NULL, 't'},
+                                          {"chart-format", required_argument, NULL, 'f'},
                                           {"cases", required_argument, NULL, 'c'},
                                           {"help", no_argument, NULL, 'h'},
                                           {NULL, 0, NULL, 0}};
@@ -51,11 +54,11 @@ static int collect(int argc, char **argv, int *threads, const char **cases_arg, 
   optind = 1;
   while ((code = getopt_long(argc, argv, ":", options, NULL)) != -1) {
     if (code == 'h') {
-      printf("Usage: " PROG " RESULTS.sqlite [--threads N] [--cases DIR]\n"
+      printf("Usage: " PROG " RESULTS.sqlite [--threads N] [--cases DIR] [--chart-format png|svg|both]\n"
              "Draws the charts (charts/) and report.html of a sweep again from its results store, without\n"
              "simulating; the study and the cases folder are the ones the store's last run recorded (--cases:\n"
              "another). Only results of exactly the parameters the study and case files give are shown; a\n"
-             "damaged store is refused.\n");
+             "damaged store is refused. --chart-format: each chart as PNG, SVG or both (default both).\n");
       return -1;
     }
     if (code == 't') {
@@ -64,6 +67,9 @@ static int collect(int argc, char **argv, int *threads, const char **cases_arg, 
       if (end == optarg || *end || n < 1 || n > 1024)
         return cli_usage(err, "threads", "expected a whole number from 1 to 1024, not '%s'", optarg);
       *threads = (int)n;
+    } else if (code == 'f') {
+      if (charts_format_parse(optarg, formats) != 0)
+        return cli_usage(err, "chart-format", "expected png, svg or both, not '%s'", optarg);
     } else if (code == 'c') {
       *cases_arg = optarg;
     } else {
@@ -77,10 +83,10 @@ static int collect(int argc, char **argv, int *threads, const char **cases_arg, 
 
 /* Draws the charts and the report again. Returns 0, or 1 or 2 with err. */
 static int redraw(int argc, char **argv, char *err) {
-  int threads = 0;
+  int threads = 0, formats = 0;
   const char *cases_arg = NULL, *db_path = NULL;
   char study_path[4096], run_cases[4096], dir[4096];
-  int rc = collect(argc, argv, &threads, &cases_arg, &db_path, err);
+  int rc = collect(argc, argv, &threads, &formats, &cases_arg, &db_path, err);
   if (!rc) rc = recorded_study(db_path, study_path, run_cases, sizeof study_path, err);
   if (rc) return rc;
   folder_of(db_path, dir, sizeof dir);
@@ -96,7 +102,7 @@ static int redraw(int argc, char **argv, char *err) {
     return 2;
   }
   size_t charts = 0, companion_charts = 0;
-  rc = sweep_redraw(&study, dir, threads, &charts, &companion_charts, err, CLI_ERR_SIZE);
+  rc = sweep_redraw(&study, dir, threads, formats, &charts, &companion_charts, err, CLI_ERR_SIZE);
   if (!rc) {
     printf("%zu charts in %s/charts/", charts, dir);
     if (study.companion_count) printf(" and %zu of the companion studies in", companion_charts);

@@ -81,8 +81,8 @@ int cmd_sensitivity(int argc, char **argv) {
     print_help();
     return 0;
   }
-  if (!rc && (outfile_make_dirs(a.out) != 0 || charts_write_sensitivity(a.out, a.m_h, a.m_r, a.v, a.p, err,
-                                                                         sizeof err) != 0)) {
+  if (!rc && (outfile_make_dirs(a.out) != 0 || charts_write_sensitivity(a.out, a.m_h, a.m_r, a.v, a.p, CHARTS_PNG,
+                                                                         err, sizeof err) != 0)) {
     if (!err[0]) err_set(err, sizeof err, 1, "cannot create the output folder");
     rc = 1;
   }

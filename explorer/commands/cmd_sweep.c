@@ -22,6 +22,7 @@
 #include "explorer/store/store.h"
 #include "explorer/study/layout.h"
 #include "explorer/study/sweep_plan.h"
+#include "explorer/report/charts.h"
 #include "explorer/sweep/sweep.h"
 
 #define PROG "pfmd-explorer sweep"
@@ -58,7 +59,7 @@ static void catch_stop_signals(struct sigaction previous[2]) {
 
 static void print_help(void) {
   printf("Usage: " PROG " [STUDY] [--threads N] [--output DIR] [--fresh] [--quiet] [--no-charts] [--cases DIR]\n"
-         "                           [--max-scenarios N]\n"
+         "                           [--max-scenarios N] [--chart-format png|svg|both]\n"
          "Runs every fixed and free impact of a study in Bullet, converts each fixed result into the free\n"
          "force (seed Eq. 2.1), and finds per configuration the permissible speed of each method: fixed,\n"
          "free, converted (p), converted_triangle (p_app) and iso_annex_a.\n\n"
@@ -70,6 +71,8 @@ static void print_help(void) {
          "                  also replaces a damaged store, or one of an older pfmd-explorer\n"
          "  --quiet         no progress (default: a bar on a terminal, else a line every %.0f s on stderr)\n"
          "  --no-charts     skip the charts and report.html (numbers and exports only)\n"
+         "  --chart-format F  png, svg or both (default both): each chart of charts/ as a PNG raster\n"
+         "                  and/or an SVG drawing (sharp at any size, text as text), from one drawing\n"
          "  --cases DIR     the cases/ folder (default: $PFMD_CASES, else the installed cases)\n"
          "  --max-scenarios N  run a study of up to N scenarios, its companions' included (default %zu);\n"
          "                  a bigger one is refused with its estimated time, memory and disk\n\n"
@@ -113,13 +116,14 @@ static int parse_max_scenarios(const char *text, size_t *out, char *err) {
 
 /* Returns 0, 2 (bad usage, with err) or -1 (help shown). */
 static int collect(int argc, char **argv, sweep_args *a, char *err) {
-  enum { O_THREADS = 256, O_OUTPUT, O_FRESH, O_QUIET, O_NO_CHARTS, O_CASES, O_MAX_SCENARIOS, O_HELP };
+  enum { O_THREADS = 256, O_OUTPUT, O_FRESH, O_QUIET, O_NO_CHARTS, O_CASES, O_MAX_SCENARIOS, O_CHART_FORMAT, O_HELP };
   static const struct option options[] = {
       {"threads", required_argument, NULL, O_THREADS}, {"output", required_argument, NULL, O_OUTPUT},
       {"fresh", no_argument, NULL, O_FRESH},           {"quiet", no_argument, NULL, O_QUIET},
       {"no-charts", no_argument, NULL, O_NO_CHARTS},
       {"cases", required_argument, NULL, O_CASES},     {"help", no_argument, NULL, O_HELP},
       {"max-scenarios", required_argument, NULL, O_MAX_SCENARIOS},
+      {"chart-format", required_argument, NULL, O_CHART_FORMAT},
       {NULL, 0, NULL, 0}};
   opterr = 0;
   optind = 1;
@@ -133,6 +137,10 @@ static int collect(int argc, char **argv, sweep_args *a, char *err) {
       case O_NO_CHARTS: a->run.no_charts = 1; break;
       case O_CASES: a->cases_dir = optarg; break;
       case O_MAX_SCENARIOS: if (parse_max_scenarios(optarg, &a->max_scenarios, err)) return 2; break;
+      case O_CHART_FORMAT:
+        if (charts_format_parse(optarg, &a->run.chart_formats) != 0)
+          return cli_usage(err, "chart-format", "expected png, svg or both, not '%s'", optarg);
+        break;
       case O_HELP: print_help(); return -1;
       case ':': return cli_fail(err, "%s: missing value", argv[optind - 1]);
       default: return cli_fail(err, "unknown option '%s' (run '" PROG " --help')", argv[optind - 1]);

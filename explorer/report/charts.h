@@ -1,10 +1,10 @@
-/* explorer/report/charts.h: what the explorer draws (vision/ draws it) and where the PNG files go.
+/* explorer/report/charts.h: what the explorer draws (vision/ draws it) and where the chart files go.
  *
  * A sweep writes into DIR/charts/: one force–speed chart per free configuration (seed Figs. 4, 10), one
  * overview per PFMD set-up with every free mass (Fig. 2), the error histograms of the study (Figs. 7, 9),
  * one conservativeness map per set-up with two or more free masses (Δx_rel over speed x free mass, from
- * the simulations), and the sensitivity maps of the formula (Figs. 5, 6). Files
- * are written whole or not at all.
+ * the simulations), and the sensitivity curves of the formula (Figs. 5, 6). Each chart is drawn once and
+ * written as PNG and/or SVG (same name, ".svg"), as the formats say. Files are written whole or not at all.
  */
 #ifndef EXPLORER_CHARTS_H
 #define EXPLORER_CHARTS_H
@@ -38,15 +38,22 @@ size_t charts_free_mass_count(const sweep_plan *plan, size_t fixed);
 /* File name (in charts/) of the conservativeness map of the set-up of fixed combination c. */
 void charts_map_name(const cases_combination *c, char name[CHARTS_NAME_SIZE]);
 
+/* Chart formats, a bit set: the PNG raster (OpenCV), the SVG drawn from the same display list. */
+enum { CHARTS_PNG = 1, CHARTS_SVG = 2 };
+
+/* Reads "png", "svg" or "both" into *formats. Returns 0, or -1 for any other text (text may be NULL). */
+int charts_format_parse(const char *text, int *formats);
+
 /* How to draw the charts of a sweep. Fill with charts_sweep_options_default(). */
 typedef struct {
   int threads;                  /* drawing threads; 0: OpenMP's default */
+  int formats;                  /* CHARTS_PNG and/or CHARTS_SVG */
   volatile sig_atomic_t *stop;  /* when set (e.g. by SIGINT), no further chart is started; may be NULL */
   void (*on_chart)(void *context); /* called after each chart, one call at a time; may be NULL */
   void *context;                /* passed to on_chart */
 } charts_sweep_options;
 
-/* Fills *options: OpenMP's threads, no stop flag, no callback. */
+/* Fills *options: one thread, PNG and SVG, no stop flag, no callback. */
 void charts_sweep_options_default(charts_sweep_options *options);
 
 /* Number of charts charts_write_sweep draws for `plan`. */
@@ -58,11 +65,12 @@ size_t charts_sweep_count(const sweep_plan *plan);
 int charts_write_sweep(const sweep_plan *plan, store *db, const char *dir, const charts_sweep_options *options,
                        size_t *written, char *msg, size_t msg_size);
 
-/* Draws the sensitivity maps of the conversion (seed Figs. 5 and 6) into dir/sensitivity_factor.png and
- * dir/sensitivity_apparent_mass.png over m_H in [m_h_min, m_h_max] x m_R* in [m_r_min, m_r_max] [kg] and
- * v in [v_min, v_max] [m/s] x p in [p_min, p_max] [N s]. Returns 0, or -1 with msg. */
+/* Draws the sensitivity of the conversion (seed Figs. 5 and 6) as curves into dir/sensitivity_factor.png
+ * and dir/sensitivity_apparent_mass.png (and/or .svg, as formats says) over m_H in [m_h_min, m_h_max] and
+ * m_R* in [m_r_min, m_r_max] [kg], v in [v_min, v_max] [m/s] and p in [p_min, p_max] [N s]. Returns 0, or
+ * -1 with msg. */
 int charts_write_sensitivity(const char *dir, const double m_h[2], const double m_r[2], const double v[2],
-                             const double p[2], char *msg, size_t msg_size);
+                             const double p[2], int formats, char *msg, size_t msg_size);
 
 /* Draws one impact trace (seed Fig. 8): force over time, t0 and t_max, the area p shaded and the triangle
  * p_app, into `path` (PNG). Returns 0, or -1 with msg. */

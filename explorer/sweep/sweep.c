@@ -492,6 +492,7 @@ static int draw(sweep_ctx *x, const char *dir, sweep_report *rep) {
   charts_sweep_options co;
   charts_sweep_options_default(&co);
   co.threads = x->threads;
+  if (x->opt->chart_formats) co.formats = x->opt->chart_formats;
   co.stop = x->opt->stop;
   co.on_chart = chart_drawn;
   co.context = x;
@@ -500,7 +501,7 @@ static int draw(sweep_ctx *x, const char *dir, sweep_report *rep) {
   progress_start(&x->bar, x->study->name, "charts", x->chart_total, x->opt->progress);
   int rc = charts_write_sweep(&x->plan, x->db, dir, &co, &rep->charts, msg, sizeof msg), done = 0;
   if (rc == 0 && !stop_requested(x)) {
-    rc = charts_write_sensitivity(charts, m_h, m_r, v, p, msg, sizeof msg);
+    rc = charts_write_sensitivity(charts, m_h, m_r, v, p, co.formats, msg, sizeof msg);
     if (rc == 0) rep->charts += 2;
     progress_step(&x->bar, 2);
   }
@@ -639,9 +640,11 @@ int sweep_run(const cases_study *study, const sweep_options *o, sweep_report *re
   return rc;
 }
 
-static int redraw_one(const cases_study *study, const char *dir, int threads, size_t *charts, char *msg, size_t size) {
+static int redraw_one(const cases_study *study, const char *dir, int threads, int chart_formats, size_t *charts,
+                      char *msg, size_t size) {
   sweep_options o;
   sweep_options_default(&o);
+  o.chart_formats = chart_formats;
   sweep_ctx x = {.study = study, .opt = &o, .threads = threads > 0 ? threads : omp_get_num_procs()};
   sweep_report rep = {0};
   char path[1200], why[ERR - 64];
@@ -666,18 +669,19 @@ static int redraw_one(const cases_study *study, const char *dir, int threads, si
   return x.failed ? 1 : 0;
 }
 
-int sweep_redraw(const cases_study *study, const char *dir, int threads, size_t *charts, size_t *companion_charts,
+int sweep_redraw(const cases_study *study, const char *dir, int threads, int chart_formats, size_t *charts,
+                 size_t *companion_charts,
                  char *msg, size_t size) {
   size_t total = 0, n = 0;
   char sub[1100];
   for (size_t i = 0; i < study->companion_count; i++) {
     layout_companion_dir(dir, &study->companions[i], sub, sizeof sub);
-    if (redraw_one(&study->companions[i], sub, threads, &n, msg, size) != 0)
+    if (redraw_one(&study->companions[i], sub, threads, chart_formats, &n, msg, size) != 0)
       return companion_failed(&study->companions[i], msg, size);
     total += n;
   }
   n = 0;
-  int rc = redraw_one(study, dir, threads, &n, msg, size);
+  int rc = redraw_one(study, dir, threads, chart_formats, &n, msg, size);
   if (charts) *charts = n;
   if (companion_charts) *companion_charts = total;
   return rc;

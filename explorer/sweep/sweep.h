@@ -21,6 +21,7 @@ typedef struct {
   int fresh;                        /* 1: discard stored results and start over                      */
   int progress;                     /* 1: show each phase's progress on stderr (cli/progress.h)      */
   int no_charts;                    /* 1: skip the charts and report.html                             */
+  int chart_formats;                /* CHARTS_PNG and/or CHARTS_SVG (explorer/report/charts.h); 0: both */
   double commit_interval;           /* [s] finished scenarios are committed at least this often; a kill -9
                                        loses at most those of the last interval and those in flight     */
   const char *output_dir;           /* where results go; NULL: the study's output option             */
@@ -84,9 +85,9 @@ int sweep_run(const cases_study *study, const sweep_options *options, sweep_repo
 
 /* Draws the charts and report.html of `study` (and its companions, in dir/NAME) again from the stores
  * without simulating (what a store lacks is left out). Sets *charts to the number in dir/charts/ and
- * *companion_charts to those in the companions' folders (either may be NULL). Returns 0, or 1 with one
- * line in msg. */
-int sweep_redraw(const cases_study *study, const char *dir, int threads, size_t *charts, size_t *companion_charts,
-                 char *msg, size_t msg_size);
+ * *companion_charts to those in the companions' folders (either may be NULL); chart_formats as in
+ * sweep_options. Returns 0, or 1 with one line in msg. */
+int sweep_redraw(const cases_study *study, const char *dir, int threads, int chart_formats, size_t *charts,
+                 size_t *companion_charts, char *msg, size_t size);
 
 #endif

@@ -104,7 +104,7 @@ int main(int argc, char **argv) {
     size_t charts = 0;
     for (int k = 0; k < reps; k++) {
       double start = now();
-      if (sweep_redraw(study, dir, threads, &charts, NULL, msg, sizeof msg) != 0) die("chart", msg);
+      if (sweep_redraw(study, dir, threads, 0, &charts, NULL, msg, sizeof msg) != 0) die("chart", msg);
       t[k] = now() - start;
     }
     qsort(t, reps, sizeof *t, cmp);

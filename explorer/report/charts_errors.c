@@ -1,0 +1,206 @@
+/* explorer/report/charts_errors.c: the errors of the conversion against the free PFMD: histograms over the
+ * study (seed Figs. 7, 9) and, per set-up, where over speed x free mass the conversion is conservative.
+ *
+ * Histograms: bins fine enough for errors of a few per cent (Freedman-Diaconis width rounded down to
+ * 1-2-5), the same bins for p and p_app; "exact" (0) a thin solid black line over the mean's thick dashed
+ * one in the histogram's colour, so one never hides the other, both named in the legend; the statistics in
+ * the panel's title, where they cover no bar.
+ *
+ * Maps: one flat cell per simulated (speed, free mass), no interpolation between the few free masses, a dot
+ * on every sample, and one symmetric colour scale shared by the p and p_app panels.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "explorer/report/charts_draw.h"
+
+typedef struct {
+  double *rel_p, *abs_p, *rel_t, *abs_t;
+  size_t n;
+} error_lists;
+
+static int collect_errors(const sweep_plan *p, error_lists *e) {
+  size_t cap = p->point_count_total + 1;
+  e->rel_p = malloc(cap * sizeof(double)), e->abs_p = malloc(cap * sizeof(double));
+  e->rel_t = malloc(cap * sizeof(double)), e->abs_t = malloc(cap * sizeof(double));
+  if (!e->rel_p || !e->abs_p || !e->rel_t || !e->abs_t) return -1;
+  e->n = 0;
+  for (size_t i = 0; i < p->point_count_total; i++) {
+    store_conversion_row r;
+    if (sweep_plan_conversion(p, i, &r) != 0 || !isfinite(r.dx_rel)) continue;
+    e->rel_p[e->n] = 100 * r.dx_rel, e->abs_p[e->n] = r.dx_abs_N;
+    e->rel_t[e->n] = 100 * r.dx_rel_triangle, e->abs_t[e->n] = r.dx_abs_triangle_N;
+    e->n++;
+  }
+  return 0;
+}
+
+static void free_errors(error_lists *e) {
+  free(e->rel_p);
+  free(e->abs_p);
+  free(e->rel_t);
+  free(e->abs_t);
+}
+
+/* One histogram; its statistics go into the axes title (outside the plot, over no bar), "exact" and the
+ * mean into the legend (placed where it hides no bar, else below). */
+static void histogram(vis_figure *fig, int row, int col, const char *what, const char *unit, const double *x,
+                      size_t n, const double *edges, size_t edge_count, vis_color color) {
+  char label[64], title[200], mean_text[64];
+  int percent = strcmp(unit, "[%]") == 0;
+  double mean = 0;
+  size_t safe_side = 0;
+  for (size_t i = 0; i < n; i++) mean += x[i] / n, safe_side += x[i] >= 0;
+  snprintf(label, sizeof label, "error %s (conversion - free)", unit);
+  snprintf(title, sizeof title, "%s: mean %+.2f %s, %.0f %% conservative", what, mean, percent ? "%" : "N",
+           n ? 100.0 * safe_side / n : 0.0);
+  vis_axes *ax = charts_axes(fig, row, col, title, label, "scenarios");
+  vis_histogram_bins bins = {edges, edge_count, 0};
+  vis_style s = vis_style_line(color, VIS_LINE_SOLID, NULL);
+  s.fill_alpha = 0.45;
+  s.line_width = 1.5;
+  vis_histogram(ax, x, n, &bins, &s);
+  snprintf(mean_text, sizeof mean_text, "mean %+.2f %s", mean, percent ? "%" : "N");
+  vis_style m = vis_style_line(color, VIS_LINE_DASHED, mean_text);
+  m.line_width = 3.5;
+  vis_vline(ax, mean, NULL, &m);
+  vis_style zero = vis_style_line(VIS_OKABE_BLACK, VIS_LINE_SOLID, "exact (0); right of it: conservative");
+  zero.line_width = 1.5;
+  vis_vline(ax, 0, NULL, &zero); /* drawn over the mean: thin and solid, seen through its dashes */
+}
+
+static int compare_doubles(const void *a, const void *b) {
+  double x = *(const double *)a, y = *(const double *)b;
+  return (x > y) - (x < y);
+}
+
+/* 1, 2 or 5 times a power of ten, the largest at most w. */
+static double nice_width(double w) {
+  double decade = pow(10, floor(log10(w)));
+  return w >= 5 * decade ? 5 * decade : w >= 2 * decade ? 2 * decade : decade;
+}
+
+size_t charts_error_edges(const double *a, const double *b, size_t n, double *edges, size_t max) {
+  double *both = malloc((2 * n + 1) * sizeof *both);
+  size_t m = 0;
+  if (!both || max < 3) return free(both), 0;
+  for (size_t i = 0; i < n; i++) {
+    if (isfinite(a[i])) both[m++] = a[i];
+    if (isfinite(b[i])) both[m++] = b[i];
+  }
+  if (!m) return free(both), 0;
+  qsort(both, m, sizeof *both, compare_doubles);
+  double lo = both[0], hi = both[m - 1], iqr = both[(3 * (m - 1)) / 4] - both[(m - 1) / 4];
+  free(both);
+  /* Freedman-Diaconis, rounded down to 1-2-5: fine enough for errors of a few per cent */
+  double w = nice_width(fmax(2.0 * iqr / cbrt((double)m), fmax(hi - lo, 1e-9) / (double)(max - 1)));
+  while (ceil(hi / w) - floor(lo / w) + 1 > (double)max) w = nice_width(w * 2.5);
+  size_t count = 0;
+  for (double k = floor(lo / w); count < max && k <= ceil(hi / w); k += 1) edges[count++] = k * w;
+  if (count < 2) edges[count++] = edges[0] + w;
+  return count;
+}
+
+int charts_draw_histograms(const sweep_plan *p, const char *path, int formats, char *msg, size_t size) {
+  error_lists e = {0};
+  vis_figure *fig = collect_errors(p, &e) == 0 ? vis_figure_create(CHARTS_W, CHARTS_H) : NULL;
+  if (!fig) {
+    free_errors(&e);
+    return charts_out_of_memory(msg, size);
+  }
+  char title[160];
+  snprintf(title, sizeof title, "Errors of the conversion against the free PFMD, all %zu scenarios (seed Figs. 7, 9)", e.n);
+  vis_figure_set_title(fig, title);
+  vis_figure_set_grid(fig, 2, 2);
+  double rel_edges[201], abs_edges[201];
+  size_t nr = charts_error_edges(e.rel_p, e.rel_t, e.n, rel_edges, 201);
+  size_t na = charts_error_edges(e.abs_p, e.abs_t, e.n, abs_edges, 201);
+  histogram(fig, 0, 0, "relative, with p", "[%]", e.rel_p, e.n, rel_edges, nr, VIS_COLOR_CONVERTED);
+  histogram(fig, 0, 1, "absolute, with p", "[N]", e.abs_p, e.n, abs_edges, na, VIS_COLOR_CONVERTED);
+  histogram(fig, 1, 0, "relative, with p_{app}", "[%]", e.rel_t, e.n, rel_edges, nr, VIS_COLOR_CONVERTED_TRIANGLE);
+  histogram(fig, 1, 1, "absolute, with p_{app}", "[N]", e.abs_t, e.n, abs_edges, na, VIS_COLOR_CONVERTED_TRIANGLE);
+  free_errors(&e);
+  return charts_save(fig, path, formats, msg, size);
+}
+
+/* ---- conservativeness map per set-up: dx_rel over speed x free mass, from the simulations ---- */
+
+/* One panel: a flat cell per sample coloured on the shared scale [-span, span], a dot on every sample. */
+static void map_axes(vis_figure *fig, int col, const char *title, const double *x, size_t nx, const double *y,
+                     size_t ny, const double *z, double span) {
+  vis_axes *ax = charts_axes(fig, 0, col, title, "impact speed v [mm/s]", "free mass m_{H} [kg]");
+  vis_axes_set_legend(ax, VIS_LEGEND_BELOW);
+  vis_heatmap_options o;
+  vis_heatmap_options_default(&o);
+  o.colormap = VIS_COLORMAP_DIVERGING;
+  o.center = 0;
+  o.z_min = -span;
+  o.z_max = span;
+  o.smooth = 0; /* no interpolation between the few free masses */
+  o.colorbar = 1;
+  o.colorbar_label = "\xce\x94x_{rel} [%]  (> 0 conservative)";
+  vis_heatmap(ax, x, nx, y, ny, z, &o);
+  double *sx = malloc(nx * ny * sizeof *sx), *sy = malloc(nx * ny * sizeof *sy);
+  if (sx && sy) {
+    for (size_t j = 0; j < ny; j++)
+      for (size_t i = 0; i < nx; i++) sx[j * nx + i] = x[i], sy[j * nx + i] = y[j];
+    vis_style dots = vis_style_markers(VIS_OKABE_BLACK, VIS_MARKER_CIRCLE, "simulated sample (one cell each)");
+    dots.marker_size = 6;
+    vis_plot(ax, sx, sy, nx * ny, &dots);
+  }
+  free(sx);
+  free(sy);
+}
+
+int charts_has_map(const sweep_plan *p, size_t f) {
+  return charts_free_mass_count(p, f) >= 2 && p->point_count[f] >= 2 && p->point_count[f] <= 256;
+}
+
+/* The largest |z| of both grids (at least 1, so that an exact conversion still has a scale). */
+static double shared_span(const double *a, const double *b, size_t n) {
+  double span = 1.0;
+  for (size_t k = 0; k < n; k++) {
+    if (isfinite(a[k])) span = fmax(span, fabs(a[k]));
+    if (isfinite(b[k])) span = fmax(span, fabs(b[k]));
+  }
+  return span;
+}
+
+int charts_draw_map(const sweep_plan *p, size_t f, const char *path, int formats, char *msg, size_t size) {
+  size_t frees[64], nf = charts_free_of(p, f, frees), nx = p->point_count[f];
+  if (!charts_has_map(p, f)) return 1; /* not a map */
+  double x[256], y[64], *zp = malloc(nx * nf * sizeof *zp), *zt = malloc(nx * nf * sizeof *zt);
+  if (!zp || !zt || nx > 256) return free(zp), free(zt), 1;
+  for (size_t j = 0; j < nf; j++) {
+    y[j] = p->combs[frees[j]].free_mass;
+    for (size_t i = 0; i < nx; i++) {
+      store_conversion_row r;
+      size_t pt = p->first_point[frees[j]] + i;
+      int ok = sweep_plan_conversion(p, pt, &r) == 0;
+      x[i] = p->points[pt].speed * 1e3;
+      zp[j * nx + i] = ok ? 100 * r.dx_rel : NAN;
+      zt[j * nx + i] = ok ? 100 * r.dx_rel_triangle : NAN;
+    }
+  }
+  const cases_combination *c = &p->combs[f];
+  char title[256];
+  snprintf(title, sizeof title, "Where the conversion is conservative: %s %g kg, %s, %s (area %d)", c->robot->name,
+           c->payload->mass, c->device->name, c->body_area->name, c->body_area->id);
+  vis_figure *fig = vis_figure_create(CHARTS_W, CHARTS_H * 3 / 4);
+  int rc = -1;
+  if (fig) {
+    double span = shared_span(zp, zt, nx * nf);
+    vis_figure_set_title(fig, title);
+    vis_figure_set_grid(fig, 1, 2);
+    map_axes(fig, 0, "with p", x, nx, y, nf, zp, span);
+    map_axes(fig, 1, "with p_{app}", x, nx, y, nf, zt, span);
+    rc = charts_save(fig, path, formats, msg, size);
+  } else {
+    charts_out_of_memory(msg, size);
+  }
+  free(zp);
+  free(zt);
+  return rc;
+}
