@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "explorer/report/charts.h"
 #include "explorer/io/outfile.h"
@@ -31,14 +32,38 @@ static void head(FILE *f, const char *study) {
         "h1{font-size:26px}h2{font-size:21px;border-bottom:2px solid #0072B2;margin-top:34px}h3{font-size:17px}\n"
         "table{border-collapse:collapse;margin:8px 0 14px}td,th{border:1px solid #999;padding:4px 9px}\n"
         "td.n{text-align:right;font-variant-numeric:tabular-nums}th{background:#eef3f8}\n"
-        "img{max-width:100%;border:1px solid #ddd;margin:6px 0}.pair{display:flex;gap:10px;flex-wrap:wrap}\n"
-        ".pair img{width:calc(50% - 8px)}.note{color:#444;font-size:14px}\n"
+        "img{width:100%;height:auto;border:1px solid #ddd;margin:6px 0}a.fig{display:block}\n"
+        ".pair{display:flex;gap:10px;flex-wrap:wrap}.pair a.fig{width:calc(50% - 8px)}.note{color:#444;font-size:14px}\n"
         "td.within{color:#006400}td.outside{color:#b00000;font-weight:bold}td.not{color:#666}\n"
         "td.extrapolated{background:#fff1c7}td.notconservative{color:#b00000;font-weight:bold;background:#fde3e3}\n"
         "table.params td{font-size:13px;padding:2px 6px}td.label{min-width:150px}td.code{font-family:monospace;font-size:12px;word-break:break-all}\n"
-        "@media print{body{margin:0;max-width:none}section{break-inside:avoid}h2{break-before:page}}\n"
+        "table.summary td,table.summary th{font-size:13px;padding:2px 6px}\n"
+        /* print: A4, each set-up's table, overview and map at 70 % of the page width (13 cm: tick labels about 5.5 pt);
+         * the per-mass charts stay in the HTML, linked */
+        "@page{size:A4;margin:12mm}\n"
+        "@media print{body{margin:0;max-width:none;font-size:9pt;line-height:1.25}h1{font-size:15pt}"
+        "h2{font-size:13pt;margin-top:10pt}h3{font-size:10pt;margin:8pt 0 2pt;break-after:avoid}"
+        "table{font-size:7.5pt;margin:2pt 0 4pt;break-inside:avoid}td,th{padding:0 3px}"
+        ".screen{display:none}a.fig{width:70%;margin:0 auto;break-inside:avoid}img{border:none;margin:1px 0}"
+        "a{color:inherit;text-decoration:none}.note{font-size:7.5pt}"
+        "table.summary{break-inside:auto}table.summary td,table.summary th{font-size:6.5pt;padding:0 2px}"
+        "table.params td,table.params th{font-size:5.5pt;padding:0 1px}}\n"
         "</style></head><body>\n",
         f);
+}
+
+/* A chart as an image linked to its full-size file: charts/NAME.svg when the run drew SVG (sharp at any
+ * print size), else the PNG. name ends in ".png"; dir is the report's folder, charts the charts' folder in it. */
+static void figure(FILE *f, const char *dir, const char *charts, const char *name, const char *alt, const char *cls) {
+  char file[CHARTS_NAME_SIZE], path[1600];
+  struct stat info;
+  snprintf(file, sizeof file, "%.*s.svg", (int)(strlen(name) > 4 ? strlen(name) - 4 : 0), name);
+  snprintf(path, sizeof path, "%s/%s/%s", dir, charts, file);
+  const char *use = stat(path, &info) == 0 ? file : name;
+  fprintf(f, "<a class=\"fig%s%s\" href=\"%s/%s\"><img src=\"%s/%s\" alt=\"", cls ? " " : "", cls ? cls : "", charts, use,
+          charts, use);
+  esc(f, alt);
+  fputs("\"></a>\n", f);
 }
 
 /* One row "<tr><th>NAME</th><td>VALUE</td></tr>", the value escaped, in `cls` when given. */
@@ -53,9 +78,7 @@ static void metadata(FILE *f, store *db) {
   store_run_row *run = calloc(1, sizeof *run);
   bool found = false;
   if (run) store_last_run(db, run, &found, NULL, 0);
-  fputs("<h1>pfmd-explorer report: ", f);
-  esc(f, found ? run->study_name : "?");
-  fputs("</h1>\n<table>\n", f);
+  fputs("<h2>Provenance of this run</h2>\n<table>\n", f);
   if (!found) {
     fputs("<tr><td>no run recorded</td></tr></table>\n", f);
     free(run);
@@ -114,7 +137,7 @@ static void summary_row(FILE *f, const char *name, const store_error_summary *e,
   fputs("</tr>\n", f);
 }
 
-static void summary(FILE *f, const cases_study *study, store *db) {
+static void summary(FILE *f, const cases_study *study, store *db, const char *dir) {
   store_summary s;
   int with_published = study->published.accuracy_count > 0;
   fputs("<h2>Accuracy of the conversion</h2>\n", f);
@@ -142,7 +165,8 @@ static void summary(FILE *f, const cases_study *study, store *db) {
   summary_row(f, "with p<sub>app</sub>", &s.triangle, published_accuracy(study, STORE_METHOD_CONVERTED_TRIANGLE),
               with_published);
   fputs("</table>\n<p class=note>The histograms correspond to seed Fig. 7 (with p) and Fig. 9 (with "
-        "p<sub>app</sub>).</p>\n<img src=\"charts/error_histograms.png\" alt=\"error histograms\">\n", f);
+        "p<sub>app</sub>).</p>\n", f);
+  figure(f, dir, "charts", "error_histograms.png", "error histograms", NULL);
 }
 
 /* ---- seed vs pfmd-explorer ---- */
@@ -204,11 +228,8 @@ static void speed_cell(FILE *f, store *db, const sweep_plan *p, size_t k, store_
   fprintf(f, "\">%.0f%s%s</td>", r.speed_mm_s, above ? "*" : "", unsafe ? "&dagger;" : "");
 }
 
-/* One PFMD set-up: the table of permissible speeds by free mass and method, the overview, the map and the
- * charts; `charts` is the folder of its PNG files ("charts" or a companion's "NAME/charts"). */
-static void setup_section(FILE *f, const sweep_plan *p, store *db, size_t fixed, const char *charts) {
-  const cases_combination *c = &p->combs[fixed];
-  fputs("<section>\n<h3>", f);
+/* The set-up of fixed combination c in words, escaped: "UR10e 3.6 kg, KOLROBOT, sternum (area 8: 25 N/mm + SH70)". */
+static void setup_title(FILE *f, const cases_combination *c) {
   esc(f, c->robot->name);
   fprintf(f, " %g kg, ", c->payload->mass);
   esc(f, c->device->name);
@@ -216,7 +237,16 @@ static void setup_section(FILE *f, const sweep_plan *p, store *db, size_t fixed,
   esc(f, c->body_area->name);
   fprintf(f, " (area %d: %g N/mm + ", c->body_area->id, c->body_area->pfmd_spring * 1e-3);
   esc(f, c->body_area->pfmd_pad);
-  fputs(")</h3>\n<table><tr><th>free mass m<sub>H</sub></th>", f);
+  fputs(")", f);
+}
+
+/* One PFMD set-up: the table of permissible speeds by free mass and method, the overview, the map and the
+ * charts; `charts` is the folder of its PNG files ("charts" or a companion's "NAME/charts"). */
+static void setup_section(FILE *f, const sweep_plan *p, store *db, size_t fixed, const char *dir, const char *charts) {
+  const cases_combination *c = &p->combs[fixed];
+  fputs("<section>\n<h3>", f);
+  setup_title(f, c);
+  fputs("</h3>\n<table><tr><th>free mass m<sub>H</sub></th>", f);
   for (int m = 0; m < STORE_METHOD_COUNT; m++)
     fprintf(f, "<th>%s [mm/s]</th>", store_method_info_of((store_method)m)->html_title);
   fputs("</tr>\n", f);
@@ -231,16 +261,47 @@ static void setup_section(FILE *f, const sweep_plan *p, store *db, size_t fixed,
   char name[CHARTS_NAME_SIZE];
   size_t frees = charts_free_mass_count(p, fixed);
   charts_overview_name(c, name);
-  if (frees > 0) fprintf(f, "<img src=\"%s/%s\" alt=\"force over speed, every free mass\">\n", charts, name);
+  if (frees > 0) figure(f, dir, charts, name, "force over speed, every free mass", NULL);
   charts_map_name(c, name);
-  if (frees > 1) fprintf(f, "<img src=\"%s/%s\" alt=\"conservativeness map\">\n", charts, name);
-  fputs("<div class=pair>\n", f);
+  if (frees > 1) figure(f, dir, charts, name, "conservativeness map", NULL);
+  fputs("<p class=\"note screen\">One chart per free mass, with both conversions and every method's permissible "
+        "speed (click for the full-size file):</p>\n<div class=\"pair screen\">\n", f);
   for (size_t k = 0; k < p->comb_count; k++)
     if (p->fixed_comb[k] == fixed && p->combs[k].free_mass > 0) {
       charts_force_speed_name(&p->combs[k], name);
-      fprintf(f, "<img src=\"%s/%s\" alt=\"force over speed\">\n", charts, name);
+      figure(f, dir, charts, name, "force over speed", NULL);
     }
   fputs("</div>\n</section>\n", f);
+}
+
+/* The summary first: every set-up's permissible speeds by free mass and method, marks explained. */
+static void speeds_summary(FILE *f, const sweep_plan *p, store *db) {
+  fputs("<h2 style=\"break-before:avoid\">Summary: permissible speeds [mm/s]</h2>\n<p class=note>Per PFMD set-up and "
+        "free mass, the speed at which each method's peak force reaches the body area's transient limit. "
+        "<span class=extrapolated>*</span> above the speeds studied (extrapolated); "
+        "<span class=notconservative>&dagger;</span> a conversion above the free PFMD's speed (not conservative); "
+        "&mdash; none. Details, charts and how each is found: &ldquo;Permissible speeds&rdquo; below.</p>\n"
+        "<table class=summary><tr><th>set-up</th><th>m<sub>H</sub></th>", f);
+  for (int m = 0; m < STORE_METHOD_COUNT; m++) fprintf(f, "<th>%s</th>", store_method_info_of((store_method)m)->html_title);
+  fputs("</tr>\n", f);
+  for (size_t fixed = 0; fixed < p->comb_count; fixed++) {
+    if (p->combs[fixed].free_mass != 0) continue;
+    size_t rows = charts_free_mass_count(p, fixed), row = 0;
+    for (size_t k = 0; k < p->comb_count; k++) {
+      if (p->fixed_comb[k] != fixed || p->combs[k].free_mass == 0) continue;
+      fputs("<tr>", f);
+      if (row++ == 0) {
+        fprintf(f, "<td rowspan=%zu>", rows);
+        setup_title(f, &p->combs[fixed]);
+        fputs("</td>", f);
+      }
+      fprintf(f, "<th>%g kg</th>", p->combs[k].free_mass);
+      speed_cell(f, db, p, fixed, STORE_METHOD_FIXED);
+      for (int m = 1; m < STORE_METHOD_COUNT; m++) speed_cell(f, db, p, k, (store_method)m);
+      fputs("</tr>\n", f);
+    }
+  }
+  fputs("</table>\n", f);
 }
 
 /* The table "seed vs pfmd-explorer": the study's own published figures and its companions'. */
@@ -289,7 +350,7 @@ static void companion_section(FILE *f, const cases_study *c, const char *dir) {
   } else {
     snprintf(charts, sizeof charts, "%s/charts", c->name);
     for (size_t k = 0; k < plan.comb_count; k++)
-      if (plan.combs[k].free_mass == 0) setup_section(f, &plan, db, k, charts);
+      if (plan.combs[k].free_mass == 0) setup_section(f, &plan, db, k, dir, charts);
   }
   sweep_plan_free(&plan);
   store_close(db, NULL, 0);
@@ -377,9 +438,14 @@ static void parameters(FILE *f, store *db) {
 }
 
 static void body(FILE *f, const sweep_plan *p, store *db, const cases_study *study, const char *dir) {
+  fputs("<h1>pfmd-explorer report: ", f);
+  esc(f, study->name);
+  fputs("</h1>\n", f);
+  speeds_summary(f, p, db);
+  speed_flags(f, db);
   metadata(f, db);
   comparison(f, study, db, dir);
-  summary(f, study, db);
+  summary(f, study, db, dir);
   fputs("<h2>Permissible speeds</h2>\n<p class=note>The speed at which each method's peak force reaches the body "
         "area's transient limit (2 &times; the quasi-static limit of ISO/TS 15066 Table A.2), found by root "
         "finding on simulated forces to 0.5 mm/s and never above the true crossing. &mdash;: none (hover for "
@@ -391,14 +457,14 @@ static void body(FILE *f, const sweep_plan *p, store *db, const cases_study *stu
         "set-up: the fixed PFMD with every free mass (as seed Fig. 2), then one chart per free mass with both "
         "conversions (as seed Figs. 4 and 10).</p>\n",
         f);
-  speed_flags(f, db);
   for (size_t c = 0; c < p->comb_count; c++)
-    if (p->combs[c].free_mass == 0) setup_section(f, p, db, c, "charts");
+    if (p->combs[c].free_mass == 0) setup_section(f, p, db, c, dir, "charts");
   for (size_t i = 0; i < study->companion_count; i++) companion_section(f, &study->companions[i], dir);
-  fputs("<h2>Sensitivity of the conversion</h2>\n<p class=note>As seed Fig. 5 (the factor c over m<sub>H</sub> "
-        "and m<sub>R</sub>*) and Fig. 6 (m<sub>R</sub>* over v and p).</p>\n"
-        "<img src=\"charts/sensitivity_factor.png\" alt=\"sensitivity of c\">\n"
-        "<img src=\"charts/sensitivity_apparent_mass.png\" alt=\"sensitivity of m_R*\">\n", f);
+  fputs("<h2>Sensitivity of the conversion</h2>\n<p class=note>As seed Fig. 5 (the factor c and its derivatives "
+        "over m<sub>H</sub> and m<sub>R</sub>*, one curve per value of the other mass) and Fig. 6 (the derivatives "
+        "of m<sub>R</sub>* over v, one curve per p).</p>\n", f);
+  figure(f, dir, "charts", "sensitivity_factor.png", "sensitivity of c", NULL);
+  figure(f, dir, "charts", "sensitivity_apparent_mass.png", "sensitivity of m_R*", NULL);
   parameters(f, db);
   fputs(
         "<h2>Conventions</h2>\n<ul class=note><li>m<sub>R</sub>* = p / v (seed Eq. 2.2); the seed's Eq. 7.1 prints "
