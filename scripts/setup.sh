@@ -19,6 +19,8 @@ packages=(
   python3              # test scripts check JSON output
   clang libclang-rt-14-dev  # libFuzzer harnesses (tests/fuzz)
   valgrind             # memcheck test (tests/valgrind_sweep.sh)
+  libxml2-utils        # xmllint: the charts' SVGs are valid XML (tests/cli_charts.sh)
+  chromium             # headless browser test of report.html and its PDF (tests/browser_report.py)
 )
 
 missing=()

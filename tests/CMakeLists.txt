@@ -59,6 +59,10 @@ target_link_libraries(test_speed_search PRIVATE pfmd_commands ${CMOCKA_LIBRARIES
 add_test(NAME speed_search COMMAND test_speed_search)
 
 # explorer: the sweep end to end — counts, determinism, kill -9 and Ctrl-C resume, malformed studies
+# charts and report: PNG and valid SVG of every chart, what they say, --chart-format, report.html in headless
+# Chromium (tests/browser_report.py)
+add_test(NAME cli_charts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_charts.sh $<TARGET_FILE:pfmd-explorer> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_charts PROPERTIES TIMEOUT 900)
 add_test(NAME cli_sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_sweep.sh $<TARGET_FILE:pfmd-explorer>)
 set_tests_properties(cli_sweep PROPERTIES TIMEOUT 600)
 
