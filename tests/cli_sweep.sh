@@ -50,6 +50,8 @@ check "charts are non-blank PNGs" 'python3 - "$tmp/a/charts" <<"EOF"
 import os, sys
 d = sys.argv[1]
 for f in os.listdir(d):
+    if not f.endswith(".png"):
+        continue  # the SVG beside each: tests/cli_charts.sh
     b = open(os.path.join(d, f), "rb").read()
     assert b[:8] == b"\x89PNG\r\n\x1a\n" and len(b) > 20000, (f, len(b))
 EOF'
