@@ -83,7 +83,7 @@ int outfile_open(outfile *f, const char *path, char *msg, size_t size) {
 int outfile_commit(outfile *f, char *msg, size_t size) {
   int err = 0;
   /* written in place (no temporary): a device or FIFO, which need not support fsync */
-  if (fflush(f->fp) != 0 || (f->tmp && fsync(fileno(f->fp)) != 0)) err = errno;
+  if (fflush(f->fp) != 0 || (f->tmp && !f->no_sync && fsync(fileno(f->fp)) != 0)) err = errno;
   if (fclose(f->fp) != 0 && !err) err = errno;
   f->fp = NULL;
   if (!err && f->tmp && rename(f->tmp, f->path) != 0) err = errno;
@@ -103,9 +103,11 @@ void outfile_abort(outfile *f) {
   release(f);
 }
 
-int outfile_write(const char *path, outfile_writer write, void *data, char *msg, size_t size) {
+/* outfile_write, syncing before the rename unless no_sync. */
+static int write_file(const char *path, outfile_writer write, void *data, int no_sync, char *msg, size_t size) {
   outfile f;
   if (outfile_open(&f, path, msg, size) != 0) return -1;
+  f.no_sync = no_sync;
   errno = 0;
   int rc = write(f.fp, data, msg, size);
   if (rc > 0) {
@@ -118,6 +120,10 @@ int outfile_write(const char *path, outfile_writer write, void *data, char *msg,
     return err_set(msg, size, -1, "cannot write %s: %s", path, strerror(err));
   }
   return outfile_commit(&f, msg, size);
+}
+
+int outfile_write(const char *path, outfile_writer write, void *data, char *msg, size_t size) {
+  return write_file(path, write, data, 0, msg, size);
 }
 
 /* The bytes of outfile_write_bytes. */
@@ -134,7 +140,12 @@ static int write_span(FILE *out, void *data, char *msg, size_t size) {
 
 int outfile_write_bytes(const char *path, const void *bytes, size_t n, char *msg, size_t size) {
   byte_span b = {bytes, n};
-  return outfile_write(path, write_span, &b, msg, size);
+  return write_file(path, write_span, &b, 0, msg, size);
+}
+
+int outfile_write_bytes_regenerable(const char *path, const void *bytes, size_t n, char *msg, size_t size) {
+  byte_span b = {bytes, n};
+  return write_file(path, write_span, &b, 1, msg, size);
 }
 
 /* The PID of a temporary file's name "NAME.tmp.PID" (as outfile_open makes them), or 0 for any other name. */

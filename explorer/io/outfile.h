@@ -18,6 +18,7 @@ typedef struct {
   char *path;  /* final path */
   char *tmp;   /* temporary path while open; NULL when written in place */
   FILE *fp;    /* open for writing until commit or abort */
+  int no_sync; /* 1: commit renames without syncing to disk first (files a command can write again) */
 } outfile;
 
 /* Opens `path` for writing through a temporary file, creating missing parent folders. Returns 0, or -1
@@ -42,6 +43,12 @@ int outfile_write(const char *path, outfile_writer write, void *data, char *msg,
 
 /* Writes the n bytes at `bytes` as the file `path`, as outfile_write does. Returns 0, or -1 with msg. */
 int outfile_write_bytes(const char *path, const void *bytes, size_t n, char *msg, size_t msg_size);
+
+/* As outfile_write_bytes, but renamed into place without syncing to disk first: for files a command
+ * draws again from the results store (charts). Still whole or absent after an interruption of the
+ * process; after a power loss such a file may be empty. A sync per file costs more wall time than
+ * drawing the chart on a busy disk. Returns 0, or -1 with msg. */
+int outfile_write_bytes_regenerable(const char *path, const void *bytes, size_t n, char *msg, size_t msg_size);
 
 /* Creates the folder `dir` and its missing parents (like mkdir -p). Returns 0 or -1 with errno set. */
 int outfile_make_dirs(const char *dir);

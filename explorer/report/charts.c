@@ -35,8 +35,8 @@ int charts_save(vis_figure *fig, const char *path, int formats, char *msg, size_
                                   want_svg ? &svg_n : NULL, why, sizeof why);
   vis_figure_free(fig);
   if (st != VIS_OK) return err_set(msg, size, -1, "%s: %s: %s", path, vis_status_text(st), why);
-  int rc = want_png ? outfile_write_bytes(path, png, png_n, msg, size) : 0;
-  if (rc == 0 && want_svg) rc = outfile_write_bytes(svg_path, svg, svg_n, msg, size);
+  int rc = want_png ? outfile_write_bytes_regenerable(path, png, png_n, msg, size) : 0;
+  if (rc == 0 && want_svg) rc = outfile_write_bytes_regenerable(svg_path, svg, svg_n, msg, size);
   vis_free(png);
   vis_free(svg);
   return rc;
