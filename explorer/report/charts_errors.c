@@ -54,8 +54,12 @@ static void histogram(vis_figure *fig, int row, int col, const char *what, const
   size_t safe_side = 0;
   for (size_t i = 0; i < n; i++) mean += x[i] / n, safe_side += x[i] >= 0;
   snprintf(label, sizeof label, "error %s (conversion - free)", unit);
-  snprintf(title, sizeof title, "%s: mean %+.2f %s, %.0f %% conservative", what, mean, percent ? "%" : "N",
-           n ? 100.0 * safe_side / n : 0.0);
+  /* the share conservative is the same in N as in %: said once, in the relative panel, so that a title
+   * fits above its panel */
+  if (percent)
+    snprintf(title, sizeof title, "%s: mean %+.2f %%, %.0f %% conservative", what, mean, n ? 100.0 * safe_side / n : 0.0);
+  else
+    snprintf(title, sizeof title, "%s: mean %+.2f N", what, mean);
   vis_axes *ax = charts_axes(fig, row, col, title, label, "scenarios");
   vis_histogram_bins bins = {edges, edge_count, 0};
   vis_style s = vis_style_line(color, VIS_LINE_SOLID, NULL);
