@@ -43,6 +43,7 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(SQLite3 REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS C)
 find_package(cJSON REQUIRED)
+find_package(LibXml2 REQUIRED)  # URDF robot descriptions (explorer/io/urdf.c)
 find_package(cmocka REQUIRED)  # sets CMOCKA_INCLUDE_DIR, CMOCKA_LIBRARIES
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)

@@ -20,10 +20,11 @@ endfunction()
 pfmd_layer(pfmd_cli cli/units.c cli/cli.c cli/progress.c)
 target_link_libraries(pfmd_cli PUBLIC pfmd_base PRIVATE pfmd_udunits ${MATH_LIBRARY})
 
-# atomic output files, JSON values, trace files (reading and writing), YAML through libyaml's emitter
-pfmd_layer(pfmd_io io/outfile.c io/json.c io/trace_csv.c io/trace_read.c io/yaml_out.c)
+# atomic output files, JSON values, trace files (reading and writing), YAML through libyaml's emitter, URDF
+# robot descriptions through libxml2
+pfmd_layer(pfmd_io io/outfile.c io/json.c io/trace_csv.c io/trace_read.c io/yaml_out.c io/urdf.c)
 # Debian's cJSON config defines the imported target `cjson` (headers as <cjson/cJSON.h>).
-target_link_libraries(pfmd_io PUBLIC pfmd_base pfmd_physics cjson PRIVATE PkgConfig::YAML ${MATH_LIBRARY})
+target_link_libraries(pfmd_io PUBLIC pfmd_base pfmd_physics cjson PRIVATE PkgConfig::YAML LibXml2::LibXml2 ${MATH_LIBRARY})
 
 # the SQLite results store: schema, transactions, rows, exports
 pfmd_layer(pfmd_store store/method.c store/hash.c store/store_sql.c store/store_schema.c store/store_open.c

@@ -64,12 +64,17 @@ static void rot_z(double angle, double r[9]) {
   memcpy(r, m, sizeof m);
 }
 
+static int all_finite(const double *v, int n) {
+  for (int i = 0; i < n; i++)
+    if (!isfinite(v[i])) return 0;
+  return 1;
+}
+
 void phys_frame_identity(phys_frame *f) {
   *f = (phys_frame){.rotation = {1, 0, 0, 0, 1, 0, 0, 0, 1}, .origin = {0, 0, 0}};
 }
 
-/* out = a * b (b given in a's child frame). out may alias a or b. */
-static void frame_compose(const phys_frame *a, const phys_frame *b, phys_frame *out) {
+void phys_frame_compose(const phys_frame *a, const phys_frame *b, phys_frame *out) {
   phys_frame r;
   mat3_mul(a->rotation, b->rotation, r.rotation);
   mat3_vec(a->rotation, b->origin, r.origin);
@@ -166,7 +171,7 @@ phys_status phys_arm_from_dh(const phys_dh_joint *dh, int count, phys_arm *arm, 
     phys_frame pre, post;
     phys_frame_identity(&pre);
     rot_z(d->theta, pre.rotation);
-    frame_compose(&post_previous, &pre, &j->joint);
+    phys_frame_compose(&post_previous, &pre, &j->joint);
     /* DH frame i = link frame i * post: the centre of mass and inertia move from DH frame i to the link
      * frame, which the joint turns or slides. */
     rot_x(d->alpha, post.rotation);
@@ -190,10 +195,99 @@ phys_status phys_arm_from_dh(const phys_dh_joint *dh, int count, phys_arm *arm, 
   return PHYS_OK;
 }
 
-static int all_finite(const double *v, int n) {
-  for (int i = 0; i < n; i++)
-    if (!isfinite(v[i])) return 0;
-  return 1;
+/* m R t R^T with R the rotation: the tensor t (xx, yy, zz, xy, xz, yz) in child axes, expressed in parent axes. */
+static void tensor_rotate(const double rotation[9], const double t[6], double out[6]) {
+  double m[9], rt[9];
+  tensor_to_mat3(t, m);
+  mat3_transpose(rotation, rt);
+  mat3_mul(rotation, m, m);
+  mat3_mul(m, rt, m);
+  mat3_to_tensor(m, out);
+}
+
+/* The inertia m (|d|^2 E - d d^T) of a point mass m at d, added to t (parallel-axis theorem). */
+static void tensor_add_point(double t[6], double m, const double d[3]) {
+  double dd = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+  t[0] += m * (dd - d[0] * d[0]);
+  t[1] += m * (dd - d[1] * d[1]);
+  t[2] += m * (dd - d[2] * d[2]);
+  t[3] -= m * d[0] * d[1];
+  t[4] -= m * d[0] * d[2];
+  t[5] -= m * d[1] * d[2];
+}
+
+void phys_rigid_body_add(phys_rigid_body *sum, const phys_rigid_body *part, const phys_frame *where) {
+  if (!(part->mass > 0)) return;
+  double com[3], inertia[6];
+  mat3_vec(where->rotation, part->com, com);
+  for (int k = 0; k < 3; k++) com[k] += where->origin[k];
+  tensor_rotate(where->rotation, part->inertia, inertia);
+  double mass = sum->mass + part->mass, joint_com[3], d_sum[3], d_part[3];
+  for (int k = 0; k < 3; k++) {
+    joint_com[k] = (sum->mass * sum->com[k] + part->mass * com[k]) / mass;
+    d_sum[k] = sum->com[k] - joint_com[k];
+    d_part[k] = com[k] - joint_com[k];
+  }
+  tensor_add_point(sum->inertia, sum->mass, d_sum);
+  tensor_add_point(inertia, part->mass, d_part);
+  for (int k = 0; k < 6; k++) sum->inertia[k] += inertia[k];
+  memcpy(sum->com, joint_com, sizeof joint_com);
+  sum->mass = mass;
+}
+
+/* A rotation r with r e_z = a (a unit): the identity for a = e_z, exactly. Rodrigues' formula from e_z for
+ * a_z >= 0, else from -e_z after a half turn about x, so 1 + cos never nears 0. */
+static void rotation_z_to(const double a[3], double r[9]) {
+  double from = a[2] >= 0 ? 1.0 : -1.0;     /* rotate (0, 0, from) onto a */
+  double v[3] = {-from * a[1], from * a[0], 0}; /* (0, 0, from) x a */
+  double c = from * a[2], f = 1.0 / (1.0 + c);
+  const double m[9] = {1 - f * v[1] * v[1], f * v[0] * v[1], v[1],
+                       f * v[0] * v[1], 1 - f * v[0] * v[0], -v[0],
+                       -v[1], v[0], 1 - f * (v[0] * v[0] + v[1] * v[1])};
+  memcpy(r, m, sizeof m);
+  if (from < 0) { /* r = r * Rx(pi): columns y and z change sign */
+    for (int i = 0; i < 3; i++) r[3 * i + 1] = -r[3 * i + 1], r[3 * i + 2] = -r[3 * i + 2];
+  }
+}
+
+/* The frame f expressed in axes turned by `unfold` (R^T f: rotation and origin). */
+static void frame_unfold(const double unfold[9], const phys_frame *f, phys_frame *out) {
+  phys_frame turn = {.origin = {0, 0, 0}};
+  mat3_transpose(unfold, turn.rotation);
+  phys_frame_compose(&turn, f, out);
+}
+
+phys_status phys_arm_from_axes(const phys_axis_joint *joints, int count, const phys_frame *flange, phys_arm *arm,
+                               char *msg, size_t size) {
+  if (!joints || !flange || !arm || count < 1 || count > N_MAX)
+    return err_set(msg, size, PHYS_ERR_INVALID, "an arm has 1 to %d joints, not %d", N_MAX, count);
+  memset(arm, 0, sizeof *arm);
+  arm->joint_count = count;
+  double unfold[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1}; /* the previous link's frame in the arm is its own times this */
+  for (int i = 0; i < count; i++) {
+    const phys_axis_joint *in = &joints[i];
+    phys_arm_joint *j = &arm->joints[i];
+    double norm = sqrt(in->axis[0] * in->axis[0] + in->axis[1] * in->axis[1] + in->axis[2] * in->axis[2]);
+    if (!all_finite(in->axis, 3) || !(norm > 0) || !isfinite(norm))
+      return err_set(msg, size, PHYS_ERR_INVALID, "joint %d: the axis must be a finite vector other than 0", i + 1);
+    double a[3] = {in->axis[0] / norm, in->axis[1] / norm, in->axis[2] / norm}, fold[9];
+    rotation_z_to(a, fold);
+    phys_frame folded = {.origin = {0, 0, 0}};
+    memcpy(folded.rotation, fold, sizeof fold);
+    frame_unfold(unfold, &in->origin, &j->joint);
+    phys_frame_compose(&j->joint, &folded, &j->joint);
+    /* the link in the arm's frame = its URDF frame times fold: quantities turn by fold^T */
+    double back[9];
+    mat3_transpose(fold, back);
+    j->kind = in->kind;
+    j->mass = in->link.mass;
+    mat3_vec(back, in->link.com, j->com);
+    tensor_rotate(back, in->link.inertia, j->inertia);
+    j->rotor_inertia = in->rotor_inertia;
+    memcpy(unfold, fold, sizeof fold);
+  }
+  frame_unfold(unfold, flange, &arm->flange);
+  return PHYS_OK;
 }
 
 /* 1 when f's rotation is a proper rotation (orthonormal within the tolerance, determinant +1) and all of f

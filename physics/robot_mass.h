@@ -17,8 +17,9 @@
  * link before it (the base for the first joint); it turns about (revolute) or slides along (prismatic) that
  * frame's z axis through its origin, and link i's frame is the joint frame so moved (URDF's convention). Link
  * i's centre of mass and inertia are given in link i's frame. Standard Denavit-Hartenberg parameters are
- * converted to this form by phys_arm_from_dh(). All quantities are SI; rotations are row-major 3x3 matrices
- * whose columns are the child frame's axes in the parent frame.
+ * converted to this form by phys_arm_from_dh(), URDF joints with arbitrary axes by phys_arm_from_axes().
+ * All quantities are SI; rotations are row-major 3x3 matrices whose columns are the child frame's axes in
+ * the parent frame.
  *
  * Singular poses. Where J loses rank, u^T Lambda^-1 u -> 0 along some direction and the apparent mass grows
  * without bound. phys_arm_apparent_mass() flags poses and directions close to that (warning bits) and
@@ -82,8 +83,33 @@ typedef struct {
   double rotor_inertia;      /* as in phys_arm_joint */
 } phys_dh_joint;
 
+/* A rigid body's mass properties in some frame. */
+typedef struct {
+  double mass;       /* [kg], >= 0 */
+  double com[3];     /* [m] centre of mass */
+  double inertia[6]; /* [kg m^2] about the centre of mass in the frame's axes: xx, yy, zz, xy, xz, yz (URDF's
+                        tensor entries) */
+} phys_rigid_body;
+
+/* One joint with an arbitrary axis, as a URDF gives it, and the link it moves. */
+typedef struct {
+  phys_joint_kind kind;
+  phys_frame origin;     /* the joint frame in the previous link's frame (the base for joint 0) */
+  double axis[3];        /* the axis in the joint frame it turns about or slides along (normalised here) */
+  phys_rigid_body link;  /* the link in its own frame (the joint frame moved by the joint), mass > 0 */
+  double rotor_inertia;  /* as in phys_arm_joint */
+} phys_axis_joint;
+
 /* Sets *frame to the identity. frame must not be NULL. */
 void phys_frame_identity(phys_frame *frame);
+
+/* *out = a * b: frame b (given in a's child frame) in a's parent frame. out may alias a or b. */
+void phys_frame_compose(const phys_frame *a, const phys_frame *b, phys_frame *out);
+
+/* Adds `part`, whose properties are given in frame `where` (a frame in sum's frame), to *sum: masses add,
+ * the centre of mass is their weighted mean, and the inertia about it follows the parallel-axis theorem.
+ * A part of mass 0 changes nothing. No pointer may be NULL. */
+void phys_rigid_body_add(phys_rigid_body *sum, const phys_rigid_body *part, const phys_frame *where);
 
 /* Sets *frame from a URDF origin: translation xyz [m] and fixed-axis roll, pitch, yaw [rad], i.e. the
  * rotation Rz(yaw) Ry(pitch) Rx(roll). No pointer may be NULL. */
@@ -92,6 +118,15 @@ void phys_frame_from_xyz_rpy(const double xyz[3], const double rpy[3], phys_fram
 /* Builds *arm from `count` DH joints (the flange is DH frame `count`). Returns PHYS_OK, or
  * PHYS_ERR_INVALID with one line in msg (may be NULL) when count is out of range. */
 phys_status phys_arm_from_dh(const phys_dh_joint *dh, int count, phys_arm *arm, char *msg, size_t msg_size);
+
+/* Builds *arm from `count` joints with arbitrary axes (URDF form) and the flange in the last link's frame.
+ * Each axis a is folded exactly into its joint frame: the joint frame becomes origin * R with R z = a, and
+ * the link after it is expressed in axes turned by R (its centre of mass, inertia, the next joint's origin
+ * or the flange), so the arm is the same body turning about its frame's z axis. Returns PHYS_OK, or
+ * PHYS_ERR_INVALID with one line in msg (may be NULL) when count is out of range or an axis is zero or not
+ * finite. */
+phys_status phys_arm_from_axes(const phys_axis_joint *joints, int count, const phys_frame *flange, phys_arm *arm,
+                               char *msg, size_t msg_size);
 
 /* 1 when the tensor (xx, yy, zz, xy, xz, yz) [kg m^2] is a rigid body's inertia: finite, positive
  * semi-definite, and its principal moments obey the triangle inequality (up to rounding); else 0. */

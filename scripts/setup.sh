@@ -12,6 +12,7 @@ packages=(
   libsqlite3-dev       # results store
   sqlite3              # to read results.sqlite by hand
   libyaml-dev          # case and study files
+  libxml2-dev          # URDF robot descriptions
   nettle-dev           # SHA-256: identities of stored results
   libcjson-dev         # JSON output
   libudunits2-dev      # units on the command line
