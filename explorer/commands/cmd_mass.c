@@ -21,6 +21,7 @@
 #include "explorer/commands/commands.h"
 #include "explorer/cli/units.h"
 #include "explorer/io/json.h"
+#include "explorer/io/urdf.h"
 #include "physics/conversion.h"
 #include "physics/robot_mass.h"
 
@@ -31,6 +32,9 @@
 
 typedef struct {
   const char *robot;
+  const char *urdf;      /* --urdf FILE: a robot of its own, with --base and --tool */
+  const char *base;
+  const char *tool;
   const char *joints;    /* text of --joints; NULL: the robot's Table 2 configuration */
   const char *payload;   /* text of --payload */
   const char *direction; /* text of --direction; NULL or "tool": the tool axis at the pose */
@@ -41,9 +45,16 @@ typedef struct {
 
 /* What the command computes with, after reading the options against the robot. */
 typedef struct {
-  const cases_robot *robot;
+  const cases_robot *robot;    /* the robot of --robot; NULL with --urdf */
+  const urdf_robot *urdf;      /* the robot of --urdf; NULL with --robot */
+  const char *name;            /* the robot's name */
+  const char *model;           /* the kinematic model's name (a stand-in's may differ) */
+  double rated_payload;        /* [kg]; 0: not known (--urdf) */
+  double moving_mass;          /* M [kg] of ISO/TS 15066 Annex A */
+  const char *rotor_basis;     /* where the rotor inertias come from; NULL: none given */
   phys_arm arm;
-  double joints[CASES_JOINTS]; /* [rad] */
+  int joint_count;
+  double joints[PHYS_ARM_MAX_JOINTS]; /* [rad], [m] for a prismatic joint */
   double payload;              /* [kg] */
   double offset[3];            /* [m] flange frame */
   const char *offset_basis;    /* the robot file's basis of the default offset; NULL when given or none */
@@ -51,14 +62,18 @@ typedef struct {
   double direction[3];         /* the given direction (tool_direction 0) */
 } mass_setup;
 
-enum { OPT_ROBOT = 256, OPT_JOINTS, OPT_PAYLOAD, OPT_DIRECTION, OPT_OFFSET, OPT_CASES, OPT_JSON, OPT_HELP };
+enum {
+  OPT_ROBOT = 256, OPT_JOINTS, OPT_PAYLOAD, OPT_DIRECTION, OPT_OFFSET, OPT_CASES, OPT_URDF, OPT_BASE, OPT_TOOL,
+  OPT_JSON, OPT_HELP
+};
 
 static const struct option long_options[] = {
     {"robot", required_argument, NULL, OPT_ROBOT},         {"joints", required_argument, NULL, OPT_JOINTS},
     {"payload", required_argument, NULL, OPT_PAYLOAD},     {"direction", required_argument, NULL, OPT_DIRECTION},
     {"offset", required_argument, NULL, OPT_OFFSET},       {"cases", required_argument, NULL, OPT_CASES},
-    {"json", no_argument, NULL, OPT_JSON},                 {"help", no_argument, NULL, OPT_HELP},
-    {NULL, 0, NULL, 0},
+    {"urdf", required_argument, NULL, OPT_URDF},           {"base", required_argument, NULL, OPT_BASE},
+    {"tool", required_argument, NULL, OPT_TOOL},           {"json", no_argument, NULL, OPT_JSON},
+    {"help", no_argument, NULL, OPT_HELP},                 {NULL, 0, NULL, 0},
 };
 
 /* What each warning bit means for the user, in bit order (robot_mass.h). */
@@ -74,6 +89,8 @@ static const char *const warning_meanings[PHYS_MASS_WARN_COUNT] = {
 static void print_help(void) {
   printf("Usage: " PROG " --robot NAME --payload MASS [--joints LIST] [--direction X,Y,Z | tool]\n"
          "       [--offset X,Y,Z] [--cases DIR] [--json]\n"
+         "       " PROG " --urdf FILE --base LINK --tool LINK --joints LIST [--payload MASS] [--direction ...]\n"
+         "       [--offset X,Y,Z] [--json]\n"
          "Prints the robot's apparent mass at the contact point along the direction of motion, by Khatib's\n"
          "operational-space method m = 1 / (u^T J M^-1 J^T u) with the mass matrix M and the Jacobian J of\n"
          "Bullet's multibody model of the robot (cases/robots.yaml: DH or URDF joints, link masses, centres\n"
@@ -82,10 +99,14 @@ static void print_help(void) {
          "  m_L  links and payload only (the link side of the two-mass model)\n"
          "  m_D  m_R - m_L, the drive side\n"
          "beside ISO/TS 15066 Annex A's M/2 + m_L (M: the robot's moving mass, m_L: the payload).\n\n"
-         "  --robot NAME        a robot of cases/robots.yaml (UR3e, UR10e, M0607)\n"
-         "  --payload MASS      payload with impactor [kg], a point mass at the contact point\n"
-         "  --joints LIST       the joint positions [deg], e.g. -90,-120,-126,67,90,0deg or ...rad;\n"
-         "                      default: the robot's impact configuration (seed Table 2)\n"
+         "  --robot NAME        a robot of cases/robots.yaml (UR3e, UR10e, M0607, Panda)\n"
+         "  --urdf FILE         instead, a robot of your own from its URDF: the chain of joints from the link\n"
+         "  --base LINK         --base (fixed) to the link --tool (the flange), links fixed to them merged;\n"
+         "  --tool LINK         no rotor inertias (a URDF holds none: m_D = 0) and M = the moving links' mass\n"
+         "  --payload MASS      payload with impactor [kg], a point mass at the contact point (--urdf: 0 kg)\n"
+         "  --joints LIST       the joint positions [deg], e.g. -90,-120,-126,67,90,0deg or ...rad (a\n"
+         "                      prismatic joint's as a length, 0.2m); default: the robot's impact\n"
+         "                      configuration (seed Table 2); required with --urdf, within its limits\n"
          "  --direction X,Y,Z   the direction of motion at contact in the robot's base frame (normalised,\n"
          "                      its sign does not matter), or 'tool' for the tool (flange z) axis at the\n"
          "                      pose, the impactor's axis; default tool\n"
@@ -119,13 +140,24 @@ static int collect(int argc, char **argv, mass_args *a, char *err) {
       case OPT_DIRECTION: a->direction = optarg; break;
       case OPT_OFFSET: a->offset = optarg; break;
       case OPT_CASES: a->cases_dir = optarg; break;
+      case OPT_URDF: a->urdf = optarg; break;
+      case OPT_BASE: a->base = optarg; break;
+      case OPT_TOOL: a->tool = optarg; break;
       case OPT_JSON: a->json = 1; break;
       case OPT_HELP: print_help(); return -1;
       default: return cli_fail(err, "%s: missing value", argv[optind - 1]); /* ':' */
     }
   }
   if (optind < argc) return cli_fail(err, "unexpected argument '%s'", argv[optind]);
-  if (!a->robot) return cli_fail(err, "--robot is required (a robot of cases/robots.yaml)");
+  if (a->urdf) {
+    if (a->robot) return cli_fail(err, "give --robot NAME or --urdf FILE, not both");
+    if (!a->base || !a->tool)
+      return cli_fail(err, "--urdf needs --base LINK and --tool LINK (the fixed link and the flange link)");
+    if (!a->joints) return cli_fail(err, "--urdf needs --joints (a URDF holds no joint configuration)");
+    return 0;
+  }
+  if (a->base || a->tool) return cli_fail(err, "--base and --tool go with --urdf FILE");
+  if (!a->robot) return cli_fail(err, "--robot is required (a robot of cases/robots.yaml), or --urdf FILE");
   if (!a->payload) return cli_fail(err, "--payload is required (payload with impactor, kg)");
   return 0;
 }
@@ -158,9 +190,11 @@ static void with_unit(const char *number_and_unit, const char *shared_unit, char
 }
 
 /* Reads `count` comma-separated quantities of option `option` into out[] (SI: si_unit; a value without
- * a unit takes the one after the last value, else bare_unit). `what` names a value for messages. */
-static int parse_list(const units_system *sys, const char *option, const char *text, int count, const char *si_unit,
-                      const char *bare_unit, const char *what, const char *example, double *out, char *err) {
+ * a unit takes the one after the last value, else bare_unit). `what` names a value for messages. Where
+ * kinds (may be NULL) says a joint is prismatic, its value is a length [m] with its own unit or none. */
+static int parse_joint_list(const units_system *sys, const char *option, const char *text, int count,
+                            const phys_joint_kind *kinds, const char *si_unit, const char *bare_unit,
+                            const char *what, const char *example, double *out, char *err) {
   char items[PHYS_ARM_MAX_JOINTS][ITEM_SIZE], shared[ITEM_SIZE] = "";
   const char *units[PHYS_ARM_MAX_JOINTS];
   int n = 0;
@@ -178,15 +212,27 @@ static int parse_list(const units_system *sys, const char *option, const char *t
   if (++n != count)
     return cli_fail(err, "--%s: expected %d comma-separated %s such as %s, got %d in '%s'", option, count, what, example, n,
                 text);
-  snprintf(shared, sizeof shared, "%s", units[n - 1]);
+  for (int i = n - 1; i >= 0; i--) /* the unit after the last value (of a revolute joint, with kinds) */
+    if (!(kinds && kinds[i] == PHYS_JOINT_PRISMATIC)) {
+      snprintf(shared, sizeof shared, "%s", units[i]);
+      break;
+    }
   for (int i = 0; i < n; i++) {
     char quantity[2 * ITEM_SIZE], why[256];
-    with_unit(items[i], shared, quantity, sizeof quantity);
-    if (units_parse(sys, quantity, si_unit, bare_unit, &out[i], why, sizeof why) != UNITS_OK)
+    int length = kinds && kinds[i] == PHYS_JOINT_PRISMATIC;
+    with_unit(items[i], length ? "" : shared, quantity, sizeof quantity);
+    if (units_parse(sys, quantity, length ? "m" : si_unit, length ? "m" : bare_unit, &out[i], why, sizeof why) !=
+        UNITS_OK)
       return cli_fail(err, "--%s: value %d '%s' does not fit: expected %d %s such as %s", option, i + 1, quantity, count,
                   what, example);
   }
   return 0;
+}
+
+/* parse_joint_list for quantities of one kind. */
+static int parse_list(const units_system *sys, const char *option, const char *text, int count, const char *si_unit,
+                      const char *bare_unit, const char *what, const char *example, double *out, char *err) {
+  return parse_joint_list(sys, option, text, count, NULL, si_unit, bare_unit, what, example, out, err);
 }
 
 /* ---- setup ---- */
@@ -215,25 +261,64 @@ static int read_robot(const cases_set *set, const char *name, mass_setup *s, cha
   char why[CLI_ERR_SIZE - 64];
   if (cases_robot_arm(s->robot, &s->arm, why, sizeof why) != CASES_OK)
     return cli_fail(err, "--robot %s: %s: its apparent mass cannot be computed", name, why);
+  const cases_kinematics *k = &s->robot->kinematics;
+  s->name = s->robot->name;
+  s->model = k->model;
+  s->rated_payload = s->robot->rated_payload;
+  s->moving_mass = s->robot->moving_mass;
+  s->rotor_basis = k->has_rotor_inertias ? k->rotor_inertia_basis : NULL;
+  s->joint_count = s->robot->joint_count;
+  memcpy(s->joints, s->robot->joint_configuration, sizeof s->joints);
   return 0;
 }
 
-static int build_setup(const units_system *sys, const cases_set *set, const mass_args *a, mass_setup *s, char *err) {
+/* The robot of --urdf (exit 2 for a file it cannot use; 1 when out of memory). */
+static int read_urdf(const mass_args *a, urdf_robot *urdf, mass_setup *s, char *err) {
+  urdf_options o = urdf_options_default();
+  o.base_link = a->base;
+  o.tool_link = a->tool;
+  char why[CLI_ERR_SIZE - 16];
+  urdf_status st = urdf_read_file(a->urdf, &o, urdf, why, sizeof why);
+  if (st != URDF_OK) return err_set(err, CLI_ERR_SIZE, st == URDF_ERR_NOMEM ? 1 : 2, "--urdf: %s", why);
+  s->urdf = urdf;
+  s->name = urdf->name[0] ? urdf->name : a->urdf;
+  s->model = s->name;
+  s->moving_mass = urdf->moving_mass;
+  s->arm = urdf->arm;
+  s->joint_count = urdf->arm.joint_count;
+  return 0;
+}
+
+/* Reads --joints against the arm's joints (and a URDF's limits). */
+static int read_joints(const units_system *sys, const char *text, mass_setup *s, char *err) {
+  phys_joint_kind kinds[PHYS_ARM_MAX_JOINTS];
+  for (int i = 0; i < s->joint_count; i++) kinds[i] = s->arm.joints[i].kind;
+  if (parse_joint_list(sys, "joints", text, s->joint_count, kinds, "rad", "arcdeg", "joint positions",
+                       s->joint_count == 6 ? "-90,-120,-126,67,90,0deg" : "0,-45,0,-135,0,90,45deg", s->joints, err))
+    return 2;
+  int outside = s->urdf ? urdf_outside_limits(s->urdf, s->joints) : -1;
+  if (outside < 0) return 0;
+  const urdf_joint *j = &s->urdf->joints[outside];
+  double scale = j->kind == PHYS_JOINT_PRISMATIC ? 1.0 : RAD_TO_DEG;
+  const char *unit = j->kind == PHYS_JOINT_PRISMATIC ? "m" : "deg";
+  return cli_fail(err, "--joints: joint %d ('%s') at %.6g %s is outside its URDF limits [%.6g, %.6g] %s", outside + 1,
+                  j->name, s->joints[outside] * scale, unit, j->lower * scale, j->upper * scale, unit);
+}
+
+static int build_setup(const units_system *sys, const cases_set *set, const mass_args *a, urdf_robot *urdf,
+                       mass_setup *s, char *err) {
   memset(s, 0, sizeof *s);
-  if (read_payload(sys, a->payload, &s->payload, err)) return 2;
+  if (a->payload && read_payload(sys, a->payload, &s->payload, err)) return 2;
   if (read_direction(sys, a->direction, s, err)) return 2;
   if (a->offset && parse_list(sys, "offset", a->offset, 3, "m", "m", "lengths", "0,0,50mm", s->offset, err)) return 2;
-  if (read_robot(set, a->robot, s, err)) return 2;
-  const cases_kinematics *k = &s->robot->kinematics;
-  if (!a->offset && k->has_tool_offset) {
+  int rc = a->urdf ? read_urdf(a, urdf, s, err) : read_robot(set, a->robot, s, err);
+  if (rc) return rc;
+  const cases_kinematics *k = s->robot ? &s->robot->kinematics : NULL;
+  if (!a->offset && k && k->has_tool_offset) {
     memcpy(s->offset, k->tool_offset, sizeof s->offset);
     s->offset_basis = k->tool_offset_basis;
   }
-  memcpy(s->joints, s->robot->joint_configuration, sizeof s->joints);
-  if (a->joints && parse_list(sys, "joints", a->joints, CASES_JOINTS, "rad", "arcdeg", "joint angles",
-                              "-90,-120,-126,67,90,0deg", s->joints, err))
-    return 2;
-  return 0;
+  return a->joints ? read_joints(sys, a->joints, s, err) : 0;
 }
 
 /* Computes the masses; the direction 'tool' is the tool axis at the pose, from a first pass. */
@@ -262,13 +347,30 @@ static void json_numbers(cJSON *o, const char *key, const double *x, int n, doub
     cJSON_AddItemToArray(list, isfinite(x[i]) ? cJSON_CreateNumber(x[i] * scale) : cJSON_CreateNull());
 }
 
-static int print_json(const mass_setup *s, const phys_mass_result *r, double iso) {
-  const cases_robot *robot = s->robot;
-  const cases_kinematics *k = &robot->kinematics;
+/* The URDF's part of the JSON: the file's chain, its joints (positions in SI: rad or m), what was merged. */
+static void json_urdf(cJSON *o, const mass_setup *s, const mass_args *a) {
+  cJSON_AddStringToObject(o, "urdf", a->urdf);
+  cJSON_AddStringToObject(o, "base_link", a->base);
+  cJSON_AddStringToObject(o, "tool_link", a->tool);
+  cJSON *names = cJSON_AddArrayToObject(o, "joint_names"), *kinds = cJSON_AddArrayToObject(o, "joint_kinds");
+  for (int i = 0; names && kinds && i < s->joint_count; i++) {
+    cJSON_AddItemToArray(names, cJSON_CreateString(s->urdf->joints[i].name));
+    cJSON_AddItemToArray(kinds, cJSON_CreateString(s->arm.joints[i].kind == PHYS_JOINT_PRISMATIC ? "prismatic" : "revolute"));
+  }
+  json_numbers(o, "joints_si", s->joints, s->joint_count, 1.0);
+  cJSON_AddNumberToObject(o, "merged_links", s->urdf->merged_links);
+  cJSON_AddNumberToObject(o, "locked_joints", s->urdf->locked_joints);
+}
+
+static int print_json(const mass_setup *s, const mass_args *a, const phys_mass_result *r, double iso) {
   cJSON *o = cJSON_CreateObject();
-  cJSON_AddStringToObject(o, "robot", robot->name);
-  cJSON_AddStringToObject(o, "kinematics_model", k->model);
-  json_numbers(o, "joints_deg", s->joints, CASES_JOINTS, RAD_TO_DEG);
+  cJSON_AddStringToObject(o, "robot", s->name);
+  cJSON_AddStringToObject(o, "kinematics_model", s->model);
+  double degrees[PHYS_ARM_MAX_JOINTS];
+  for (int i = 0; i < s->joint_count; i++)
+    degrees[i] = s->arm.joints[i].kind == PHYS_JOINT_PRISMATIC ? NAN : s->joints[i] * RAD_TO_DEG;
+  json_numbers(o, "joints_deg", degrees, s->joint_count, 1.0);
+  if (s->urdf) json_urdf(o, s, a);
   json_number(o, "payload_kg", s->payload);
   json_numbers(o, "offset_m", s->offset, 3, 1.0);
   json_numbers(o, "contact_point_m", r->contact_point, 3, 1.0);
@@ -280,12 +382,12 @@ static int print_json(const mass_setup *s, const phys_mass_result *r, double iso
   json_number(o, "drive_mass_kg", r->drive_mass);
   cJSON_AddBoolToObject(o, "unbounded", (r->warnings & PHYS_MASS_WARN_UNBOUNDED) != 0);
   json_number(o, "iso_robot_mass_kg", iso);
-  json_number(o, "moving_mass_kg", robot->moving_mass);
+  json_number(o, "moving_mass_kg", s->moving_mass);
   json_numbers(o, "principal_masses_kg", r->principal_masses, 3, 1.0);
-  double rotors[CASES_JOINTS];
-  for (int i = 0; i < CASES_JOINTS; i++) rotors[i] = s->arm.joints[i].rotor_inertia;
-  json_numbers(o, "rotor_inertias_kg_m2", rotors, CASES_JOINTS, 1.0);
-  if (k->has_rotor_inertias) cJSON_AddStringToObject(o, "rotor_inertia_basis", k->rotor_inertia_basis);
+  double rotors[PHYS_ARM_MAX_JOINTS];
+  for (int i = 0; i < s->joint_count; i++) rotors[i] = s->arm.joints[i].rotor_inertia;
+  json_numbers(o, "rotor_inertias_kg_m2", rotors, s->joint_count, 1.0);
+  if (s->rotor_basis) cJSON_AddStringToObject(o, "rotor_inertia_basis", s->rotor_basis);
   else cJSON_AddNullToObject(o, "rotor_inertia_basis");
   cJSON *warnings = cJSON_AddArrayToObject(o, "warnings");
   for (int i = 0; warnings && i < PHYS_MASS_WARN_COUNT; i++)
@@ -307,16 +409,28 @@ static void print_mass(const char *symbol, const char *meaning, double m) {
   else printf("  %-4s %-36s %9s\n", symbol, meaning, "unbounded");
 }
 
-static void print_table(const mass_setup *s, const phys_mass_result *r, double iso) {
-  const cases_robot *robot = s->robot;
-  const cases_kinematics *k = &robot->kinematics;
-  printf("%s: apparent mass at the contact point, m = 1 / (u^T J M^-1 J^T u)\n", robot->name);
-  if (strcasecmp(k->model, robot->name) != 0)
-    printf("  (stand-in: the public data of the %s, see robots.yaml)\n", k->model);
+/* The robot's lines: its name, where its data come from, the joint positions. */
+static void print_robot(const mass_setup *s, const mass_args *a) {
+  printf("%s: apparent mass at the contact point, m = 1 / (u^T J M^-1 J^T u)\n", s->name);
+  if (s->urdf)
+    printf("  (URDF %s: %d joints from %s to %s; %d links merged through fixed joints, %d joints off the chain "
+           "held at 0)\n", a->urdf, s->joint_count, a->base, a->tool, s->urdf->merged_links, s->urdf->locked_joints);
+  else if (strcasecmp(s->model, s->name) != 0)
+    printf("  (stand-in: the public data of the %s, see robots.yaml)\n", s->model);
   printf("  %-22s", "joints [deg]");
-  for (int i = 0; i < CASES_JOINTS; i++) printf("%s%.4g", i ? ", " : " ", s->joints[i] * RAD_TO_DEG);
-  printf("\n  %-22s %.4g kg (%.0f %% of the rated %.4g kg), a point mass at the contact point\n", "payload", s->payload,
-         100.0 * s->payload / robot->rated_payload, robot->rated_payload);
+  for (int i = 0; i < s->joint_count; i++) {
+    if (s->arm.joints[i].kind == PHYS_JOINT_PRISMATIC) printf("%s%.4g m", i ? ", " : " ", s->joints[i]);
+    else printf("%s%.4g", i ? ", " : " ", s->joints[i] * RAD_TO_DEG);
+  }
+  if (s->rated_payload > 0)
+    printf("\n  %-22s %.4g kg (%.0f %% of the rated %.4g kg), a point mass at the contact point\n", "payload",
+           s->payload, 100.0 * s->payload / s->rated_payload, s->rated_payload);
+  else
+    printf("\n  %-22s %.4g kg, a point mass at the contact point\n", "payload", s->payload);
+}
+
+static void print_table(const mass_setup *s, const mass_args *a, const phys_mass_result *r, double iso) {
+  print_robot(s, a);
   print_vector("contact offset", s->offset, " m in the flange frame",
                s->offset_basis ? "(robots.yaml, assumed)" : NULL);
   print_vector("contact point", r->contact_point, " m in the base frame", NULL);
@@ -325,16 +439,17 @@ static void print_table(const mass_setup *s, const phys_mass_result *r, double i
   print_mass("m_R", "links, payload, reflected rotors", r->apparent_mass);
   print_mass("m_L", "links and payload", r->link_mass);
   print_mass("m_D", "drive side, m_R - m_L", r->drive_mass);
-  printf("  %-41s %9.3f kg  (ISO/TS 15066 Annex A: M = %.4g kg, m_L = the payload)\n", "M/2 + m_L", iso,
-         robot->moving_mass);
+  printf("  %-41s %9.3f kg  (ISO/TS 15066 Annex A: M = %.4g kg%s, m_L = the payload)\n", "M/2 + m_L", iso,
+         s->moving_mass, s->urdf ? ", the URDF's moving links" : "");
   printf("\n  %-22s", "principal masses [kg]");
   for (int i = 0; i < 3; i++) {
     if (isfinite(r->principal_masses[i])) printf("%s%.4g", i ? ", " : " ", r->principal_masses[i]);
     else printf("%sunbounded", i ? ", " : " ");
   }
   printf(" (m_R along the principal directions, lightest first)\n  %-22s", "rotor inertias");
-  for (int i = 0; i < CASES_JOINTS; i++) printf("%s%.4g", i ? ", " : " ", s->arm.joints[i].rotor_inertia);
-  printf(" kg m^2 %s\n", k->has_rotor_inertias ? "(robots.yaml: assumed, not public)" : "(none given: m_D = 0)");
+  for (int i = 0; i < s->joint_count; i++) printf("%s%.4g", i ? ", " : " ", s->arm.joints[i].rotor_inertia);
+  printf(" kg m^2 %s\n", s->rotor_basis ? "(robots.yaml: assumed, not public)"
+                         : s->urdf ? "(a URDF holds none: m_D = 0)" : "(none given: m_D = 0)");
   if (!r->warnings) printf("  %-22s none\n", "warnings");
   for (int i = 0; i < PHYS_MASS_WARN_COUNT; i++)
     if (r->warnings & (1 << i))
@@ -346,16 +461,17 @@ static void print_table(const mass_setup *s, const phys_mass_result *r, double i
 static int run(const units_system *sys, const mass_args *a, char *err) {
   cases_set set = {0};
   char why[CLI_ERR_SIZE - 16];
-  if (cases_load_all(cases_dir(a->cases_dir), &set, why, sizeof why) != CASES_OK)
+  if (!a->urdf && cases_load_all(cases_dir(a->cases_dir), &set, why, sizeof why) != CASES_OK)
     return err_set(err, CLI_ERR_SIZE, 1, "cases: %s", why);
   mass_setup s;
   phys_mass_result r;
-  int rc = build_setup(sys, &set, a, &s, err);
+  urdf_robot urdf;
+  int rc = build_setup(sys, &set, a, &urdf, &s, err);
   if (!rc) rc = compute(&s, &r, err);
   if (!rc) {
-    double iso = phys_iso_robot_mass(s.robot->moving_mass, s.payload);
-    if (a->json) rc = print_json(&s, &r, iso);
-    else print_table(&s, &r, iso);
+    double iso = phys_iso_robot_mass(s.moving_mass, s.payload);
+    if (a->json) rc = print_json(&s, a, &r, iso);
+    else print_table(&s, a, &r, iso);
     for (int i = 0; a->json && i < PHYS_MASS_WARN_COUNT; i++)
       if (r.warnings & (1 << i))
         fprintf(stderr, PROG ": warning: %s: %s\n", phys_mass_warning_name(1 << i), warning_meanings[i]);

@@ -11,6 +11,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include <libxml/parser.h>
 #include <libxml/tree.h>
@@ -551,6 +552,10 @@ urdf_status urdf_read_file(const char *path, const urdf_options *options, urdf_r
   urdf_reader r = {.file = path, .msg = msg, .size = msg_size};
   size_t max = options && options->max_bytes ? options->max_bytes : URDF_MAX_BYTES;
   memset(robot, 0, sizeof *robot);
+  struct stat info;
+  if (stat(path, &info) != 0) return fail(&r, 0, URDF_ERR_OPEN, "cannot open: %s", strerror(errno));
+  if (!S_ISREG(info.st_mode)) /* a FIFO or device could block or never end */
+    return fail(&r, 0, URDF_ERR_OPEN, "not a regular file");
   FILE *f = fopen(path, "rb");
   if (!f) return fail(&r, 0, URDF_ERR_OPEN, "cannot open: %s", strerror(errno));
   char *data = NULL;

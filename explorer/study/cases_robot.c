@@ -55,6 +55,17 @@ static const ydoc_key KINEMATICS_KEYS[] = {{"model", 1},
                                            {"tool_offset_m", 0},
                                            {"tool_offset_basis", 0},
                                            {NULL, 0}};
+/* A robot from a URDF file: the file gives joints, masses, centres of mass and inertias. */
+static const ydoc_key URDF_KINEMATICS_KEYS[] = {{"model", 1},
+                                                {"source", 1},
+                                                {"urdf", 1},
+                                                {"base_link", 1},
+                                                {"tool_link", 1},
+                                                {"rotor_inertias_kg_m2", 0},
+                                                {"rotor_inertia_basis", 0},
+                                                {"tool_offset_m", 0},
+                                                {"tool_offset_basis", 0},
+                                                {NULL, 0}};
 
 /* ------------------------------------------------------------------------------------------------ */
 /* Payloads                                                                                         */
@@ -190,22 +201,62 @@ static cases_status check_pair(ydoc *c, const yaml_node_t *n, const char *values
   return CASES_OK;
 }
 
+/* Reads what no joint description holds, each with its basis: the reflected rotor inertias of `joints`
+ * joints and the default contact point. */
+static cases_status parse_drives_and_tool(ydoc *c, const yaml_node_t *n, cases_kinematics *k, int joints) {
+  YDOC_TRY(check_pair(c, n, "rotor_inertias_kg_m2", "rotor_inertia_basis", &k->has_rotor_inertias));
+  YDOC_TRY(ydoc_get_number_array(c, n, "rotor_inertias_kg_m2", &YDOC_NON_NEGATIVE, 1.0, k->rotor_inertias,
+                                 (size_t)joints));
+  YDOC_TRY(ydoc_get_text(c, n, "rotor_inertia_basis", &k->rotor_inertia_basis));
+  YDOC_TRY(check_pair(c, n, "tool_offset_m", "tool_offset_basis", &k->has_tool_offset));
+  YDOC_TRY(ydoc_get_number_array(c, n, "tool_offset_m", &YDOC_ANY_FINITE, 1.0, k->tool_offset, 3));
+  return ydoc_get_text(c, n, "tool_offset_basis", &k->tool_offset_basis);
+}
+
+/* Reads a robot from a URDF file (`urdf:`, relative to the robots file's folder) and its chain from
+ * base_link to tool_link; prismatic joints have no place in joint_configuration_deg and are refused. */
+static cases_status parse_urdf_file(ydoc *c, const yaml_node_t *n, cases_kinematics *k) {
+  YDOC_TRY(ydoc_check_mapping(c, n, "the kinematics", URDF_KINEMATICS_KEYS));
+  YDOC_TRY(ydoc_get_text(c, n, "model", &k->model));
+  YDOC_TRY(ydoc_get_text(c, n, "source", &k->source));
+  char *name = NULL;
+  YDOC_TRY(ydoc_get_text(c, n, "urdf", &name));
+  const char *slash = strrchr(c->path, '/');
+  int dir = name[0] == '/' || !slash ? 0 : (int)(slash - c->path + 1);
+  size_t size = (size_t)dir + strlen(name) + 1;
+  k->urdf_path = malloc(size);
+  if (k->urdf_path) snprintf(k->urdf_path, size, "%.*s%s", dir, c->path, name);
+  free(name);
+  if (!k->urdf_path) return ydoc_no_memory(c);
+  YDOC_TRY(ydoc_get_text(c, n, "base_link", &k->base_link));
+  YDOC_TRY(ydoc_get_text(c, n, "tool_link", &k->tool_link));
+  urdf_options o = urdf_options_default();
+  o.base_link = k->base_link;
+  o.tool_link = k->tool_link;
+  char why[512];
+  urdf_status st = urdf_read_file(k->urdf_path, &o, &k->urdf, why, sizeof why);
+  if (st == URDF_ERR_NOMEM) return ydoc_no_memory(c);
+  if (st != URDF_OK) return ydoc_fail(c, ydoc_find(c, n, "urdf"), "urdf: %s", why);
+  for (int i = 0; i < k->urdf.arm.joint_count; i++)
+    if (k->urdf.joints[i].kind == PHYS_JOINT_PRISMATIC)
+      return ydoc_fail(c, ydoc_find(c, n, "urdf"),
+                       "urdf: joint '%s' is prismatic: robots.yaml gives joint positions in degrees, so only "
+                       "revolute chains (use `pfmd-explorer mass --urdf` for others)", k->urdf.joints[i].name);
+  k->has_urdf_file = k->has_mass_properties = 1;
+  return parse_drives_and_tool(c, n, k, k->urdf.arm.joint_count);
+}
+
 /* Reads the public kinematic data: joints, link masses, and optionally the mass properties, the reflected
- * rotor inertias and the default contact point, each with where it comes from. */
+ * rotor inertias and the default contact point, each with where it comes from; or a URDF file. */
 static cases_status parse_kinematics(ydoc *c, const yaml_node_t *n, cases_kinematics *k) {
+  if (n->type == YAML_MAPPING_NODE && ydoc_find(c, n, "urdf")) return parse_urdf_file(c, n, k);
   YDOC_TRY(ydoc_check_mapping(c, n, "the kinematics", KINEMATICS_KEYS));
   YDOC_TRY(ydoc_get_text(c, n, "model", &k->model));
   YDOC_TRY(ydoc_get_text(c, n, "source", &k->source));
   YDOC_TRY(parse_joint_frames(c, n, k));
   YDOC_TRY(ydoc_get_number_array(c, n, "link_masses_kg", &YDOC_POSITIVE, 1.0, k->link_masses, CASES_JOINTS));
   YDOC_TRY(parse_mass_properties(c, n, k));
-  YDOC_TRY(check_pair(c, n, "rotor_inertias_kg_m2", "rotor_inertia_basis", &k->has_rotor_inertias));
-  YDOC_TRY(ydoc_get_number_array(c, n, "rotor_inertias_kg_m2", &YDOC_NON_NEGATIVE, 1.0, k->rotor_inertias,
-                                 CASES_JOINTS));
-  YDOC_TRY(ydoc_get_text(c, n, "rotor_inertia_basis", &k->rotor_inertia_basis));
-  YDOC_TRY(check_pair(c, n, "tool_offset_m", "tool_offset_basis", &k->has_tool_offset));
-  YDOC_TRY(ydoc_get_number_array(c, n, "tool_offset_m", &YDOC_ANY_FINITE, 1.0, k->tool_offset, 3));
-  return ydoc_get_text(c, n, "tool_offset_basis", &k->tool_offset_basis);
+  return parse_drives_and_tool(c, n, k, CASES_JOINTS);
 }
 
 /* ------------------------------------------------------------------------------------------------ */
@@ -247,6 +298,23 @@ static cases_status parse_robot_limits(ydoc *c, const yaml_node_t *n, cases_robo
   return CASES_OK;
 }
 
+/* Reads the joint configuration: one angle per joint (of the URDF file's chain, if any), within the URDF's
+ * limits. */
+static cases_status parse_joint_configuration(ydoc *c, const yaml_node_t *n, cases_robot *r) {
+  const cases_kinematics *k = &r->kinematics;
+  r->joint_count = k->has_urdf_file ? k->urdf.arm.joint_count : CASES_JOINTS;
+  YDOC_TRY(ydoc_get_number_array(c, n, "joint_configuration_deg", &ANGLE_DEG, DEG, r->joint_configuration,
+                                 (size_t)r->joint_count));
+  int outside = k->has_urdf_file ? urdf_outside_limits(&k->urdf, r->joint_configuration) : -1;
+  if (outside >= 0) {
+    const urdf_joint *j = &k->urdf.joints[outside];
+    return ydoc_fail(c, ydoc_find(c, n, "joint_configuration_deg"),
+                     "joint %d ('%s') at %g deg is outside its URDF limits [%g, %g] deg", outside + 1, j->name,
+                     r->joint_configuration[outside] / DEG, j->lower / DEG, j->upper / DEG);
+  }
+  return CASES_OK;
+}
+
 /* Reads robots[i], a robot, and rejects a name or alias an earlier robot has. */
 static cases_status parse_robot(ydoc *c, const yaml_node_t *n, cases_set *set, size_t i) {
   cases_robot *r = &set->robots[i];
@@ -256,14 +324,13 @@ static cases_status parse_robot(ydoc *c, const yaml_node_t *n, cases_set *set, s
   YDOC_TRY(ydoc_get_text_list(c, n, "aliases", &r->aliases, &r->alias_count));
   YDOC_TRY(ydoc_get_text(c, n, "maker", &r->maker));
   YDOC_TRY(parse_robot_limits(c, n, r));
-  YDOC_TRY(ydoc_get_number_array(c, n, "joint_configuration_deg", &ANGLE_DEG, DEG, r->joint_configuration,
-                                 CASES_JOINTS));
+  const yaml_node_t *kin = ydoc_find(c, n, "kinematics");
+  r->has_kinematics = kin != NULL;
+  if (kin) YDOC_TRY(parse_kinematics(c, kin, &r->kinematics)); /* first: a URDF file sets the joint count */
+  YDOC_TRY(parse_joint_configuration(c, n, r));
   YDOC_TRY(ydoc_get_number(c, n, "moving_mass_kg", &YDOC_POSITIVE, &r->moving_mass));
   YDOC_TRY(ydoc_get_text(c, n, "moving_mass_basis", &r->moving_mass_basis));
   YDOC_TRY(parse_payloads(c, ydoc_find(c, n, "payloads"), r));
-  const yaml_node_t *kin = ydoc_find(c, n, "kinematics");
-  r->has_kinematics = kin != NULL;
-  if (kin) YDOC_TRY(parse_kinematics(c, kin, &r->kinematics));
   return check_robot_unique(c, n, set, i);
 }
 
@@ -297,6 +364,9 @@ static void free_robot(cases_robot *r) {
   free(r->kinematics.mass_properties_source);
   free(r->kinematics.rotor_inertia_basis);
   free(r->kinematics.tool_offset_basis);
+  free(r->kinematics.urdf_path);
+  free(r->kinematics.base_link);
+  free(r->kinematics.tool_link);
 }
 
 void cases_free_robots(cases_set *set) {
@@ -354,6 +424,15 @@ cases_status cases_robot_arm(const cases_robot *robot, phys_arm *arm, char *msg,
   const cases_kinematics *k = &robot->kinematics;
   if (!robot->has_kinematics)
     return err_set(msg, msg_size, CASES_ERR_INVALID, "robot %s has no kinematics in the robots file", robot->name);
+  if (k->has_urdf_file) { /* the arm read with the file, and the drives the robots file adds */
+    *arm = k->urdf.arm;
+    for (int i = 0; i < arm->joint_count; i++)
+      arm->joints[i].rotor_inertia = k->has_rotor_inertias ? k->rotor_inertias[i] : 0.0;
+    char why[256];
+    if (phys_arm_check(arm, why, sizeof why) != PHYS_OK)
+      return err_set(msg, msg_size, CASES_ERR_INVALID, "robot %s: %s", robot->name, why);
+    return CASES_OK;
+  }
   if (!k->has_dh && !k->has_urdf)
     return err_set(msg, msg_size, CASES_ERR_INVALID,
                    "robot %s has no joint geometry (neither DH parameters nor URDF joint origins) in the "

@@ -9,14 +9,17 @@
 
 #include <stddef.h>
 
+#include "explorer/io/urdf.h"
 #include "explorer/study/cases_status.h"
 #include "physics/model.h"
+#include "physics/robot_mass.h"
 
 #ifdef __cplusplus
 extern "C" {
 #endif
 
-/* Number of joints of every robot in cases/ (all are 6-axis arms). */
+/* Number of joints of a robot given by DH parameters or URDF joint origins in robots.yaml (6-axis arms); a
+ * robot from a URDF file has the joints of its chain (cases_robot.joint_count, at most PHYS_ARM_MAX_JOINTS). */
 #define CASES_JOINTS 6
 
 /* A body region of ISO/TS 15066 Table A.3. */
@@ -92,8 +95,9 @@ typedef struct {
 
 /* Public kinematic data of a robot (or of a stand-in model). The joints are described either by standard
  * DH parameters (has_dh; centres of mass and inertias then in DH frame i, at the link's far end, as
- * Universal Robots publish them) or by URDF joint origins (has_urdf; each joint turns about the z axis of
- * its origin frame; centres of mass and inertias in the URDF link frames), never both. */
+ * Universal Robots publish them), by URDF joint origins (has_urdf; each joint turns about the z axis of
+ * its origin frame; centres of mass and inertias in the URDF link frames), or by a URDF file (has_urdf_file:
+ * the chain from base_link to tool_link, read when the robots file is loaded), only one of them. */
 typedef struct {
   char *model;                        /* the robot the data belongs to ("M0609" for a stand-in) */
   char *source;                       /* where it comes from */
@@ -111,7 +115,11 @@ typedef struct {
   double inertias[CASES_JOINTS][6];   /* [kg m^2] about the centre of mass: xx, yy, zz, xy, xz, yz */
   char *mass_properties_source;       /* where centres of mass and inertias come from */
   int has_rotor_inertias;             /* 1 when reflected rotor inertias are given */
-  double rotor_inertias[CASES_JOINTS]; /* [kg m^2] reflected (gear ratio^2 x rotor) at each joint */
+  int has_urdf_file;                  /* 1 when the robot comes from a URDF file (urdf_path) */
+  char *urdf_path;                    /* the file as given, resolved against the robots file's folder */
+  char *base_link, *tool_link;        /* the chain's ends in it */
+  urdf_robot urdf;                    /* what the file holds: the arm (rotor inertias 0), joints, limits */
+  double rotor_inertias[PHYS_ARM_MAX_JOINTS]; /* [kg m^2] reflected (gear ratio^2 x rotor) at each joint */
   char *rotor_inertia_basis;          /* how they were chosen (not public: assumed values say so) */
   int has_tool_offset;                /* 1 when a default contact point is given */
   double tool_offset[3];              /* [m] contact point and payload in the flange frame */
@@ -127,7 +135,8 @@ typedef struct {
   double rated_payload;                     /* [kg] */
   double force_threshold;                   /* [N] contact force that trips the safety stop */
   double speed_min, speed_max;              /* [m/s] speed range of the tests */
-  double joint_configuration[CASES_JOINTS]; /* [rad] at the impact position */
+  int joint_count;                          /* CASES_JOINTS, or the joints of the URDF file's chain */
+  double joint_configuration[PHYS_ARM_MAX_JOINTS]; /* [rad] at the impact position, joint_count of them */
   double moving_mass;                       /* M [kg] for ISO/TS 15066 Annex A */
   char *moving_mass_basis;
   cases_payload *payloads;
