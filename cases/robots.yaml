@@ -19,6 +19,11 @@
 # - ASSUMED, NOT PUBLIC: rotor_inertias_kg_m2, the reflected drive inertia (gear ratio^2 x rotor and wave
 #   generator) at each joint, which makes m_D; and tool_offset_m, where payload and contact sit in the
 #   flange frame. Each has a `*_basis` saying how it was chosen.
+# - A robot of your own from its URDF (the Panda below): `kinematics:` names the file (`urdf:`, relative to
+#   this file) and the chain's fixed and flange links (`base_link`, `tool_link`); the URDF gives the joints,
+#   link masses, centres of mass and inertias (explorer/io/urdf.h), robots.yaml what no URDF holds: the
+#   joint configuration (one angle per joint of the chain, within the URDF's limits), rotor inertias, the
+#   contact offset and the two-mass parameters, each with its basis.
 # - aliases: other names a robot is found by (`--robot "Doosan M0607"`); names match case-insensitively.
 # - moving_mass_kg: M, the total moving mass of the robot for ISO/TS 15066 Annex A
 #   (m_R = M/2 + m_L); see each robot's `moving_mass_basis`.
@@ -253,3 +258,40 @@ robots:
       tool_offset_m: [0, 0, 0.05]                                   # ASSUMED
       tool_offset_basis: >-
         assumed: payload and contact 50 mm out along the flange (link_6 z) axis
+
+  # An example of a robot from its URDF, not of the seed's test plan: the test-plan values (force threshold,
+  # speeds, payload) are examples chosen like the UR3e's, for a robot of its size.
+  - name: Panda
+    aliases: [Franka Emika Panda]
+    maker: Franka Emika
+    rated_payload_kg: 3                             # Franka's datasheet
+    force_threshold_N: 50                           # EXAMPLE, as the UR3e's
+    speed_min_mm_s: 50                              # EXAMPLE, as the UR3e's
+    speed_max_mm_s: 450
+    joint_configuration_deg: [0, -45, 0, -135, 0, 90, 45]    # Franka's "ready" pose, flange pointing down
+    moving_mass_kg: 16.06
+    moving_mass_basis: >-
+      sum of the seven link masses of cases/robots/panda.urdf (Gaz et al. 2019, identified), the fixed base
+      panda_link0 not counted
+    payloads:
+      - mass_kg: 1.0
+        percent_of_rated_payload: 33                # EXAMPLE
+        link_mass_kg: 4.33                          # m_L, Khatib
+        drive_mass_kg: 0                            # m_D: no rotor inertias known
+        joint_stiffness_N_per_mm: 128               # c_T, ASSUMED
+        basis: >-
+          example: m_L = 4.33 kg, Khatib's link-side apparent mass along the tool axis at the ready pose
+          with the payload 50 mm out on the flange axis (`pfmd-explorer mass --robot Panda --payload 1`);
+          m_D = 0 (a rigid robot: the Panda's reflected rotor inertias are not published, so the URDF robot
+          has none); c_T assumed as the UR3e's 128 N/mm (without effect while m_D = 0)
+    kinematics:
+      model: Panda
+      source: >-
+        cases/robots/panda.urdf: Franka's modified-DH table and the identified inertial parameters of
+        Gaz et al., IEEE RA-L 4(4) 2019 (the file's comment gives the source)
+      urdf: robots/panda.urdf
+      base_link: panda_link0
+      tool_link: panda_link8
+      tool_offset_m: [0, 0, 0.05]                                   # ASSUMED
+      tool_offset_basis: >-
+        assumed: payload and contact 50 mm out along the flange axis (panda_link8 z), as for the UR robots

@@ -210,7 +210,7 @@ static void test_devices(void **state) {
 
 static void test_robots(void **state) {
   (void)state;
-  assert_int_equal(real.robot_count, 3);
+  assert_int_equal(real.robot_count, 4); /* UR3e, UR10e, M0607 and the Panda example from its URDF */
   const cases_robot *ur3e = cases_find_robot(&real, "ur3e");
   const cases_robot *ur10e = cases_find_robot(&real, "UR10e");
   const cases_robot *doosan = cases_find_robot(&real, "doosan m0607");

@@ -293,7 +293,7 @@ static int read_urdf(const mass_args *a, urdf_robot *urdf, mass_setup *s, char *
 static int read_joints(const units_system *sys, const char *text, mass_setup *s, char *err) {
   phys_joint_kind kinds[PHYS_ARM_MAX_JOINTS];
   for (int i = 0; i < s->joint_count; i++) kinds[i] = s->arm.joints[i].kind;
-  if (parse_joint_list(sys, "joints", text, s->joint_count, kinds, "rad", "arcdeg", "joint positions",
+  if (parse_joint_list(sys, "joints", text, s->joint_count, kinds, "rad", "arcdeg", "joint angles",
                        s->joint_count == 6 ? "-90,-120,-126,67,90,0deg" : "0,-45,0,-135,0,90,45deg", s->joints, err))
     return 2;
   int outside = s->urdf ? urdf_outside_limits(s->urdf, s->joints) : -1;
@@ -415,6 +415,9 @@ static void print_robot(const mass_setup *s, const mass_args *a) {
   if (s->urdf)
     printf("  (URDF %s: %d joints from %s to %s; %d links merged through fixed joints, %d joints off the chain "
            "held at 0)\n", a->urdf, s->joint_count, a->base, a->tool, s->urdf->merged_links, s->urdf->locked_joints);
+  else if (s->robot->kinematics.has_urdf_file)
+    printf("  (from its URDF %s, %s to %s)\n", s->robot->kinematics.urdf_path, s->robot->kinematics.base_link,
+           s->robot->kinematics.tool_link);
   else if (strcasecmp(s->model, s->name) != 0)
     printf("  (stand-in: the public data of the %s, see robots.yaml)\n", s->model);
   printf("  %-22s", "joints [deg]");
