@@ -144,3 +144,12 @@ set_tests_properties(cli_trust_store PROPERTIES TIMEOUT 600)
 add_test(NAME cli_trust_io COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_trust_io.sh $<TARGET_FILE:pfmd-explorer>
          ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_trust_io PROPERTIES TIMEOUT 300)
+
+# issue 21, any robot from its URDF: the reader (libxml2) against robots.yaml's DH UR10e (tests/urdf, written by
+# tests/urdf/make_ur10e_urdf.py), non-z axes, split and merged links, the Panda, every bad URDF; robots.yaml's
+# `urdf:`; and `mass --urdf` end to end (bash)
+add_executable(test_urdf test_urdf.c)
+target_include_directories(test_urdf PRIVATE ${CMOCKA_INCLUDE_DIR})
+target_link_libraries(test_urdf PRIVATE pfmd_commands pfmd_physics ${CMOCKA_LIBRARIES} ${MATH_LIBRARY})
+target_compile_definitions(test_urdf PRIVATE PFMD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME urdf COMMAND test_urdf)
