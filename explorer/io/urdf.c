@@ -11,6 +11,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 #include <sys/stat.h>
 
 #include <libxml/parser.h>
@@ -116,8 +117,10 @@ static size_t number_length(const char *s) {
 /* Why the token at s is not a number, for a message. */
 static const char *not_a_number(const char *s, size_t length) {
   if (strchr(s, '$')) return "a xacro expression: expand the file first (xacro robot.urdf.xacro > robot.urdf)";
-  if (length > 0 && isalpha((unsigned char)s[length]))
-    return "a number with a unit: URDF values are plain SI numbers (m, rad, kg, kg m^2) without units";
+  if (strncasecmp(s, "nan", 3) == 0 || strncasecmp(s, "inf", 3) == 0) return "not a finite number";
+  if (isalpha((unsigned char)s[length]))
+    return length ? "a number with a unit: URDF values are plain SI numbers (m, rad, kg, kg m^2) without units"
+                  : "a word or unit where a number belongs: URDF values are plain SI numbers without units";
   return "not a number";
 }
 
