@@ -1,8 +1,9 @@
-# tests/fuzz: libFuzzer harnesses for the trace reader, the cases/study loaders and the unit parser.
+# tests/fuzz: libFuzzer harnesses for the trace reader, the cases/study loaders, the unit parser and the URDF
+# reader.
 #
 # Built only with -DPFMD_FUZZ=ON and clang as the C compiler (libFuzzer is clang's), e.g.
 #   CC=clang cmake -S . -B build-fuzz -DPFMD_FUZZ=ON
-#   cmake --build build-fuzz --target fuzz_trace_read fuzz_cases fuzz_units
+#   cmake --build build-fuzz --target fuzz_trace_read fuzz_cases fuzz_units fuzz_urdf
 #   tests/fuzz/run.sh build-fuzz 30
 # The code under test is compiled again here with coverage instrumentation and ASan/UBSan, whatever
 # flags the rest of the build uses. CTest replays each seed corpus (regressions included) once.
@@ -20,6 +21,7 @@ set(PFMD_FUZZ_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=unde
 # The code the harnesses reach, instrumented for libFuzzer's coverage feedback.
 add_library(pfmd_fuzz_code STATIC
   ${PROJECT_SOURCE_DIR}/explorer/io/trace_read.c
+  ${PROJECT_SOURCE_DIR}/explorer/io/urdf.c
   ${PROJECT_SOURCE_DIR}/explorer/study/yaml_doc.c
   ${PROJECT_SOURCE_DIR}/explorer/study/case_file.c
   ${PROJECT_SOURCE_DIR}/explorer/study/cases_body.c
@@ -38,9 +40,9 @@ target_include_directories(pfmd_fuzz_code PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT
 target_compile_options(pfmd_fuzz_code PRIVATE -fsanitize=fuzzer-no-link ${PFMD_FUZZ_SANITIZERS})
 target_compile_definitions(pfmd_fuzz_code PRIVATE PFMD_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
 # pfmd_physics (not instrumented) supplies the Bullet adapter robot_mass.c calls.
-target_link_libraries(pfmd_fuzz_code PUBLIC pfmd_udunits PkgConfig::YAML pfmd_physics ${MATH_LIBRARY})
+target_link_libraries(pfmd_fuzz_code PUBLIC pfmd_udunits PkgConfig::YAML LibXml2::LibXml2 pfmd_physics ${MATH_LIBRARY})
 
-foreach(harness fuzz_trace_read fuzz_cases fuzz_units)
+foreach(harness fuzz_trace_read fuzz_cases fuzz_units fuzz_urdf)
   add_executable(${harness} ${harness}.c)
   target_compile_options(${harness} PRIVATE -fsanitize=fuzzer ${PFMD_FUZZ_SANITIZERS})
   target_link_options(${harness} PRIVATE -fsanitize=fuzzer ${PFMD_FUZZ_SANITIZERS})

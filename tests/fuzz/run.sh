@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# tests/fuzz/run.sh BUILD_DIR SECONDS [HARNESS...]: runs each libFuzzer harness (default: all three) for
+# tests/fuzz/run.sh BUILD_DIR SECONDS [HARNESS...]: runs each libFuzzer harness (default: all four) for
 # SECONDS on a copy of its seed corpus (the repository is not modified), with its dictionary. Fails when
 # any harness finds a crash, a leak, a timeout or an out-of-memory; the input is then kept in a temporary
 # folder whose path is printed: add it to tests/fuzz/corpus/HARNESS/ as a regression once fixed.
@@ -10,8 +10,9 @@ seconds=${2:?usage: run.sh BUILD_DIR SECONDS [HARNESS...]}
 shift 2
 here=$(cd "$(dirname "$0")" && pwd)
 harnesses=("$@")
-[[ ${#harnesses[@]} -gt 0 ]] || harnesses=(fuzz_trace_read fuzz_cases fuzz_units)
-declare -A dict=([fuzz_trace_read]=trace_read.dict [fuzz_cases]=cases.dict [fuzz_units]=units.dict)
+[[ ${#harnesses[@]} -gt 0 ]] || harnesses=(fuzz_trace_read fuzz_cases fuzz_units fuzz_urdf)
+declare -A dict=([fuzz_trace_read]=trace_read.dict [fuzz_cases]=cases.dict [fuzz_units]=units.dict
+                [fuzz_urdf]=urdf.dict)
 
 work=$(mktemp -d "${TMPDIR:-/tmp}/pfmd_fuzz.XXXXXX")
 failed=0

@@ -1,0 +1,1 @@
+<robot name="m"><link name="b"/><link name="t"><inertial><mass value="1"/><inertia ixx="1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/></inertial></link><link name="c"/><joint name="j" type="revolute"><parent link="b"/><child link="t"/><mimic joint="k"/></joint><joint name="k" type="floating"><parent link="t"/><child link="c"/></joint></robot>
