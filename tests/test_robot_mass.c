@@ -21,6 +21,7 @@
 
 #include "explorer/study/cases.h"
 #include "physics/robot_mass.h"
+#include "tests/mass_checks.h"
 
 #ifndef PFMD_CASES_DIR
 #error "PFMD_CASES_DIR must name the source tree's cases/ directory"
@@ -49,22 +50,6 @@ static int teardown(void **state) {
   (void)state;
   cases_free(&robots);
   return 0;
-}
-
-static void assert_rel(double actual, double expected, double tolerance) {
-  if (!(fabs(actual - expected) <= tolerance * fabs(expected)))
-    fail_msg("expected %.15g, got %.15g (relative tolerance %g)", expected, actual, tolerance);
-}
-
-static void assert_abs(double actual, double expected, double tolerance) {
-  if (!(fabs(actual - expected) <= tolerance))
-    fail_msg("expected %.15g, got %.15g (tolerance %g)", expected, actual, tolerance);
-}
-
-/* A deterministic uniform number in [lo, hi). */
-static double uniform(unsigned long *seed, double lo, double hi) {
-  *seed = *seed * 6364136223846793005UL + 1442695040888963407UL;
-  return lo + (hi - lo) * (double)(*seed >> 11) / 9007199254740992.0;
 }
 
 /* Direction k of n spread over the sphere (Fibonacci lattice). */

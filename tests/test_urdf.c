@@ -21,6 +21,7 @@
 #include "explorer/io/urdf.h"
 #include "explorer/study/cases.h"
 #include "physics/robot_mass.h"
+#include "tests/mass_checks.h"
 
 #ifndef PFMD_SOURCE_DIR
 #error "PFMD_SOURCE_DIR must name the source tree"
@@ -30,21 +31,6 @@
 #define DEG (PI / 180.0)
 
 static char msg[1024];
-
-static void assert_rel(double actual, double expected, double tolerance) {
-  if (!(fabs(actual - expected) <= tolerance * fabs(expected)))
-    fail_msg("expected %.15g, got %.15g (relative tolerance %g)", expected, actual, tolerance);
-}
-
-static void assert_abs(double actual, double expected, double tolerance) {
-  if (!(fabs(actual - expected) <= tolerance))
-    fail_msg("expected %.15g, got %.15g (tolerance %g)", expected, actual, tolerance);
-}
-
-static double uniform(unsigned long *seed, double lo, double hi) {
-  *seed = *seed * 6364136223846793005UL + 1442695040888963407UL;
-  return lo + (hi - lo) * (double)(*seed >> 11) / 9007199254740992.0;
-}
 
 static urdf_robot read_urdf(const char *file, const char *base, const char *tool) {
   urdf_options o = urdf_options_default();

@@ -93,25 +93,14 @@ static urdf_status only_child(urdf_reader *r, const xmlNode *n, const char *what
 /* ------------------------------------------------------------------------------------------------ */
 /* Numbers                                                                                          */
 
-/* Length of the decimal number (sign, digits, point, exponent) at s; 0 when there is none. */
-static size_t number_length(const char *s) {
-  size_t i = 0, digits = 0;
-  if (s[i] == '+' || s[i] == '-') i++;
-  while (isdigit((unsigned char)s[i])) i++, digits++;
-  if (s[i] == '.') {
-    i++;
-    while (isdigit((unsigned char)s[i])) i++, digits++;
-  }
-  if (!digits) return 0;
-  if (s[i] == 'e' || s[i] == 'E') {
-    size_t j = i + 1;
-    if (s[j] == '+' || s[j] == '-') j++;
-    if (isdigit((unsigned char)s[j])) {
-      while (isdigit((unsigned char)s[j])) j++;
-      i = j;
-    }
-  }
-  return i;
+/* Length of the decimal number at s, read into *x; 0 when strtod reads none or reads more than digits,
+ * signs, a point and an exponent (hex, "inf", "nan"). */
+static size_t number_length(const char *s, double *x) {
+  char *end = NULL;
+  errno = 0;
+  *x = strtod(s, &end);
+  size_t n = (size_t)(end - s);
+  return n > 0 && strspn(s, "0123456789+-.eE") >= n ? n : 0;
 }
 
 /* Why the token at s is not a number, for a message. */
@@ -143,11 +132,9 @@ static urdf_status get_numbers(urdf_reader *r, const xmlNode *n, const char *wha
   for (; st == URDF_OK; i++) {
     while (isspace((unsigned char)*p)) p++;
     if (!*p) break;
-    size_t length = number_length(p);
-    errno = 0;
-    char *end = NULL;
-    double x = length ? strtod(p, &end) : 0;
-    if (!length || end != p + length || (*end && !isspace((unsigned char)*end)))
+    double x;
+    size_t length = number_length(p, &x);
+    if (!length || (p[length] && !isspace((unsigned char)p[length])))
       st = fail(r, line, URDF_ERR_INVALID, "%s: %s=\"%.60s\": %s", what, attr, (const char *)value,
                 not_a_number(p, length));
     else if (!isfinite(x) || errno == ERANGE)
@@ -181,10 +168,13 @@ static urdf_status get_origin(urdf_reader *r, const xmlNode *n, const char *what
 /* ------------------------------------------------------------------------------------------------ */
 /* Links and joints                                                                                 */
 
-/* The name="..." of n (non-empty), and no earlier element of the same list has it. */
-static urdf_status get_name(urdf_reader *r, const xmlNode *n, const char *kind, xmlChar **out) {
+/* The name="..." of element n (non-empty), its line, and `what` it is called in messages ("link 'base'"). */
+static urdf_status get_name(urdf_reader *r, const xmlNode *n, const char *kind, xmlChar **out, long *line,
+                            char *what, size_t what_size) {
   *out = xmlGetProp(n, (const xmlChar *)"name");
-  if (!*out || !**out) return fail(r, xmlGetLineNo(n), URDF_ERR_INVALID, "a <%s> without a name", kind);
+  *line = xmlGetLineNo(n);
+  if (!*out || !**out) return fail(r, *line, URDF_ERR_INVALID, "a <%s> without a name", kind);
+  snprintf(what, what_size, "%s '%.80s'", kind, (const char *)*out);
   return URDF_OK;
 }
 
@@ -224,12 +214,10 @@ static urdf_status read_inertial(urdf_reader *r, const xmlNode *n, link_rec *l, 
 static urdf_status read_link(urdf_reader *r, const xmlNode *n, int index) {
   link_rec *l = &r->links[index];
   char what[URDF_NAME_SIZE + 16];
-  urdf_status st = get_name(r, n, "link", &l->name);
+  urdf_status st = get_name(r, n, "link", &l->name, &l->line, what, sizeof what);
   if (st != URDF_OK) return st;
-  l->line = xmlGetLineNo(n);
   l->parent = -1;
   l->body_index = -2;
-  snprintf(what, sizeof what, "link '%.80s'", (const char *)l->name);
   for (int k = 0; k < index; k++)
     if (xmlStrcmp(r->links[k].name, l->name) == 0)
       return fail(r, l->line, URDF_ERR_INVALID, "%s is defined twice (line %ld)", what, r->links[k].line);
@@ -294,10 +282,8 @@ static urdf_status read_motion(urdf_reader *r, const xmlNode *n, const char *wha
 static urdf_status read_joint(urdf_reader *r, const xmlNode *n, int index) {
   joint_rec *j = &r->joints[index];
   char what[URDF_NAME_SIZE + 16];
-  urdf_status st = get_name(r, n, "joint", &j->name);
+  urdf_status st = get_name(r, n, "joint", &j->name, &j->line, what, sizeof what);
   if (st != URDF_OK) return st;
-  j->line = xmlGetLineNo(n);
-  snprintf(what, sizeof what, "joint '%.80s'", (const char *)j->name);
   for (int k = 0; k < index; k++)
     if (xmlStrcmp(r->joints[k].name, j->name) == 0)
       return fail(r, j->line, URDF_ERR_INVALID, "%s is defined twice (line %ld)", what, r->joints[k].line);
