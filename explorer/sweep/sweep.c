@@ -378,8 +378,8 @@ static void file_hash(const char *path, char out[80]) {
   }
 }
 
-/* "sha256:HEX" of the case files' contents: each file's name and hash, in the order they load; "" without
- * a cases set. */
+/* "sha256:HEX" of the case files' contents: each file's name and hash, in the order they load, then the URDF
+ * files robots.yaml names (a robot's data is in them); "" without a cases set. */
 static void cases_hash(const cases_set *set, char out[80]) {
   const char *paths[4] = {NULL, NULL, NULL, NULL};
   if (set) paths[0] = set->body_areas_path, paths[1] = set->materials_path, paths[2] = set->devices_path,
@@ -397,6 +397,16 @@ static void cases_hash(const cases_set *set, char out[80]) {
     store_hash_add_text(&h, "\n");
   }
   if (!set) return;
+  for (size_t i = 0; i < set->robot_count; i++) {
+    const cases_kinematics *k = &set->robots[i].kinematics;
+    if (!k->has_urdf_file) continue;
+    const char *slash = strrchr(k->urdf_path, '/');
+    file_hash(k->urdf_path, one);
+    store_hash_add_text(&h, slash ? slash + 1 : k->urdf_path);
+    store_hash_add_text(&h, " ");
+    store_hash_add_text(&h, one);
+    store_hash_add_text(&h, "\n");
+  }
   store_hash_hex(&h, hex);
   snprintf(out, 80, "sha256:%s", hex);
 }
