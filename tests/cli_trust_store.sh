@@ -131,6 +131,9 @@ assert run["study_hash"] == sha(tmp + "/areas.yaml"), run
 assert run["study_path"] == os.path.realpath(tmp + "/areas.yaml"), run
 cases = tmp + "/cases_robot"
 text = "".join("%s %s\n" % (f, sha(cases + "/" + f)) for f in ("body_areas.yaml", "materials.yaml", "devices.yaml", "robots.yaml"))
+import re  # then the URDF files robots.yaml names (issue 21)
+for name in re.findall(r"^\s+urdf:\s*(\S+)", open(cases + "/robots.yaml").read(), re.M):
+    text += "%s %s\n" % (os.path.basename(name), sha(cases + "/" + name))
 assert run["cases_hash"] == "sha256:" + hashlib.sha256(text.encode()).hexdigest(), run
 assert os.path.realpath(run["cases_dir"]) == os.path.realpath(cases), run
 version = subprocess.run([exe, "--version"], capture_output=True, text=True).stdout.split()[-1]
