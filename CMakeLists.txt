@@ -42,6 +42,7 @@ find_package(Ceres REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(SQLite3 REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS C)
+find_package(MPI REQUIRED COMPONENTS C)  # Open MPI: sweeps on a cluster (explorer/sweep/sweep_mpi.c)
 find_package(cJSON REQUIRED)
 find_package(cmocka REQUIRED)  # sets CMOCKA_INCLUDE_DIR, CMOCKA_LIBRARIES
 find_package(PkgConfig REQUIRED)

@@ -27,7 +27,8 @@ target_link_libraries(pfmd_io PUBLIC pfmd_base pfmd_physics cjson PRIVATE PkgCon
 
 # the SQLite results store: schema, transactions, rows, exports
 pfmd_layer(pfmd_store store/method.c store/hash.c store/store_sql.c store/store_schema.c store/store_open.c
-  store/store_rows.c store/store_plan.c store/store_keys.c store/store_export.c store/store_lock.c)
+  store/store_rows.c store/store_plan.c store/store_keys.c store/store_export.c store/store_lock.c
+  store/store_import.c)
 target_link_libraries(pfmd_store PUBLIC pfmd_io PkgConfig::NETTLE PRIVATE SQLite::SQLite3 ${MATH_LIBRARY})
 
 # cases/ files and studies (study/README.md), scenarios, the plan of a sweep, the fit's forward model, the
@@ -54,9 +55,11 @@ target_compile_definitions(pfmd_study PRIVATE PFMD_CASES_DIR="${PROJECT_SOURCE_D
 pfmd_layer(pfmd_report report/charts.c report/report.c report/published.c report/summary.c)
 target_link_libraries(pfmd_report PUBLIC pfmd_study pfmd_vision PRIVATE OpenMP::OpenMP_C ${MATH_LIBRARY})
 
-# the sweep engine: grid of impacts on all cores, speed search, companions
-pfmd_layer(pfmd_sweep sweep/sweep.c sweep/speed_search.c)
-target_link_libraries(pfmd_sweep PUBLIC pfmd_report pfmd_cli PRIVATE OpenMP::OpenMP_C ${MATH_LIBRARY})
+# the sweep engine: grid of impacts on all cores, speed search, companions, and the ranks of an MPI job
+# (Open MPI: only this layer links MPI; commands/ reaches it through sweep_mpi.h)
+pfmd_layer(pfmd_sweep sweep/sweep.c sweep/speed_search.c sweep/sweep_mpi.c sweep/sweep_mpi_rank0.c
+  sweep/sweep_mpi_worker.c)
+target_link_libraries(pfmd_sweep PUBLIC pfmd_report pfmd_cli PRIVATE OpenMP::OpenMP_C MPI::MPI_C ${MATH_LIBRARY})
 
 # one file per command (cmd_*.c), the model options simulate, synth and fit share, the parts of fit
 # (commands/README.md)
@@ -71,6 +74,7 @@ pfmd_layer(pfmd_commands
   commands/cmd_sensitivity.c
   commands/cmd_simulate.c
   commands/cmd_sweep.c
+
   commands/cmd_synth.c
   commands/model_options.c
   commands/fit_build.c

@@ -19,6 +19,7 @@ packages=(
   python3              # test scripts check JSON output
   clang libclang-rt-14-dev  # libFuzzer harnesses (tests/fuzz)
   valgrind             # memcheck test (tests/valgrind_sweep.sh)
+  libopenmpi-dev openmpi-bin  # Open MPI: sweeps under mpirun on a cluster (explorer/sweep/sweep_mpi.h)
 )
 
 missing=()

@@ -23,6 +23,7 @@
 #include "explorer/study/layout.h"
 #include "explorer/study/sweep_plan.h"
 #include "explorer/sweep/sweep.h"
+#include "explorer/sweep/sweep_mpi.h"
 
 #define PROG "pfmd-explorer sweep"
 #define DEFAULT_STUDY "seed_test_plan"
@@ -58,7 +59,8 @@ static void catch_stop_signals(struct sigaction previous[2]) {
 
 static void print_help(void) {
   printf("Usage: " PROG " [STUDY] [--threads N] [--output DIR] [--fresh] [--quiet] [--no-charts] [--cases DIR]\n"
-         "                           [--max-scenarios N]\n"
+         "                           [--max-scenarios N] [--shard K/N]\n"
+         "       mpirun -np RANKS " PROG " [STUDY] [options]\n"
          "Runs every fixed and free impact of a study in Bullet, converts each fixed result into the free\n"
          "force (seed Eq. 2.1), and finds per configuration the permissible speed of each method: fixed,\n"
          "free, converted (p), converted_triangle (p_app) and iso_annex_a.\n\n"
@@ -72,7 +74,13 @@ static void print_help(void) {
          "  --no-charts     skip the charts and report.html (numbers and exports only)\n"
          "  --cases DIR     the cases/ folder (default: $PFMD_CASES, else the installed cases)\n"
          "  --max-scenarios N  run a study of up to N scenarios, its companions' included (default %zu);\n"
-         "                  a bigger one is refused with its estimated time, memory and disk\n\n"
+         "                  a bigger one is refused with its estimated time, memory and disk\n"
+         "  --shard K/N     run only part K of N of the study (whole set-ups: a fixed configuration with its\n"
+         "                  free ones), e.g. one task of an array job each; 'pfmd-explorer merge' combines\n"
+         "                  the N output folders into the study's results\n\n"
+         "Under mpirun (Open MPI) every rank runs the same command: rank 0 hands the scenarios and the\n"
+         "permissible-speed searches out to the others and alone writes the store, the exports and the\n"
+         "report; results are the same for any number of ranks and threads (--threads is per rank).\n\n"
          "Writes DIR/results.sqlite (every scenario, impact, conversion and speed; read it with\n"
          "'sqlite3'), results.csv, permissible_speeds.csv, summary.json, charts/ and report.html. A rerun\n"
          "reuses exactly the stored results whose parameters (study options and case-file values, resolved)\n"
@@ -91,6 +99,17 @@ typedef struct {
   size_t max_scenarios;
   sweep_options run;
 } sweep_args;
+
+/* "K/N" with 1 <= K <= N <= 1 000 000 into the options' 0-based shard index and count. */
+static int parse_shard(const char *text, sweep_options *o, char *err) {
+  char *slash, *end;
+  long k = strtol(text, &slash, 10), n = *slash == '/' ? strtol(slash + 1, &end, 10) : 0;
+  if (slash == text || *slash != '/' || end == slash + 1 || *end || k < 1 || n < k || n > 1000000)
+    return cli_usage(err, "shard", "expected K/N with 1 <= K <= N (part K of N), not '%s'", text);
+  o->shard_index = (int)(k - 1);
+  o->shard_count = (int)n;
+  return 0;
+}
 
 static int parse_threads(const char *text, int *out, char *err) {
   char *end;
@@ -113,13 +132,13 @@ static int parse_max_scenarios(const char *text, size_t *out, char *err) {
 
 /* Returns 0, 2 (bad usage, with err) or -1 (help shown). */
 static int collect(int argc, char **argv, sweep_args *a, char *err) {
-  enum { O_THREADS = 256, O_OUTPUT, O_FRESH, O_QUIET, O_NO_CHARTS, O_CASES, O_MAX_SCENARIOS, O_HELP };
+  enum { O_THREADS = 256, O_OUTPUT, O_FRESH, O_QUIET, O_NO_CHARTS, O_CASES, O_MAX_SCENARIOS, O_SHARD, O_HELP };
   static const struct option options[] = {
       {"threads", required_argument, NULL, O_THREADS}, {"output", required_argument, NULL, O_OUTPUT},
       {"fresh", no_argument, NULL, O_FRESH},           {"quiet", no_argument, NULL, O_QUIET},
       {"no-charts", no_argument, NULL, O_NO_CHARTS},
       {"cases", required_argument, NULL, O_CASES},     {"help", no_argument, NULL, O_HELP},
-      {"max-scenarios", required_argument, NULL, O_MAX_SCENARIOS},
+      {"max-scenarios", required_argument, NULL, O_MAX_SCENARIOS}, {"shard", required_argument, NULL, O_SHARD},
       {NULL, 0, NULL, 0}};
   opterr = 0;
   optind = 1;
@@ -133,6 +152,7 @@ static int collect(int argc, char **argv, sweep_args *a, char *err) {
       case O_NO_CHARTS: a->run.no_charts = 1; break;
       case O_CASES: a->cases_dir = optarg; break;
       case O_MAX_SCENARIOS: if (parse_max_scenarios(optarg, &a->max_scenarios, err)) return 2; break;
+      case O_SHARD: if (parse_shard(optarg, &a->run, err)) return 2; break;
       case O_HELP: print_help(); return -1;
       case ':': return cli_fail(err, "%s: missing value", argv[optind - 1]);
       default: return cli_fail(err, "unknown option '%s' (run '" PROG " --help')", argv[optind - 1]);
@@ -280,16 +300,24 @@ static void print_interrupted(const cases_study *study, const sweep_report *r, i
   fprintf(stderr, "; the run is recorded as interrupted; run the same command again to continue\n");
 }
 
-/* Runs the loaded study with SIGINT and SIGTERM caught; prints the outcome. Returns the exit status. */
-static int run_study(const cases_study *study, sweep_args *a) {
+/* Runs the loaded study with SIGINT and SIGTERM caught; prints the outcome. Returns the exit status. On a
+ * worker rank of an MPI job: runs what rank 0 hands out, silently. */
+static int run_study(const cases_study *study, sweep_args *a, sweep_cluster *cluster) {
   struct sigaction previous[2];
   char msg[768];
   sweep_report report;
   a->run.stop = &stop_flag;
   catch_stop_signals(previous);
-  int rc = sweep_run(study, &a->run, &report, msg, sizeof msg);
+  int rc;
+  if (sweep_mpi_rank(cluster) > 0) {
+    rc = sweep_mpi_serve(cluster, study, &a->run);
+  } else {
+    a->run.cluster = sweep_mpi_size(cluster) > 1 ? cluster : NULL;
+    rc = sweep_run(study, &a->run, &report, msg, sizeof msg);
+  }
   sigaction(SIGINT, &previous[0], NULL);
   sigaction(SIGTERM, &previous[1], NULL);
+  if (sweep_mpi_rank(cluster) > 0) return rc;
   if (rc) {
     fprintf(stderr, PROG ": %s\n", msg);
   } else if (report.interrupted) {
@@ -298,6 +326,7 @@ static int run_study(const cases_study *study, sweep_args *a) {
   } else {
     print_summary(study, &report);
   }
+  if (a->run.cluster) sweep_mpi_release(cluster, rc);
   return rc;
 }
 
@@ -315,6 +344,33 @@ static void command_line(int argc, char **argv, char *out, size_t size) {
   }
 }
 
+/* Loads the cases and the study and runs it (on this rank of `cluster`, NULL without MPI). Returns the exit
+ * status. */
+static int load_and_run(sweep_args *a, sweep_cluster *cluster) {
+  char msg[CLI_ERR_SIZE] = "";
+  cases_set set = {0};
+  cases_study study = {0};
+  int rc = 0;
+  if (cases_load_all(cases_dir(a->cases_dir), &set, msg, sizeof msg) != CASES_OK) {
+    fprintf(stderr, PROG ": cases: %s\n", msg);
+    rc = 2;
+  } else if ((rc = load_study(&set, a->study, &study, &a->run.study_path, msg)) != 0) {
+    fprintf(stderr, PROG ": %s\n", msg);
+  }
+  a->run.cases = &set;
+  if (rc == 0) rc = check_size(&study, a->max_scenarios, a->run.threads);
+  /* a node that cannot load what rank 0 loaded fails the job, with its message, before anything runs */
+  if (sweep_mpi_size(cluster) > 1) {
+    int mine = rc;
+    rc = sweep_mpi_agree(cluster, rc, a->run.threads, msg, sizeof msg);
+    if (rc && !mine && sweep_mpi_rank(cluster) == 0) fprintf(stderr, PROG ": %s\n", msg);
+  }
+  if (rc == 0) rc = run_study(&study, a, cluster);
+  cases_study_free(&study);
+  cases_free(&set);
+  return rc;
+}
+
 int cmd_sweep(int argc, char **argv) {
   sweep_args a = {.study = DEFAULT_STUDY, .max_scenarios = SWEEP_PLAN_DEFAULT_MAX_SCENARIOS};
   sweep_options_default(&a.run);
@@ -324,21 +380,14 @@ int cmd_sweep(int argc, char **argv) {
   command_line(argc, argv, typed, sizeof typed); /* before getopt reorders argv */
   a.run.command_line = typed;
   char msg[CLI_ERR_SIZE] = "";
+  sweep_cluster *cluster = NULL; /* only under mpirun */
+  if (sweep_mpi_start(&cluster, msg, sizeof msg) != 0) {
+    fprintf(stderr, PROG ": %s\n", msg);
+    return 1;
+  }
   int rc = collect(argc, argv, &a, msg);
   if (rc == 2) fprintf(stderr, PROG ": %s\n", msg);
-  if (rc) return rc < 0 ? 0 : rc;
-  cases_set set = {0};
-  cases_study study = {0};
-  if (cases_load_all(cases_dir(a.cases_dir), &set, msg, sizeof msg) != CASES_OK) {
-    fprintf(stderr, PROG ": cases: %s\n", msg);
-    return 2;
-  }
-  rc = load_study(&set, a.study, &study, &a.run.study_path, msg);
-  if (rc) fprintf(stderr, PROG ": %s\n", msg);
-  a.run.cases = &set;
-  if (rc == 0) rc = check_size(&study, a.max_scenarios, a.run.threads);
-  if (rc == 0) rc = run_study(&study, &a);
-  cases_study_free(&study);
-  cases_free(&set);
-  return rc;
+  if (rc == 0) rc = load_and_run(&a, cluster);
+  sweep_mpi_finish(cluster);
+  return rc < 0 ? 0 : rc;
 }

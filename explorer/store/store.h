@@ -490,6 +490,14 @@ store_status store_export_permissible_speeds_csv(store *s, const char *path, cha
 store_status store_summary_compute(store *s, const store_summary_filter *filter, store_summary *summary,
                                    char *msg, size_t msg_size);
 
+/* Copies into s the rows of the results store at `path` (opened read-only and checked first, as
+ * store_open_readonly): its configurations with their parameters, scenarios, impacts and permissible
+ * speeds, matched by their keys; rows s holds already are kept (the same key, the same result), the copied
+ * ones are attributed to s's run in progress (none: NULL). Conversions are not copied (a sweep derives them
+ * from the impacts), nor runs and plans. One transaction; not allowed inside one. This is how `merge`
+ * combines the stores of a study's shards. Returns STORE_OK or an error (nothing copied). */
+store_status store_import(store *s, const char *path, char *msg, size_t msg_size);
+
 /* Takes the advisory lock of an output folder: creates the lock file `path` if missing, locks it (flock,
  * exclusive, without waiting) and writes this process's ID into it. The kernel drops the lock when the
  * process ends, however it ends (kill -9 too). Sets *out (NULL on failure). Returns STORE_OK,

@@ -71,12 +71,37 @@ static int setups(sweep_plan *p, const cases_study_options *options, char *msg, 
   return 0;
 }
 
+/* Keeps the combinations of shard `index` of `count`: set-ups (a fixed combination and the free ones that
+ * convert from it, as link_fixed pairs them; a free one without a fixed one alone) dealt out in turn. */
+static void keep_shard(sweep_plan *p, size_t index, size_t count) {
+  size_t kept = 0, setup = 0;
+  cases_combination fixed; /* a copy: the list is compacted in place */
+  memset(&fixed, 0, sizeof fixed);
+  int has_fixed = 0;
+  for (size_t c = 0; c < p->comb_count; c++) {
+    int joins = p->combs[c].free_mass != 0 && has_fixed && same_setup(&fixed, &p->combs[c]);
+    if (!joins) {
+      setup += c > 0;
+      has_fixed = p->combs[c].free_mass == 0;
+      fixed = p->combs[c];
+    }
+    if (setup % count == index) p->combs[kept++] = p->combs[c];
+  }
+  p->comb_count = kept;
+}
+
 int sweep_plan_build(const cases_study *study, sweep_plan *p, char *msg, size_t size) {
+  return sweep_plan_build_shard(study, 0, 1, p, msg, size);
+}
+
+int sweep_plan_build_shard(const cases_study *study, size_t index, size_t count, sweep_plan *p, char *msg,
+                           size_t size) {
   memset(p, 0, sizeof *p);
   if (cases_study_expand(study, &p->combs, &p->comb_count) != CASES_OK) {
     snprintf(msg, size, "out of memory expanding the study");
     return -1;
   }
+  if (count > 1 && index < count) keep_shard(p, index, count);
   size_t total = 0;
   for (size_t c = 0; c < p->comb_count; c++) total += cases_campaign_speed_count(p->combs[c].campaign);
   size_t n = p->comb_count ? p->comb_count : 1;

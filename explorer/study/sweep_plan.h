@@ -57,6 +57,13 @@ void sweep_plan_estimate_study(const cases_study *study, sweep_plan_estimate *es
  * search (explorer/study/scenario.h). Returns 0, or -1 with one line in msg. */
 int sweep_plan_build(const cases_study *study, sweep_plan *plan, char *msg, size_t msg_size);
 
+/* Expands shard `index` (0-based) of `count` of `study` into *plan, as sweep_plan_build: its set-ups (a
+ * fixed combination with the free ones converted from it) dealt out in turn to the shards, so that every
+ * conversion and permissible speed lies within one shard and the shards together are the whole plan.
+ * count <= 1 is the whole study. Returns 0, or -1 with one line in msg. */
+int sweep_plan_build_shard(const cases_study *study, size_t index, size_t count, sweep_plan *plan, char *msg,
+                           size_t msg_size);
+
 /* The model of combination c at speed v [m/s]: its set-up's, at that speed. */
 void sweep_plan_model(const sweep_plan *plan, size_t c, double speed, phys_model *model);
 

@@ -1,5 +1,7 @@
 /* explorer/sweep/sweep.c: running a study — grid of impacts, conversions, permissible speeds, exports. */
 #include "explorer/sweep/sweep.h"
+#include "explorer/sweep/sweep_internal.h"
+#include "explorer/sweep/sweep_mpi.h"
 
 #include <errno.h>
 #include <limits.h>
@@ -25,36 +27,15 @@
 #include "physics/conversion.h"
 #include "physics/simulate.h"
 
-#define ERR 512
-
-typedef struct {
-  const cases_study *study;
-  const sweep_options *opt;
-  sweep_plan plan;
-  store *db;
-  int threads;
-  int failed;            /* set once; workers then stop taking new work */
-  char error[ERR];
-  size_t computed, rejected, simulations;
-  size_t *pending;       /* finished points not yet committed */
-  size_t pending_count;
-  double last_commit;    /* [s] monotonic time of the last commit */
-  int recorded;          /* 1 once the run's plan is in the store: impacts are committed only then */
-  int64_t run_id;        /* this run in the store; 0 before it is recorded */
-  int finished;          /* 1 once the run is recorded as finished (before its exports and report) */
-  progress bar;
-  sweep_phase phase;     /* the phase running, SWEEP_PHASE_DONE once all ran */
-  size_t chart_total;    /* the charts the charts phase draws */
-} sweep_ctx;
+#define ERR SWEEP_ERR
 
 void sweep_options_default(sweep_options *o) {
   *o = (sweep_options){.threads = 0, .commit_interval = 0.02, .program_version = "unknown"};
 }
 
-static int stop_requested(const sweep_ctx *x) { return x->failed || (x->opt->stop && *x->opt->stop); }
+int sweep_stop_requested(const sweep_ctx *x) { return x->failed || (x->opt->stop && *x->opt->stop); }
 
-/* Records the first failure (call inside a critical section or before the workers start). */
-static void set_error(sweep_ctx *x, const char *fmt, const char *detail) {
+void sweep_set_error(sweep_ctx *x, const char *fmt, const char *detail) {
   if (x->failed) return;
   x->failed = 1;
   snprintf(x->error, ERR, fmt, detail);
@@ -121,7 +102,7 @@ static int flush_points(sweep_ctx *x) {
   if (ok && x->pending_count) ok = store_commit(x->db, msg, sizeof msg) == STORE_OK;
   if (!ok) {
     store_rollback(x->db, NULL, 0);
-    set_error(x, "results store: %s", msg);
+    sweep_set_error(x, "results store: %s", msg);
     return -1;
   }
   for (size_t k = 0; k < x->pending_count; k++) x->plan.points[x->pending[k]].done = 1;
@@ -135,7 +116,7 @@ static int flush_points(sweep_ctx *x) {
 static size_t resume(sweep_ctx *x, size_t *todo) {
   store_key_set keys = {0};
   char msg[ERR - 64];
-  if (store_load_done_keys(x->db, &keys, msg, sizeof msg) != STORE_OK) set_error(x, "results store: %s", msg);
+  if (store_load_done_keys(x->db, &keys, msg, sizeof msg) != STORE_OK) sweep_set_error(x, "results store: %s", msg);
   size_t n = 0;
   for (size_t i = 0; i < x->plan.point_count_total; i++) {
     sweep_point *pt = &x->plan.points[i];
@@ -150,20 +131,37 @@ static size_t resume(sweep_ctx *x, size_t *todo) {
   return n;
 }
 
-/* Records the run's plan (its scenarios and permissible speeds) while the other threads simulate: no
- * impact is committed before it is done, and nothing else uses the store meanwhile. */
-static void record_plan(sweep_ctx *x) {
+void sweep_record_plan(sweep_ctx *x) {
   char msg[ERR - 64];
   int rc = sweep_plan_record(&x->plan, x->db, msg, sizeof msg);
 #pragma omp critical(sweep_store)
   {
-    if (rc != 0) set_error(x, "results store: %s", msg);
+    if (rc != 0) sweep_set_error(x, "results store: %s", msg);
     x->recorded = rc == 0;
   }
 }
 
-static void run_grid(sweep_ctx *x, const size_t *todo, size_t n) {
-  progress_start(&x->bar, x->study->name, "impacts", n, x->opt->progress);
+phys_status sweep_simulate_point(const sweep_ctx *x, phys_world *w, phys_result *r, size_t i, store_impact_row *row,
+                                 char *msg, size_t size) {
+  const sweep_point *pt = &x->plan.points[i];
+  phys_status st = simulate(x, w, &x->plan.combs[pt->comb], pt->speed, r, msg, size);
+  if (st == PHYS_OK) *row = impact_row(r, x->study->options.device_trace);
+  else if (st == PHYS_ERR_INVALID) *row = rejected_row(msg);
+  return st;
+}
+
+void sweep_point_finished(sweep_ctx *x, size_t i, const store_impact_row *row, int rejected) {
+  if (x->failed) return;
+  x->plan.points[i].impact = *row;
+  x->pending[x->pending_count++] = i;
+  if (x->recorded && progress_now() - x->last_commit >= x->opt->commit_interval) flush_points(x);
+  x->rejected += rejected != 0;
+  x->simulations++;
+  progress_step(&x->bar, 1);
+}
+
+/* The impacts of todo[0..n) on this process's threads, the plan recorded meanwhile by one of them. */
+static void run_grid_here(sweep_ctx *x, const size_t *todo, size_t n) {
 #pragma omp parallel num_threads(x->threads)
   {
     char msg[ERR - 64];
@@ -171,31 +169,30 @@ static void run_grid(sweep_ctx *x, const size_t *todo, size_t n) {
     phys_result r = {0};
     if (!w) {
 #pragma omp critical(sweep_store)
-      set_error(x, "cannot create a physics world: %s", msg);
+      sweep_set_error(x, "cannot create a physics world: %s", msg);
     }
 #pragma omp single nowait
-    record_plan(x);
+    sweep_record_plan(x);
 #pragma omp for schedule(dynamic, 1)
     for (long k = 0; k < (long)n; k++) {
-      if (stop_requested(x) || !w) continue;
-      sweep_point *pt = &x->plan.points[todo[k]];
-      phys_status st = simulate(x, w, &x->plan.combs[pt->comb], pt->speed, &r, msg, sizeof msg);
+      if (sweep_stop_requested(x) || !w) continue;
+      store_impact_row row;
+      phys_status st = sweep_simulate_point(x, w, &r, todo[k], &row, msg, sizeof msg);
 #pragma omp critical(sweep_store)
       {
-        if (st != PHYS_OK && st != PHYS_ERR_INVALID) set_error(x, "simulation failed: %s", msg);
-        if (!x->failed) {
-          pt->impact = st == PHYS_OK ? impact_row(&r, x->study->options.device_trace) : rejected_row(msg);
-          x->pending[x->pending_count++] = todo[k];
-          if (x->recorded && progress_now() - x->last_commit >= x->opt->commit_interval) flush_points(x);
-          x->rejected += st != PHYS_OK;
-          x->simulations++;
-          progress_step(&x->bar, 1);
-        }
+        if (st != PHYS_OK && st != PHYS_ERR_INVALID) sweep_set_error(x, "simulation failed: %s", msg);
+        sweep_point_finished(x, todo[k], &row, st != PHYS_OK);
       }
     }
     phys_result_free(&r);
     phys_world_free(w);
   }
+}
+
+static void run_grid(sweep_ctx *x, const size_t *todo, size_t n) {
+  progress_start(&x->bar, x->study->name, "impacts", n, x->opt->progress);
+  if (x->opt->cluster) sweep_mpi_grid(x->opt->cluster, x, todo, n);
+  else run_grid_here(x, todo, n);
   if (x->recorded) flush_points(x); /* what finished before a stop request or the end */
   progress_end(&x->bar);
 }
@@ -219,29 +216,25 @@ static int store_conversions(sweep_ctx *x, char *msg, size_t size) {
 
 /* The conversions and results.csv, which need the impacts only: one thread writes them while the others
  * search the permissible speeds (the search reads the plan, not the store). */
-static void store_results(sweep_ctx *x, const char *dir) {
+void sweep_store_results(sweep_ctx *x, const char *dir) {
   char msg[ERR - 64];
   const char *fmt = "results store: %s";
   int rc = store_conversions(x, msg, sizeof msg);
   if (rc == 0) fmt = "%s", rc = summary_write_results(x->db, dir, msg, sizeof msg);
   if (rc != 0) {
 #pragma omp critical(sweep_store)
-    set_error(x, fmt, msg);
+    sweep_set_error(x, fmt, msg);
   }
 }
 
 /* ---- permissible speeds ---- */
 
-typedef struct {
-  size_t comb;
-  store_method method;
-  double speed;          /* [m/s] NAN: none */
-  const char *note;
-  int solved;            /* 1 once speed and note hold the answer */
-} speed_task;
+const char *const sweep_speed_notes[] = {"ISO/TS 15066 permits no transient contact with this body area",
+                                         "the force stays below the limit up to 5 m/s", "the root finding failed",
+                                         NULL};
 
 typedef struct {
-  sweep_ctx *x;
+  const sweep_ctx *x;
   phys_world *world;
   phys_result result;
   const cases_combination *sim;  /* the combination simulated: the fixed one for conversions */
@@ -277,7 +270,7 @@ static void solve_task(speed_eval *e, speed_task *t) {
   t->note = NULL;
   t->solved = 1;
   if (!(limit > 0)) {
-    t->note = "ISO/TS 15066 permits no transient contact with this body area";
+    t->note = sweep_speed_notes[0];
     return;
   }
   if (t->method == STORE_METHOD_ISO_ANNEX_A) {
@@ -299,9 +292,16 @@ static void solve_task(speed_eval *e, speed_task *t) {
   double v;
   speed_search_status st = speed_search(eval_force, e, limit, vs, fs, m, &o, &v, NULL);
   if (st == SPEED_FOUND) t->speed = v;
-  else t->note = st == SPEED_ABOVE_MAX ? "the force stays below the limit up to 5 m/s" : "the root finding failed";
+  else t->note = sweep_speed_notes[st == SPEED_ABOVE_MAX ? 1 : 2];
   free(vs);
   free(fs);
+}
+
+void sweep_solve_task(const sweep_ctx *x, phys_world *w, phys_result *r, speed_task *t, long *simulations) {
+  speed_eval e = {.x = x, .world = w, .result = *r};
+  solve_task(&e, t);
+  *r = e.result; /* its buffers, grown by the simulations, stay with the caller */
+  *simulations += e.simulations;
 }
 
 /* The tasks: each combination's methods (sweep_plan_methods). */
@@ -331,21 +331,21 @@ static void store_speed(sweep_ctx *x, const speed_task *t) {
                          .speed_from_mm_s = cp->speed_from * 1e3,
                          .speed_to_mm_s = cp->speed_to * 1e3,
                          .speed_step_mm_s = cp->speed_step * 1e3};
-  if (store_put_speed(x->db, &row, NULL, msg, sizeof msg) != STORE_OK) set_error(x, "results store: %s", msg);
+  if (store_put_speed(x->db, &row, NULL, msg, sizeof msg) != STORE_OK) sweep_set_error(x, "results store: %s", msg);
 }
 
 /* Stores the solved tasks' speeds in one transaction (derived values: a lost batch is recomputed). */
 static void store_speeds(sweep_ctx *x, const speed_task *tasks, size_t n) {
   char msg[ERR - 64];
   if (store_begin(x->db, msg, sizeof msg) != STORE_OK) {
-    set_error(x, "results store: %s", msg);
+    sweep_set_error(x, "results store: %s", msg);
     return;
   }
   for (size_t i = 0; i < n && !x->failed; i++)
     if (tasks[i].solved) store_speed(x, &tasks[i]);
   if (x->failed || store_commit(x->db, msg, sizeof msg) != STORE_OK) {
     store_rollback(x->db, NULL, 0);
-    set_error(x, "results store: %s", msg);
+    sweep_set_error(x, "results store: %s", msg);
   }
 }
 
@@ -357,24 +357,17 @@ static int speed_stored(sweep_ctx *x, const speed_task *t) {
   return found;
 }
 
-static void run_speeds(sweep_ctx *x, const char *dir) {
-  speed_task *tasks = malloc((STORE_METHOD_COUNT * x->plan.comb_count + 1) * sizeof *tasks);
-  if (!tasks) {
-    set_error(x, "%s", "out of memory");
-    return;
-  }
-  size_t n = list_tasks(&x->plan, tasks), m = 0;
-  for (size_t i = 0; i < n; i++)
-    if (!speed_stored(x, &tasks[i])) tasks[m++] = tasks[i];
-  progress_start(&x->bar, x->study->name, "permissible speeds", m, x->opt->progress);
+/* The searches tasks[0..m) on this process's threads, the conversions and results.csv written meanwhile by
+ * one of them. */
+static void run_speeds_here(sweep_ctx *x, speed_task *tasks, size_t m, const char *dir) {
 #pragma omp parallel num_threads(x->threads)
   {
     speed_eval e = {.x = x, .world = phys_world_create(NULL, 0)};
 #pragma omp single nowait
-    store_results(x, dir);
+    sweep_store_results(x, dir);
 #pragma omp for schedule(dynamic, 1)
     for (long k = 0; k < (long)m; k++) {
-      if (stop_requested(x) || !e.world) continue;
+      if (sweep_stop_requested(x) || !e.world) continue;
       solve_task(&e, &tasks[k]);
 #pragma omp critical(sweep_store)
       progress_step(&x->bar, 1);
@@ -384,6 +377,25 @@ static void run_speeds(sweep_ctx *x, const char *dir) {
     phys_result_free(&e.result);
     phys_world_free(e.world);
   }
+}
+
+static void run_speeds(sweep_ctx *x, const char *dir) {
+  speed_task *tasks = malloc((STORE_METHOD_COUNT * x->plan.comb_count + 1) * sizeof *tasks);
+  if (!tasks) {
+    sweep_set_error(x, "%s", "out of memory");
+    return;
+  }
+  size_t n = list_tasks(&x->plan, tasks), m = 0;
+  for (size_t i = 0; i < n; i++)
+    if (!speed_stored(x, &tasks[i])) tasks[m++] = tasks[i];
+  if (x->opt->merge_from && m) {
+    snprintf(x->error, sizeof x->error, "%s: %zu of its permissible speeds are in none of the stores merged (a "
+             "shard not finished?)", x->study->name, m);
+    x->failed = 1;
+  }
+  progress_start(&x->bar, x->study->name, "permissible speeds", m, x->opt->progress);
+  if (x->opt->cluster) sweep_mpi_speeds(x->opt->cluster, x, tasks, m, dir);
+  else run_speeds_here(x, tasks, m, dir);
   progress_end(&x->bar);
   if (!x->failed) store_speeds(x, tasks, m);
   free(tasks);
@@ -441,7 +453,7 @@ static store_run_info run_info(const sweep_ctx *x, char study[80], char cases[80
                           .program_version = x->opt->program_version,
                           .command_line = x->opt->command_line ? x->opt->command_line : "",
                           .physics_version = SCENARIO_PHYSICS_VERSION,
-                          .threads = x->threads};
+                          .threads = x->opt->cluster ? sweep_mpi_threads(x->opt->cluster) : x->threads};
 }
 
 /* Opens (or starts afresh) the store in the output folder and records the run (its plan: run_grid). */
@@ -452,13 +464,13 @@ static int open_store(sweep_ctx *x, const char *dir, int64_t *run_id) {
   store_options_default(&so);
   so.replace_unusable = x->opt->fresh; /* --fresh starts over even from a damaged or older store */
   if (store_open_options(path, &so, &x->db, msg, sizeof msg) != STORE_OK) {
-    set_error(x, "%s", msg);
+    sweep_set_error(x, "%s", msg);
     return -1;
   }
   store_run_info info = run_info(x, study, cases, study_path);
   if ((x->opt->fresh && store_reset(x->db, msg, sizeof msg) != STORE_OK) ||
       store_run_start(x->db, &info, run_id, msg, sizeof msg) != STORE_OK) {
-    set_error(x, "results store: %s", msg);
+    sweep_set_error(x, "results store: %s", msg);
     return -1;
   }
   return 0;
@@ -472,32 +484,37 @@ static void run_phases(sweep_ctx *x, const char *dir, sweep_report *rep) {
   x->phase = SWEEP_PHASE_IMPACTS;
   size_t *todo = malloc((x->plan.point_count_total + 1) * sizeof *todo);
   if (!todo) {
-    set_error(x, "%s", "out of memory");
+    sweep_set_error(x, "%s", "out of memory");
     return;
   }
   size_t n = resume(x, todo);
   x->pending = malloc((n + 1) * sizeof *x->pending);
   x->last_commit = progress_now();
-  if (!x->pending) set_error(x, "%s", "out of memory");
+  if (!x->pending) sweep_set_error(x, "%s", "out of memory");
   rep->resumed = x->plan.point_count_total - n;
+  if (x->opt->merge_from && n) {
+    snprintf(x->error, sizeof x->error, "%s: %zu of its %zu scenarios are in none of the stores merged (a shard "
+             "missing, or not finished?)", x->study->name, n, x->plan.point_count_total);
+    x->failed = 1;
+  }
   if (!x->failed) run_grid(x, todo, n);
   free(todo);
   free(x->pending);
-  if (stop_requested(x)) return;
+  if (sweep_stop_requested(x)) return;
   x->phase = SWEEP_PHASE_SPEEDS;
   run_speeds(x, dir);
-  if (stop_requested(x)) return;
+  if (sweep_stop_requested(x)) return;
   /* every number is stored: the run is finished, and its exports and report say so (a stop during the
    * charts records it as interrupted again: run_one) */
   char msg[ERR - 64];
   if (store_run_finish(x->db, x->run_id, STORE_RUN_FINISHED, msg, sizeof msg) != STORE_OK) {
-    set_error(x, "results store: %s", msg);
+    sweep_set_error(x, "results store: %s", msg);
     return;
   }
   x->finished = 1;
   x->phase = SWEEP_PHASE_EXPORTS;
-  if (summary_write(x->db, x->study, dir, msg, sizeof msg) != 0) set_error(x, "%s", msg);
-  if (stop_requested(x)) return;
+  if (summary_write(x->db, x->study, dir, msg, sizeof msg) != 0) sweep_set_error(x, "%s", msg);
+  if (sweep_stop_requested(x)) return;
   x->phase = SWEEP_PHASE_CHARTS;
   /* an earlier run's report (of other numbers, maybe) would sit beside charts half redrawn after a stop */
   if (!x->opt->no_charts && layout_path(dir, LAYOUT_REPORT, msg, sizeof msg) == 0) remove(msg);
@@ -522,17 +539,17 @@ static int draw(sweep_ctx *x, const char *dir, sweep_report *rep) {
   snprintf(charts, sizeof charts, "%s/charts", dir);
   progress_start(&x->bar, x->study->name, "charts", x->chart_total, x->opt->progress);
   int rc = charts_write_sweep(&x->plan, x->db, dir, &co, &rep->charts, msg, sizeof msg), done = 0;
-  if (rc == 0 && !stop_requested(x)) {
+  if (rc == 0 && !sweep_stop_requested(x)) {
     rc = charts_write_sensitivity(charts, m_h, m_r, v, p, msg, sizeof msg);
     if (rc == 0) rep->charts += 2;
     progress_step(&x->bar, 2);
   }
   progress_end(&x->bar);
-  if (rc == 0 && !stop_requested(x)) {
+  if (rc == 0 && !sweep_stop_requested(x)) {
     rc = report_write(&x->plan, x->db, x->study, dir, msg, sizeof msg);
     done = rc == 0;
   }
-  if (rc != 0) set_error(x, "%s", msg);
+  if (rc != 0) sweep_set_error(x, "%s", msg);
   return done;
 }
 
@@ -543,17 +560,37 @@ static void remove_leftovers(const char *dir) {
   if (layout_chart_path(dir, "", charts, sizeof charts) == 0) outfile_remove_leftovers(charts);
 }
 
-/* Runs one study (not its companions) into its folder. */
-static int run_one(const cases_study *study, const sweep_options *o, sweep_report *rep, char *msg, size_t size) {
+/* merge: copies the rows of the stores of options.merge_from (their subfolder of companion `study` when
+ * `parent` is not NULL) into the run's store. Returns 0 or -1 with x->error. */
+static int import_stores(sweep_ctx *x, const cases_study *parent) {
+  char dir[1100], path[1200], msg[ERR - 64];
+  for (size_t k = 0; k < x->opt->merge_count; k++) {
+    if (parent) layout_companion_dir(x->opt->merge_from[k], x->study, dir, sizeof dir);
+    else snprintf(dir, sizeof dir, "%s", x->opt->merge_from[k]);
+    layout_path(dir, LAYOUT_STORE, path, sizeof path);
+    if (store_import(x->db, path, msg, sizeof msg) != STORE_OK) {
+      sweep_set_error(x, "merge: %s", msg);
+      return -1;
+    }
+  }
+  return 0;
+}
+
+/* Runs one study (not its companions: `parent` is the study of a companion, NULL for the study) into its
+ * folder. */
+static int run_one(const cases_study *study, const cases_study *parent, const sweep_options *o, sweep_report *rep,
+                   char *msg, size_t size) {
   memset(rep, 0, sizeof *rep);
   double start = progress_now();
   sweep_ctx x = {.study = study, .opt = o, .threads = o->threads > 0 ? o->threads : omp_get_num_procs()};
   const char *dir = o->output_dir ? o->output_dir : study->options.output;
   snprintf(rep->output_dir, sizeof rep->output_dir, "%s", dir);
-  if (sweep_plan_build(study, &x.plan, msg, size) != 0) return 1;
+  if (sweep_plan_build_shard(study, (size_t)o->shard_index, (size_t)o->shard_count, &x.plan, msg, size) != 0) return 1;
+  if (o->cluster) sweep_mpi_begin_study(o->cluster, study->name, &x.plan);
   rep->scenarios = x.plan.point_count_total;
   remove_leftovers(dir);
-  if (open_store(&x, dir, &x.run_id) == 0) run_phases(&x, dir, rep);
+  if (open_store(&x, dir, &x.run_id) == 0 && (!o->merge_from || import_stores(&x, parent) == 0))
+    run_phases(&x, dir, rep);
   rep->interrupted = !x.failed && x.phase != SWEEP_PHASE_DONE && o->stop && *o->stop;
   if (rep->interrupted)
     rep->stopped = (sweep_stop){study->name, x.phase, rep->scenarios, rep->resumed + x.computed, rep->charts,
@@ -634,12 +671,12 @@ static int run_all(const cases_study *study, const sweep_options *o, const char 
     layout_companion_dir(dir, &study->companions[i], sub, sizeof sub);
     co.output_dir = sub;
     co.study_path = study->companions[i].path;
-    if (run_one(&study->companions[i], &co, &part, msg, size) != 0)
+    if (run_one(&study->companions[i], study, &co, &part, msg, size) != 0)
       return companion_failed(&study->companions[i], msg, size);
     add_report(rep, &part, 1);
   }
   if (!rep->interrupted) {
-    if (run_one(study, o, &part, msg, size) != 0) return 1;
+    if (run_one(study, NULL, o, &part, msg, size) != 0) return 1;
     add_report(rep, &part, 0);
   }
   return 0;
@@ -671,11 +708,11 @@ static int redraw_one(const cases_study *study, const char *dir, int threads, si
   layout_path(dir, LAYOUT_STORE, path, sizeof path);
   size_t *todo = NULL;
   if (sweep_plan_build(study, &x.plan, why, sizeof why) != 0) {
-    set_error(&x, "%s", why);
+    sweep_set_error(&x, "%s", why);
   } else if (!(todo = malloc((x.plan.point_count_total + 1) * sizeof *todo))) {
-    set_error(&x, "%s", "out of memory");
+    sweep_set_error(&x, "%s", "out of memory");
   } else if (store_open_readonly(path, &x.db, why, sizeof why) != STORE_OK) {
-    set_error(&x, "%s", why);
+    sweep_set_error(&x, "%s", why);
   } else {
     resume(&x, todo);
     remove_leftovers(dir);

@@ -15,6 +15,9 @@
 
 #include "explorer/study/cases.h"
 
+/* The MPI job a sweep hands its work out to (explorer/sweep/sweep_mpi.h). */
+typedef struct sweep_cluster sweep_cluster;
+
 /* How to run a sweep. Fill with sweep_options_default(). */
 typedef struct {
   int threads;                      /* worker threads; 0: all cores                                  */
@@ -31,7 +34,16 @@ typedef struct {
                                        its case files go into the run's record; NULL: not recorded     */
   volatile sig_atomic_t *stop;      /* set (e.g. by SIGINT) to stop every phase within moments, after storing
                                        what has finished: no new scenario, speed or chart is started; may
-                                       be NULL */
+                                       be NULL. Under MPI a rank that stopped sets rank 0's to its signal */
+  sweep_cluster *cluster;           /* rank 0 of an MPI job: scenarios and searches go to every rank
+                                       (sweep_mpi.h); NULL: this process alone                          */
+  int shard_index, shard_count;     /* run only shard shard_index (0-based) of shard_count: whole set-ups
+                                       (sweep_plan_build_shard); shard_count 0 or 1: the whole study    */
+  const char *const *merge_from;    /* merge: the output folders (shards) whose stores are copied into a
+                                       fresh store first, each companion's from its subfolder; then
+                                       nothing is simulated: a scenario or speed none of them holds fails
+                                       the run. NULL: a sweep                                             */
+  size_t merge_count;
 } sweep_options;
 
 /* The phases of a study's run, in their order. */
