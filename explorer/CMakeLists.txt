@@ -74,6 +74,7 @@ pfmd_layer(pfmd_commands
   commands/cmd_sensitivity.c
   commands/cmd_simulate.c
   commands/cmd_sweep.c
+  commands/cmd_merge.c
 
   commands/cmd_synth.c
   commands/model_options.c

@@ -15,6 +15,7 @@ typedef struct {
 
 static const command commands[] = {
     {"sweep", cmd_sweep, "run a study: fixed and free impacts, conversions, permissible speeds (main job)"},
+    {"merge", cmd_merge, "combine the output folders of a study's shards (sweep --shard K/N) into one"},
     {"chart", cmd_chart, "draw a sweep's charts and report.html again from its results.sqlite"},
     {"sensitivity", cmd_sensitivity, "draw the sensitivity maps of the conversion (seed Figs. 5, 6)"},
     {"init", cmd_init, "write a commented study template to start a study from"},

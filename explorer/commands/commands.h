@@ -13,6 +13,9 @@ int cmd_convert(int argc, char **argv);
 /* `pfmd-explorer sweep [STUDY] [...]`: the main job, a whole study with a resumable results store. */
 int cmd_sweep(int argc, char **argv);
 
+/* `pfmd-explorer merge OUT DIR...`: combines the output folders of a study's shards into one. */
+int cmd_merge(int argc, char **argv);
+
 /* `pfmd-explorer chart RESULTS.sqlite`: draws a sweep's charts and report again from its store. */
 int cmd_chart(int argc, char **argv);
 
