@@ -144,3 +144,8 @@ set_tests_properties(cli_trust_store PROPERTIES TIMEOUT 600)
 add_test(NAME cli_trust_io COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_trust_io.sh $<TARGET_FILE:pfmd-explorer>
          ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_trust_io PROPERTIES TIMEOUT 300)
+
+# explorer: the sweep on a cluster — mpirun -np 3 equals one process, kill and resume with and without
+# mpirun, SIGTERM/SIGINT, a failed rank, --shard K/N and merge (issue 19)
+add_test(NAME cli_mpi_sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_mpi_sweep.sh $<TARGET_FILE:pfmd-explorer>)
+set_tests_properties(cli_mpi_sweep PROPERTIES TIMEOUT 900)

@@ -38,8 +38,8 @@ static void print_help(void) {
          "  --threads N     threads for the charts (default: all cores)\n"
          "  --no-charts     skip the charts and report.html\n"
          "  --quiet         no progress on stderr\n\n"
-         "Exit status: 0 done, 1 runtime failure, 2 bad input (shards of different studies, a shard not\n"
-         "finished, a study file changed since).\n");
+         "Exit status: 0 done, 1 runtime failure (also: scenarios none of the folders holds), 2 bad input\n"
+         "(shards of different studies, a shard not finished, a study file changed since).\n");
 }
 
 /* Returns 0, 2 with err, or -1 when the help was printed. */
