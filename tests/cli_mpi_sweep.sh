@@ -11,8 +11,8 @@ trap 'rm -rf "$tmp"' EXIT
 source "$(dirname "$0")/lib.sh"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 # CI runs as root
 mpi() { timeout 300 mpirun --oversubscribe "$@"; }
-# In the background without timeout, so that $! is mpirun and its children are the ranks.
-mpi_bg() { mpirun --oversubscribe "$@"; }
+# In the background: exec, without timeout, so that $! is mpirun and its children are the ranks.
+mpi_bg() { exec mpirun --oversubscribe "$@"; }
 
 stored() { sqlite3 -readonly "$1/results.sqlite" "select count(*) from impacts" 2>/dev/null || echo 0; }
 last_status() { sqlite3 -readonly "$1/results.sqlite" "select status from runs order by id desc limit 1"; }
