@@ -1,7 +1,6 @@
 /* explorer/sweep/sweep.c: running a study — grid of impacts, conversions, permissible speeds, exports. */
 #include "explorer/sweep/sweep.h"
 #include "explorer/sweep/sweep_internal.h"
-#include "explorer/sweep/sweep_mpi.h"
 
 #include <errno.h>
 #include <limits.h>

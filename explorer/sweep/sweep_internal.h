@@ -81,6 +81,9 @@ void sweep_solve_task(const sweep_ctx *x, phys_world *w, phys_result *r, speed_t
 
 /* ---- rank 0 of an MPI job (sweep_mpi_rank0.c) ---- */
 
+/* All the job's worker threads (each rank's, summed): what a run records. */
+int sweep_mpi_threads(const sweep_cluster *c);
+
 /* Tells the workers which study the next batches belong to, with its plan's digest (they check theirs). */
 void sweep_mpi_begin_study(sweep_cluster *c, const char *name, const sweep_plan *plan);
 

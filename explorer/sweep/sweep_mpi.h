@@ -46,9 +46,6 @@ int sweep_mpi_serve(sweep_cluster *c, const cases_study *study, const sweep_opti
 /* Rank 0: ends the job's work with exit status `status`, which every rank's sweep_mpi_serve returns. */
 void sweep_mpi_release(sweep_cluster *c, int status);
 
-/* All the job's worker threads (each rank's, summed): what a run records. */
-int sweep_mpi_threads(const sweep_cluster *c);
-
 /* Rank 0: the bytes and messages it sent and received, broadcasts counted once per receiving rank. */
 void sweep_mpi_traffic(const sweep_cluster *c, uint64_t *bytes, uint64_t *messages);
 
