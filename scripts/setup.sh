@@ -22,6 +22,7 @@ packages=(
   valgrind             # memcheck test (tests/valgrind_sweep.sh)
   libxml2-utils        # xmllint: the charts' SVGs are valid XML (tests/cli_charts.sh)
   chromium             # headless browser test of report.html and its PDF (tests/browser_report.py)
+  libopenmpi-dev openmpi-bin  # Open MPI: sweeps under mpirun on a cluster (explorer/sweep/sweep_mpi.h)
 )
 
 missing=()

@@ -158,3 +158,8 @@ target_link_libraries(test_urdf PRIVATE pfmd_commands pfmd_physics ${CMOCKA_LIBR
 target_compile_definitions(test_urdf PRIVATE PFMD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME urdf COMMAND test_urdf)
 add_test(NAME cli_urdf COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_urdf.sh $<TARGET_FILE:pfmd-explorer> ${PROJECT_SOURCE_DIR})
+
+# explorer: the sweep on a cluster — mpirun -np 3 equals one process, kill and resume with and without
+# mpirun, SIGTERM/SIGINT, a failed rank, --shard K/N and merge (issue 19)
+add_test(NAME cli_mpi_sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_mpi_sweep.sh $<TARGET_FILE:pfmd-explorer>)
+set_tests_properties(cli_mpi_sweep PROPERTIES TIMEOUT 900)
