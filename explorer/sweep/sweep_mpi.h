@@ -39,8 +39,8 @@ int sweep_mpi_size(const sweep_cluster *c);
 int sweep_mpi_agree(sweep_cluster *c, int status, int threads, char *msg, size_t msg_size);
 
 /* Ranks other than 0: runs what rank 0 hands out (options as rank 0's: threads, shard, stop flag) for
- * `study` and its companions until rank 0 releases the job. Returns 0 when rank 0's status is 0, else 1
- * (mpirun then reports rank 0's status, which is the job's: 130 after SIGINT, 143 after SIGTERM). */
+ * `study` and its companions until rank 0 releases the job. Returns rank 0's status, the job's (130 after
+ * SIGINT, 143 after SIGTERM): mpirun reports the first non-zero status of any rank, whichever ends first. */
 int sweep_mpi_serve(sweep_cluster *c, const cases_study *study, const sweep_options *options);
 
 /* Rank 0: ends the job's work with exit status `status`, which every rank's sweep_mpi_serve returns. */

@@ -143,7 +143,8 @@ static int handle(worker *w, const MPI_Status *st, int *status) {
   void *data = wire_receive(w->c, st, &bytes);
   int end = st->MPI_TAG == WIRE_END;
   size_t items = bytes >= sizeof(uint64_t) ? bytes / sizeof(uint64_t) - 1 : 0;
-  if (end && bytes >= sizeof(int32_t)) *status = *(int32_t *)data != 0; /* 1 or 0: rank 0 speaks for the job */
+  /* rank 0's own status: mpirun reports the first non-zero status of any rank, and a worker may end first */
+  if (end && bytes >= sizeof(int32_t)) *status = *(int32_t *)data;
   else if (st->MPI_TAG == WIRE_STUDY && bytes == sizeof(wire_study)) begin_study(w, data);
   else if (st->MPI_TAG == WIRE_GRID) run_grid_batch(w, data, items);
   else if (st->MPI_TAG == WIRE_TASKS) run_task_batch(w, data, items);
