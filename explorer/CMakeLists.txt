@@ -75,7 +75,9 @@ pfmd_layer(pfmd_commands
   commands/model_options.c
   commands/fit_build.c
   commands/fit_report.c
-  commands/fit_material.c)
+  commands/fit_material.c
+  commands/fit_precontact.c
+  commands/fit_gate.c)
 target_link_libraries(pfmd_commands PUBLIC pfmd_sweep pfmd_fit PRIVATE ${MATH_LIBRARY})
 
 add_executable(pfmd-explorer main.c)

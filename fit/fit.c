@@ -22,6 +22,8 @@ void fit_options_default(fit_options *o) {
       .parameter_tolerance = 1e-10,
       .rank_tolerance = 1e-6,
       .correlation_limit = 0.95,
+      .check_step_ratio = 3,
+      .jacobian_tolerance = 0.25,
   };
 }
 
@@ -153,6 +155,8 @@ fit_status fit_add_trace(fit_problem *p, const fit_trace *in, char *msg, size_t 
                     name, in->offset, in->offset_lower, in->offset_upper);
   if (!(isfinite(in->offset_scale) && in->offset_scale >= 0) || !(isfinite(in->offset_step) && in->offset_step >= 0))
     return err_set(msg, size, FIT_ERR_INVALID, "%s: offset scale and step must be finite and >= 0", name);
+  if (!isfinite(in->baseline_offset) || !isfinite(in->baseline_drift))
+    return err_set(msg, size, FIT_ERR_INVALID, "%s: the baseline offset and drift must be finite", name);
   if (p->trace_count == p->trace_capacity) {
     size_t cap = p->trace_capacity ? 2 * p->trace_capacity : 4;
     fit_trace_rec *grown = realloc(p->traces, cap * sizeof *grown);
@@ -163,7 +167,9 @@ fit_status fit_add_trace(fit_problem *p, const fit_trace *in, char *msg, size_t 
   fit_trace_rec r = {.kind = in->kind, .name = copy_text(name), .n = in->n, .weight = in->weight,
                      .fit_offset = in->fit_offset != 0, .offset = in->offset, .offset_lower = in->offset_lower,
                      .offset_upper = in->offset_upper, .offset_scale = in->offset_scale,
-                     .offset_step = in->offset_step};
+                     .offset_step = in->offset_step, .fit_baseline_offset = in->fit_baseline_offset != 0,
+                     .fit_baseline_drift = in->fit_baseline_drift != 0, .baseline_offset = in->baseline_offset,
+                     .baseline_drift = in->baseline_drift};
   r.x = malloc(in->n * sizeof *r.x);
   r.force = malloc(in->n * sizeof *r.force);
   r.shifted = malloc(in->n * sizeof *r.shifted);
@@ -178,6 +184,9 @@ fit_status fit_add_trace(fit_problem *p, const fit_trace *in, char *msg, size_t 
   memcpy(r.force, in->force, in->n * sizeof *r.force);
   if (r.offset_scale == 0) r.offset_scale = median_interval(r.x, r.n);
   if (!(r.offset_scale > 0)) r.offset_scale = 1e-4;
+  r.force_scale = 0;
+  for (size_t i = 0; i < r.n; i++) r.force_scale = fmax(r.force_scale, fabs(r.force[i]));
+  if (!(r.force_scale > 0)) r.force_scale = 1;
   p->traces[p->trace_count++] = r;
   return FIT_OK;
 }
@@ -208,6 +217,11 @@ fit_status fit_set_options(fit_problem *p, const fit_options *o, char *msg, size
   if (!(o->correlation_limit > 0 && o->correlation_limit <= 1))
     return err_set(msg, size, FIT_ERR_INVALID, "the correlation limit must lie in (0, 1] (got %g)",
                     o->correlation_limit);
+  if (!(o->check_step_ratio > 1 && o->check_step_ratio <= 1e4))
+    return err_set(msg, size, FIT_ERR_INVALID, "the check step ratio must lie in (1, 1e4] (got %g)", o->check_step_ratio);
+  if (!(o->jacobian_tolerance > 0 && o->jacobian_tolerance < 10))
+    return err_set(msg, size, FIT_ERR_INVALID, "the Jacobian tolerance must lie in (0, 10) (got %g)",
+                   o->jacobian_tolerance);
   p->options = *o;
   return FIT_OK;
 }
@@ -221,6 +235,8 @@ double fit_param_scale(const fit_param_rec *r) {
 }
 
 double fit_offset_scale(const fit_trace_rec *t) { return t->offset_scale; }
+
+double fit_baseline_at(const fit_trace_rec *t, double b, double s, size_t i) { return b + s * (t->x[i] - t->x[0]); }
 
 int fit_call_model(fit_problem *p, size_t k, const double *values, double tau, double *out, char *msg,
                    size_t size) {
@@ -250,6 +266,9 @@ fit_status fit_evaluate_trace(fit_problem *p, size_t k, double *out, char *msg, 
   char why[256] = "";
   int rc = fit_call_model(p, k, values, p->traces[k].offset, out, why, sizeof why);
   free(values);
+  const fit_trace_rec *t = &p->traces[k];
+  if (!rc)
+    for (size_t i = 0; i < t->n; i++) out[i] += fit_baseline_at(t, t->baseline_offset, t->baseline_drift, i);
   if (rc) return err_set(msg, size, FIT_ERR_MODEL, "%s: %s", p->traces[k].name, why[0] ? why : "the model failed");
   return FIT_OK;
 }

@@ -10,13 +10,21 @@
  * fit_add_trace for every trace, fit_set_options (optional), fit_solve (as often as wanted), fit_free.
  *
  * Derivatives are forward (or central) differences computed by fit/ itself, one model call per side,
- * bound-aware (one-sided at a bound), in the scaled variables value / scale; the Jacobian at the solution,
- * from which the standard errors come, is always a central one. A simulated forward model
+ * bound-aware (one-sided at a bound), in the scaled variables value / scale (the baseline's are exact).
+ * At the solution the steps are chosen again, from the estimates instead of the start values: first
+ * covariance_step relative to each estimate, which gives provisional standard errors; then each
+ * parameter's standard error itself (within covariance_step and 10 % of the estimate), the scale at which
+ * the traces resolve it, so that a model with small jumps in a parameter (contact events moving by a
+ * time step) is differenced across them rather than into one. The standard errors come from that central
+ * Jacobian; they are recomputed from one at steps check_step_ratio times smaller, and a parameter whose
+ * standard error then changes by more than jacobian_tolerance is flagged step_sensitive. A simulated forward model
  * must be a smooth function of the parameters for this to work: use a fixed time step, not one chosen
  * from the parameters, and sample it at the measured x by interpolation, not by detected features.
  *
- * Standard errors come from ceres::Covariance at the solution, scaled by the residual variance
- * s^2 = sum r^2 / (N - p): they assume independent residuals of equal variance within a trace.
+ * Standard errors come from ceres::Covariance of the weighted problem at the solution, scaled by the
+ * reduced chi-square s^2 = sum (w r)^2 / (N - p) (1 when the weights are the true noise): they assume
+ * independent residuals within a trace. The quality statistics (R^2, Durbin-Watson, the largest
+ * systematic residual) say when that assumption, or the model, does not hold.
  *
  * Every function returns a status and never exits; Ceres is called only with validated input (its
  * CHECKs abort) and every C++ exception is caught at the boundary (fit/fit_ceres.cpp).
@@ -93,6 +101,11 @@ typedef struct {
   double offset_upper;
   double offset_scale;    /* typical magnitude [s]; 0: the median sample interval                        */
   double offset_step;     /* finite-difference step [s]; 0: the options' relative steps x offset_scale   */
+  /* the baseline b + s (x - x[0]) added to the model (any trace kind) */
+  int fit_baseline_offset;  /* 1: b is estimated (parameter "baseline_offset[k]"), 0: fixed              */
+  double baseline_offset;   /* initial or fixed b [N]; default 0                                        */
+  int fit_baseline_drift;   /* 1: s is estimated (parameter "baseline_drift[k]"), 0: fixed              */
+  double baseline_drift;    /* initial or fixed s [N/s for time traces, N/m for displacement]; default 0 */
 } fit_trace;
 
 /* Solver options. Fill with fit_options_default(). */
@@ -110,6 +123,9 @@ typedef struct {
   double rank_tolerance;      /* the Jacobian counts as rank deficient when sigma_min / sigma_max of the
                                  scaled Jacobian is below this                                             */
   double correlation_limit;   /* |correlation| above this is reported as not identifiable separately     */
+  double check_step_ratio;    /* the check Jacobian at the solution uses steps this many times smaller (> 1) */
+  double jacobian_tolerance;  /* a standard error changing by more than this fraction with the check
+                                 Jacobian marks the parameter step_sensitive                             */
 } fit_options;
 
 /* Why the solver stopped. */
@@ -122,30 +138,48 @@ typedef enum {
   FIT_STOP_USER = 5                 /* stopped by the model or the caller                                  */
 } fit_stop;
 
-/* One estimated parameter (a model parameter or a trace's time offset). */
+/* What an estimate is. */
+typedef enum {
+  FIT_EST_MODEL = 0,           /* a model parameter                                                       */
+  FIT_EST_TIME_OFFSET = 1,     /* a trace's time offset tau [s]                                           */
+  FIT_EST_BASELINE_OFFSET = 2, /* a trace's baseline offset b [N]                                         */
+  FIT_EST_BASELINE_DRIFT = 3   /* a trace's baseline drift s [N/s or N/m]                                 */
+} fit_estimate_kind;
+
+/* One estimated parameter (a model parameter, or a trace's time offset or baseline). */
 typedef struct {
-  char name[64];        /* "pad_stiffness", or "time_offset[k]" for trace k (0-based)                      */
-  char unit[24];        /* SI unit as given ("s" for offsets)                                              */
-  int model_index;      /* index among the model parameters, or -1 for a time offset                       */
-  int trace_index;      /* trace of a time offset, or -1                                                   */
+  char name[64];        /* "pad_stiffness", or "time_offset[k]", "baseline_offset[k]", "baseline_drift[k]"
+                           for trace k (0-based)                                                          */
+  char unit[24];        /* SI unit as given ("s" for offsets, "N" and "N/s" or "N/m" for baselines)        */
+  fit_estimate_kind kind;
+  int model_index;      /* index among the model parameters, or -1                                         */
+  int trace_index;      /* trace of a time offset or baseline, or -1                                       */
   double initial;       /* the starting value                                                              */
   double value;         /* the estimate                                                                    */
   double std_error;     /* standard error (NAN when not identifiable)                                      */
   int at_bound;         /* -1 at its lower bound, 1 at its upper bound, else 0                            */
   int identifiable;     /* 0 when in the near-null space of the Jacobian (rank deficiency)                  */
+  double jacobian_disagreement; /* |se(h / check_step_ratio) / se(h) - 1|: how much its standard error
+                                   depends on the difference step                                         */
+  int step_sensitive;   /* 1 when that exceeds jacobian_tolerance: its standard error is uncertain         */
 } fit_estimate;
 
-/* Goodness of fit of one trace. */
+/* Goodness of fit of one trace (residuals e_i = F_i - F_model(x_i), baseline included). */
 typedef struct {
-  double rms;           /* RMS of F_i - F_model [N] (unweighted)                                           */
-  double r_squared;     /* 1 - SSR / SST of this trace                                                     */
+  double rms;           /* RMS of e [N] (unweighted)                                                       */
+  double r_squared;     /* 1 - SSR / SST of this trace (SST about its mean)                                */
   double peak_measured; /* largest measured force [N]                                                      */
+  double durbin_watson; /* sum (e_i - e_{i-1})^2 / sum e_i^2: about 2 for independent residuals, towards 0
+                           when neighbours share their sign (a shape the model misses)                     */
+  double systematic;    /* largest |moving average of e| over systematic_window samples [N]               */
+  double systematic_at; /* the abscissa where it is (x of the trace: s or m, unshifted)                    */
+  size_t systematic_window; /* samples averaged (odd)                                                      */
 } fit_trace_stats;
 
 /* What a solve returns. Zero-initialise; fit_result_free releases the arrays (reuse is fine). */
 typedef struct {
-  fit_estimate *estimates;   /* count of them: the fitted model parameters in the order added, then the
-                                fitted time offsets in trace order                                       */
+  fit_estimate *estimates;   /* count of them: the fitted model parameters in the order added, then per
+                                trace (in order) its fitted time offset, baseline offset, baseline drift */
   size_t count;
   double *correlation;       /* count x count, row-major; NAN where a parameter is not identifiable     */
   double *values;            /* final values of all model parameters (fitted and fixed), in order added */
@@ -155,6 +189,7 @@ typedef struct {
   size_t samples;            /* residuals in all */
   double rms;                /* RMS of all residuals F_i - F_model [N] (unweighted)                     */
   double r_squared;          /* 1 - SSR / SST, SST about each trace's own mean                           */
+  double durbin_watson;      /* of the weighted residuals of all traces (each trace's differences)      */
   double residual_std;       /* s = sqrt(sum (w r)^2 / (N - p)) [N]: the noise the standard errors assume */
   double initial_cost;       /* Ceres cost 1/2 sum rho((w r)^2) at the start and the end                 */
   double final_cost;
@@ -165,6 +200,7 @@ typedef struct {
   int rank_deficient;        /* 1 when the Jacobian at the solution is (numerically) rank deficient      */
   double reciprocal_condition; /* sigma_min / sigma_max of the scaled Jacobian at the solution           */
   int correlated;            /* 1 when some |correlation| exceeds correlation_limit                      */
+  int step_sensitive;        /* 1 when some estimate is step_sensitive                                   */
   double seconds;            /* wall time of the solve                                                   */
 } fit_result;
 
@@ -172,14 +208,16 @@ typedef struct fit_problem fit_problem;
 
 /* Fills *options with the defaults: no loss; forward differences with relative step 1e-6 while
  * iterating and central ones with 1e-4 at the solution (the steps suit a model smooth to ~1e-13
- * relative, as a fixed-step simulation is: forward error ~h, central ~h^2, round-off ~1e-13 / h); 100
- * iterations; tolerances 1e-10; rank tolerance 1e-6; correlation limit 0.95. options must not be NULL. */
+ * relative, as a fixed-step simulation is: forward error ~h, central ~h^2, round-off ~1e-13 / h), the
+ * final standard errors checked with steps 3 times smaller, tolerance 25 %; 100 iterations; tolerances 1e-10;
+ * rank tolerance 1e-6; correlation limit 0.95. options must not be NULL. */
 void fit_options_default(fit_options *options);
 
 /* Fills *parameter: no name, value 0, unbounded, automatic scale and step, fitted. Not NULL. */
 void fit_parameter_default(fit_parameter *parameter);
 
-/* Fills *trace: a time trace with no data, weight 1, offset 0 fixed and unbounded. Not NULL. */
+/* Fills *trace: a time trace with no data, weight 1, offset 0 fixed and unbounded, baseline 0 fixed.
+ * Not NULL. */
 void fit_trace_default(fit_trace *trace);
 
 /* Creates an empty problem with forward model `model` (not NULL) and its `user` pointer (may be NULL).
@@ -206,7 +244,7 @@ size_t fit_parameter_count(const fit_problem *problem);
 size_t fit_trace_count(const fit_problem *problem);
 
 /* Evaluates the forward model at the current values (initial or last solution) for trace `trace` into
- * out (the trace's n values, at its own x shifted by its offset). Returns FIT_OK, FIT_ERR_INVALID or
+ * out (the trace's n values, at its own x shifted by its offset, its baseline added). Returns FIT_OK, FIT_ERR_INVALID or
  * FIT_ERR_MODEL with the model's message. */
 fit_status fit_evaluate_trace(fit_problem *problem, size_t trace, double *out, char *msg, size_t msg_size);
 

@@ -43,20 +43,22 @@ fit_status Fail(char *msg, size_t size, fit_status status, const char *fmt, Args
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// One fitted quantity: a model parameter or a trace's time offset.
+// One fitted quantity: a model parameter, or a trace's time offset or baseline.
 struct Var {
-  bool offset;        // true: the time offset of trace `index`; false: model parameter `index`
-  size_t index;
+  fit_estimate_kind kind;
+  size_t index;       // model parameter (FIT_EST_MODEL) or trace (the others)
   double scale;       // SI value = x * scale
   double step;        // finite-difference step in x while iterating
-  double final_step;  // and of the central differences at the solution
+  double final_step;  // and of the central differences at the solution (re-chosen there: Restep)
+  bool own_step;      // the step was given (fit_parameter.step, fit_trace.offset_step): never re-chosen
   double lower, upper;  // bounds in x
 };
 
 // The model and its derivatives for one trace at the cached point.
 struct TraceCache {
   std::vector<size_t> vars;  // the Vars this trace depends on (all model parameters, its own offset)
-  std::vector<double> model; // n values at the point
+  std::vector<double> model; // n values at the point, baseline included
+  std::vector<double> pure;  // the forward model's n values at the point (no baseline)
   std::vector<double> jac;   // n x vars.size(), column j at [j * n]: d model / d x
   std::vector<double> plus, minus;
 };
@@ -65,16 +67,19 @@ class Shared : public ceres::EvaluationCallback {
  public:
   Shared(fit_problem *p, std::vector<Var> vars) : p_(p), vars_(std::move(vars)) {
     x.resize(vars_.size());
+    for (const Var &var : vars_) base_final_.push_back(var.final_step);
     values_.resize(p->param_count);
     caches_.resize(p->trace_count);
     for (size_t k = 0; k < p->trace_count; k++) {
       TraceCache &c = caches_[k];
       for (size_t v = 0; v < vars_.size(); v++)
-        if (!vars_[v].offset || vars_[v].index == k) c.vars.push_back(v);
-      // the offset first: a model that caches its last run serves it without a new run
-      std::stable_partition(c.vars.begin(), c.vars.end(), [this](size_t v) { return vars_[v].offset; });
+        if (vars_[v].kind == FIT_EST_MODEL || vars_[v].index == k) c.vars.push_back(v);
+      // the trace's own first: a model that caches its last run serves them without a new run
+      std::stable_partition(c.vars.begin(), c.vars.end(),
+                            [this](size_t v) { return vars_[v].kind != FIT_EST_MODEL; });
       size_t n = p->traces[k].n;
       c.model.resize(n);
+      c.pure.resize(n);
       c.jac.resize(n * c.vars.size());
       c.plus.resize(n);
       c.minus.resize(n);
@@ -83,10 +88,27 @@ class Shared : public ceres::EvaluationCallback {
 
   void PrepareForEvaluation(bool jacobians, bool /*new_evaluation_point*/) override { Evaluate(jacobians); }
 
-  // From now on Jacobians are central with the final steps (the solution's, for the covariance).
-  void UseFinalSteps() {
+  // From now on Jacobians are central with the final steps `steps` (scaled, one per variable).
+  void SetFinalSteps(const std::vector<double> &steps) {
     final_ = true;
     have_jac_ = false;
+    for (size_t v = 0; v < vars_.size(); v++) vars_[v].final_step = steps[v];
+  }
+
+  // From now on Jacobians are central with the final steps, chosen again at the current point x (the
+  // solution): relative to each estimate instead of its start value, times `multiplier`.
+  void UseFinalSteps(double multiplier) {
+    final_ = true;
+    have_jac_ = false;
+    for (size_t v = 0; v < vars_.size(); v++) {
+      Var &var = vars_[v];
+      if (var.own_step || var.kind != FIT_EST_MODEL) {
+        var.final_step = base_final_[v] * multiplier;
+        continue;
+      }
+      double magnitude = std::fabs(x[v]) > 1e-3 ? std::fabs(x[v]) : 1.0;
+      var.final_step = p_->options.covariance_step * magnitude * multiplier;
+    }
   }
 
   // Brings the cache to the point x (with derivatives if asked); returns false when the model fails.
@@ -117,15 +139,22 @@ class Shared : public ceres::EvaluationCallback {
   std::vector<double> x;  // the solver's variables: Ceres' parameter blocks point into it
 
  private:
-  // Model parameter values and the offset of trace k at the variables xs.
-  double Fill(const std::vector<double> &xs, size_t k) {
+  // Model parameter values, and the offset and baseline of trace k, at the variables xs.
+  double Fill(const std::vector<double> &xs, size_t k, double *b = nullptr, double *slope = nullptr) {
+    const fit_trace_rec &t = p_->traces[k];
     for (size_t j = 0; j < p_->param_count; j++) values_[j] = p_->params[j].value;
-    double tau = p_->traces[k].offset;
+    double tau = t.offset, b0 = t.baseline_offset, b1 = t.baseline_drift;
     for (size_t v = 0; v < vars_.size(); v++) {
       const Var &var = vars_[v];
-      if (!var.offset) values_[var.index] = xs[v] * var.scale;
-      else if (var.index == k) tau = xs[v] * var.scale;
+      double value = xs[v] * var.scale;
+      if (var.kind == FIT_EST_MODEL) values_[var.index] = value;
+      else if (var.index != k) continue;
+      else if (var.kind == FIT_EST_TIME_OFFSET) tau = value;
+      else if (var.kind == FIT_EST_BASELINE_OFFSET) b0 = value;
+      else b1 = value;
     }
+    if (b) *b = b0;
+    if (slope) *slope = b1;
     return tau;
   }
 
@@ -137,13 +166,26 @@ class Shared : public ceres::EvaluationCallback {
     return false;
   }
 
+  // The model at x, and with the baseline added.
   bool Center() {
-    for (size_t k = 0; k < p_->trace_count; k++)
-      if (!Call(x, k, caches_[k].model.data())) return false;
+    for (size_t k = 0; k < p_->trace_count; k++) {
+      TraceCache &c = caches_[k];
+      if (!Call(x, k, c.pure.data())) return false;
+      double b, slope;
+      Fill(x, k, &b, &slope);
+      const fit_trace_rec &t = p_->traces[k];
+      for (size_t i = 0; i < t.n; i++) c.model[i] = c.pure[i] + fit_baseline_at(&t, b, slope, i);
+    }
     return true;
   }
 
-  // Central (or forward) differences per trace and variable, one-sided at a bound.
+  // The exact column of a baseline variable: 1 for the offset, x - x0 for the drift.
+  void BaselineColumn(const Var &var, size_t k, double *col) const {
+    const fit_trace_rec &t = p_->traces[k];
+    for (size_t i = 0; i < t.n; i++) col[i] = var.kind == FIT_EST_BASELINE_OFFSET ? 1.0 : t.x[i] - t.x[0];
+  }
+
+  // Central (or forward) differences per trace and variable, one-sided at a bound; exact for baselines.
   bool Derivatives() {
     const bool central = final_ || p_->options.difference == FIT_DIFF_CENTRAL;
     std::vector<double> xs = x;
@@ -152,6 +194,11 @@ class Shared : public ceres::EvaluationCallback {
       size_t n = p_->traces[k].n;
       for (size_t j = 0; j < c.vars.size(); j++) {
         const Var &var = vars_[c.vars[j]];
+        double *col = &c.jac[j * n];
+        if (var.kind == FIT_EST_BASELINE_OFFSET || var.kind == FIT_EST_BASELINE_DRIFT) {
+          BaselineColumn(var, k, col);
+          continue;
+        }
         double x0 = x[c.vars[j]], h = final_ ? var.final_step : var.step;
         double hi = std::min(x0 + h, var.upper), lo = central ? std::max(x0 - h, var.lower) : x0;
         if (!central && hi <= x0) lo = std::max(x0 - h, var.lower);  // at the upper bound: backward
@@ -159,7 +206,7 @@ class Shared : public ceres::EvaluationCallback {
           error_ = std::string("the bounds of ") + Name(c.vars[j]) + " leave no room for a derivative";
           return false;
         }
-        const double *fp = c.model.data(), *fm = c.model.data();
+        const double *fp = c.pure.data(), *fm = c.pure.data();
         if (hi != x0) {
           xs[c.vars[j]] = hi;
           if (!Call(xs, k, c.plus.data())) return Restore(xs);
@@ -171,7 +218,6 @@ class Shared : public ceres::EvaluationCallback {
           fm = c.minus.data();
         }
         xs[c.vars[j]] = x0;
-        double *col = &c.jac[j * n];
         for (size_t i = 0; i < n; i++) col[i] = (fp[i] - fm[i]) / (hi - lo);
       }
     }
@@ -185,15 +231,25 @@ class Shared : public ceres::EvaluationCallback {
 
   std::string Name(size_t v) const {
     const Var &var = vars_[v];
-    if (!var.offset) return p_->params[var.index].name;
-    return "time_offset[" + std::to_string(var.index) + "]";
+    if (var.kind == FIT_EST_MODEL) return p_->params[var.index].name;
+    return TraceVarName(var.kind) + "[" + std::to_string(var.index) + "]";
   }
+
+ public:
+  // "time_offset", "baseline_offset" or "baseline_drift".
+  static std::string TraceVarName(fit_estimate_kind kind) {
+    return kind == FIT_EST_TIME_OFFSET ? "time_offset" : kind == FIT_EST_BASELINE_OFFSET ? "baseline_offset"
+                                                                                          : "baseline_drift";
+  }
+
+ private:
 
   fit_problem *p_;
   std::vector<Var> vars_;
   std::vector<double> values_;
   std::vector<TraceCache> caches_;
   std::vector<double> center_key_;
+  std::vector<double> base_final_;  // the final steps as collected (given steps, offsets)
   bool have_center_ = false, center_ok_ = false, have_jac_ = false, jac_ok_ = false, final_ = false;
   std::string error_;
 };
@@ -249,52 +305,51 @@ fit_stop StopOf(const ceres::Solver::Summary &s) {
   }
 }
 
-// The fitted quantities of problem p, in result order: fitted model parameters, then offsets.
+// The fitted quantities of problem p, in result order: fitted model parameters, then per trace its
+// time offset, baseline offset and drift (the baseline's scales: the largest |force|, and that over x's span).
 std::vector<Var> CollectVars(const fit_problem *p) {
   std::vector<Var> vars;
   const double rel = p->options.relative_step, fin = p->options.covariance_step;
+  const double inf = std::numeric_limits<double>::infinity();
   for (size_t j = 0; j < p->param_count; j++) {
     const fit_param_rec &r = p->params[j];
     if (!r.fitted) continue;
     double s = fit_param_scale(&r);
-    vars.push_back({false, j, s, r.step > 0 ? r.step / s : rel, r.step > 0 ? r.step / s : fin, r.lower / s,
-                    r.upper / s});
+    vars.push_back({FIT_EST_MODEL, j, s, r.step > 0 ? r.step / s : rel, r.step > 0 ? r.step / s : fin, r.step > 0,
+                    r.lower / s, r.upper / s});
   }
   for (size_t k = 0; k < p->trace_count; k++) {
     const fit_trace_rec &t = p->traces[k];
-    if (t.kind != FIT_TRACE_TIME || !t.fit_offset) continue;
-    double s = fit_offset_scale(&t), h = t.offset_step / s;
-    vars.push_back({true, k, s, h > 0 ? h : rel, h > 0 ? h : fin, t.offset_lower / s, t.offset_upper / s});
+    if (t.kind == FIT_TRACE_TIME && t.fit_offset) {
+      double s = fit_offset_scale(&t), h = t.offset_step / s;
+      vars.push_back({FIT_EST_TIME_OFFSET, k, s, h > 0 ? h : rel, h > 0 ? h : fin, h > 0, t.offset_lower / s,
+                      t.offset_upper / s});
+    }
+    double span = t.x[t.n - 1] - t.x[0];
+    if (t.fit_baseline_offset) vars.push_back({FIT_EST_BASELINE_OFFSET, k, t.force_scale, 0, 0, true, -inf, inf});
+    if (t.fit_baseline_drift) vars.push_back({FIT_EST_BASELINE_DRIFT, k, t.force_scale / span, 0, 0, true, -inf, inf});
   }
   return vars;
 }
 
-// Goodness of fit at the cached point into r (traces, samples, rms, r_squared, residual_std).
+// Goodness of fit at the cached point into r (traces, samples, rms, r_squared, durbin_watson, residual_std).
 void Statistics(const fit_problem *p, const Shared &sh, size_t nvars, fit_result *r) {
-  double ssr_all = 0, sst_all = 0, wssr = 0;
+  double ssr_all = 0, sst_all = 0, wssr = 0, wnum = 0;
   size_t n_all = 0;
   for (size_t k = 0; k < p->trace_count; k++) {
     const fit_trace_rec &t = p->traces[k];
-    const TraceCache &c = sh.cache(k);
-    double mean = 0, peak = -INFINITY, ssr = 0, sst = 0;
-    for (size_t i = 0; i < t.n; i++) mean += t.force[i], peak = std::max(peak, t.force[i]);
-    mean /= static_cast<double>(t.n);
-    for (size_t i = 0; i < t.n; i++) {
-      double e = t.force[i] - c.model[i], d = t.force[i] - mean;
-      ssr += e * e;
-      sst += d * d;
-    }
-    r->traces[k].rms = std::sqrt(ssr / static_cast<double>(t.n));
-    r->traces[k].r_squared = sst > 0 ? 1 - ssr / sst : kNaN;
-    r->traces[k].peak_measured = peak;
+    double ssr, sst, num;
+    fit_trace_quality(&t, sh.cache(k).model.data(), &r->traces[k], &ssr, &sst, &num);
     ssr_all += ssr;
     sst_all += sst;
     wssr += t.weight * t.weight * ssr;
+    wnum += t.weight * t.weight * num;
     n_all += t.n;
   }
   r->samples = n_all;
   r->rms = std::sqrt(ssr_all / static_cast<double>(n_all));
   r->r_squared = sst_all > 0 ? 1 - ssr_all / sst_all : kNaN;
+  r->durbin_watson = wssr > 0 ? wnum / wssr : kNaN;
   r->residual_std = std::sqrt(wssr / static_cast<double>(n_all - nvars));
 }
 
@@ -384,21 +439,34 @@ fit_status Allocate(const fit_problem *p, size_t nv, fit_result *r) {
   return FIT_OK;
 }
 
+// The SI value of var in the problem (its start, or the solution once stored).
+double &ProblemValue(fit_problem *p, const Var &var) {
+  switch (var.kind) {
+    case FIT_EST_MODEL: return p->params[var.index].value;
+    case FIT_EST_TIME_OFFSET: return p->traces[var.index].offset;
+    case FIT_EST_BASELINE_OFFSET: return p->traces[var.index].baseline_offset;
+    default: return p->traces[var.index].baseline_drift;
+  }
+}
+
 // The solver's start point and the estimates' names, units and initial values.
 void StartEstimates(fit_problem *p, const std::vector<Var> &vars, Shared &sh, fit_result *r) {
   for (size_t v = 0; v < vars.size(); v++) {
     const Var &var = vars[v];
-    sh.x[v] = (var.offset ? p->traces[var.index].offset : p->params[var.index].value) / var.scale;
+    sh.x[v] = ProblemValue(p, var) / var.scale;
     fit_estimate &e = r->estimates[v];
-    if (var.offset) {
-      std::snprintf(e.name, sizeof e.name, "time_offset[%zu]", var.index);
-      std::snprintf(e.unit, sizeof e.unit, "s");
-    } else {
+    e.kind = var.kind;
+    if (var.kind == FIT_EST_MODEL) {
       std::snprintf(e.name, sizeof e.name, "%s", p->params[var.index].name);
       std::snprintf(e.unit, sizeof e.unit, "%s", p->params[var.index].unit);
+    } else {
+      std::snprintf(e.name, sizeof e.name, "%s[%zu]", Shared::TraceVarName(var.kind).c_str(), var.index);
+      bool time = p->traces[var.index].kind == FIT_TRACE_TIME;
+      std::snprintf(e.unit, sizeof e.unit, "%s", var.kind == FIT_EST_TIME_OFFSET ? "s"
+                                                 : var.kind == FIT_EST_BASELINE_OFFSET ? "N" : time ? "N/s" : "N/m");
     }
-    e.model_index = var.offset ? -1 : static_cast<int>(var.index);
-    e.trace_index = var.offset ? static_cast<int>(var.index) : -1;
+    e.model_index = var.kind == FIT_EST_MODEL ? static_cast<int>(var.index) : -1;
+    e.trace_index = var.kind == FIT_EST_MODEL ? -1 : static_cast<int>(var.index);
     e.initial = sh.Value(v);
   }
 }
@@ -444,8 +512,7 @@ void StoreSolution(fit_problem *p, const std::vector<Var> &vars, Shared &sh, fit
   for (size_t v = 0; v < vars.size(); v++) {
     const Var &var = vars[v];
     double value = sh.Value(v);
-    if (var.offset) p->traces[var.index].offset = value;
-    else p->params[var.index].value = value;
+    ProblemValue(p, var) = value;
     fit_estimate &e = r->estimates[v];
     e.value = value;
     double tol = 1e-9 * std::max(1.0, std::fabs(sh.x[v]));
@@ -453,6 +520,64 @@ void StoreSolution(fit_problem *p, const std::vector<Var> &vars, Shared &sh, fit
   }
   for (size_t j = 0; j < p->param_count; j++) r->values[j] = p->params[j].value;
   Statistics(p, sh, vars.size(), r);
+}
+
+// Rank check, standard errors and correlations from the cached Jacobian into r.
+void Uncertainty(const fit_problem *p, ceres::Problem &problem, Shared &sh, fit_result *r) {
+  const size_t nv = sh.vars().size();
+  std::vector<int> identifiable;
+  int nulls = NullSpace(p, sh, nv, p->options.rank_tolerance, r, identifiable);
+  for (size_t v = 0; v < nv; v++) r->estimates[v].identifiable = identifiable[v];
+  Covariances(problem, sh, nv, nulls, p->options.rank_tolerance, r, identifiable);
+  r->correlated = 0;
+  for (size_t a = 0; a < nv; a++)
+    for (size_t b = 0; b < nv; b++)
+      if (a != b && std::fabs(r->correlation[a * nv + b]) > p->options.correlation_limit) r->correlated = 1;
+}
+
+// Each estimate's disagreement between its standard error in r and `other`, the one from the other
+// Jacobian: |other / se - 1| (NaN when either is not finite), flagged above jacobian_tolerance.
+void CompareJacobians(const fit_problem *p, const std::vector<double> &other, fit_result *r) {
+  r->step_sensitive = 0;
+  for (size_t v = 0; v < r->count; v++) {
+    fit_estimate &e = r->estimates[v];
+    e.jacobian_disagreement = std::fabs(other[v] / e.std_error - 1);
+    if (!std::isfinite(e.std_error) && !std::isfinite(other[v])) e.jacobian_disagreement = 0;
+    e.step_sensitive = !(e.jacobian_disagreement <= p->options.jacobian_tolerance);
+    r->step_sensitive |= e.step_sensitive;
+  }
+}
+
+// The uncertainty at the solution sh.x (Ceres left the best point there). The difference steps are chosen
+// there: first relative to each estimate (covariance_step), which gives provisional standard errors; then
+// each step is its parameter's standard error (within covariance_step and 10 % of the estimate), the
+// scale at which the data resolve it, so that a model with small jumps in a parameter (contact events
+// that move by a time step) is differenced across them instead of into one. The Jacobian at those steps
+// gives the standard errors; one at steps check_step_ratio times smaller is compared with it. Returns
+// false when the model fails.
+bool SolutionUncertainty(const fit_problem *p, ceres::Problem &problem, Shared &sh, fit_result *r) {
+  const size_t nv = sh.vars().size();
+  sh.UseFinalSteps(1.0);
+  if (!sh.Evaluate(true)) return false;
+  Uncertainty(p, problem, sh, r);
+  std::vector<double> steps(nv);
+  for (size_t v = 0; v < nv; v++) {
+    const Var &var = sh.vars()[v];
+    double floor = var.final_step, se = r->estimates[v].std_error / var.scale;
+    double ceiling = std::max(floor, 0.1 * (std::fabs(sh.x[v]) > 1e-3 ? std::fabs(sh.x[v]) : 1.0));
+    steps[v] = var.own_step ? floor : std::isfinite(se) ? std::min(std::max(se, floor), ceiling) : ceiling * 0.1;
+  }
+  std::vector<double> fine(steps), fine_errors(nv);
+  for (double &h : fine) h /= p->options.check_step_ratio;
+  sh.SetFinalSteps(fine);
+  if (!sh.Evaluate(true)) return false;
+  Uncertainty(p, problem, sh, r);
+  for (size_t v = 0; v < nv; v++) fine_errors[v] = r->estimates[v].std_error;
+  sh.SetFinalSteps(steps);
+  if (!sh.Evaluate(true)) return false;
+  Uncertainty(p, problem, sh, r);
+  CompareJacobians(p, fine_errors, r);
+  return true;
 }
 
 fit_status Solve(fit_problem *p, fit_result *r, char *msg, size_t size) {
@@ -498,20 +623,16 @@ fit_status Solve(fit_problem *p, fit_result *r, char *msg, size_t size) {
   r->initial_cost = summary.initial_cost;
   r->final_cost = summary.final_cost;
 
-  // The solution and its central-difference Jacobian (Ceres left the best point in sh.x).
-  sh.UseFinalSteps();
-  if (!sh.Evaluate(true)) {
+  // the model at the solution (Ceres left the best point in sh.x; its last evaluation may be a rejected one)
+  if (!sh.Evaluate(false)) {
     fit_result_free(r);
     return Fail(msg, size, FIT_ERR_SOLVER, "the model fails at the solution: %s", sh.error().c_str());
   }
   StoreSolution(p, vars, sh, r);
-  std::vector<int> identifiable;
-  int nulls = NullSpace(p, sh, nv, p->options.rank_tolerance, r, identifiable);
-  for (size_t v = 0; v < nv; v++) r->estimates[v].identifiable = identifiable[v];
-  Covariances(problem, sh, nv, nulls, p->options.rank_tolerance, r, identifiable);
-  for (size_t a = 0; a < nv; a++)
-    for (size_t b = 0; b < nv; b++)
-      if (a != b && std::fabs(r->correlation[a * nv + b]) > p->options.correlation_limit) r->correlated = 1;
+  if (!SolutionUncertainty(p, problem, sh, r)) {
+    fit_result_free(r);
+    return Fail(msg, size, FIT_ERR_SOLVER, "the model fails at the solution: %s", sh.error().c_str());
+  }
   r->model_calls = p->model_calls - calls_before;
   r->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return FIT_OK;

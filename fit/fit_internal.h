@@ -25,6 +25,9 @@ typedef struct {
   double weight;
   int fit_offset;
   double offset, offset_lower, offset_upper, offset_scale, offset_step;
+  int fit_baseline_offset, fit_baseline_drift;
+  double baseline_offset, baseline_drift; /* b [N] and s [N per unit of x] of b + s (x - x[0]) */
+  double force_scale;                     /* scale of b: the largest |force| (1 N if all are 0) */
   double *shifted;   /* scratch: x - offset, n of them */
 } fit_trace_rec;
 
@@ -47,6 +50,15 @@ int fit_call_model(fit_problem *p, size_t k, const double *values, double tau, d
 /* Scale of a parameter or of trace k's offset: the solver's variable is value / scale. */
 double fit_param_scale(const fit_param_rec *param);
 double fit_offset_scale(const fit_trace_rec *trace);
+
+/* The baseline b + s (x_i - x_0) of trace t at its sample i [N]. */
+double fit_baseline_at(const fit_trace_rec *trace, double b, double s, size_t i);
+
+/* The quality of trace t's fit by `model` (its n values, baseline included) into *out; its sum of squared
+ * residuals, squares about its mean and squared residual differences into *ssr, *sst, *dw_num
+ * (unweighted). fit_quality.c. */
+void fit_trace_quality(const fit_trace_rec *trace, const double *model, fit_trace_stats *out, double *ssr,
+                       double *sst, double *dw_num);
 
 #ifdef __cplusplus
 }

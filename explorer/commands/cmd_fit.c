@@ -19,6 +19,7 @@
 #include "explorer/commands/commands.h"
 #include "explorer/commands/fit_args.h"
 #include "explorer/commands/fit_build.h"
+#include "explorer/commands/fit_gate.h"
 #include "explorer/commands/fit_material.h"
 #include "explorer/commands/fit_report.h"
 #include "explorer/commands/model_options.h"
@@ -27,11 +28,14 @@
 
 #define PROG FITCMD_PROG
 
+/* Most warnings one fit prints. */
+#define FITCMD_MAX_WARNINGS 32
+
 /* The options of fit besides those it shares with synth (model_options.h). */
 enum { OPT_TIME_OFFSET = 256, OPT_DEVICE, OPT_BODY_AREA, OPT_MATERIAL, OPT_FIT, OPT_BOUND, OPT_LOSS, OPT_LOSS_SCALE,
        OPT_DT, OPT_NO_EXTRAPOLATION, OPT_DIFFERENCE, OPT_RELATIVE_STEP, OPT_MAX_ITERATIONS, OPT_TIME_COLUMN,
        OPT_FORCE_COLUMN, OPT_CASES, OPT_MATERIAL_OUT, OPT_MATERIAL_NAME, OPT_SHORE, OPT_SHORE_TOL, OPT_JSON,
-       OPT_HELP };
+       OPT_NOISE, OPT_CHART, OPT_HELP };
 
 static const struct option own_options[] = {
     {"time-offset", required_argument, NULL, OPT_TIME_OFFSET},
@@ -55,13 +59,17 @@ static const struct option own_options[] = {
     {"shore-a", required_argument, NULL, OPT_SHORE},
     {"shore-tolerance", required_argument, NULL, OPT_SHORE_TOL},
     {"json", no_argument, NULL, OPT_JSON},
+    {"noise", required_argument, NULL, OPT_NOISE},
+    {"chart", required_argument, NULL, OPT_CHART},
     {"help", no_argument, NULL, OPT_HELP},
     {NULL, 0, NULL, 0},
 };
 
-/* The options that may be given more than once: each trace's test and time offset, and --bound. */
-static const int repeatable[] = {MOPT_CODE(MOPT_SPEED), MOPT_CODE(MOPT_DROP_HEIGHT), MOPT_CODE(MOPT_DROP_SPEED),
-                                 MOPT_CODE(MOPT_COMPRESSION), OPT_TIME_OFFSET, OPT_BOUND, 0};
+/* The options that may be given more than once: the per-trace ones (once per trace and once before the
+ * first, checked as they are read) and --bound. */
+static const int repeatable[] = {MOPT_CODE(MOPT_SPEED),       MOPT_CODE(MOPT_DROP_HEIGHT), MOPT_CODE(MOPT_DROP_SPEED),
+                                 MOPT_CODE(MOPT_COMPRESSION), MOPT_CODE(MOPT_ROBOT_MASS),  OPT_TIME_OFFSET,
+                                 OPT_NOISE,                   OPT_BOUND,                   0};
 
 static void print_help(void) {
   printf(
@@ -119,30 +127,60 @@ static void print_help(void) {
       "Exit status: 0 success (warnings are printed), 1 runtime failure, 2 bad input.\n");
 }
 
-/* A test option: it describes the last trace, which must not have one yet; before the first trace, every
- * trace without its own. Returns 0 or 2. */
-static int read_test(const units_system *sys, mopt_id id, const char *arg, fitcmd_args *a, char *err) {
-  const char *option = mopt_options[id].name;
-  if (a->count == 0) {
-    if (a->default_given)
-      return cli_fail(err, "--%s: a test before the first trace is already given (one serves every trace without "
-                      "its own)", option);
-    a->default_given = 1;
-    return mopt_parse_test(sys, id, arg, MOPT_FIT, &a->default_test, err);
-  }
-  fitcmd_item *it = &a->items[a->count - 1];
-  if (it->kind_given)
-    return cli_fail(err, "--%s: trace '%s' has its test already; put each after its trace", option, it->path);
-  it->kind_given = 1;
-  return mopt_parse_test(sys, id, arg, MOPT_FIT, &it->test, err);
+/* The settings a per-trace option goes into: the last trace's, or before the first trace the defaults. */
+static fitcmd_settings *settings_of(fitcmd_args *a) { return a->count ? &a->items[a->count - 1].set : &a->defaults; }
+
+/* Status 2 with err when per-trace option `option` is given again for the same trace (`given`), else 0. */
+static int once_per_trace(int given, const char *option, const fitcmd_args *a, char *err) {
+  if (!given) return 0;
+  if (a->count == 0)
+    return cli_fail(err, "--%s: given twice before the first trace (what comes before the first trace is the default "
+                    "for every trace, given once)", option);
+  return cli_fail(err, "--%s: given twice for trace '%s' (each trace takes it once, after the trace)", option,
+                  a->items[a->count - 1].path);
 }
 
-/* An option fit shares with synth: the test of the last trace, or a value of the PFMD. Returns 0 or 2. */
+/* A per-trace option fit shares with synth: the test or --robot-mass. Returns 0 or 2. */
+static int read_trace_option(const units_system *sys, mopt_id id, const char *arg, fitcmd_args *a, char *err) {
+  fitcmd_settings *set = settings_of(a);
+  const char *option = mopt_options[id].name;
+  if (id == MOPT_ROBOT_MASS) {
+    if (once_per_trace(!isnan(set->mass), option, a, err)) return 2;
+    phys_model m;
+    phys_model_default(&m);
+    if (mopt_parse(sys, id, arg, MOPT_FIT, &m, err)) return 2;
+    set->mass = m.link_mass;
+    return 0;
+  }
+  if (a->count == 0 && set->kind_given)
+    return cli_fail(err, "--%s: a test before the first trace is already given (one serves every trace without "
+                    "its own)", option);
+  if (a->count > 0 && set->kind_given)
+    return cli_fail(err, "--%s: trace '%s' has its test already; put each after its trace", option,
+                    a->items[a->count - 1].path);
+  set->kind_given = 1;
+  return mopt_parse_test(sys, id, arg, MOPT_FIT, &set->test, err);
+}
+
+/* An option fit shares with synth: a per-trace one, or a value of the PFMD. Returns 0 or 2. */
 static int apply_shared(const units_system *sys, mopt_id id, const char *arg, fitcmd_args *a, char *err) {
-  if (mopt_is_test(id)) return read_test(sys, id, arg, a, err);
+  if (mopt_is_test(id) || id == MOPT_ROBOT_MASS) return read_trace_option(sys, id, arg, a, err);
   if (id == MOPT_PAD_STIFFNESS) a->given_pad_stiffness = arg; /* read once the pad law is known */
   else if (id == MOPT_PAD_DAMPING) a->given_pad_damping = arg;
   else return mopt_parse(sys, id, arg, MOPT_FIT, &a->model, err);
+  return 0;
+}
+
+/* --time-offset T and --noise F of the last trace (or the default). Returns 0 or 2. */
+static int read_offset_or_noise(const units_system *sys, int noise, const char *arg, fitcmd_args *a, char *err) {
+  fitcmd_settings *set = settings_of(a);
+  const char *option = noise ? "noise" : "time-offset";
+  if (once_per_trace(!isnan(noise ? set->noise : set->offset), option, a, err)) return 2;
+  if (noise) return cli_quantity(sys, option, arg, "N", "N", 0, &set->noise, err);
+  char why[256];
+  if (units_parse(sys, arg, "s", "s", &set->offset, why, sizeof why) != UNITS_OK)
+    return cli_fail(err, "--time-offset: %s", why);
+  if (!isfinite(set->offset)) return cli_fail(err, "--time-offset: must be finite, not '%s'", arg);
   return 0;
 }
 
@@ -152,14 +190,15 @@ static int parse_fit_list(const char *text, fitcmd_args *a, char *err) {
   snprintf(buf, sizeof buf, "%s", text);
   for (char *save = NULL, *tok = strtok_r(buf, ",", &save); tok; tok = strtok_r(NULL, ",", &save)) {
     while (*tok == ' ') tok++;
-    if (strcmp(tok, "time_offset") == 0 || strcmp(tok, "time_offsets") == 0) {
-      a->fit_offsets = 1;
+    if (strcmp(tok, "time_offset") == 0 || strcmp(tok, "time_offsets") == 0) continue; /* fitted by default */
+    if (strcmp(tok, "baseline_offset") == 0 || strcmp(tok, "baseline_drift") == 0) {
+      *(tok[9] == 'o' ? &a->fit_baseline_offset : &a->fit_baseline_drift) = 1;
       continue;
     }
     int i = forward_param_index(tok);
     if (i < 0)
       return cli_fail(err, "--fit: unknown parameter '%s' (pad_stiffness, pad_damping, spring, bumper_mass, "
-                  "pad_exponent, time_offset)", tok);
+                  "pad_exponent, time_offset, baseline_offset, baseline_drift)", tok);
     a->fitted[i] = 1;
   }
   a->any_fitted = 1;
@@ -176,6 +215,11 @@ static int material_name(const char *arg, fitcmd_args *a, char *err) {
   return 0;
 }
 
+/* Settings with nothing given. */
+static fitcmd_settings settings_none(void) {
+  return (fitcmd_settings){.test = mopt_test_default(), .mass = NAN, .offset = NAN, .noise = NAN};
+}
+
 /* One argument (mopt_apply_fn): a trace, or an option and its value into *args (fitcmd_args). Returns 0, 2,
  * or -1 (help printed). */
 static int apply_option(const units_system *sys, void *args, int code, const char *arg, char *err) {
@@ -184,15 +228,11 @@ static int apply_option(const units_system *sys, void *args, int code, const cha
   switch (code) {
     case 1:
       if (a->count == FITCMD_MAX_TRACES) return cli_fail(err, "at most %d traces at once", FITCMD_MAX_TRACES);
-      a->items[a->count++] = (fitcmd_item){.path = arg, .test = mopt_test_default(), .offset = NAN};
+      a->items[a->count++] = (fitcmd_item){.path = arg, .set = settings_none()};
       return 0;
-    case OPT_TIME_OFFSET: {
-      if (a->count == 0) return cli_fail(err, "--time-offset: comes after the trace it describes");
-      char why[256];
-      if (units_parse(sys, arg, "s", "s", &a->items[a->count - 1].offset, why, sizeof why) != UNITS_OK)
-        return cli_fail(err, "--time-offset: %s", why);
-      return 0;
-    }
+    case OPT_TIME_OFFSET: return read_offset_or_noise(sys, 0, arg, a, err);
+    case OPT_NOISE: return read_offset_or_noise(sys, 1, arg, a, err);
+    case OPT_CHART: a->chart = arg; return 0;
     case OPT_DEVICE: a->device_name = arg; return 0;
     case OPT_BODY_AREA: {
       char *end;
@@ -333,12 +373,19 @@ static int run_fit(const units_system *sys, int argc, char **argv, fitcmd_args *
   fit_status st = fit_solve(run->problem, &run->result, why, sizeof why);
   if (st != FIT_OK) return err_set(err, CLI_ERR_SIZE, st == FIT_ERR_INVALID || st == FIT_ERR_MODEL ? 2 : 1, "%s", why);
   if (run->result.stop == FIT_STOP_FAILURE) return err_set(err, CLI_ERR_SIZE, 1, "Ceres failed: %s", run->result.stop_message);
-  if (a->material_out && (rc = fitcmd_write_material(a, run, err))) return rc;
-  char warn[16][FITCMD_WARNING_SIZE];
-  size_t nwarn = fitcmd_warnings(&run->result, &a->options, warn, 16);
-  if (a->json) return fitcmd_print_json(a, run, warn, nwarn) ? err_set(err, CLI_ERR_SIZE, 1, "out of memory") : 0;
-  fitcmd_print_table(a, run, warn, nwarn);
-  return 0;
+  int poor = fitcmd_fit_poor(a, run);
+  if (a->material_out && !poor && (rc = fitcmd_write_material(a, run, err))) return rc;
+  char warn[FITCMD_MAX_WARNINGS][FITCMD_WARNING_SIZE];
+  size_t nwarn = fitcmd_warnings(a, run, warn, FITCMD_MAX_WARNINGS - 1);
+  if (poor && a->material_out)
+    snprintf(warn[nwarn++], FITCMD_WARNING_SIZE, "%s not written: a material from a fit that does not describe its "
+             "traces would carry its errors into every study", a->material_out);
+  if (a->json) {
+    if (fitcmd_print_json(a, run, warn, nwarn)) return err_set(err, CLI_ERR_SIZE, 1, "out of memory");
+  } else {
+    fitcmd_print_table(a, run, warn, nwarn);
+  }
+  return poor ? 3 : 0;
 }
 
 int cmd_fit(int argc, char **argv) {
@@ -360,6 +407,7 @@ int cmd_fit(int argc, char **argv) {
   a->model.link_mass = 0; /* required for impact and drop tests */
   a->model.bumper_mass = 0;
   for (int i = 0; i < FORWARD_PARAM_COUNT; i++) a->lower[i] = a->upper[i] = NAN;
+  a->defaults = settings_none();
   a->shore_a = a->shore_tolerance = NAN;
   a->extrapolate = 1;
   fit_options_default(&a->options);

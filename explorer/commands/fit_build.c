@@ -6,18 +6,28 @@
 #include <stdlib.h>
 
 #include "explorer/cli/cli.h"
+#include "explorer/commands/fit_precontact.h"
 #include "physics/simulate.h"
 
 /* ---- the traces and their checks against the model at the start values ---- */
 
-/* Reads every trace (compression tests as force over displacement) and checks what it has. Returns 0, 1
- * or 2. */
+/* The settings of trace it: its own, the defaults where it has none. */
+static void fill_settings(const fitcmd_settings *d, fitcmd_item *it) {
+  fitcmd_settings *s = &it->set;
+  if (!s->kind_given && d->kind_given) s->test = d->test, s->kind_given = 1;
+  if (isnan(s->mass)) s->mass = d->mass;
+  if (isnan(s->offset)) s->offset = d->offset;
+  if (isnan(s->noise)) s->noise = d->noise;
+  it->test = s->test;
+}
+
+/* Reads every trace (compression tests as force over displacement), checks what it has and analyses what
+ * precedes its contact (onset, baseline, noise). Returns 0, 1 or 2. */
 static int read_traces(fitcmd_args *a, char *err) {
-  int has_time = 0;
   for (size_t k = 0; k < a->count; k++) {
     fitcmd_item *it = &a->items[k];
-    if (!it->kind_given && a->default_given) it->test = a->default_test, it->kind_given = 1;
-    if (!it->kind_given)
+    fill_settings(&a->defaults, it);
+    if (!it->set.kind_given)
       return cli_fail(err, "%s: give its test after it: --speed, --drop-height, --drop-speed or --compression",
                       it->path);
     char why[CLI_ERR_SIZE - 64];
@@ -26,14 +36,19 @@ static int read_traces(fitcmd_args *a, char *err) {
     if (compression) read = trace_read_options_default(), read.axis = TRACE_READ_DISPLACEMENT;
     trace_read_status st = trace_read_file(it->path, &read, &it->data, NULL, why, sizeof why);
     if (st != TRACE_READ_OK) return err_set(err, CLI_ERR_SIZE, st == TRACE_READ_ERR_NOMEM ? 1 : 2, "%s", why);
-    if (compression && !isnan(it->offset))
+    if (compression && !isnan(it->set.offset))
       return cli_fail(err, "%s: --time-offset: a compression test has no time axis", it->path);
     if (!compression && it->data.n < 3) return cli_fail(err, "%s: a trace needs at least 3 samples", it->path);
-    has_time |= !compression;
+    if (!compression && !(it->set.mass > 0))
+      return cli_fail(err, "%s: give --robot-mass (the moving mass of its impact or drop test) after it, or once "
+                      "before the first trace for every trace", it->path);
+    int rc = compression ? fitcmd_noise_from_differences(it->data.force, it->data.n, &it->pre.noise)
+                         : fitcmd_precontact_analyse(it->data.time, it->data.force, it->data.n, &it->pre);
+    if (rc) return err_set(err, CLI_ERR_SIZE, 1, "out of memory");
+    it->noise = isnan(it->set.noise) ? it->pre.noise : it->set.noise;
+    if (!(it->noise > 0)) it->noise = 1e-9; /* a compression test without noise */
+    it->offset_fitted = !compression && isnan(it->set.offset);
   }
-  if (!has_time && !(a->model.link_mass > 0)) a->model.link_mass = 1; /* unused by compression tests */
-  if (has_time && !(a->model.link_mass > 0))
-    return cli_fail(err, "give --robot-mass (the moving mass of the impact or drop tests)");
   return 0;
 }
 
@@ -59,9 +74,18 @@ static void pulse(const double *t, const double *f, size_t n, double *peak, size
   *width = t[last] - t[first];
 }
 
-/* The model trace of time trace k at the start values on a 1e-5 s grid over [0, duration]. */
-static int model_pulse(forward_model *fw, size_t k, const double *params, double duration, double *peak,
-                       double *rise, double *width, char *err) {
+/* Where the model trace (t, f) of n samples with its peak `peak` rises through the fraction `fraction` of
+ * its peak: the model's onset for a measured trace's threshold. */
+static double model_rise(const double *t, const double *f, size_t n, double peak, double fraction) {
+  size_t i = 0;
+  while (i + 1 < n && f[i] < 0.1 * peak) i++;
+  return fitcmd_rise_time(t, f, i, 0, 0, fraction * peak);
+}
+
+/* The model trace of time trace k at the start values on a 1e-5 s grid over [0, duration]: its peak, its
+ * onset (where it rises through `fraction` of the peak) and its width above half the peak. */
+static int model_pulse(forward_model *fw, size_t k, const double *params, double duration, double fraction,
+                       double *peak, double *onset, double *width, char *err) {
   size_t n = (size_t)(duration / 1e-5) + 2;
   double *t = malloc(n * sizeof *t), *f = malloc(n * sizeof *f);
   int rc = 0;
@@ -71,7 +95,9 @@ static int model_pulse(forward_model *fw, size_t k, const double *params, double
   if (!rc && forward_evaluate(fw, k, params, FORWARD_PARAM_COUNT, t, n, f, why, sizeof why) != 0)
     rc = cli_fail(err, "the model fails at the start values: %s", why);
   size_t index;
-  if (!rc) pulse(t, f, n, peak, &index, rise, width);
+  double rise;
+  if (!rc) pulse(t, f, n, peak, &index, &rise, width);
+  if (!rc) *onset = model_rise(t, f, n, *peak, fraction);
   free(t);
   free(f);
   return rc;
@@ -125,8 +151,8 @@ static void default_bounds(int i, double v, double *lo, double *hi) {
   }
 }
 
-/* Checks each trace against the model at the start values and sets the automatic time offsets (aligned at
- * half the peak on the rising edge when offsets are fitted). Returns 0, 1 or 2. */
+/* Checks each trace against the model at the start values and starts (or fixes) the time offsets: a
+ * measured onset minus the model's onset at the same fraction of the peak. Returns 0, 1 or 2. */
 static int check_traces(fitcmd_args *a, fitcmd_run *run, char *err) {
   for (size_t k = 0; k < a->count; k++) {
     fitcmd_item *it = &a->items[k];
@@ -134,15 +160,14 @@ static int check_traces(fitcmd_args *a, fitcmd_run *run, char *err) {
       if (check_compression_trace(it, err)) return 2;
       continue;
     }
-    double mpeak, mrise, mwidth, peak, rise, width;
-    size_t ip;
+    double mpeak, mwidth;
     int rc = model_pulse(run->forward, k, run->params, fmin(10.0, fmax(0.2, it->data.time[it->data.n - 1] + 0.05)),
-                         &mpeak, &mrise, &mwidth, err);
+                         it->pre.peak > 0 ? it->pre.threshold / it->pre.peak : 0.02, &mpeak, &it->model_onset,
+                         &mwidth, err);
     if (rc) return rc;
     it->model_peak = mpeak;
     if ((rc = check_time_trace(it, mpeak, mwidth, err))) return rc;
-    pulse(it->data.time, it->data.force, it->data.n, &peak, &ip, &rise, &width);
-    if (isnan(it->offset)) it->offset = a->fit_offsets && isfinite(rise) && isfinite(mrise) ? rise - mrise : 0.0;
+    it->offset = it->offset_fitted ? it->pre.onset - it->model_onset : it->set.offset;
   }
   return 0;
 }
@@ -152,11 +177,13 @@ static int check_traces(fitcmd_args *a, fitcmd_run *run, char *err) {
 /* The fixed step: --dt, else the finest any trace's scenario asks for. */
 static double fixed_step(const fitcmd_args *a, const phys_options *o) {
   if (a->dt > 0) return a->dt;
-  double dt = forward_fit_step(&a->model, o, a->extrapolate);
+  double dt = FORWARD_STEP_MAX;
   for (size_t k = 0; k < a->count; k++) {
     phys_model m = a->model;
     if (a->items[k].test.kind == FORWARD_COMPRESSION) continue;
     m.speed = a->items[k].test.speed;
+    m.link_mass = a->items[k].set.mass;
+    m.drive_mass = 0;
     dt = fmin(dt, forward_fit_step(&m, o, a->extrapolate));
   }
   return dt;
@@ -173,12 +200,15 @@ static int create_forward(const fitcmd_args *a, fitcmd_run *run, char *err) {
   if (!run->forward) return err_set(err, CLI_ERR_SIZE, 1, "%s", why);
   for (size_t k = 0; k < a->count; k++) {
     const fitcmd_item *it = &a->items[k];
-    forward_test t = {.kind = it->test.kind, .speed = it->test.speed, .element = it->test.element};
+    forward_test t = {.kind = it->test.kind, .speed = it->test.speed, .element = it->test.element,
+                      .mass = it->test.kind == FORWARD_COMPRESSION ? 0 : it->set.mass};
     if (it->test.kind != FORWARD_COMPRESSION) {
       double span = it->data.time[it->data.n - 1] - it->data.time[0];
       t.duration = fmin(3600, fmax(it->data.time[it->data.n - 1], 0) + fmax(span, 0.05) + 0.01);
       phys_model m = a->model;
       m.speed = it->test.speed;
+      m.link_mass = it->set.mass;
+      m.drive_mass = 0;
       m.gravity = it->test.kind == FORWARD_DROP ? FORWARD_GRAVITY : 0;
       phys_options oo = o;
       oo.max_duration = t.duration;
@@ -217,12 +247,17 @@ static int add_to_problem(const fitcmd_args *a, fitcmd_run *run, char *err) {
     t.x = it->data.time;
     t.force = it->data.force;
     t.n = it->data.n;
+    t.weight = 1 / it->noise;
     if (it->test.kind != FORWARD_COMPRESSION) {
       double span = it->data.time[it->data.n - 1] - it->data.time[0];
       t.offset = it->offset;
-      t.fit_offset = a->fit_offsets;
+      t.fit_offset = it->offset_fitted;
       t.offset_lower = it->offset - fmax(0.02, 0.5 * span);
       t.offset_upper = it->offset + fmax(0.02, 0.5 * span);
+      t.baseline_offset = it->pre.baseline_offset;
+      t.baseline_drift = it->pre.baseline_drift;
+      t.fit_baseline_offset = a->fit_baseline_offset;
+      t.fit_baseline_drift = a->fit_baseline_drift;
     }
     if (fit_add_trace(run->problem, &t, why, sizeof why) != FIT_OK) return cli_fail(err, "%s", why);
   }
@@ -233,6 +268,11 @@ static int add_to_problem(const fitcmd_args *a, fitcmd_run *run, char *err) {
 int fitcmd_build(fitcmd_args *a, fitcmd_run *run, char *err) {
   int rc = read_traces(a, err);
   if (rc) return rc;
+  /* the base scenario's robot: rigid, its mass the first time trace's (each test sets its own) */
+  a->model.drive_mass = 0;
+  a->model.link_mass = 1;
+  for (size_t k = a->count; k-- > 0;)
+    if (a->items[k].test.kind != FORWARD_COMPRESSION) a->model.link_mass = a->items[k].set.mass;
   for (int i = 0; i < FORWARD_PARAM_COUNT; i++) run->params[i] = forward_param_get(&a->model, i);
   if (a->fitted[FORWARD_PAD_EXPONENT] && a->model.pad_law != PHYS_PAD_HUNT_CROSSLEY)
     return cli_fail(err, "--fit: pad_exponent only applies with --pad-model hunt-crossley");

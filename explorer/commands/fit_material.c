@@ -40,12 +40,12 @@ static void write_origin(FILE *fp, const fitcmd_args *a, const fitcmd_run *run) 
     comment_text(fp, it->path);
     fprintf(fp, ": %s test", mopt_test_name(it->test.kind));
     if (it->test.kind == FORWARD_COMPRESSION) fprintf(fp, " of the %s", mopt_element_name(it->test.element));
-    else fprintf(fp, " at %.6g mm/s", it->test.speed * 1e3);
+    else fprintf(fp, " at %.6g mm/s, moving mass %g kg", it->test.speed * 1e3, it->set.mass);
     if (!isnan(it->test.drop_height)) fprintf(fp, " (drop height %.6g mm)", it->test.drop_height * 1e3);
     fprintf(fp, ", %zu samples, RMS residual %.4g N\n", it->data.n, run->result.traces[k].rms);
   }
-  fprintf(fp, "# Scenario: moving mass %g kg, Kelvin-Voigt pad, fixed PFMD; forward model phys_simulate at a\n"
-              "# fixed step of %.4g s%s.\n", a->model.link_mass, run->dt,
+  fprintf(fp, "# Scenario: Kelvin-Voigt pad, fixed PFMD; forward model phys_simulate at a\n"
+              "# fixed step of %.4g s%s.\n", run->dt,
           a->extrapolate ? " (Richardson-extrapolated from dt and dt/2)" : "");
   fprintf(fp, "# Parameters (fitted +- standard error, or fixed):\n");
   for (int i = 0; i < FORWARD_PARAM_COUNT; i++) {
@@ -58,8 +58,8 @@ static void write_origin(FILE *fp, const fitcmd_args *a, const fitcmd_run *run) 
     if (fitted) fprintf(fp, "#   %-14s %.6g +- %.3g %s (fitted)\n", forward_param_name(i), v * fac, se * fac, unit);
     else fprintf(fp, "#   %-14s %.6g %s (fixed)\n", forward_param_name(i), v * fac, unit);
   }
-  fprintf(fp, "# RMS residual %.4g N, R^2 %.6f; Ceres: %d iterations, %s.\n", run->result.rms,
-          run->result.r_squared, run->result.iterations, fit_stop_name(run->result.stop));
+  fprintf(fp, "# RMS residual %.4g N, R^2 %.6f, Durbin-Watson %.3f; Ceres: %d iterations, %s.\n", run->result.rms,
+          run->result.r_squared, run->result.durbin_watson, run->result.iterations, fit_stop_name(run->result.stop));
   fprintf(fp, "# The spring and the bumper mass belong to the PFMD, not to the pad: only c_D and d_D are below.\n");
 }
 

@@ -7,6 +7,7 @@
 
 #include <cjson/cJSON.h>
 
+#include "explorer/commands/fit_gate.h"
 #include "explorer/io/json.h"
 
 void fitcmd_param_units(int i, phys_pad_law law, const char **si, const char **bare) {
@@ -33,8 +34,16 @@ double fitcmd_shown_factor(int i, phys_pad_law law, const char **unit) {
   return strcmp(bare, "N/mm") == 0 ? 1e-3 : 1;
 }
 
-size_t fitcmd_warnings(const fit_result *r, const fit_options *o, char lines[][FITCMD_WARNING_SIZE], size_t max) {
-  size_t count = 0;
+size_t fitcmd_warnings(const fitcmd_args *a, const fitcmd_run *run, char lines[][FITCMD_WARNING_SIZE], size_t max) {
+  const fit_result *r = &run->result;
+  const fit_options *o = &a->options;
+  size_t count = fitcmd_quality_warnings(a, run, lines, 0, max);
+  for (size_t v = 0; v < r->count && count < max; v++)
+    if (r->estimates[v].step_sensitive)
+      snprintf(lines[count++], FITCMD_WARNING_SIZE, "the standard error of %s depends on the difference step of the "
+               "Jacobian (it changes by %.0f %% with steps %g times smaller): the model is not smooth in it at the scale "
+               "of its uncertainty, so its standard error and correlations are uncertain", r->estimates[v].name,
+               100 * r->estimates[v].jacobian_disagreement, o->check_step_ratio);
   if (r->rank_deficient && count < max) {
     char names[400] = "";
     for (size_t v = 0; v < r->count; v++)
@@ -61,10 +70,91 @@ size_t fitcmd_warnings(const fit_result *r, const fit_options *o, char lines[][F
   return count;
 }
 
-/* Name shown for estimate v: offsets name their trace. */
+/* Name shown for estimate v: offsets and baselines name their trace. */
 static void estimate_label(const fitcmd_args *a, const fit_estimate *e, char *buf, size_t size) {
-  if (e->trace_index >= 0) snprintf(buf, size, "time_offset (%s)", a->items[e->trace_index].path);
-  else snprintf(buf, size, "%s", e->name);
+  if (e->trace_index < 0) {
+    snprintf(buf, size, "%s", e->name);
+    return;
+  }
+  const char *what = e->kind == FIT_EST_TIME_OFFSET ? "time_offset" : e->kind == FIT_EST_BASELINE_OFFSET
+                                                                          ? "baseline_offset" : "baseline_drift";
+  snprintf(buf, size, "%s (%s)", what, a->items[e->trace_index].path);
+}
+
+/* Factor from SI to the unit estimate e is shown in, and that unit. */
+static double estimate_factor(const fitcmd_args *a, const fit_estimate *e, const char **unit) {
+  if (e->model_index >= 0) return fitcmd_shown_factor(e->model_index, a->model.pad_law, unit);
+  *unit = e->kind == FIT_EST_TIME_OFFSET ? "ms" : e->unit;
+  return e->kind == FIT_EST_TIME_OFFSET ? 1e3 : 1;
+}
+
+/* The correlations of the model parameters (offsets and baselines are in --json). */
+static void print_correlation(const fit_result *r) {
+  printf("\nCorrelation:\n  %-30s", "");
+  for (size_t v = 0; v < r->count; v++)
+    if (r->estimates[v].model_index >= 0) printf(" %9.9s", r->estimates[v].name);
+  printf("\n");
+  for (size_t u = 0; u < r->count; u++) {
+    if (r->estimates[u].model_index < 0) continue;
+    printf("  %-30s", r->estimates[u].name);
+    for (size_t v = 0; v < r->count; v++) {
+      if (r->estimates[v].model_index < 0) continue;
+      double c = r->correlation[u * r->count + v];
+      if (isfinite(c)) printf(" %9.4f", c);
+      else printf(" %9s", "n/a");
+    }
+    printf("\n");
+  }
+}
+
+/* The estimate of trace k's quantity of `kind`, or NULL when it is not fitted. */
+static const fit_estimate *trace_estimate(const fit_result *r, size_t k, fit_estimate_kind kind) {
+  for (size_t v = 0; v < r->count; v++)
+    if (r->estimates[v].kind == kind && r->estimates[v].trace_index == (int)k) return &r->estimates[v];
+  return NULL;
+}
+
+/* Where trace k's noise comes from, in words. */
+static void noise_source(const fitcmd_item *it, char *buf, size_t size) {
+  if (!isnan(it->set.noise)) snprintf(buf, size, "given by --noise");
+  else if (it->pre.noise_from_precontact) snprintf(buf, size, "from the %zu samples before the contact", it->pre.samples);
+  else snprintf(buf, size, "from the trace's second differences%s",
+                it->test.kind == FORWARD_COMPRESSION ? "" : ": too few samples before the contact");
+}
+
+/* Trace k's baseline in words: fitted, from the samples before the contact, or none. */
+static void baseline_words(const fitcmd_item *it, const fit_result *r, size_t k, char *buf, size_t size) {
+  const fit_estimate *b = trace_estimate(r, k, FIT_EST_BASELINE_OFFSET), *s = trace_estimate(r, k, FIT_EST_BASELINE_DRIFT);
+  double b0 = b ? b->value : it->pre.baseline_offset, b1 = s ? s->value : it->pre.baseline_drift;
+  int n = snprintf(buf, size, "baseline %.4g N%s + drift %.4g N/s%s", b0, b ? " (fitted)" : "", b1, s ? " (fitted)" : "");
+  if (n < 0 || (size_t)n >= size || (b && s)) return;
+  if (!it->pre.noise_from_precontact)
+    snprintf(buf + n, size - (size_t)n, " (too few samples before the contact to estimate it)");
+  else if (!s && it->pre.baseline_drift == 0)
+    snprintf(buf + n, size - (size_t)n, " (from the samples before the contact; their drift %.3g +- %.2g N/s is not "
+             "significant)", it->pre.drift_estimate, it->pre.drift_std_error);
+  else snprintf(buf + n, size - (size_t)n, " (from the samples before the contact)");
+}
+
+/* One trace: noise, baseline, onset and offset, quality. */
+static void print_trace(const fitcmd_args *a, const fitcmd_run *run, size_t k) {
+  const fitcmd_item *it = &a->items[k];
+  const fit_result *r = &run->result;
+  const fit_trace_stats *q = &r->traces[k];
+  char noise[96], base[256];
+  noise_source(it, noise, sizeof noise);
+  printf("  %s: noise %.3g N (%s)", it->path, it->noise, noise);
+  if (it->test.kind != FORWARD_COMPRESSION) {
+    baseline_words(it, r, k, base, sizeof base);
+    const fit_estimate *tau = trace_estimate(r, k, FIT_EST_TIME_OFFSET);
+    printf(";\n    %s;\n    onset %.4g ms, time offset %.4g ms (%s)", base, it->pre.onset * 1e3,
+           (tau ? tau->value : it->offset) * 1e3,
+           tau ? "fitted, started at the onset less the model's" : "fixed by --time-offset");
+  }
+  printf(";\n    R^2 %.5f, Durbin-Watson %.2f, largest systematic residual %.3g N (%.2g %% of the peak) at %.4g %s%s\n",
+         q->r_squared, q->durbin_watson, q->systematic, 100 * q->systematic / fabs(q->peak_measured),
+         q->systematic_at * 1e3, it->test.kind == FORWARD_COMPRESSION ? "mm" : "ms",
+         fitcmd_trace_poor(run, k) ? ": POOR" : "");
 }
 
 void fitcmd_print_table(const fitcmd_args *a, const fitcmd_run *run, char warn[][FITCMD_WARNING_SIZE],
@@ -75,15 +165,14 @@ void fitcmd_print_table(const fitcmd_args *a, const fitcmd_run *run, char warn[]
     const fitcmd_item *it = &a->items[k];
     printf("%s %s (%s", k ? "," : "", it->path, mopt_test_name(it->test.kind));
     if (it->test.kind == FORWARD_COMPRESSION) printf(" of the %s", mopt_element_name(it->test.element));
-    else printf(" at %.6g mm/s", it->test.speed * 1e3);
+    else printf(" at %.6g mm/s, %g kg", it->test.speed * 1e3, it->set.mass);
     printf(", %zu samples)", it->data.n);
   }
   printf("\n\n  %-30s %14s %14s  %s\n", "parameter", "estimate", "std. error", "unit");
   for (size_t v = 0; v < r->count; v++) {
     const fit_estimate *e = &r->estimates[v];
-    const char *unit = "ms";
-    double f = 1e3;
-    if (e->model_index >= 0) f = fitcmd_shown_factor(e->model_index, a->model.pad_law, &unit);
+    const char *unit;
+    double f = estimate_factor(a, e, &unit);
     char label[160];
     estimate_label(a, e, label, sizeof label);
     printf("  %-30s %14.6g", label, e->value * f);
@@ -94,31 +183,60 @@ void fitcmd_print_table(const fitcmd_args *a, const fitcmd_run *run, char warn[]
       printf("  (%.3g %%)", 100 * e->std_error / fabs(e->value));
     printf("\n");
   }
-  printf("\nCorrelation:\n  %-30s", "");
-  for (size_t v = 0; v < r->count; v++) printf(" %9.9s", r->estimates[v].name);
-  printf("\n");
-  for (size_t u = 0; u < r->count; u++) {
-    printf("  %-30s", r->estimates[u].name);
-    for (size_t v = 0; v < r->count; v++) {
-      double c = r->correlation[u * r->count + v];
-      if (isfinite(c)) printf(" %9.4f", c);
-      else printf(" %9s", "n/a");
-    }
-    printf("\n");
-  }
-  printf("\nRMS residual %.4g N, R^2 %.6f over %zu samples", r->rms, r->r_squared, r->samples);
-  if (a->count > 1) {
-    printf(" (");
-    for (size_t k = 0; k < a->count; k++)
-      printf("%s%s %.3g N / %.5f", k ? "; " : "", a->items[k].path, r->traces[k].rms, r->traces[k].r_squared);
-    printf(")");
-  }
-  printf("\nCeres: %d iterations, stopped on %s: %s\n", r->iterations, fit_stop_name(r->stop), r->stop_message);
+  print_correlation(r);
+  printf("\nTraces (each aligned by its own time offset, weighted by its noise):\n");
+  for (size_t k = 0; k < a->count; k++) print_trace(a, run, k);
+  printf("\nRMS residual %.4g N, R^2 %.6f, Durbin-Watson %.3f over %zu samples; residuals weighted by each trace's "
+         "noise: reduced chi-square %.3g\n", r->rms, r->r_squared, r->durbin_watson, r->samples,
+         r->residual_std * r->residual_std);
+  if (fitcmd_fit_poor(a, run))
+    printf("Quality: POOR: the model does not describe every trace (see the warnings); exit status 3\n");
+  else
+    printf("Quality: the model describes every trace (R^2 >= %.2f, no strongly autocorrelated residual above %.0f %% of "
+           "the peak)\n", FITCMD_MIN_R_SQUARED, 100 * FITCMD_MAX_SYSTEMATIC);
+  printf("Ceres: %d iterations, stopped on %s: %s\n", r->iterations, fit_stop_name(r->stop), r->stop_message);
   printf("Forward model: %ld simulations (%ld evaluations), fixed step %.4g s%s; %.3g s\n",
          forward_simulations(run->forward), r->model_calls, run->dt,
          a->extrapolate ? ", Richardson-extrapolated from dt and dt/2" : "", r->seconds);
   for (size_t i = 0; i < nwarn; i++) printf("warning: %s\n", warn[i]);
-  if (a->material_out) printf("Material written to %s\n", a->material_out);
+  if (a->material_out && !fitcmd_fit_poor(a, run)) printf("Material written to %s\n", a->material_out);
+}
+
+/* The traces as JSON: test, mass, samples, noise and its source, baseline, onset, offset, RMS, R^2. */
+static cJSON *traces_json(const fitcmd_args *a, const fitcmd_run *run) {
+  const fit_result *r = &run->result;
+  cJSON *traces = cJSON_CreateArray();
+  for (size_t k = 0; k < a->count; k++) {
+    const fitcmd_item *it = &a->items[k];
+    cJSON *o = cJSON_CreateObject();
+    cJSON_AddStringToObject(o, "file", it->path);
+    cJSON_AddStringToObject(o, "test", mopt_test_name(it->test.kind));
+    cJSON_AddNumberToObject(o, "samples", (double)it->data.n);
+    json_number(o, "noise_N", it->noise);
+    cJSON_AddStringToObject(o, "noise_source", !isnan(it->set.noise) ? "given" : it->pre.noise_from_precontact
+                                                  ? "pre-contact" : "second-differences");
+    json_number(o, "rms_N", r->traces[k].rms);
+    json_number(o, "r_squared", r->traces[k].r_squared);
+    cJSON_AddItemToArray(traces, o);
+    if (it->test.kind == FORWARD_COMPRESSION) {
+      cJSON_AddStringToObject(o, "element", mopt_element_name(it->test.element));
+      continue;
+    }
+    json_number(o, "speed_m_s", it->test.speed);
+    if (!isnan(it->test.drop_height)) json_number(o, "drop_height_m", it->test.drop_height);
+    json_number(o, "mass_kg", it->set.mass);
+    const fit_estimate *b = trace_estimate(r, k, FIT_EST_BASELINE_OFFSET), *s = trace_estimate(r, k, FIT_EST_BASELINE_DRIFT);
+    const fit_estimate *tau = trace_estimate(r, k, FIT_EST_TIME_OFFSET);
+    json_number(o, "baseline_offset_N", b ? b->value : it->pre.baseline_offset);
+    json_number(o, "baseline_drift_N_per_s", s ? s->value : it->pre.baseline_drift);
+    cJSON_AddStringToObject(o, "baseline_source", b || s ? "fitted" : it->pre.noise_from_precontact ? "pre-contact"
+                                                                                                     : "none");
+    cJSON_AddNumberToObject(o, "precontact_samples", (double)it->pre.samples);
+    json_number(o, "onset_s", it->pre.onset);
+    json_number(o, "time_offset_s", tau ? tau->value : it->offset);
+    cJSON_AddBoolToObject(o, "time_offset_fitted", tau != NULL);
+  }
+  return traces;
 }
 
 int fitcmd_print_json(const fitcmd_args *a, const fitcmd_run *run, char warn[][FITCMD_WARNING_SIZE], size_t nwarn) {
@@ -126,6 +244,7 @@ int fitcmd_print_json(const fitcmd_args *a, const fitcmd_run *run, char warn[][F
   cJSON *root = cJSON_CreateObject();
   cJSON *params = cJSON_AddObjectToObject(root, "parameters");
   cJSON *offsets = cJSON_AddArrayToObject(root, "time_offsets");
+  cJSON *baselines = cJSON_AddArrayToObject(root, "baselines");
   for (size_t v = 0; v < r->count; v++) {
     const fit_estimate *e = &r->estimates[v];
     cJSON *o = cJSON_CreateObject();
@@ -134,11 +253,15 @@ int fitcmd_print_json(const fitcmd_args *a, const fitcmd_run *run, char warn[][F
     json_number(o, "initial", e->initial);
     cJSON_AddStringToObject(o, "unit", e->unit);
     cJSON_AddBoolToObject(o, "identifiable", e->identifiable);
+    cJSON_AddBoolToObject(o, "step_sensitive", e->step_sensitive);
+    json_number(o, "jacobian_disagreement", e->jacobian_disagreement);
     if (e->model_index >= 0) {
       cJSON_AddItemToObject(params, e->name, o);
     } else {
       cJSON_AddStringToObject(o, "trace", a->items[e->trace_index].path);
-      cJSON_AddItemToArray(offsets, o);
+      if (e->kind != FIT_EST_TIME_OFFSET)
+        cJSON_AddStringToObject(o, "quantity", e->kind == FIT_EST_BASELINE_OFFSET ? "offset" : "drift");
+      cJSON_AddItemToArray(e->kind == FIT_EST_TIME_OFFSET ? offsets : baselines, o);
     }
   }
   cJSON *corr = cJSON_AddObjectToObject(root, "correlation");
@@ -157,7 +280,7 @@ int fitcmd_print_json(const fitcmd_args *a, const fitcmd_run *run, char warn[][F
   for (int i = 0; i < FORWARD_PARAM_COUNT; i++)
     if (!a->fitted[i] && (i != FORWARD_PAD_EXPONENT || a->model.pad_law == PHYS_PAD_HUNT_CROSSLEY))
       json_number(fixed, forward_param_name(i), run->params[i]);
-  json_number(fixed, "robot_mass", a->model.link_mass);
+  if (!isnan(a->defaults.mass)) json_number(fixed, "robot_mass", a->defaults.mass);
   json_number(root, "rms_N", r->rms);
   json_number(root, "r_squared", r->r_squared);
   json_number(root, "residual_std_N", r->residual_std);
@@ -181,19 +304,25 @@ int fitcmd_print_json(const fitcmd_args *a, const fitcmd_run *run, char warn[][F
   }
   cJSON *w = cJSON_AddArrayToObject(root, "warnings");
   for (size_t i = 0; i < nwarn; i++) cJSON_AddItemToArray(w, cJSON_CreateString(warn[i]));
-  cJSON *traces = cJSON_AddArrayToObject(root, "traces");
+  cJSON_AddItemToObject(root, "traces", traces_json(a, run));
+  cJSON *quality = cJSON_AddObjectToObject(root, "quality");
+  json_number(quality, "r_squared", r->r_squared);
+  json_number(quality, "durbin_watson", r->durbin_watson);
+  json_number(quality, "reduced_chi_square", r->residual_std * r->residual_std);
+  cJSON_AddBoolToObject(quality, "poor", fitcmd_fit_poor(a, run));
+  json_number(quality, "min_r_squared", FITCMD_MIN_R_SQUARED);
+  cJSON *per = cJSON_AddArrayToObject(quality, "per_trace");
   for (size_t k = 0; k < a->count; k++) {
-    const fitcmd_item *it = &a->items[k];
+    const fit_trace_stats *q = &r->traces[k];
     cJSON *o = cJSON_CreateObject();
-    cJSON_AddStringToObject(o, "file", it->path);
-    cJSON_AddStringToObject(o, "test", mopt_test_name(it->test.kind));
-    if (it->test.kind == FORWARD_COMPRESSION) cJSON_AddStringToObject(o, "element", mopt_element_name(it->test.element));
-    else json_number(o, "speed_m_s", it->test.speed);
-    if (!isnan(it->test.drop_height)) json_number(o, "drop_height_m", it->test.drop_height);
-    cJSON_AddNumberToObject(o, "samples", (double)it->data.n);
-    json_number(o, "rms_N", r->traces[k].rms);
-    json_number(o, "r_squared", r->traces[k].r_squared);
-    cJSON_AddItemToArray(traces, o);
+    cJSON_AddStringToObject(o, "file", a->items[k].path);
+    json_number(o, "r_squared", q->r_squared);
+    json_number(o, "durbin_watson", q->durbin_watson);
+    json_number(o, "systematic_residual_N", q->systematic);
+    json_number(o, a->items[k].test.kind == FORWARD_COMPRESSION ? "systematic_at_m" : "systematic_at_s", q->systematic_at);
+    cJSON_AddNumberToObject(o, "systematic_window_samples", (double)q->systematic_window);
+    cJSON_AddBoolToObject(o, "poor", fitcmd_trace_poor(run, k) != 0);
+    cJSON_AddItemToArray(per, o);
   }
   if (a->material_out) cJSON_AddStringToObject(root, "material_file", a->material_out);
   char *text = cJSON_PrintUnformatted(root);

@@ -7,18 +7,16 @@
 
 #include "explorer/commands/fit_args.h"
 
-/* Bytes of one warning line. */
-#define FITCMD_WARNING_SIZE 512
-
 /* SI and bare unit of model parameter i on the command line and in reports (*si NULL: a bare SI number). */
 void fitcmd_param_units(int i, phys_pad_law law, const char **si, const char **bare);
 
 /* Factor from SI to the unit reports show model parameter i in; that unit in *unit ("" for none). */
 double fitcmd_shown_factor(int i, phys_pad_law law, const char **unit);
 
-/* The identifiability warnings of r (rank, correlation, iteration limit, bounds), one per line in lines (at
- * most max); returns their count. */
-size_t fitcmd_warnings(const fit_result *r, const fit_options *o, char lines[][FITCMD_WARNING_SIZE], size_t max);
+/* The warnings of the fit: the quality gate's (fit_gate.h), then derivatives that depend on the step,
+ * identifiability (rank, correlation), the iteration limit and bounds, one per line in lines (at most
+ * max); returns their count. */
+size_t fitcmd_warnings(const fitcmd_args *a, const fitcmd_run *run, char lines[][FITCMD_WARNING_SIZE], size_t max);
 
 /* Prints the results as a table on stdout, then the warnings. */
 void fitcmd_print_table(const fitcmd_args *a, const fitcmd_run *run, char warn[][FITCMD_WARNING_SIZE],

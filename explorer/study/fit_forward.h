@@ -53,6 +53,8 @@ typedef struct {
   forward_kind kind;
   double speed;              /* [m/s] at first contact (impact and drop)                                */
   double duration;           /* [s] the run's max_duration: at least the last measured time (model time) */
+  double mass;               /* [kg] this test's moving mass, a rigid body (robot or drop impactor); 0: the
+                                base scenario's robot                                                   */
   forward_element element;   /* compression tests                                                       */
 } forward_test;
 
@@ -75,8 +77,8 @@ void forward_param_set(phys_model *model, int i, double value);
 /* Creates a forward model of scenario `base` (robot, pad law, PFMD; copied) run with `options` (copied;
  * options->dt must be > 0: a fixed step; its approach time becomes forward_contact_approach()). With
  * `extrapolate` every evaluation runs the scenario at dt and at dt / 2 and answers the Richardson
- * extrapolation 2 F(dt/2) - F(dt): the step is first-order accurate (its explicit damping above all), so
- * this removes the error that a fit would otherwise turn into a biased damping. Returns NULL with a message (msg may be NULL) when out of
+ * extrapolation (4 F(dt/2) - F(dt)) / 3: the step is second-order accurate (physics/world.h), so this
+ * removes the error that a fit would otherwise turn into a biased damping. Returns NULL with a message (msg may be NULL) when out of
  * memory, the step is 0 or the physics world cannot be created. */
 forward_model *forward_create(const phys_model *base, const phys_options *options, int extrapolate, char *msg,
                               size_t msg_size);
