@@ -169,7 +169,7 @@ fit_status fit_add_trace(fit_problem *p, const fit_trace *in, char *msg, size_t 
                      .offset_upper = in->offset_upper, .offset_scale = in->offset_scale,
                      .offset_step = in->offset_step, .fit_baseline_offset = in->fit_baseline_offset != 0,
                      .fit_baseline_drift = in->fit_baseline_drift != 0, .baseline_offset = in->baseline_offset,
-                     .baseline_drift = in->baseline_drift};
+                     .baseline_drift = in->baseline_drift, .clip_at_zero = in->clip_at_zero != 0};
   r.x = malloc(in->n * sizeof *r.x);
   r.force = malloc(in->n * sizeof *r.force);
   r.shifted = malloc(in->n * sizeof *r.shifted);
@@ -268,7 +268,10 @@ fit_status fit_evaluate_trace(fit_problem *p, size_t k, double *out, char *msg, 
   free(values);
   const fit_trace_rec *t = &p->traces[k];
   if (!rc)
-    for (size_t i = 0; i < t->n; i++) out[i] += fit_baseline_at(t, t->baseline_offset, t->baseline_drift, i);
+    for (size_t i = 0; i < t->n; i++) {
+      out[i] += fit_baseline_at(t, t->baseline_offset, t->baseline_drift, i);
+      if (t->clip_at_zero && out[i] < 0) out[i] = 0;
+    }
   if (rc) return err_set(msg, size, FIT_ERR_MODEL, "%s: %s", p->traces[k].name, why[0] ? why : "the model failed");
   return FIT_OK;
 }

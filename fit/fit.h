@@ -106,6 +106,8 @@ typedef struct {
   double baseline_offset;   /* initial or fixed b [N]; default 0                                        */
   int fit_baseline_drift;   /* 1: s is estimated (parameter "baseline_drift[k]"), 0: fixed              */
   double baseline_drift;    /* initial or fixed s [N/s for time traces, N/m for displacement]; default 0 */
+  int clip_at_zero;         /* 1: the device reads negative forces as 0, so model + baseline is cut at 0 too
+                               (a negative drift would otherwise bias the fit where it is cut); default 0 */
 } fit_trace;
 
 /* Solver options. Fill with fit_options_default(). */

@@ -174,15 +174,19 @@ class Shared : public ceres::EvaluationCallback {
       double b, slope;
       Fill(x, k, &b, &slope);
       const fit_trace_rec &t = p_->traces[k];
-      for (size_t i = 0; i < t.n; i++) c.model[i] = c.pure[i] + fit_baseline_at(&t, b, slope, i);
+      for (size_t i = 0; i < t.n; i++) {
+        c.model[i] = c.pure[i] + fit_baseline_at(&t, b, slope, i);
+        if (t.clip_at_zero && c.model[i] < 0) c.model[i] = 0;  // as the device reads it
+      }
     }
     return true;
   }
 
-  // The exact column of a baseline variable: 1 for the offset, x - x0 for the drift.
+  // The exact column of a baseline variable (by its scaled variable): scale for the offset, scale (x - x0)
+  // for the drift.
   void BaselineColumn(const Var &var, size_t k, double *col) const {
     const fit_trace_rec &t = p_->traces[k];
-    for (size_t i = 0; i < t.n; i++) col[i] = var.kind == FIT_EST_BASELINE_OFFSET ? 1.0 : t.x[i] - t.x[0];
+    for (size_t i = 0; i < t.n; i++) col[i] = var.scale * (var.kind == FIT_EST_BASELINE_OFFSET ? 1.0 : t.x[i] - t.x[0]);
   }
 
   // Central (or forward) differences per trace and variable, one-sided at a bound; exact for baselines.
@@ -220,8 +224,20 @@ class Shared : public ceres::EvaluationCallback {
         xs[c.vars[j]] = x0;
         for (size_t i = 0; i < n; i++) col[i] = (fp[i] - fm[i]) / (hi - lo);
       }
+      if (p_->traces[k].clip_at_zero) ClipColumns(k);
     }
     return true;
+  }
+
+  // Where the device's cut at 0 holds the model, it does not move with any variable.
+  void ClipColumns(size_t k) {
+    TraceCache &c = caches_[k];
+    const fit_trace_rec &t = p_->traces[k];
+    double b, slope;
+    Fill(x, k, &b, &slope);
+    for (size_t i = 0; i < t.n; i++)
+      if (c.pure[i] + fit_baseline_at(&t, b, slope, i) < 0)
+        for (size_t j = 0; j < c.vars.size(); j++) c.jac[j * t.n + i] = 0;
   }
 
   bool Restore(std::vector<double> &xs) {
@@ -490,6 +506,31 @@ void AddBlocks(fit_problem *p, const std::vector<Var> &vars, Shared &sh, ceres::
   }
 }
 
+// Starts each fitted time offset at the best of a grid around its start: +-3 sample intervals in
+// quarters (within its bounds). The cost of a time trace is rugged at the scale of a sample where its
+// model jumps (a Kelvin-Voigt pad pushes d_D v at once), so a start a sample off can end in a local
+// minimum that a biased damping compensates. The model parameters do not change, so a forward model
+// that keeps its last run answers every point without a new one.
+void AlignOffsets(fit_problem *p, const std::vector<Var> &vars, Shared &sh) {
+  for (size_t v = 0; v < vars.size(); v++) {
+    if (vars[v].kind != FIT_EST_TIME_OFFSET) continue;
+    const size_t k = vars[v].index;
+    const fit_trace_rec &t = p->traces[k];
+    const double start = sh.x[v];
+    double best = start, best_cost = std::numeric_limits<double>::infinity();
+    for (int q = -12; q <= 12; q++) {
+      double x = start + 0.25 * q;  // the offset's scale is the median sample interval
+      if (x < vars[v].lower || x > vars[v].upper) continue;
+      sh.x[v] = x;
+      if (!sh.Evaluate(false)) continue;
+      double cost = 0;
+      for (size_t i = 0; i < t.n; i++) cost += (t.force[i] - sh.cache(k).model[i]) * (t.force[i] - sh.cache(k).model[i]);
+      if (cost < best_cost) best_cost = cost, best = x;
+    }
+    sh.x[v] = best;
+  }
+}
+
 // Levenberg-Marquardt with the problem's tolerances, silent, on one thread (sweeps parallelise outside).
 ceres::Solver::Options SolverOptions(const fit_problem *p) {
   ceres::Solver::Options so;
@@ -599,6 +640,7 @@ fit_status Solve(fit_problem *p, fit_result *r, char *msg, size_t size) {
     fit_result_free(r);
     return Fail(msg, size, FIT_ERR_MODEL, "the model fails at the initial values: %s", sh.error().c_str());
   }
+  AlignOffsets(p, vars, sh);
 
   ceres::Problem::Options po;
   po.evaluation_callback = &sh;

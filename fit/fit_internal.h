@@ -25,7 +25,7 @@ typedef struct {
   double weight;
   int fit_offset;
   double offset, offset_lower, offset_upper, offset_scale, offset_step;
-  int fit_baseline_offset, fit_baseline_drift;
+  int fit_baseline_offset, fit_baseline_drift, clip_at_zero;
   double baseline_offset, baseline_drift; /* b [N] and s [N per unit of x] of b + s (x - x[0]) */
   double force_scale;                     /* scale of b: the largest |force| (1 N if all are 0) */
   double *shifted;   /* scratch: x - offset, n of them */

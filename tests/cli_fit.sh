@@ -21,10 +21,10 @@ within='all(abs(d["parameters"][k]["value"] - t) < 3 * d["parameters"][k]["std_e
             (("pad_stiffness", 300e3), ("pad_damping", 150)))'
 check_json "$within and d['iterations'] > 0 and d['simulations'] > 0 and d['termination'].endswith('tolerance')
             and d['r_squared'] > 0.999 and d['identifiable'] and set(d['parameters']) == {'pad_stiffness', 'pad_damping'}" \
-  fit "${three[@]}" "${start[@]}" --fit pad_stiffness,pad_damping --json
+  fit "${start[@]}" "${three[@]}" --fit pad_stiffness,pad_damping --json
 
 # The table: estimates with units, correlation, RMS, R^2, iterations and why Ceres stopped.
-if "$exe" fit "${three[@]}" "${start[@]}" --fit pad_stiffness,pad_damping >"$tmp/out" 2>"$tmp/err" &&
+if "$exe" fit "${start[@]}" "${three[@]}" --fit pad_stiffness,pad_damping >"$tmp/out" 2>"$tmp/err" &&
   grep -q "pad_stiffness .* N/mm" "$tmp/out" && grep -q "^Correlation" "$tmp/out" &&
   grep -q "RMS residual .* R^2" "$tmp/out" && grep -q "^Ceres: [0-9]* iterations, stopped on" "$tmp/out" &&
   ! grep -q "warning" "$tmp/out"; then
@@ -36,7 +36,7 @@ fi
 # A material file with its origin, in the materials.yaml schema: the cases loader accepts it.
 mkdir -p "$tmp/cases"
 cp -r "$src/cases/." "$tmp/cases/"
-if "$exe" fit "${three[@]}" "${start[@]}" --fit pad_stiffness,pad_damping --material SH70 \
+if "$exe" fit "${start[@]}" "${three[@]}" --fit pad_stiffness,pad_damping --material SH70 \
   --material-name SH70-fitted --material-out "$tmp/fitted.yaml" --cases "$tmp/cases" >/dev/null 2>"$tmp/err" &&
   grep -q "^# Traces" "$tmp/fitted.yaml" && grep -q "illustrative: false" "$tmp/fitted.yaml" &&
   grep -q "shore_A: 70" "$tmp/fitted.yaml"; then
@@ -47,7 +47,7 @@ if "$exe" fit "${three[@]}" "${start[@]}" --fit pad_stiffness,pad_damping --mate
 else
   fail "material file: $(cat "$tmp/err") $(cat "$tmp/fitted.yaml" 2>/dev/null)"
 fi
-expect_error "--shore-a" fit "${three[@]}" "${start[@]}" --fit pad_stiffness --material-out "$tmp/x.yaml"
+expect_error "--shore-a" fit "${start[@]}" "${three[@]}" --fit pad_stiffness --material-out "$tmp/x.yaml"
 
 # Time offsets: a trace shifted by 5 ms is found shifted by 5 ms.
 "$exe" synth --out "$tmp/shift.csv" --speed 350mm/s --robot-mass 6.5kg "${pfmd[@]}" --noise 0.5% --time-shift 5ms \
@@ -90,6 +90,79 @@ expect_error "the displacement column 'displacement' has no unit" fit "$tmp/noun
 check_json 'abs(d["parameters"]["pad_exponent"]["value"] - 1.6) < 1e-3' \
   fit "$tmp/hc.csv" --compression pad --pad-model hunt-crossley --pad-stiffness 4e5 --pad-damping 1e5 \
   --pad-exponent 1.3 --fit pad_stiffness,pad_exponent --json
+
+# Measured-like traces: contact 10 ms in, a baseline offset of 2 N drifting 20 N/s, 40 ms recorded after
+# the robot separated. By default each trace gets its own time offset from its onset (fitted), its
+# baseline from the samples outside the contact, its weight from its noise; the truth comes back.
+for v in 200 350 500; do
+  "$exe" synth --out "$tmp/m$v.csv" --speed ${v}mm/s --robot-mass 6.5kg "${pfmd[@]}" --noise 0.5% --seed $((v + 1)) \
+    --lead-in 10ms --tail 40ms --baseline-offset 2N --baseline-drift 20N/s >/dev/null || fail "synth measured-like $v"
+done
+measured=("$tmp/m200.csv" --speed 200mm/s "$tmp/m350.csv" --speed 350mm/s "$tmp/m500.csv" --speed 500mm/s)
+check_json "$within and all(t['time_offset_fitted'] and abs(t['time_offset_s'] - 0.009) < 2e-4 and
+            abs(t['baseline_offset_N'] - 2) < 0.3 and abs(t['baseline_drift_N_per_s'] - 20) < 6 and
+            t['baseline_source'] == 'outside-contact' for t in d['traces'])
+            and d['quality']['poor'] is False and len(d['quality']['per_trace']) == 3
+            and all(q['r_squared'] > 0.999 and 1.5 < q['durbin_watson'] < 2.5 for q in d['quality']['per_trace'])" \
+  fit "${start[@]}" "${measured[@]}" --fit pad_stiffness,pad_damping --json
+check_json "$within and len(d['baselines']) == 6 and all(abs(b['value'] - (2 if b['quantity'] == 'offset' else 20))
+            < 3 * b['std_error'] + 1e-9 for b in d['baselines'])" \
+  fit "${start[@]}" "${measured[@]}" --fit pad_stiffness,pad_damping,baseline_offset,baseline_drift --json
+if "$exe" fit "${start[@]}" "${measured[@]}" --fit pad_stiffness,pad_damping >"$tmp/out" 2>&1 &&
+  grep -q "time offset .* (fitted, started at the onset" "$tmp/out" && grep -q "baseline .* drift" "$tmp/out" &&
+  grep -q "^Quality: the model describes every trace" "$tmp/out"; then pass; else fail "alignment in words: $(cat "$tmp/out")"; fi
+# --time-offset after a trace fixes its offset
+check_json "not d['traces'][0]['time_offset_fitted'] and d['traces'][0]['time_offset_s'] == 0.009 and d['traces'][1]['time_offset_fitted']" \
+  fit "${start[@]}" "$tmp/m200.csv" --speed 200mm/s --time-offset 9ms "$tmp/m350.csv" --speed 350mm/s --fit pad_stiffness --json
+
+# Per-trace settings: an impact test (6.5 kg robot) and a drop test (2 kg impactor) fitted together, each
+# with its own mass and noise; options before the first trace are every trace's defaults.
+check_json "$within and d['traces'][0]['mass_kg'] == 6.5 and d['traces'][1]['mass_kg'] == 2 and
+            d['traces'][1]['noise_N'] == 0.5 and d['traces'][1]['noise_source'] == 'given'" \
+  fit --pad-stiffness 200 --pad-damping 100 --spring 25 "$tmp/m350.csv" --speed 350mm/s --robot-mass 6.5kg \
+  "$tmp/drop.csv" --drop-height 30mm --impactor-mass 2kg --noise 0.5N --fit pad_stiffness,pad_damping --json
+expect_error "--robot-mass: given twice for trace" fit "$tmp/i200.csv" --speed 200 --robot-mass 6.5kg --robot-mass 6kg \
+  --fit pad_stiffness
+expect_error "--noise: given twice before the first trace" fit --noise 1N --noise 2N "$tmp/i200.csv" --speed 200 \
+  --robot-mass 6.5kg --fit pad_stiffness
+expect_error "--time-offset: given twice for trace" fit "$tmp/i200.csv" --speed 200 --time-offset 1ms --time-offset 2ms \
+  --robot-mass 6.5kg --fit pad_stiffness
+expect_error "i200.csv: give --robot-mass (the moving mass of its impact or drop test) after it" \
+  fit "$tmp/i200.csv" --speed 200 "$tmp/i350.csv" --speed 350 --robot-mass 6.5kg --fit pad_stiffness
+
+# The quality gate: a fit whose model does not describe the traces says so and exits 3.
+# A two-mass robot (4 kg drive, 2 kg link, 20 N/mm joint) fitted as a rigid 6 kg impactor:
+"$exe" simulate --drive-mass 4kg --link-mass 2kg --joint-stiffness 20N/mm --speed 300mm/s "${pfmd[@]}" --device KOLROBOT \
+  --noise 0.5N --trace "$tmp/two.csv" >/dev/null 2>&1 || fail "simulate a two-mass robot"
+"$exe" fit "$tmp/two_recorded.csv" --speed 300mm/s --robot-mass 6kg --pad-stiffness 200 --pad-damping 100 --spring 25 \
+  --fit pad_stiffness,pad_damping --json >"$tmp/two.json" 2>"$tmp/err"
+rc=$?
+if [ $rc -eq 3 ] && grep -q "warning: the model does not describe .*two_recorded.csv" "$tmp/err" &&
+  python3 -c "import json; d = json.load(open('$tmp/two.json')); assert d['quality']['poor'] and d['quality']['per_trace'][0]['r_squared'] < 0.98 and any('does not describe' in w for w in d['warnings'])"; then
+  pass; else fail "two-mass robot as rigid: exit $rc, $(cat "$tmp/err")"; fi
+# An impact, a drop and a compression test with a wrong moving mass (3 kg for the 6.5 kg robot):
+"$exe" synth --out "$tmp/pad.csv" --compression pad "${pfmd[@]}" --noise 0.2% >/dev/null || fail "synth pad compression"
+"$exe" fit --pad-stiffness 200 --pad-damping 100 --spring 25 "$tmp/i350.csv" --speed 350mm/s --robot-mass 3kg \
+  "$tmp/drop.csv" --drop-height 30mm --robot-mass 2kg "$tmp/pad.csv" --compression pad \
+  --fit pad_stiffness,pad_damping --material-out "$tmp/bad.yaml" --shore-a 70 >"$tmp/out" 2>&1
+rc=$?
+if [ $rc -eq 3 ] && grep -q "^Quality: POOR" "$tmp/out" && grep -q "warning: the model does not describe .*i350.csv" "$tmp/out" &&
+  [ ! -e "$tmp/bad.yaml" ] && grep -q "bad.yaml not written" "$tmp/out"; then pass; else
+  fail "wrong mass: exit $rc, $(cat "$tmp/out")"; fi
+
+# A stiff pad (2000 N/mm on 25 N/mm: the bumper chatters): the identifiability verdict is the same for 10
+# seeds (before the standard errors were taken at steps re-chosen at the solution it flipped with the seed).
+verdicts=""
+for seed in 1 2 3 4 5 6 7 8 9 10; do
+  for v in 200 350 500; do
+    "$exe" synth --out "$tmp/st$v.csv" --speed ${v}mm/s --robot-mass 6.5kg --pad-stiffness 2000 --pad-damping 150 \
+      --spring 25 --noise 0.5% --seed $((seed * 10 + v)) >/dev/null || fail "synth stiff pad"
+  done
+  verdicts+=$("$exe" fit --robot-mass 6.5kg --pad-stiffness 1500 --pad-damping 100 --spring 25 "$tmp/st200.csv" \
+    --speed 200mm/s "$tmp/st350.csv" --speed 350mm/s "$tmp/st500.csv" --speed 500mm/s --fit pad_stiffness,pad_damping \
+    --json 2>/dev/null | python3 -c "import json, sys; d = json.load(sys.stdin); print('id' if d['identifiable'] and not d['warnings'] else 'warn', end=' ')")
+done
+if [ "$verdicts" = "$(printf 'id %.0s' 1 2 3 4 5 6 7 8 9 10)" ]; then pass; else fail "stiff pad verdicts over 10 seeds: $verdicts"; fi
 
 # Unidentifiable: c_D and c_S from one trace with a 1 g bumper act in series; the fit says so.
 "$exe" synth --out "$tmp/light.csv" --speed 300mm/s --robot-mass 6.5kg "${pfmd[@]}" --bumper-mass 1g --noise 1% \

@@ -14,6 +14,7 @@
 
 #include <cmocka.h>
 
+#include "explorer/commands/fit_precontact.h"
 #include "explorer/study/fit_forward.h"
 #include "fit/fit.h"
 #include "physics/simulate.h"
@@ -371,6 +372,101 @@ static void test_drop_gravity(void **state) {
   phys_trace_free(&data);
 }
 
+/* A measured-like trace: contact `lead_in` after the start, 30 ms recorded after the run's end (separated),
+ * the load cell's baseline b + s t added before a 10 kHz device reads it with noise noise_fraction x peak
+ * (and reads what falls below 0 as 0). */
+static void synthesize_measured(const phys_model *truth, double speed, double lead_in, double b, double s,
+                                double noise_fraction, unsigned long seed, phys_trace *out) {
+  phys_model m = *truth;
+  m.speed = speed;
+  phys_options o;
+  phys_options_default(&o);
+  o.approach_time = lead_in;
+  o.dt = forward_fit_step(&m, &o, 0) / 30;
+  o.dt = o.approach_time / ceil(o.approach_time / o.dt - 1e-9);
+  o.approach_time = forward_contact_approach(&o);
+  phys_device d;
+  phys_device_default(&d);
+  phys_result r = {0};
+  char msg[256];
+  assert_int_equal(phys_simulate(world, &m, &o, NULL, &r, msg, sizeof msg), PHYS_OK);
+  phys_trace *lc = &r.load_cell;
+  double end = lc->time[lc->n - 1];
+  for (double t = end + o.dt; t < end + 0.03; t += 1e-4) assert_int_equal(phys_trace_push(lc, t, 0), PHYS_OK);
+  for (size_t i = 0; i < lc->n; i++) lc->force[i] += b + s * lc->time[i];
+  d.noise_std = noise_fraction * r.features.peak_force;
+  d.seed = seed;
+  assert_int_equal(phys_device_record(&d, lc, out, NULL), PHYS_OK);
+  phys_result_free(&r);
+}
+
+/* Adds a measured-like time trace as `fit` does: weighted by its noise, offset and baseline fitted from
+ * where its onset and baseline samples put them. */
+static void fit_add_measured(fit_case *c, double speed, const phys_trace *data) {
+  forward_test t = {.kind = FORWARD_IMPACT, .speed = speed, .duration = data->time[data->n - 1] + 0.05};
+  assert_int_equal(forward_add_test(c->forward, &t), 0);
+  fitcmd_precontact pre;
+  assert_int_equal(fitcmd_precontact_analyse(data->time, data->force, data->n, 1, &pre), 0);
+  fit_trace ft;
+  fit_trace_default(&ft);
+  ft.name = "measured";
+  ft.x = data->time;
+  ft.force = data->force;
+  ft.n = data->n;
+  ft.weight = 1 / pre.noise;
+  ft.fit_offset = 1;
+  ft.offset = pre.onset - 1e-3; /* the model's contact is at 1 ms; its onset within a sample of it */
+  ft.offset_lower = ft.offset - 0.02;
+  ft.offset_upper = ft.offset + 0.02;
+  ft.fit_baseline_offset = ft.fit_baseline_drift = 1;
+  ft.baseline_offset = pre.baseline_offset;
+  ft.baseline_drift = pre.baseline_drift;
+  ft.clip_at_zero = 1; /* phys_device_record reads negative forces as 0 */
+  char msg[256];
+  assert_int_equal(fit_add_trace(c->problem, &ft, msg, sizeof msg), FIT_OK);
+}
+
+/* Coverage: three impact traces with a baseline offset and drift, unequal noise and misaligned starts,
+ * 40 seeds: the truth of c_D and d_D lies within the reported +-2 standard errors in about 95 % of the fits
+ * (accepted: 85 to 100 %; a binomial 95 % of 40 falls below 34 with probability 2 %). */
+static void test_coverage_measured(void **state) {
+  (void)state;
+  phys_model truth, start;
+  truth_model(&truth);
+  start = truth;
+  start.pad_stiffness *= 1.2;
+  start.pad_damping *= 0.8;
+  const double speeds[3] = {0.2, 0.35, 0.5}, noise[3] = {0.003, 0.006, 0.012};
+  const int ids[2] = {FORWARD_PAD_STIFFNESS, FORWARD_PAD_DAMPING};
+  int covered[2] = {0, 0};
+  double zsum[2] = {0, 0}, zsq[2] = {0, 0};
+  phys_trace data[3] = {{0}};
+  unsigned short rng[3] = {7, 8, 9};
+  for (unsigned long seed = 1; seed <= 40; seed++) {
+    fit_case c;
+    fit_begin(&c, &start, BIT(FORWARD_PAD_STIFFNESS) | BIT(FORWARD_PAD_DAMPING));
+    for (int k = 0; k < 3; k++) {
+      double lead = 0.005 + 0.01 * erand48(rng), b = 2 * (erand48(rng) - 0.5), s = 40 * (erand48(rng) - 0.5);
+      synthesize_measured(&truth, speeds[k], lead, 1 + b, s, noise[k], 1000 * seed + (unsigned long)k, &data[k]);
+      fit_add_measured(&c, speeds[k], &data[k]);
+    }
+    fit_run(&c);
+    for (int j = 0; j < 2; j++) {
+      const fit_estimate *e = estimate(&c, ids[j]);
+      double z = (e->value - forward_param_get(&truth, ids[j])) / e->std_error;
+      zsum[j] += z;
+      zsq[j] += z * z;
+      if (fabs(z) <= 2) covered[j]++;
+    }
+    fit_end(&c);
+  }
+  print_message("coverage within 2 std errors (offset, drift, unequal noise, misaligned): pad_stiffness %d/40, "
+                "pad_damping %d/40; (estimate - truth) / std error: mean %+.2f, %+.2f, rms %.2f, %.2f\n", covered[0],
+                covered[1], zsum[0] / 40, zsum[1] / 40, sqrt(zsq[0] / 40), sqrt(zsq[1] / 40));
+  for (int j = 0; j < 2; j++) assert_true(covered[j] >= 34);
+  for (int k = 0; k < 3; k++) phys_trace_free(&data[k]);
+}
+
 /* Always the same answer: a model that counts its calls and fails on demand. */
 static int toy_model(void *user, size_t trace, const double *p, size_t np, const double *x, size_t n, double *out,
                      char *msg, size_t size) {
@@ -464,7 +560,7 @@ int main(void) {
       cmocka_unit_test(test_api_validation),   cmocka_unit_test(test_noise_free_recovery),
       cmocka_unit_test(test_coverage),         cmocka_unit_test(test_joint_speeds),
       cmocka_unit_test(test_compression),      cmocka_unit_test(test_unidentifiable),
-      cmocka_unit_test(test_drop_gravity),
+      cmocka_unit_test(test_drop_gravity),     cmocka_unit_test(test_coverage_measured),
   };
   return cmocka_run_group_tests(tests, setup, teardown);
 }

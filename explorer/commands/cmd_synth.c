@@ -32,7 +32,8 @@
 
 /* The options of synth besides those it shares with fit (model_options.h). */
 enum { OPT_OUT = 256, OPT_DEVICE, OPT_SAMPLE_RATE, OPT_RANGE, OPT_NOISE, OPT_SEED, OPT_DT, OPT_DURATION,
-       OPT_TIME_SHIFT, OPT_MAX_DISP, OPT_POINTS, OPT_CASES, OPT_JSON, OPT_HELP };
+       OPT_TIME_SHIFT, OPT_MAX_DISP, OPT_POINTS, OPT_CASES, OPT_JSON, OPT_LEAD_IN, OPT_BASELINE_OFFSET,
+       OPT_BASELINE_DRIFT, OPT_TAIL, OPT_HELP };
 
 static const struct option own_options[] = {
     {"out", required_argument, NULL, OPT_OUT},
@@ -48,6 +49,10 @@ static const struct option own_options[] = {
     {"points", required_argument, NULL, OPT_POINTS},
     {"cases", required_argument, NULL, OPT_CASES},
     {"json", no_argument, NULL, OPT_JSON},
+    {"lead-in", required_argument, NULL, OPT_LEAD_IN},
+    {"baseline-offset", required_argument, NULL, OPT_BASELINE_OFFSET},
+    {"baseline-drift", required_argument, NULL, OPT_BASELINE_DRIFT},
+    {"tail", required_argument, NULL, OPT_TAIL},
     {"help", no_argument, NULL, OPT_HELP},
     {NULL, 0, NULL, 0},
 };
@@ -66,6 +71,10 @@ typedef struct {
   double dt;               /* [s]; 0 = automatic (fine) */
   double duration;         /* [s]; 0 = automatic */
   double time_shift;       /* [s] added to every written time */
+  double lead_in;          /* [s] recorded before the contact (the run's approach time); 0: the default 1 ms */
+  double baseline_offset;  /* [N] added to every written force (a load cell's zero error) */
+  double baseline_drift;   /* [N/s] added times the time since the first sample (its drift) */
+  double tail;             /* [s] impact tests: recorded after the run's end (separated: 0 N and noise) */
   double max_displacement; /* [m] compression tests */
   long points;
   const char *cases_dir;
@@ -104,6 +113,10 @@ static void print_help(void) {
       "  --noise F               Gaussian noise: a force [N] or a percentage of the peak force ('1%%')\n"
       "  --seed N                seed of the noise (default 1)\n"
       "  --time-shift T          added to every written time [s] (the model's contact is at 1 ms)\n"
+      "  --lead-in T             record T [s] before the contact (default 1 ms; measured traces have ~10 ms)\n"
+      "  --baseline-offset F     add F [N] to every force (a load cell's zero error)\n"
+      "  --baseline-drift R      add R [N/s] times the time since the first sample (its drift)\n"
+      "  --tail T                impact: record T [s] more after the robot separated (0 N and noise)\n"
       "Run:\n"
       "  --dt STEP               simulation step [s] (default: a fine fixed step, 500 per fastest period)\n"
       "  --duration T            longest run [s] (default 2 s impact, 0.3 s drop: it comes to rest)\n"
@@ -143,6 +156,15 @@ static int parse_noise(const units_system *sys, const char *text, synth_args *a,
   return cli_quantity(sys, "noise", text, "N", "N", 1, &a->noise, err);
 }
 
+/* A quantity of either sign (a baseline) in `unit` into *out. Returns 0 or 2. */
+static int signed_quantity(const units_system *sys, const char *option, const char *text, const char *unit, double *out,
+                           char *err) {
+  char why[256];
+  if (units_parse(sys, text, unit, unit, out, why, sizeof why) != UNITS_OK) return cli_fail(err, "--%s: %s", option, why);
+  if (!isfinite(*out)) return cli_fail(err, "--%s: must be finite, not '%s'", option, text);
+  return 0;
+}
+
 /* One argument (mopt_apply_fn) into *args (synth_args); returns 0, 2 (bad usage) or -1 (help printed).
  * Model values that depend on the pad law are kept as text and read afterwards. */
 static int apply_option(const units_system *sys, void *args, int code, const char *arg, char *err) {
@@ -170,6 +192,10 @@ static int apply_option(const units_system *sys, void *args, int code, const cha
         return cli_fail(err, "--time-shift: %s", why);
       return 0;
     }
+    case OPT_LEAD_IN: return cli_quantity(sys, "lead-in", arg, "s", "s", 0, &a->lead_in, err);
+    case OPT_BASELINE_OFFSET: return signed_quantity(sys, "baseline-offset", arg, "N", &a->baseline_offset, err);
+    case OPT_BASELINE_DRIFT: return signed_quantity(sys, "baseline-drift", arg, "N/s", &a->baseline_drift, err);
+    case OPT_TAIL: return cli_quantity(sys, "tail", arg, "s", "s", 1, &a->tail, err);
     case OPT_MAX_DISP: return cli_quantity(sys, "max-displacement", arg, "m", "mm", 0, &a->max_displacement, err);
     case OPT_POINTS: {
       char *end;
@@ -238,6 +264,21 @@ static int write_compression(const synth_args *a, double *peak, size_t *count, c
   return 0;
 }
 
+/* Appends a->tail seconds of a separated load cell (0 N with the baseline and the device's noise, its own
+ * seed, read as the device reads: below 0 as 0) to *trace at the device's rate. Returns 0 or -1 when out
+ * of memory. */
+static int record_tail(const synth_args *a, const phys_device *dev, phys_trace *trace) {
+  unsigned short state[3] = {0x1234, (unsigned short)(dev->seed & 0xFFFF), (unsigned short)((dev->seed >> 16) ^ 0x5A5A)};
+  double step = 1.0 / dev->sample_rate, last = trace->n ? trace->time[trace->n - 1] : 0;
+  size_t count = (size_t)ceil(a->tail / step);
+  for (size_t i = 1; i <= count; i++) {
+    double t = last + (double)i * step, noise = dev->noise_std > 0 ? dev->noise_std * gaussian(state) : 0;
+    double f = a->baseline_offset + a->baseline_drift * (t - trace->time[0]) + noise;
+    if (phys_trace_push(trace, t, fmin(fmax(f, 0.0), dev->range_max)) != PHYS_OK) return -1;
+  }
+  return 0;
+}
+
 /* Runs and records an impact or drop test and writes it. Returns 0, 1 or 2. */
 static int write_impact(synth_args *a, phys_result *r, char *err) {
   phys_options o;
@@ -245,9 +286,13 @@ static int write_impact(synth_args *a, phys_result *r, char *err) {
   phys_model *m = &a->model;
   m->speed = a->test.speed;
   m->gravity = a->test.kind == FORWARD_DROP ? FORWARD_GRAVITY : 0.0;
+  if (a->lead_in > 0) o.approach_time = a->lead_in;
   o.dt = a->dt > 0 ? a->dt : forward_fit_step(m, &o, 0) / 10;
   if (a->dt == 0) o.dt = o.approach_time / ceil(o.approach_time / o.dt - 1e-9);
   o.approach_time = forward_contact_approach(&o);
+  /* run to the first negative load, as fit's forward model does: a run stopped at 1 % of the peak would
+   * leave a step to the --tail's 0 N that no model has */
+  o.onset_fraction = o.onset_force = 0;
   o.max_duration = a->duration > 0 ? a->duration : a->test.kind == FORWARD_DROP ? 0.3 : 2.0;
   char why[CLI_ERR_SIZE - 64] = "";
   if (phys_model_check(m, &o, why, sizeof why) != PHYS_OK) return cli_fail(err, "%s", why);
@@ -256,7 +301,10 @@ static int write_impact(synth_args *a, phys_result *r, char *err) {
   phys_world *w = phys_world_create(why, sizeof why);
   if (!w) return err_set(err, CLI_ERR_SIZE, 1, "cannot create the physics world: %s", why);
   phys_status st = phys_simulate(w, m, &o, &dev, r, why, sizeof why);
-  if (st == PHYS_OK && (!isnan(a->noise_percent) || a->noise > 0)) {
+  int baseline = a->baseline_offset != 0 || a->baseline_drift != 0;
+  for (size_t i = 0; st == PHYS_OK && baseline && i < r->load_cell.n; i++) /* the load cell's, before the device */
+    r->load_cell.force[i] += a->baseline_offset + a->baseline_drift * (r->load_cell.time[i] - r->load_cell.time[0]);
+  if (st == PHYS_OK && (!isnan(a->noise_percent) || a->noise > 0 || baseline)) {
     /* the noise level may depend on the peak: record again with it */
     dev.noise_std = isnan(a->noise_percent) ? a->noise : 0.01 * a->noise_percent * r->features.peak_force;
     int saturated = 0;
@@ -265,6 +313,8 @@ static int write_impact(synth_args *a, phys_result *r, char *err) {
   }
   phys_world_free(w);
   if (st != PHYS_OK) return err_set(err, CLI_ERR_SIZE, st == PHYS_ERR_INVALID ? 2 : 1, "simulation failed: %s", why);
+  if (a->tail > 0 && a->test.kind == FORWARD_IMPACT && record_tail(a, &dev, &r->recorded))
+    return err_set(err, CLI_ERR_SIZE, 1, "out of memory");
   for (size_t i = 0; i < r->recorded.n; i++) r->recorded.time[i] += a->time_shift;
   if (explorer_write_trace_csv(a->out, &r->recorded, err, CLI_ERR_SIZE) != 0) return 1;
   a->dt = o.dt;

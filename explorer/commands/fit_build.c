@@ -43,7 +43,8 @@ static int read_traces(fitcmd_args *a, char *err) {
       return cli_fail(err, "%s: give --robot-mass (the moving mass of its impact or drop test) after it, or once "
                       "before the first trace for every trace", it->path);
     int rc = compression ? fitcmd_noise_from_differences(it->data.force, it->data.n, &it->pre.noise)
-                         : fitcmd_precontact_analyse(it->data.time, it->data.force, it->data.n, &it->pre);
+                         : fitcmd_precontact_analyse(it->data.time, it->data.force, it->data.n,
+                                                     it->test.kind == FORWARD_IMPACT, &it->pre);
     if (rc) return err_set(err, CLI_ERR_SIZE, 1, "out of memory");
     it->noise = isnan(it->set.noise) ? it->pre.noise : it->set.noise;
     if (!(it->noise > 0)) it->noise = 1e-9; /* a compression test without noise */
@@ -258,6 +259,9 @@ static int add_to_problem(const fitcmd_args *a, fitcmd_run *run, char *err) {
       t.baseline_drift = it->pre.baseline_drift;
       t.fit_baseline_offset = a->fit_baseline_offset;
       t.fit_baseline_drift = a->fit_baseline_drift;
+      /* a trace without a negative reading comes from a device that reads negative forces as 0 */
+      t.clip_at_zero = 1;
+      for (size_t i = 0; i < it->data.n && t.clip_at_zero; i++) t.clip_at_zero = it->data.force[i] >= 0;
     }
     if (fit_add_trace(run->problem, &t, why, sizeof why) != FIT_OK) return cli_fail(err, "%s", why);
   }

@@ -37,32 +37,76 @@ static size_t first_at(const double *f, size_t n, double level) {
   return n;
 }
 
-/* Least-squares line b + s (t - t0) through samples [0, m) with the standard deviation of its residuals
- * and the standard error of s. */
-static void line_fit(const double *t, const double *f, size_t m, fitcmd_precontact *o) {
-  double mt = 0, mf = 0, stt = 0, stf = 0, ss = 0;
-  for (size_t i = 0; i < m; i++) mt += t[i] - t[0], mf += f[i];
-  mt /= (double)m;
-  mf /= (double)m;
-  for (size_t i = 0; i < m; i++) {
-    double dt = t[i] - t[0] - mt;
-    stt += dt * dt;
-    stf += dt * (f[i] - mf);
-  }
-  double s = stt > 0 ? stf / stt : 0, b = mf - s * mt;
-  for (size_t i = 0; i < m; i++) {
-    double e = f[i] - b - s * (t[i] - t[0]);
-    ss += e * e;
-  }
-  o->noise = sqrt(ss / (double)(m - 2));
-  o->drift_estimate = s;
-  o->drift_std_error = stt > 0 ? o->noise / sqrt(stt) : NAN;
-  int significant = fabs(s) > FITCMD_DRIFT_SIGNIFICANCE * o->drift_std_error;
-  o->baseline_drift = significant ? s : 0;
-  o->baseline_offset = significant ? b : mf;
+/* 1 when sample i is a baseline sample of *o: before the contact, or after it when that is used. */
+static int baseline_sample(const fitcmd_precontact *o, const double *t, size_t i) {
+  return t[i] < o->end || (o->samples_after > 0 && t[i] > o->start_after);
 }
 
-int fitcmd_precontact_analyse(const double *t, const double *f, size_t n, fitcmd_precontact *o) {
+/* The median of the m values v (sorted in place); 0 when m is 0. */
+static double median(double *v, size_t m) {
+  if (m == 0) return 0;
+  qsort(v, m, sizeof *v, compare_doubles);
+  return m % 2 ? v[m / 2] : 0.5 * (v[m / 2 - 1] + v[m / 2]);
+}
+
+/* The median force and time of the samples i with t[i] in [lo, hi] into *force, *time; their count. */
+static size_t window_median(const double *t, const double *f, size_t n, double lo, double hi, double *scratch,
+                            double *force, double *time) {
+  size_t m = 0, first = n, last = 0;
+  for (size_t i = 0; i < n; i++)
+    if (t[i] >= lo && t[i] <= hi) scratch[m++] = f[i], first = first < i ? first : i, last = i;
+  *force = median(scratch, m);
+  *time = m ? 0.5 * (t[first] + t[last]) : NAN;
+  return m;
+}
+
+/* The baseline from the medians of the windows before and after the contact (a device that reads
+ * negative forces as 0 clips a zero baseline's noise: the median is unbiased, a mean is not), its drift
+ * from the two windows when there are both; the noise from the baseline samples' spread about that line
+ * (1.4826 MAD), unless they are clipped (a fifth at exactly 0) and it comes from second differences. */
+static int baseline_fit(const double *t, const double *f, size_t n, fitcmd_precontact *o) {
+  double *w = malloc(n * sizeof *w);
+  if (!w) return -1;
+  double m1, t1, m2 = 0, t2 = NAN;
+  size_t n1 = window_median(t, f, n, -INFINITY, o->end - 1e-300, w, &m1, &t1), n2 = 0;
+  if (o->samples_after) n2 = window_median(t, f, n, o->start_after + 1e-300, INFINITY, w, &m2, &t2);
+  o->drift_estimate = n1 && n2 ? (m2 - m1) / (t2 - t1) : 0;
+  size_t m = 0, zeros = 0;
+  for (size_t i = 0; i < n; i++)
+    if (baseline_sample(o, t, i)) w[m++] = f[i] - (m1 + o->drift_estimate * (t[i] - t1)), zeros += f[i] == 0;
+  for (size_t i = 0; i < m; i++) w[i] = fabs(w[i]);
+  o->noise = 1.4826 * median(w, m);
+  free(w);
+  o->clipped = 5 * zeros >= m;
+  o->noise_from_precontact = !o->clipped;
+  o->baseline_estimated = 1;
+  if (!o->noise_from_precontact && fitcmd_noise_from_differences(f, n, &o->noise)) return -1;
+  /* the medians' standard errors: 1.2533 sigma / sqrt(count) */
+  o->drift_std_error = n1 && n2 ? 1.2533 * o->noise * sqrt(1.0 / (double)n1 + 1.0 / (double)n2) / (t2 - t1) : NAN;
+  int significant = fabs(o->drift_estimate) > FITCMD_DRIFT_SIGNIFICANCE * o->drift_std_error;
+  o->baseline_drift = significant ? o->drift_estimate : 0;
+  o->baseline_offset = m1 - o->baseline_drift * (t1 - t[0]);
+  return 0;
+}
+
+/* The samples after the contact of an impact test: from the last fall through 10 % of the peak on, later
+ * by the fall from 50 % to 10 % again; their count into o->samples_after (0 when none). */
+static void after_contact(const double *t, const double *f, size_t n, double peak, fitcmd_precontact *o) {
+  size_t last10 = n, last50 = n;
+  for (size_t i = n; i-- > 0;) {
+    if (last10 == n && f[i] >= 0.1 * peak) last10 = i;
+    if (f[i] >= 0.5 * peak) {
+      last50 = i;
+      break;
+    }
+  }
+  o->samples_after = 0;
+  if (last10 == n || last50 == n) return;
+  o->start_after = t[last10] + fmax(t[last10] - t[last50], t[1] - t[0]);
+  for (size_t i = n; i-- > 0 && t[i] > o->start_after;) o->samples_after++;
+}
+
+int fitcmd_precontact_analyse(const double *t, const double *f, size_t n, int after, fitcmd_precontact *o) {
   *o = (fitcmd_precontact){.drift_std_error = NAN};
   double peak = -INFINITY;
   for (size_t i = 0; i < n; i++) peak = fmax(peak, f[i]);
@@ -72,9 +116,9 @@ int fitcmd_precontact_analyse(const double *t, const double *f, size_t n, fitcmd
   /* the samples well before the rise: ahead of 10 % of the peak by the rise from 10 % to 50 % again */
   o->end = t[i10] - fmax(t[i50] - t[i10], t[1] - t[0]);
   while (o->samples < n && t[o->samples] < o->end) o->samples++;
+  if (after) after_contact(t, f, n, peak, o);
   if (o->samples >= FITCMD_PRECONTACT_MIN) {
-    line_fit(t, f, o->samples, o);
-    o->noise_from_precontact = 1;
+    if (baseline_fit(t, f, n, o)) return -1;
   } else {
     o->drift_estimate = 0;
     if (fitcmd_noise_from_differences(f, n, &o->noise)) return -1;

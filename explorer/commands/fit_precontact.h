@@ -1,6 +1,8 @@
-/* explorer/commands/fit_precontact.h: what a measured time trace says before its contact — its onset, its
+/* explorer/commands/fit_precontact.h: what a measured time trace says outside its contact — its onset, its
  * baseline (the reading offset and drift of the load cell) and its noise — from which `fit` aligns the
- * trace, subtracts or starts the baseline, and weights the residuals. */
+ * trace, subtracts or starts the baseline, and weights the residuals. The baseline samples are those
+ * before the contact and, for an impact test (whose force returns to 0 once the robot separates), those
+ * after it: the drift is then resolved over the whole trace instead of extrapolated from its start. */
 #ifndef EXPLORER_FIT_PRECONTACT_H
 #define EXPLORER_FIT_PRECONTACT_H
 
@@ -20,23 +22,31 @@
 typedef struct {
   size_t samples;          /* before the contact (those with x < end) */
   double end;              /* [s] where they end: ahead of the onset by the rise from 10 % to 50 % of the peak */
-  double baseline_offset;  /* [N] at the trace's first sample; 0 with too few samples */
+  size_t samples_after;    /* after the contact (x > start_after; impact tests only, else 0) */
+  double start_after;      /* [s] where they start: after the last fall through 10 % of the peak by the fall
+                              from 50 % to 10 % */
+  double baseline_offset;  /* [N] at the trace's first sample: the median before the contact (drift removed);
+                              0 with too few samples */
   double baseline_drift;   /* [N/s]; 0 unless significant (FITCMD_DRIFT_SIGNIFICANCE) */
-  double drift_estimate;   /* [N/s] the drift the samples show, significant or not (0 with too few) */
-  double drift_std_error;  /* [N/s] its standard error (NAN with too few) */
-  double noise;            /* [N] standard deviation of the noise: of the samples about their line, or with
-                              too few of them from the whole trace's second differences (see below) */
-  int noise_from_precontact; /* 1: from the pre-contact samples; 0: from second differences */
+  double drift_estimate;   /* [N/s] the medians' slope before to after the contact, significant or not (0
+                              without samples after the contact) */
+  double drift_std_error;  /* [N/s] its standard error (NAN without samples after the contact) */
+  double noise;            /* [N] standard deviation of the noise: 1.4826 MAD of the baseline samples about
+                              their line, or from the whole trace's second differences (below) when they
+                              are too few or clipped at 0 (a fifth of them read exactly 0) */
+  int noise_from_precontact; /* 1: from the baseline samples; 0: from second differences */
+  int baseline_estimated;  /* 1: enough samples before the contact (FITCMD_PRECONTACT_MIN); else baseline 0 */
+  int clipped;             /* 1: a fifth of the baseline samples read exactly 0 (a device clipping at 0) */
   double onset;            /* [s] the first rise through threshold above the baseline (interpolated) */
   double threshold;        /* [N] that threshold above the baseline: max(4 noise, 2 % of the peak) */
   double peak;             /* [N] the largest force above the baseline */
 } fitcmd_precontact;
 
-/* The pre-contact analysis of samples (t[i] [s] strictly increasing, f[i] [N]), n >= 3 into *out. Without
- * enough samples before the contact the baseline is 0 and the noise comes from the median absolute second
+/* The analysis of samples (t[i] [s] strictly increasing, f[i] [N]), n >= 3 into *out; `after`: use the
+ * samples after the contact too (impact tests). Without enough baseline samples the baseline is 0 and the noise comes from the median absolute second
  * difference of the whole trace (robust to the pulse's curvature, which at kHz rates is far below noise).
  * Returns 0, or -1 when out of memory. */
-int fitcmd_precontact_analyse(const double *t, const double *f, size_t n, fitcmd_precontact *out);
+int fitcmd_precontact_analyse(const double *t, const double *f, size_t n, int after, fitcmd_precontact *out);
 
 /* The noise [N] of a force series f[0..n) from its median absolute second difference (n >= 3; 0 when
  * shorter): sigma = 1.4826 MAD / sqrt(6) for independent noise. Returns -1 when out of memory, else 0. */

@@ -117,9 +117,12 @@ static const fit_estimate *trace_estimate(const fit_result *r, size_t k, fit_est
 /* Where trace k's noise comes from, in words. */
 static void noise_source(const fitcmd_item *it, char *buf, size_t size) {
   if (!isnan(it->set.noise)) snprintf(buf, size, "given by --noise");
+  else if (it->pre.noise_from_precontact && it->pre.samples_after)
+    snprintf(buf, size, "from the %zu samples before and %zu after the contact", it->pre.samples, it->pre.samples_after);
   else if (it->pre.noise_from_precontact) snprintf(buf, size, "from the %zu samples before the contact", it->pre.samples);
   else snprintf(buf, size, "from the trace's second differences%s",
-                it->test.kind == FORWARD_COMPRESSION ? "" : ": too few samples before the contact");
+                it->test.kind == FORWARD_COMPRESSION ? "" : it->pre.clipped ? ": the samples outside the contact read 0 (clipped)"
+                                                       : ": too few samples before the contact");
 }
 
 /* Trace k's baseline in words: fitted, from the samples before the contact, or none. */
@@ -128,12 +131,14 @@ static void baseline_words(const fitcmd_item *it, const fit_result *r, size_t k,
   double b0 = b ? b->value : it->pre.baseline_offset, b1 = s ? s->value : it->pre.baseline_drift;
   int n = snprintf(buf, size, "baseline %.4g N%s + drift %.4g N/s%s", b0, b ? " (fitted)" : "", b1, s ? " (fitted)" : "");
   if (n < 0 || (size_t)n >= size || (b && s)) return;
-  if (!it->pre.noise_from_precontact)
+  if (!it->pre.baseline_estimated)
     snprintf(buf + n, size - (size_t)n, " (too few samples before the contact to estimate it)");
+  else if (!it->pre.samples_after && !s)
+    snprintf(buf + n, size - (size_t)n, " (the median before the contact; no samples after it to resolve a drift)");
   else if (!s && it->pre.baseline_drift == 0)
-    snprintf(buf + n, size - (size_t)n, " (from the samples before the contact; their drift %.3g +- %.2g N/s is not "
+    snprintf(buf + n, size - (size_t)n, " (from the samples outside the contact; their drift %.3g +- %.2g N/s is not "
              "significant)", it->pre.drift_estimate, it->pre.drift_std_error);
-  else snprintf(buf + n, size - (size_t)n, " (from the samples before the contact)");
+  else snprintf(buf + n, size - (size_t)n, " (from the samples outside the contact)");
 }
 
 /* One trace: noise, baseline, onset and offset, quality. */
@@ -214,7 +219,7 @@ static cJSON *traces_json(const fitcmd_args *a, const fitcmd_run *run) {
     cJSON_AddNumberToObject(o, "samples", (double)it->data.n);
     json_number(o, "noise_N", it->noise);
     cJSON_AddStringToObject(o, "noise_source", !isnan(it->set.noise) ? "given" : it->pre.noise_from_precontact
-                                                  ? "pre-contact" : "second-differences");
+                                                  ? "outside-contact" : "second-differences");
     json_number(o, "rms_N", r->traces[k].rms);
     json_number(o, "r_squared", r->traces[k].r_squared);
     cJSON_AddItemToArray(traces, o);
@@ -229,9 +234,10 @@ static cJSON *traces_json(const fitcmd_args *a, const fitcmd_run *run) {
     const fit_estimate *tau = trace_estimate(r, k, FIT_EST_TIME_OFFSET);
     json_number(o, "baseline_offset_N", b ? b->value : it->pre.baseline_offset);
     json_number(o, "baseline_drift_N_per_s", s ? s->value : it->pre.baseline_drift);
-    cJSON_AddStringToObject(o, "baseline_source", b || s ? "fitted" : it->pre.noise_from_precontact ? "pre-contact"
+    cJSON_AddStringToObject(o, "baseline_source", b || s ? "fitted" : it->pre.baseline_estimated ? "outside-contact"
                                                                                                      : "none");
     cJSON_AddNumberToObject(o, "precontact_samples", (double)it->pre.samples);
+    cJSON_AddNumberToObject(o, "postcontact_samples", (double)it->pre.samples_after);
     json_number(o, "onset_s", it->pre.onset);
     json_number(o, "time_offset_s", tau ? tau->value : it->offset);
     cJSON_AddBoolToObject(o, "time_offset_fitted", tau != NULL);
