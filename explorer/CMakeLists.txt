@@ -77,7 +77,8 @@ pfmd_layer(pfmd_commands
   commands/fit_report.c
   commands/fit_material.c
   commands/fit_precontact.c
-  commands/fit_gate.c)
+  commands/fit_gate.c
+  commands/fit_chart.c)
 target_link_libraries(pfmd_commands PUBLIC pfmd_sweep pfmd_fit PRIVATE ${MATH_LIBRARY})
 
 add_executable(pfmd-explorer main.c)

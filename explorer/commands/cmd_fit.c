@@ -19,6 +19,7 @@
 #include "explorer/commands/commands.h"
 #include "explorer/commands/fit_args.h"
 #include "explorer/commands/fit_build.h"
+#include "explorer/commands/fit_chart.h"
 #include "explorer/commands/fit_gate.h"
 #include "explorer/commands/fit_material.h"
 #include "explorer/commands/fit_report.h"
@@ -374,6 +375,7 @@ static int run_fit(const units_system *sys, int argc, char **argv, fitcmd_args *
   if (st != FIT_OK) return err_set(err, CLI_ERR_SIZE, st == FIT_ERR_INVALID || st == FIT_ERR_MODEL ? 2 : 1, "%s", why);
   if (run->result.stop == FIT_STOP_FAILURE) return err_set(err, CLI_ERR_SIZE, 1, "Ceres failed: %s", run->result.stop_message);
   int poor = fitcmd_fit_poor(a, run);
+  if (a->chart && (rc = fitcmd_write_chart(a, run, err))) return rc;
   if (a->material_out && !poor && (rc = fitcmd_write_material(a, run, err))) return rc;
   char warn[FITCMD_MAX_WARNINGS][FITCMD_WARNING_SIZE];
   size_t nwarn = fitcmd_warnings(a, run, warn, FITCMD_MAX_WARNINGS - 1);

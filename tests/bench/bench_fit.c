@@ -1,4 +1,5 @@
-/* tests/bench/bench_fit.c: time of a fit from 3 traces of ~1000 samples (prints a table).
+/* tests/bench/bench_fit.c: time of a fit from 3 traces of ~1000 samples (prints a table): 2 and 3 model
+ * parameters, alone, with each trace's time offset (as `fit` runs by default), and with its baseline too.
  *
  * Not a timed test: it prints figures, each the median of several repetitions. The traces are the seed's
  * abdomen set-up (10 N/mm spring, SH10-like pad 30 N/mm and 40 N s/m, bumper 0.1 kg) hit by a 6.5 kg
@@ -59,7 +60,9 @@ typedef struct {
   double rel_se[3]; /* relative standard errors */
 } fit_figures;
 
-static void fit_once(const phys_model *truth, const phys_model *start, int nparams, const double *speeds,
+/* One fit of nparams of c_D, d_D, c_S; `aligned` 1: each trace's time offset fitted too (as `fit` does by
+ * default), 2: and its baseline offset and drift. */
+static void fit_once(const phys_model *truth, const phys_model *start, int nparams, int aligned, const double *speeds,
                      phys_trace *data, fit_figures *out) {
   phys_options o;
   phys_options_default(&o);
@@ -87,6 +90,10 @@ static void fit_once(const phys_model *truth, const phys_model *start, int npara
     ft.x = data[k].time;
     ft.force = data[k].force;
     ft.n = data[k].n;
+    ft.fit_offset = aligned >= 1;
+    ft.offset_lower = -0.02;
+    ft.offset_upper = 0.02;
+    ft.fit_baseline_offset = ft.fit_baseline_drift = aligned >= 2;
     if (fit_add_trace(p, &ft, msg, sizeof msg) != FIT_OK) die("trace", msg);
   }
   fit_result r = {0};
@@ -95,7 +102,7 @@ static void fit_once(const phys_model *truth, const phys_model *start, int npara
   out->iterations = r.iterations;
   out->evaluations = r.model_calls;
   out->simulations = forward_simulations(fw);
-  for (size_t v = 0; v < r.count; v++) {
+  for (size_t v = 0; v < (size_t)nparams; v++) {
     double t = forward_param_get(truth, r.estimates[v].model_index);
     out->error[v] = r.estimates[v].value / t - 1;
     out->rel_se[v] = r.estimates[v].std_error / r.estimates[v].value;
@@ -129,19 +136,22 @@ int main(int argc, char **argv) {
   start.pad_damping *= 0.7;
   start.spring_stiffness *= 1.2;
   printf("fit of 3 traces (%zu samples in all, 1 %% noise), start 30 %% off; median of %d runs\n", samples, reps);
-  printf("%-28s %9s %6s %6s %6s  %s\n", "parameters", "time [s]", "iter", "evals", "sims", "errors / std errors [%]");
-  for (int np = 2; np <= 3; np++) {
+  printf("%-34s %9s %6s %6s %6s  %s\n", "parameters", "time [s]", "iter", "evals", "sims", "errors / std errors [%]");
+  static const char *const extra[3] = {"", " + 3 offsets", " + offsets, baselines"};
+  for (int row = 0; row < 6; row++) {
+    int np = 2 + row % 2, aligned = row / 2;
     phys_model s = start;
     if (np == 2) s.spring_stiffness = truth.spring_stiffness;
     double t[64];
     fit_figures f = {0};
     for (int r = 0; r < reps; r++) {
-      fit_once(&truth, &s, np, speeds, data, &f);
+      fit_once(&truth, &s, np, aligned, speeds, data, &f);
       t[r] = f.seconds;
     }
     qsort(t, (size_t)reps, sizeof *t, cmp);
-    printf("%-28s %9.3f %6d %6ld %6ld ", np == 2 ? "c_D, d_D" : "c_D, d_D, c_S", t[reps / 2], f.iterations,
-           f.evaluations, f.simulations);
+    char label[64];
+    snprintf(label, sizeof label, "%s%s", np == 2 ? "c_D, d_D" : "c_D, d_D, c_S", extra[aligned]);
+    printf("%-34s %9.3f %6d %6ld %6ld ", label, t[reps / 2], f.iterations, f.evaluations, f.simulations);
     for (int v = 0; v < np; v++) printf(" %+.3f/%.3f", 100 * f.error[v], 100 * f.rel_se[v]);
     printf("\n");
   }
