@@ -164,6 +164,32 @@ for seed in 1 2 3 4 5 6 7 8 9 10; do
 done
 if [ "$verdicts" = "$(printf 'id %.0s' 1 2 3 4 5 6 7 8 9 10)" ]; then pass; else fail "stiff pad verdicts over 10 seeds: $verdicts"; fi
 
+# A progressive pad (Hunt-Crossley: F = c (d / 1 mm)^n (1 + alpha d'), c 50 N, n 1.5, alpha 0.8 s/m) from two
+# drop tests and a compression test together, written in the materials.yaml form.
+hc=(--pad-model hunt-crossley --pad-stiffness 1.5811e6 --pad-damping 1.2649e6 --pad-exponent 1.5 --spring 25)
+for h in 30 60; do
+  "$exe" synth --out "$tmp/hd$h.csv" --drop-height ${h}mm --robot-mass 2kg "${hc[@]}" --noise 0.5% --seed $h --lead-in 10ms \
+    >/dev/null || fail "synth Hunt-Crossley drop"
+done
+"$exe" synth --out "$tmp/hcpad.csv" --compression pad "${hc[@]}" --max-displacement 5mm --noise 0.3% >/dev/null ||
+  fail "synth Hunt-Crossley compression"
+if "$exe" fit --pad-model hunt-crossley --pad-stiffness 1e6 --pad-damping 1e6 --pad-exponent 1.3 --spring 25 --robot-mass 2kg \
+  "$tmp/hd30.csv" --drop-height 30mm "$tmp/hd60.csv" --drop-height 60mm "$tmp/hcpad.csv" --compression pad \
+  --fit pad_stiffness,pad_damping,pad_exponent --material-out "$tmp/hc.yaml" --material-name SH50-fit >/dev/null 2>&1 &&
+  python3 -c "
+import re
+text = open('$tmp/hc.yaml').read()
+keys = dict(re.findall(r'^\s+(\w+): (\S+)$', text, re.M))
+assert keys['pad_law'] == 'hunt-crossley' and keys['illustrative'] == 'false', keys
+assert abs(float(keys['force_at_1mm_N']) / 50 - 1) < 0.02 and abs(float(keys['exponent']) - 1.5) < 0.01
+assert abs(float(keys['damping_s_per_m']) / 0.8 - 1) < 0.06 and 'shore_A' not in keys, keys
+assert 'force_at_1mm_N   c, the static force at 1 mm' in text
+"; then pass; else fail "Hunt-Crossley material: $(cat "$tmp/hc.yaml" 2>&1)"; fi
+
+# --chart: a PNG of the fit (one column per trace)
+if "$exe" fit "${start[@]}" "${measured[@]}" --fit pad_stiffness,pad_damping --chart "$tmp/fit.png" >/dev/null 2>&1 &&
+  [ "$(head -c 8 "$tmp/fit.png" | od -An -tx1 | tr -d ' \n')" = "89504e470d0a1a0a" ]; then pass; else fail "--chart"; fi
+
 # Unidentifiable: c_D and c_S from one trace with a 1 g bumper act in series; the fit says so.
 "$exe" synth --out "$tmp/light.csv" --speed 300mm/s --robot-mass 6.5kg "${pfmd[@]}" --bumper-mass 1g --noise 1% \
   >/dev/null || fail "synth light bumper"

@@ -77,24 +77,36 @@ static void print_help(void) {
       "Usage: " PROG " TRACE TEST [TRACE TEST ...] --fit NAME,... [options]\n"
       "Identifies PFMD parameters from measured traces: each trace is compared with the physics scenario\n"
       "(the one 'simulate' runs) at its sample times, and Ceres adjusts the parameters named by --fit.\n"
-      "Several traces are fitted jointly; each takes the TEST option after it (one before the first trace\n"
-      "serves every trace without its own: 'fit --speed 300 --fit ... -- -x.csv'):\n"
+      "Several traces are fitted jointly. Per-trace options (the TEST, --robot-mass, --time-offset, --noise)\n"
+      "apply to the trace before them; given before the first trace they are every trace's default\n"
+      "('fit --robot-mass 6.5kg a.csv --speed 200 b.csv --drop-height 30mm --robot-mass 2kg ...'); each\n"
+      "once per trace. The TEST options:\n"
       "  --speed V               impact test on the fixed PFMD at V [mm/s] (horizontal: no gravity)\n"
       "  --drop-height H         drop test from H [mm] (arrives at sqrt(2 g H); gravity acts throughout)\n"
       "  --drop-speed V          drop test with the measured impact speed V [mm/s]\n"
       "  --compression ELEMENT   quasi-static compression test of pad, spring or stack: a CSV with a\n"
       "                          displacement column (m, mm or um) and a force column (N, kN, daN)\n"
-      "  --time-offset T         the trace's time offset [s] (measured = model time + T; the model's\n"
-      "                          contact is at 1 ms): fixed value, or the start when time_offset is fitted\n"
-      "                          (default: 0 fixed; fitted: aligned at half the peak on the rising edge)\n\n"
+      "Per trace (after it), or every trace's default (before the first):\n"
+      "  --robot-mass M          the moving mass of an impact or drop test: the robot's apparent mass or\n"
+      "                          the drop impactor [kg], a rigid body (--impactor-mass is the same)\n"
+      "  --time-offset T         fix the trace's time offset at T [s] (measured = model time + T; the\n"
+      "                          model's contact is at 1 ms). Default: each time trace's offset is fitted,\n"
+      "                          started at its onset (first rise through max(4 noise, 2 %% of the peak)\n"
+      "                          above its baseline) less the model's onset\n"
+      "  --noise F               the trace's noise (standard deviation) [N]; default: estimated from the\n"
+      "                          samples outside the contact (1.4826 MAD), else from second differences.\n"
+      "                          Residuals are weighted by 1 / noise\n"
+      "Baseline: by default each time trace's baseline (the load cell's zero offset and drift) comes from\n"
+      "the medians of its samples before the contact and, for impact tests, after it (the drift only when\n"
+      "significant); it is added to the model and reported. --fit baseline_offset,baseline_drift fits them.\n\n"
       "What is fitted:\n"
       "  --fit LIST              comma-separated among pad_stiffness, pad_damping, spring, bumper_mass,\n"
-      "                          pad_exponent, time_offset (one offset per time trace)\n"
+      "                          pad_exponent, baseline_offset, baseline_drift (one of each per time\n"
+      "                          trace); time offsets are fitted anyway (time_offset is accepted)\n"
       "  --bound NAME=LO:HI      bounds in the option's units (either may be empty: pad_damping=0:500)\n"
       "  --loss huber|cauchy     robust loss, bending at --loss-scale F [N] (default: least squares)\n"
       "Scenario (start values of fitted parameters, values of the others; units as in 'simulate'):\n"
-      "  --robot-mass M          the moving mass: robot apparent mass or drop impactor [kg] (required\n"
-      "                          for impact and drop tests; --impactor-mass is the same)\n"
+
       "  --pad-model LAW         kelvin-voigt (default) or hunt-crossley\n"
       "  --pad-stiffness C       c_D [N/mm]; hunt-crossley: bare N/m^n\n"
       "  --pad-damping D         d_D [N s/m]; hunt-crossley: bare N s/m^(n+1)\n"
@@ -121,11 +133,19 @@ static void print_help(void) {
       "  --json                  print the results as JSON: parameters maps each fitted parameter to\n"
       "                          {value, std_error} in SI units\n"
       "  --help                  show this text\n"
-      "Each option is given once, except the TEST options and --time-offset (one per trace) and --bound;\n"
+      "  --chart FILE.png        draw each trace measured against the fitted model, the residual below,\n"
+      "                          onset and time offset marked, R^2 per trace\n"
+      "Each option is given once, except the per-trace ones (once per trace) and --bound;\n"
       "'--' ends the options (a trace named -x.csv).\n"
-      "Standard errors assume independent residuals of equal variance (the RMS of the fit); a warning\n"
+      "Standard errors come from the weighted problem at steps re-chosen at the solution (each parameter's\n"
+      "standard error), scaled by the reduced chi-square; they assume independent residuals. A warning\n"
       "names parameters the traces cannot tell apart (rank-deficient Jacobian, |correlation| > 0.95).\n"
-      "Exit status: 0 success (warnings are printed), 1 runtime failure, 2 bad input.\n");
+      "Quality gate: R^2 per trace and overall, Durbin-Watson and the largest systematic residual (moving\n"
+      "average) per trace. A trace with R^2 below 0.98, or Durbin-Watson below 1 with a systematic\n"
+      "residual above 2 %% of its peak, is not described by the model: the fit says so, writes no\n"
+      "--material-out, and exits with status 3.\n"
+      "Exit status: 0 success (warnings are printed), 1 runtime failure, 2 bad input, 3 the model does\n"
+      "not describe the traces (results printed with the warning).\n");
 }
 
 /* The settings a per-trace option goes into: the last trace's, or before the first trace the defaults. */
@@ -359,10 +379,7 @@ static int run_fit(const units_system *sys, int argc, char **argv, fitcmd_args *
   if ((rc = mopt_apply_pad(sys, MOPT_FIT, a->given_pad_stiffness, a->given_pad_damping, &a->model, err))) return rc;
   if ((rc = apply_bounds(sys, a, err))) return rc;
   if (a->model.bumper_mass == 0) a->model.bumper_mass = 0.1;
-  if (a->material_out) {
-    if (a->model.pad_law != PHYS_PAD_KELVIN_VOIGT)
-      return cli_fail(err, "--material-out: materials.yaml holds Kelvin-Voigt pads only; the Hunt-Crossley estimates "
-                  "are in the report and --json");
+  if (a->material_out && a->model.pad_law == PHYS_PAD_KELVIN_VOIGT) { /* Hunt-Crossley pads have no Shore keys */
     if (isnan(a->shore_a))
       return cli_fail(err, "--material-out: give --shore-a (the materials schema needs the nominal hardness) or "
                   "--material NAME");
