@@ -11,18 +11,6 @@
 #include "explorer/io/outfile.h"
 #include "vision/chart.h"
 
-/* Axes in cell (row, col) with a title and axis labels. */
-static vis_axes *cell(vis_figure *fig, int row, int col, const char *title, const char *x, const char *y) {
-  vis_axes_options o;
-  vis_axes_options_default(&o);
-  o.row = row;
-  o.col = col;
-  o.title = title;
-  o.x_label = x;
-  o.y_label = y;
-  return vis_axes_create(fig, &o);
-}
-
 /* The onset and the model's contact (its time offset) as vertical lines of a time trace. */
 static void mark_alignment(vis_axes *ax, const fitcmd_item *it, double tau, int labels) {
   char text[96];
@@ -45,9 +33,17 @@ static void draw_trace(vis_figure *fig, const fitcmd_args *a, const fitcmd_run *
   const char *name = strrchr(it->path, '/') ? strrchr(it->path, '/') + 1 : it->path;
   snprintf(title, sizeof title, "%s %s: R^{2} %.5f, DW %.2f%s", mopt_test_name(it->test.kind), name, q->r_squared,
            q->durbin_watson, fitcmd_trace_poor(run, k) ? ": POOR FIT" : "");
-  const char *xl = time ? "time t [ms]" : "displacement d [mm]";
-  vis_axes *top = cell(fig, 0, (int)k, title, xl, "force F [N]");
-  vis_axes *bottom = cell(fig, 1, (int)k, "residual: measured − fitted", xl, "residual [N]");
+  vis_axes_options o; /* column k: the trace above, its residual below */
+  vis_axes_options_default(&o);
+  o.col = (int)k;
+  o.x_label = time ? "time t [ms]" : "displacement d [mm]";
+  o.title = title;
+  o.y_label = "force F [N]";
+  vis_axes *top = vis_axes_create(fig, &o);
+  o.row = 1;
+  o.title = "residual: measured − fitted";
+  o.y_label = "residual [N]";
+  vis_axes *bottom = vis_axes_create(fig, &o);
   if (!top || !bottom) return;
   vis_style measured = vis_style_line(VIS_COLOR_FIXED, VIS_LINE_SOLID, "measured");
   measured.line_width = 4;
