@@ -433,7 +433,7 @@ int cmd_fit(int argc, char **argv) {
   fit_options_default(&a->options);
   a->read = trace_read_options_default();
   int rc = run_fit(sys, argc, argv, a, &run, err);
-  if (rc > 0) fprintf(stderr, PROG ": %s\n", err);
+  if (rc > 0 && err[0]) fprintf(stderr, PROG ": %s\n", err); /* 3 (a poor fit) has said why in its warnings */
   fit_result_free(&run.result);
   fit_free(run.problem);
   forward_free(run.forward);

@@ -90,6 +90,9 @@ static double estimate_factor(const fitcmd_args *a, const fit_estimate *e, const
 
 /* The correlations of the model parameters (offsets and baselines are in --json). */
 static void print_correlation(const fit_result *r) {
+  size_t models = 0;
+  for (size_t v = 0; v < r->count; v++) models += r->estimates[v].model_index >= 0;
+  if (models == 0) return;
   printf("\nCorrelation:\n  %-30s", "");
   for (size_t v = 0; v < r->count; v++)
     if (r->estimates[v].model_index >= 0) printf(" %9.9s", r->estimates[v].name);
