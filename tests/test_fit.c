@@ -428,7 +428,7 @@ static void fit_add_measured(fit_case *c, double speed, const phys_trace *data) 
 
 /* Coverage: three impact traces with a baseline offset and drift, unequal noise and misaligned starts,
  * 40 seeds: the truth of c_D and d_D lies within the reported +-2 standard errors in about 95 % of the fits
- * (accepted: 85 to 100 %; a binomial 95 % of 40 falls below 34 with probability 2 %). */
+ * (accepted: 85 to 100 %; a true 95 % falls below 34 of 40 with probability 0.3 %). Measured: 37 and 39 of 40. */
 static void test_coverage_measured(void **state) {
   (void)state;
   phys_model truth, start;
