@@ -89,6 +89,9 @@ check "the summary comes first" '[[ $(grep -n "Summary: permissible speeds" "$ou
 # formats
 "$exe" chart "$out/results.sqlite" --chart-format png >"$tmp/log" 2>&1
 check "chart --chart-format png runs" '[[ $? -eq 0 ]]'
+check "chart --chart-format png leaves no older SVG for report.html to show" \
+  '[[ $(ls "$out/charts" | grep -c "\.svg$") -eq 0 ]] && grep -q "<img src=\"charts/force_speed_UR10e_3.6kg_KOLROBOT_area8.png\"" "$out/report.html"'
+"$exe" chart "$out/results.sqlite" >/dev/null 2>&1 || fail "chart (both formats again, for the browser test)"
 rm -rf "$tmp/only_svg"
 "$exe" sweep --output "$tmp/only_svg" --quiet --chart-format svg >"$tmp/log" 2>&1
 check "sweep --chart-format svg writes no PNG" '[[ $? -eq 0 && $(ls "$tmp/only_svg/charts" | grep -c "\.png$") -eq 0 && $(ls "$tmp/only_svg/charts" | grep -c "\.svg$") -gt 100 ]]'
