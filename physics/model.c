@@ -21,6 +21,8 @@ void phys_model_default(phys_model *m) {
       .force_threshold = 100.0,
       .reaction_time = 0.01,
       .brake_deceleration = 10.0,
+      .controller_cycle = 2e-3,    /* a 500 Hz safety controller (UR e-Series), cases/robots.yaml */
+      .drive_force_limit = 400.0,  /* of the order of a UR10e's elbow torque over its lever arm */
       .pad_law = PHYS_PAD_KELVIN_VOIGT,
       .pad_stiffness = 100e3, /* illustrative: no public source gives c_D (design.md §5) */
       .pad_damping = 50.0,    /* illustrative */
@@ -30,6 +32,16 @@ void phys_model_default(phys_model *m) {
       .free_mass = 0.0,
       .guide_friction = 0.0,
       .gravity = 0.0,
+      .pad_table_count = 0,
+      .pad_loss_factor = 0.0,
+      .pad_loss_frequency = 10.0,
+      .guide_static_friction = 0.0,
+      .front_mass = 0.0,
+      .coupling_stiffness = 0.0, /* rigid: today's carrier, one body */
+      .coupling_damping = 0.0,
+      .mount_mass = 0.0,
+      .mount_stiffness = 0.0,    /* rigid: the spring on the ground */
+      .mount_damping = 0.0,
   };
 }
 
@@ -58,6 +70,80 @@ static int in_range(double x, double lo, double hi, int open_lo) {
     if (!(cond)) return err_set(msg, size, PHYS_ERR_INVALID, __VA_ARGS__); \
   } while (0)
 
+/* The tabulated curve: from (0, 0), compression and force strictly increasing; a loss factor at a frequency. */
+static phys_status check_pad_table(const phys_model *m, char *msg, size_t size) {
+  int n = m->pad_table_count;
+  REQUIRE(n >= 2 && n <= PHYS_PAD_TABLE_MAX, "a tabulated pad needs 2 to %d points (got %d)", PHYS_PAD_TABLE_MAX, n);
+  REQUIRE(m->pad_table_compression[0] == 0 && m->pad_table_force[0] == 0,
+          "a tabulated pad curve starts at 0 mm, 0 N (got %g mm, %g N)", m->pad_table_compression[0] * 1e3,
+          m->pad_table_force[0]);
+  for (int i = 1; i < n; i++) {
+    REQUIRE(in_range(m->pad_table_compression[i], m->pad_table_compression[i - 1], 1, 1),
+            "the pad curve's compression must increase (point %d: %g mm)", i + 1, m->pad_table_compression[i] * 1e3);
+    REQUIRE(in_range(m->pad_table_force[i], m->pad_table_force[i - 1], INFINITY, 1),
+            "the pad curve's force must increase with compression (point %d: %g N)", i + 1, m->pad_table_force[i]);
+  }
+  REQUIRE(in_range(m->pad_loss_factor, 0, 10, 0), "pad loss factor must lie in [0, 10] (got %g)", m->pad_loss_factor);
+  REQUIRE(in_range(m->pad_loss_frequency, 0, 1e6, 1), "pad loss frequency must be positive (got %g Hz)",
+          m->pad_loss_frequency);
+  return PHYS_OK;
+}
+
+static phys_status check_pad(const phys_model *m, char *msg, size_t size) {
+  REQUIRE(m->pad_law == PHYS_PAD_KELVIN_VOIGT || m->pad_law == PHYS_PAD_HUNT_CROSSLEY ||
+              m->pad_law == PHYS_PAD_TABULATED, "unknown pad law");
+  if (m->pad_law == PHYS_PAD_TABULATED) return check_pad_table(m, msg, size);
+  REQUIRE(in_range(m->pad_stiffness, 0, INFINITY, 1), "pad stiffness must be positive (got %g)", m->pad_stiffness);
+  REQUIRE(in_range(m->pad_damping, 0, INFINITY, 0), "pad damping must be >= 0 (got %g)", m->pad_damping);
+  if (m->pad_law == PHYS_PAD_HUNT_CROSSLEY)
+    REQUIRE(in_range(m->pad_exponent, 1, 3, 0), "Hunt-Crossley exponent must lie in [1, 3] (got %g)",
+            m->pad_exponent);
+  return PHYS_OK;
+}
+
+/* The PFMD: bumper, spring, free mass and guide, and the structure of its base. */
+static phys_status check_pfmd(const phys_model *m, char *msg, size_t size) {
+  REQUIRE(in_range(m->bumper_mass, 0, INFINITY, 1), "bumper mass must be positive (got %g kg)", m->bumper_mass);
+  REQUIRE(in_range(m->spring_stiffness, 0, INFINITY, 1), "spring stiffness must be positive (got %g N/m)",
+          m->spring_stiffness);
+  REQUIRE(m->free_mass == 0 || in_range(m->free_mass, m->bumper_mass, INFINITY, 1),
+          "free mass must exceed the bumper mass %g kg, or be 0 for a fixed PFMD (got %g kg)", m->bumper_mass,
+          m->free_mass);
+  REQUIRE(in_range(m->guide_friction, 0, INFINITY, 0), "guide friction must be >= 0 (got %g N)", m->guide_friction);
+  REQUIRE(in_range(m->guide_static_friction, 0, INFINITY, 0), "static guide friction must be >= 0 (got %g N)",
+          m->guide_static_friction);
+  REQUIRE(in_range(m->coupling_stiffness, 0, INFINITY, 0) && in_range(m->coupling_damping, 0, INFINITY, 0) &&
+              in_range(m->front_mass, 0, INFINITY, 0),
+          "front mass, coupling stiffness and damping must be >= 0 (got %g kg, %g N/m, %g N s/m)", m->front_mass,
+          m->coupling_stiffness, m->coupling_damping);
+  REQUIRE(in_range(m->mount_stiffness, 0, INFINITY, 0) && in_range(m->mount_damping, 0, INFINITY, 0) &&
+              in_range(m->mount_mass, 0, INFINITY, 0),
+          "mount mass, stiffness and damping must be >= 0 (got %g kg, %g N/m, %g N s/m)", m->mount_mass,
+          m->mount_stiffness, m->mount_damping);
+  if (m->free_mass > 0 && m->coupling_stiffness > 0)
+    REQUIRE(m->front_mass > 0 && m->bumper_mass + m->front_mass < m->free_mass,
+            "a coupled free PFMD needs a front mass above 0 and below m_H - m_B = %g kg (got %g kg)",
+            m->free_mass - m->bumper_mass, m->front_mass);
+  if (m->free_mass == 0 && m->mount_stiffness > 0)
+    REQUIRE(m->mount_mass > 0, "a compliant mount needs a positive mount mass (got %g kg)", m->mount_mass);
+  return PHYS_OK;
+}
+
+static phys_status check_drive(const phys_model *m, char *msg, size_t size) {
+  REQUIRE(m->drive == PHYS_DRIVE_PASSIVE || m->drive == PHYS_DRIVE_STOP, "unknown drive mode");
+  if (m->drive != PHYS_DRIVE_STOP) return PHYS_OK;
+  REQUIRE(in_range(m->force_threshold, 0, INFINITY, 1), "force threshold must be positive (got %g N)",
+          m->force_threshold);
+  REQUIRE(in_range(m->reaction_time, 0, 10, 0), "reaction time must lie in [0, 10] s (got %g s)", m->reaction_time);
+  REQUIRE(in_range(m->brake_deceleration, 0, INFINITY, 1), "brake deceleration must be positive (got %g m/s^2)",
+          m->brake_deceleration);
+  REQUIRE(in_range(m->controller_cycle, 0, 1, 0), "controller cycle must lie in [0, 1] s (got %g s)",
+          m->controller_cycle);
+  REQUIRE(in_range(m->drive_force_limit, 0, 1e7, 1), "drive force limit must be positive and finite (got %g N)",
+          m->drive_force_limit);
+  return PHYS_OK;
+}
+
 static phys_status check_model(const phys_model *m, char *msg, size_t size) {
   REQUIRE(in_range(m->link_mass, 0, INFINITY, 1), "link mass must be a positive number of kg (got %g)",
           m->link_mass);
@@ -69,30 +155,11 @@ static phys_status check_model(const phys_model *m, char *msg, size_t size) {
   REQUIRE(in_range(m->joint_damping, 0, INFINITY, 0), "joint damping must be >= 0 (got %g N s/m)",
           m->joint_damping);
   REQUIRE(in_range(m->speed, 0, 100, 1), "speed must be positive and below 100 m/s (got %g m/s)", m->speed);
-  REQUIRE(m->pad_law == PHYS_PAD_KELVIN_VOIGT || m->pad_law == PHYS_PAD_HUNT_CROSSLEY, "unknown pad law");
-  REQUIRE(in_range(m->pad_stiffness, 0, INFINITY, 1), "pad stiffness must be positive (got %g)", m->pad_stiffness);
-  REQUIRE(in_range(m->pad_damping, 0, INFINITY, 0), "pad damping must be >= 0 (got %g)", m->pad_damping);
-  if (m->pad_law == PHYS_PAD_HUNT_CROSSLEY)
-    REQUIRE(in_range(m->pad_exponent, 1, 3, 0), "Hunt-Crossley exponent must lie in [1, 3] (got %g)",
-            m->pad_exponent);
-  REQUIRE(in_range(m->bumper_mass, 0, INFINITY, 1), "bumper mass must be positive (got %g kg)", m->bumper_mass);
-  REQUIRE(in_range(m->spring_stiffness, 0, INFINITY, 1), "spring stiffness must be positive (got %g N/m)",
-          m->spring_stiffness);
-  REQUIRE(m->free_mass == 0 || in_range(m->free_mass, m->bumper_mass, INFINITY, 1),
-          "free mass must exceed the bumper mass %g kg, or be 0 for a fixed PFMD (got %g kg)", m->bumper_mass,
-          m->free_mass);
-  REQUIRE(in_range(m->guide_friction, 0, INFINITY, 0), "guide friction must be >= 0 (got %g N)", m->guide_friction);
+  phys_status st = check_pad(m, msg, size);
+  if (st == PHYS_OK) st = check_pfmd(m, msg, size);
+  if (st != PHYS_OK) return st;
   REQUIRE(in_range(m->gravity, 0, 1000, 0), "gravity must lie in [0, 1000] m/s^2 (got %g)", m->gravity);
-  REQUIRE(m->drive == PHYS_DRIVE_PASSIVE || m->drive == PHYS_DRIVE_STOP, "unknown drive mode");
-  if (m->drive == PHYS_DRIVE_STOP) {
-    REQUIRE(in_range(m->force_threshold, 0, INFINITY, 1), "force threshold must be positive (got %g N)",
-            m->force_threshold);
-    REQUIRE(in_range(m->reaction_time, 0, 10, 0), "reaction time must lie in [0, 10] s (got %g s)",
-            m->reaction_time);
-    REQUIRE(in_range(m->brake_deceleration, 0, INFINITY, 1), "brake deceleration must be positive (got %g m/s^2)",
-            m->brake_deceleration);
-  }
-  return PHYS_OK;
+  return check_drive(m, msg, size);
 }
 
 static phys_status check_options(const phys_model *m, const phys_options *o, char *msg, size_t size) {
@@ -132,42 +199,149 @@ phys_status phys_model_check(const phys_model *m, const phys_options *o, char *m
 
 double phys_model_robot_mass(const phys_model *m) { return m->drive_mass + m->link_mass; }
 
-/* Compression [m] the Hunt-Crossley pad is checked at: twice the one that would absorb the robot's whole
- * kinetic energy. */
+int phys_model_has_front(const phys_model *m) {
+  return m->free_mass > 0 ? m->coupling_stiffness > 0 : m->mount_stiffness > 0;
+}
+
+double phys_model_front_mass(const phys_model *m) {
+  if (!phys_model_has_front(m)) return 0.0;
+  return m->free_mass > 0 ? m->front_mass : m->mount_mass;
+}
+
+double phys_model_carrier_mass(const phys_model *m) {
+  if (!(m->free_mass > 0)) return 0.0;
+  return m->free_mass - m->bumper_mass - phys_model_front_mass(m);
+}
+
+void phys_model_front_coupling(const phys_model *m, double *stiffness, double *damping) {
+  *stiffness = *damping = 0.0;
+  if (!phys_model_has_front(m)) return;
+  *stiffness = m->free_mass > 0 ? m->coupling_stiffness : m->mount_stiffness;
+  *damping = m->free_mass > 0 ? m->coupling_damping : m->mount_damping;
+}
+
+/* ---- the tabulated pad curve ---- */
+
+/* The segment [x_i, x_i+1] of the table that holds compression d (the last one past the table's end). */
+static int table_segment(const phys_model *m, double d) {
+  int i = 0, last = m->pad_table_count - 2;
+  while (i < last && d > m->pad_table_compression[i + 1]) i++;
+  return i;
+}
+
+/* Slope [N/m] of segment i. */
+static double table_slope(const phys_model *m, int i) {
+  return (m->pad_table_force[i + 1] - m->pad_table_force[i]) /
+         (m->pad_table_compression[i + 1] - m->pad_table_compression[i]);
+}
+
+/* Area [J] under the curve from 0 to d (d >= 0). */
+static double table_energy(const phys_model *m, double d) {
+  int i = table_segment(m, d);
+  double e = 0, s = d - m->pad_table_compression[i];
+  for (int j = 0; j < i; j++)
+    e += 0.5 * (m->pad_table_force[j] + m->pad_table_force[j + 1]) *
+         (m->pad_table_compression[j + 1] - m->pad_table_compression[j]);
+  return e + m->pad_table_force[i] * s + 0.5 * table_slope(m, i) * s * s;
+}
+
+/* Compression [m] at which the curve has stored energy e [J]. */
+static double table_depth_of_energy(const phys_model *m, double e) {
+  int i = 0, last = m->pad_table_count - 2;
+  for (; i < last; i++) {
+    double seg = 0.5 * (m->pad_table_force[i] + m->pad_table_force[i + 1]) *
+                 (m->pad_table_compression[i + 1] - m->pad_table_compression[i]);
+    if (e <= seg) break;
+    e -= seg;
+  }
+  double f = m->pad_table_force[i], k = table_slope(m, i); /* f s + k s^2 / 2 = e */
+  return m->pad_table_compression[i] + 2 * e / (f + sqrt(f * f + 2 * k * e));
+}
+
+/* The viscous damping per unit tangent stiffness [s] of a tabulated pad: eta / (2 pi f). */
+static double table_damping_time(const phys_model *m) { return m->pad_loss_factor / (2 * M_PI * m->pad_loss_frequency); }
+
+/* Compression [m] the Hunt-Crossley or tabulated pad is checked at: twice the one that would absorb the
+ * robot's whole kinetic energy. */
 static double pad_reference_depth(const phys_model *m) {
   double n = m->pad_exponent;
   double energy = 0.5 * phys_model_robot_mass(m) * m->speed * m->speed;
+  if (m->pad_law == PHYS_PAD_TABULATED) return 2.0 * table_depth_of_energy(m, energy);
   return 2.0 * pow((n + 1) * energy / m->pad_stiffness, 1.0 / (n + 1));
 }
 
-/* Pad stiffness [N/m] the step must resolve: c_D itself, or the Hunt-Crossley tangent stiffness at the
- * reference depth. */
+/* Pad stiffness [N/m] the step must resolve: c_D itself, the Hunt-Crossley tangent stiffness at the
+ * reference depth, or the table's steepest slope up to it. */
 static double pad_reference_stiffness(const phys_model *m) {
   if (m->pad_law == PHYS_PAD_KELVIN_VOIGT) return m->pad_stiffness;
-  return m->pad_exponent * m->pad_stiffness * pow(pad_reference_depth(m), m->pad_exponent - 1);
+  double depth = pad_reference_depth(m);
+  if (m->pad_law == PHYS_PAD_HUNT_CROSSLEY) return m->pad_exponent * m->pad_stiffness * pow(depth, m->pad_exponent - 1);
+  double k = 0;
+  for (int i = 0; i <= table_segment(m, depth); i++) k = fmax(k, table_slope(m, i));
+  return k;
+}
+
+/* Pad damping [N s/m] the step must resolve, at the reference depth. */
+static double pad_reference_damping(const phys_model *m) {
+  if (m->pad_law == PHYS_PAD_KELVIN_VOIGT) return m->pad_damping;
+  if (m->pad_law == PHYS_PAD_TABULATED) return table_damping_time(m) * pad_reference_stiffness(m);
+  return m->pad_damping * pow(pad_reference_depth(m), m->pad_exponent);
 }
 
 double phys_model_max_damping_rate(const phys_model *m) {
-  double pad = m->pad_damping;
-  if (m->pad_law == PHYS_PAD_HUNT_CROSSLEY) pad *= pow(pad_reference_depth(m), m->pad_exponent);
-  double rate = pad * (1 / m->link_mass + 1 / m->bumper_mass);
+  double rate = pad_reference_damping(m) * (1 / m->link_mass + 1 / m->bumper_mass);
   if (m->drive_mass > 0) rate = fmax(rate, m->joint_damping * (1 / m->drive_mass + 1 / m->link_mass));
+  if (phys_model_has_front(m)) {
+    double k, d, carrier = phys_model_carrier_mass(m);
+    phys_model_front_coupling(m, &k, &d);
+    rate = fmax(rate, d * (1 / phys_model_front_mass(m) + (carrier > 0 ? 1 / carrier : 0)));
+  }
   return rate;
 }
 
-/* Gershgorin row bound of the symmetric M^-1/2 K M^-1/2 for the chain drive-link-bumper-carrier. */
+/* The contact's moving bodies as a chain (drive, link, bumper, front, carrier, as the model has them):
+ * body i joins body i + 1 through stiffness k[i]; the last joins the ground through k[n - 1] when the
+ * PFMD is fixed (else k[n - 1] is 0). */
+typedef struct {
+  int n;
+  double mass[PHYS_MAX_MODES];
+  double k[PHYS_MAX_MODES];
+  double c[PHYS_MAX_MODES];
+  double speed[PHYS_MAX_MODES];
+  int bumper, base; /* the spring's base body (front or carrier), -1 on a rigid fixed PFMD */
+} body_chain;
+
+static void chain_add(body_chain *ch, double mass, double k, double c, double speed) {
+  ch->mass[ch->n] = mass, ch->k[ch->n] = k, ch->c[ch->n] = c, ch->speed[ch->n++] = speed;
+}
+
+static void body_chain_of(const phys_model *m, body_chain *ch) {
+  *ch = (body_chain){.n = 0, .base = -1};
+  if (m->drive_mass > 0) chain_add(ch, m->drive_mass, m->joint_stiffness, m->joint_damping, m->speed);
+  chain_add(ch, m->link_mass, pad_reference_stiffness(m), pad_reference_damping(m), m->speed);
+  ch->bumper = ch->n;
+  chain_add(ch, m->bumper_mass, m->spring_stiffness, 0, 0);
+  if (phys_model_has_front(m)) {
+    double k, d;
+    phys_model_front_coupling(m, &k, &d);
+    ch->base = ch->n;
+    chain_add(ch, phys_model_front_mass(m), k, d, 0);
+  }
+  if (m->free_mass > 0) {
+    if (ch->base < 0) ch->base = ch->n;
+    chain_add(ch, phys_model_carrier_mass(m), 0, 0, 0);
+  }
+}
+
+/* Gershgorin row bound of the symmetric M^-1/2 K M^-1/2 of the chain. */
 double phys_model_max_frequency(const phys_model *m) {
-  double mass[4] = {m->drive_mass, m->link_mass, m->bumper_mass, m->free_mass - m->bumper_mass};
-  double k[3] = {m->drive_mass > 0 ? m->joint_stiffness : 0, pad_reference_stiffness(m), m->spring_stiffness};
+  body_chain ch;
+  body_chain_of(m, &ch);
   double bound = 0;
-  for (int i = 0; i < 4; i++) {
-    if (mass[i] <= 0 || (i == 3 && m->free_mass <= 0)) continue;
+  for (int i = 0; i < ch.n; i++) {
     double row = 0;
-    if (i > 0) row += k[i - 1] / mass[i] + (mass[i - 1] > 0 ? k[i - 1] / sqrt(mass[i] * mass[i - 1]) : 0);
-    if (i < 3) {
-      double next = (i + 1 == 3 && m->free_mass <= 0) ? 0 : mass[i + 1]; /* a fixed base does not move */
-      row += k[i] / mass[i] + (next > 0 ? k[i] / sqrt(mass[i] * next) : 0);
-    }
+    if (i > 0) row += ch.k[i - 1] / ch.mass[i] + ch.k[i - 1] / sqrt(ch.mass[i] * ch.mass[i - 1]);
+    row += ch.k[i] / ch.mass[i] + (i + 1 < ch.n ? ch.k[i] / sqrt(ch.mass[i] * ch.mass[i + 1]) : 0);
     if (row > bound) bound = row;
   }
   return sqrt(bound);
@@ -210,38 +384,29 @@ static void jacobi_eigen(int n, double a[PHYS_MAX_MODES][PHYS_MAX_MODES], double
   }
 }
 
-/* The contact as a chain of moving bodies (drive, link, bumper, carrier as the model has them), its
- * stiffness and damping matrices scaled by M^-1/2 on both sides (the pad at its reference stiffness and
- * damping), and where the load cell and the robot's initial speed sit in it. */
+/* The contact's chain (body_chain_of), its stiffness and damping matrices scaled by M^-1/2 on both sides
+ * (the pad at its reference stiffness and damping), and where the load cell and the robot's initial speed
+ * sit in it. */
 typedef struct {
   int n;                                    /* moving bodies */
   double mass[PHYS_MAX_MODES];              /* [kg] */
   double k[PHYS_MAX_MODES][PHYS_MAX_MODES]; /* M^-1/2 K M^-1/2 [1/s^2] */
   double c[PHYS_MAX_MODES][PHYS_MAX_MODES]; /* M^-1/2 C M^-1/2 [1/s] */
   double speed[PHYS_MAX_MODES];             /* [m/s] at contact: the model's speed on the robot's bodies */
-  int bumper, carrier;                      /* indices; carrier -1 on a fixed PFMD */
+  int bumper, base;                         /* indices; base -1 on a rigid fixed PFMD */
 } chain;
 
 static void build_chain(const phys_model *m, chain *ch) {
-  *ch = (chain){.n = 0, .carrier = -1};
-  double ke[PHYS_MAX_MODES] = {0}, ce[PHYS_MAX_MODES] = {0}; /* element e joins body e and e + 1 */
-  double pad_damping = m->pad_damping;
-  if (m->pad_law == PHYS_PAD_HUNT_CROSSLEY) pad_damping *= pow(pad_reference_depth(m), m->pad_exponent);
-  if (m->drive_mass > 0) {
-    ke[ch->n] = m->joint_stiffness, ce[ch->n] = m->joint_damping;
-    ch->speed[ch->n] = m->speed, ch->mass[ch->n++] = m->drive_mass;
-  }
-  ke[ch->n] = pad_reference_stiffness(m), ce[ch->n] = pad_damping;
-  ch->speed[ch->n] = m->speed, ch->mass[ch->n++] = m->link_mass;
-  ke[ch->n] = m->spring_stiffness; /* to the carrier, or past the last body to the fixed base */
-  ch->bumper = ch->n, ch->mass[ch->n++] = m->bumper_mass;
-  if (m->free_mass > 0) ch->carrier = ch->n, ch->mass[ch->n++] = m->free_mass - m->bumper_mass;
-  for (int i = 0; i <= ch->bumper; i++) {
-    int j = i + 1; /* j == n: the fixed base */
-    ch->k[i][i] += ke[i], ch->c[i][i] += ce[i];
-    if (j < ch->n) {
-      ch->k[j][j] += ke[i], ch->c[j][j] += ce[i];
-      ch->k[i][j] -= ke[i], ch->k[j][i] -= ke[i], ch->c[i][j] -= ce[i], ch->c[j][i] -= ce[i];
+  body_chain b;
+  body_chain_of(m, &b);
+  *ch = (chain){.n = b.n, .bumper = b.bumper, .base = b.base};
+  for (int i = 0; i < b.n; i++) ch->mass[i] = b.mass[i], ch->speed[i] = b.speed[i];
+  for (int i = 0; i < b.n; i++) {
+    int j = i + 1; /* j == n: the ground (of a fixed PFMD; a free chain's last element is 0) */
+    ch->k[i][i] += b.k[i], ch->c[i][i] += b.c[i];
+    if (j < b.n) {
+      ch->k[j][j] += b.k[i], ch->c[j][j] += b.c[i];
+      ch->k[i][j] -= b.k[i], ch->k[j][i] -= b.k[i], ch->c[i][j] -= b.c[i], ch->c[j][i] -= b.c[i];
     }
   }
   for (int i = 0; i < ch->n; i++)
@@ -259,7 +424,7 @@ static double mode_load(const phys_model *m, const chain *ch, double v[PHYS_MAX_
   double modal_speed = 0;
   for (int p = 0; p < ch->n; p++) modal_speed += v[p][i] * sqrt(ch->mass[p]) * ch->speed[p];
   double shape = v[ch->bumper][i] / sqrt(ch->mass[ch->bumper]);
-  if (ch->carrier >= 0) shape -= v[ch->carrier][i] / sqrt(ch->mass[ch->carrier]);
+  if (ch->base >= 0) shape -= v[ch->base][i] / sqrt(ch->mass[ch->base]);
   return fabs(m->spring_stiffness * shape * modal_speed / omega);
 }
 
@@ -346,6 +511,11 @@ int phys_pad_coefficients(const phys_model *m, double d, double rate, double *st
     double dn = pow(d, m->pad_exponent);
     k *= dn / d; /* secant stiffness: k d = c_D d^n */
     c *= dn;
+  } else if (m->pad_law == PHYS_PAD_TABULATED) {
+    int i = table_segment(m, d);
+    double slope = table_slope(m, i);
+    k = (m->pad_table_force[i] + slope * (d - m->pad_table_compression[i])) / d; /* secant: k d = F_qs(d) */
+    c = table_damping_time(m) * slope;
   }
   if (k * d + c * rate <= 0) return 0;
   *stiffness = k;
@@ -361,5 +531,11 @@ double phys_pad_force(const phys_model *m, double d, double rate) {
 double phys_pad_energy(const phys_model *m, double d) {
   if (!(d > 0)) return 0.0;
   if (m->pad_law == PHYS_PAD_KELVIN_VOIGT) return 0.5 * m->pad_stiffness * d * d;
+  if (m->pad_law == PHYS_PAD_TABULATED) return table_energy(m, d);
   return m->pad_stiffness * pow(d, m->pad_exponent + 1) / (m->pad_exponent + 1);
+}
+
+double phys_pad_table_end(const phys_model *m) {
+  return m->pad_law == PHYS_PAD_TABULATED && m->pad_table_count >= 2 ? m->pad_table_compression[m->pad_table_count - 1]
+                                                                      : INFINITY;
 }

@@ -4,6 +4,10 @@
  *
  *   drive m_D --c_T,d_T-- link m_L |pad c_D,d_D| bumper m_B --c_S-- base (fixed, or free carrier)
  *
+ * and, when a device or study asks for structure (by default the base is rigid, as above):
+ *   free:  bumper --c_S-- front m_F --c_C,d_C-- rest (carrier and weights, m_H - m_B - m_F) ~guide~
+ *   fixed: bumper --c_S-- mount m_M --c_M,d_M-- ground
+ *
  * Symbols of the seed, defined once here:
  *   m_D  drive-side mass of the robot (reflected motor and gear inertia at the contact point)
  *   m_L  link-side mass (arm at the contact point, payload and impactor)
@@ -11,6 +15,9 @@
  *   c_D  pad (damping material) stiffness, d_D pad damping
  *   m_B  bumper mass; c_S the PFMD spring that carries the bumper; the load cell measures c_S x compression
  *   m_H  mass of the human body part: the whole moving PFMD (bumper + carrier) weighs m_H when it is free
+ *   m_F  front mass of a structured free PFMD: housing and load cell, which carry the spring; c_C, d_C its
+ *        coupling to the rest (carrier and weights on the guides)
+ *   m_M  mass of a compliant mount of the fixed PFMD; c_M, d_M its stiffness and damping to the ground
  */
 #ifndef PHYS_MODEL_H
 #define PHYS_MODEL_H
@@ -29,17 +36,28 @@ typedef enum {
   PHYS_ERR_ENGINE = 3     /* the physics engine raised an error (caught at the adapter boundary) */
 } phys_status;
 
-/* Force law of the pad. Both are unilateral: the pad only pushes, so a negative force is cut to zero. */
+/* Force law of the pad. All are unilateral: the pad only pushes, so a negative force is cut to zero. */
 typedef enum {
   PHYS_PAD_KELVIN_VOIGT = 0,  /* F = c_D d + d_D d'                 (d: compression, m)          */
-  PHYS_PAD_HUNT_CROSSLEY = 1  /* F = c_D d^n + d_D d^n d'  with n = pad_exponent                  */
+  PHYS_PAD_HUNT_CROSSLEY = 1, /* F = c_D d^n + d_D d^n d'  with n = pad_exponent                  */
+  PHYS_PAD_TABULATED = 2      /* F = F_qs(d) + eta / (2 pi f) k_t(d) d': F_qs the quasi-static curve, linear
+                                 between the table's points (and past the last, along its last segment),
+                                 k_t = dF_qs/dd its slope there, eta the loss factor at frequency f: a
+                                 Kelvin-Voigt pad at every compression whose loss factor at f is eta        */
 } phys_pad_law;
+
+/* Most points of a tabulated pad curve. */
+#define PHYS_PAD_TABLE_MAX 16
 
 /* What the robot's drive does after contact. */
 typedef enum {
   PHYS_DRIVE_PASSIVE = 0,  /* no motor force after contact (the seed's simplified model)              */
-  PHYS_DRIVE_STOP = 1      /* holds the speed until the contact force trips the threshold, then, after the
-                              reaction time, brakes with constant deceleration to rest and holds there */
+  PHYS_DRIVE_STOP = 1      /* a cobot's force-monitoring stop: the drive's speed controller holds the speed;
+                              the contact force is compared with the threshold once every controller cycle;
+                              after the reaction time the controller ramps the speed down at the braking
+                              deceleration and then holds still. The motor force on the drive (m_D, which
+                              moves the link only through c_T) never exceeds drive_force_limit, so the drive
+                              lags the ramp when the contact pushes harder: never a rigid servo          */
 } phys_drive_mode;
 
 /* Parameters of one impact. Fill with phys_model_default(), then set what differs. */
@@ -53,17 +71,33 @@ typedef struct {
   phys_drive_mode drive;
   double force_threshold;     /* [N] contact force that trips the stop (drive STOP)                    */
   double reaction_time;       /* [s] from trip to the start of braking                                 */
-  double brake_deceleration;  /* [m/s^2] of the drive while braking                                    */
+  double brake_deceleration;  /* [m/s^2] of the drive's speed ramp while braking                      */
+  double controller_cycle;    /* [s] the threshold is checked at t = k x cycle after contact; 0: continuously */
+  double drive_force_limit;   /* [N] largest motor force at the contact point (joint torque limits over their
+                                 lever arms): bounds holding the speed, braking and holding at rest      */
   /* pad */
   phys_pad_law pad_law;
   double pad_stiffness;       /* c_D [N/m] (Kelvin-Voigt) or [N/m^n] (Hunt-Crossley)                   */
   double pad_damping;         /* d_D [N s/m] (Kelvin-Voigt) or [N s/m^(n+1)] (Hunt-Crossley)          */
   double pad_exponent;        /* n of Hunt-Crossley [-]; unused by Kelvin-Voigt                        */
+  int pad_table_count;        /* tabulated: points of the curve, 2 ... PHYS_PAD_TABLE_MAX                */
+  double pad_table_compression[PHYS_PAD_TABLE_MAX]; /* [m] tabulated: from 0, increasing             */
+  double pad_table_force[PHYS_PAD_TABLE_MAX];       /* [N] tabulated: quasi-static, from 0, increasing */
+  double pad_loss_factor;     /* eta [-] tabulated: loss factor                                        */
+  double pad_loss_frequency;  /* f [Hz] tabulated: the frequency eta holds at                          */
   /* PFMD */
   double bumper_mass;         /* m_B [kg]                                                              */
   double spring_stiffness;    /* c_S [N/m]                                                             */
   double free_mass;           /* m_H [kg] of the whole moving PFMD; 0 means the PFMD is fixed (clamped) */
-  double guide_friction;      /* [N] Coulomb friction of the free carrier on its guide                 */
+  double guide_friction;      /* [N] Coulomb friction of the free carrier on its guide while it slides */
+  double guide_static_friction; /* [N] ... and to break it away from rest: the larger of this and
+                                 guide_friction (0, the default: the same as sliding)                   */
+  double front_mass;          /* m_F [kg] free PFMD with coupling_stiffness > 0: part of m_H carrying the spring */
+  double coupling_stiffness;  /* c_C [N/m] front to rest; 0 (default): rigid, front and rest one body   */
+  double coupling_damping;    /* d_C [N s/m]                                                           */
+  double mount_mass;          /* m_M [kg] fixed PFMD with mount_stiffness > 0: the mount that carries it  */
+  double mount_stiffness;     /* c_M [N/m] mount to ground; 0 (default): rigid, the spring on the ground */
+  double mount_damping;       /* d_M [N s/m]                                                           */
   /* environment */
   double gravity;             /* [m/s^2] along +x (the impact direction): a drop test's weight; 0 by default.
                                  It acts on the robot's bodies (drive and link) only: the PFMD's own weight
@@ -91,8 +125,8 @@ typedef struct {
 #define PHYS_STEP_K_PHASE 0.3
 #define PHYS_STEP_K_TRIP 0.01
 
-/* Most modes of the contact: drive, link, bumper, carrier. */
-#define PHYS_MAX_MODES 4
+/* Most modes of the contact: drive, link, bumper, front or mount, carrier. */
+#define PHYS_MAX_MODES 5
 
 /* The natural modes of the contact linearised with the pad pushing (phys_model_modes), slowest first:
  * the slowest is the impact itself; the rigid motion of a free PFMD is left out. */
@@ -134,7 +168,8 @@ typedef struct {
 } phys_options;
 
 /* Fills *model with the documented defaults: a rigid 10 kg robot at 0.3 m/s on a fixed PFMD with a
- * 25 N/mm spring, an illustrative Kelvin-Voigt pad and a 0.1 kg bumper. model must not be NULL. */
+ * 25 N/mm spring, an illustrative Kelvin-Voigt pad and a 0.1 kg bumper, a rigid base; the stop drive (when
+ * chosen) with a 2 ms cycle, 10 ms reaction, 10 m/s^2 and 400 N. model must not be NULL. */
 void phys_model_default(phys_model *model);
 
 /* Fills *options with the defaults (automatic step for an accuracy of 1e-3, at most 2e-3 s; the run goes
@@ -167,6 +202,19 @@ int phys_model_extrapolates_damping(const phys_model *model, double dt);
  * dampers (model.c states the error model), at most options->dt_max. */
 double phys_model_step(const phys_model *model, const phys_options *options);
 
+/* 1 when the spring's base is a body of its own (front of a free PFMD, or a compliant mount), else 0. */
+int phys_model_has_front(const phys_model *model);
+
+/* Mass [kg] of the body the free PFMD's guide carries: m_H - m_B (- m_F with a front); 0 when fixed. */
+double phys_model_carrier_mass(const phys_model *model);
+
+/* Mass [kg] of the spring's base body (m_F or m_M), 0 without one. */
+double phys_model_front_mass(const phys_model *model);
+
+/* Stiffness [N/m] and damping [N s/m] joining the spring's base body to the rest or the ground (c_C, d_C or
+ * c_M, d_M); both 0 without one. Neither pointer may be NULL. */
+void phys_model_front_coupling(const phys_model *model, double *stiffness, double *damping);
+
 /* Total moving mass of the robot, m_D + m_L [kg]. */
 double phys_model_robot_mass(const phys_model *model);
 
@@ -181,6 +229,10 @@ int phys_pad_coefficients(const phys_model *model, double compression, double ra
 
 /* Elastic energy [J] stored in the pad at compression d [m] (0 when d <= 0). */
 double phys_pad_energy(const phys_model *model, double compression);
+
+/* Compression [m] of a tabulated pad's last point (beyond it the curve is extrapolated), INFINITY for the
+ * other laws. */
+double phys_pad_table_end(const phys_model *model);
 
 #ifdef __cplusplus
 }

@@ -12,11 +12,13 @@ typedef struct {
   double worst;        /* max relative error seen (a divergence check) */
 } energy_book;
 
-/* Drive logic of the stop mode: trip, reaction, braking ramp, hold at rest. */
+/* Drive logic of the stop mode: trip at a controller cycle, reaction, braking ramp, hold at rest. */
 typedef struct {
-  double trip_time;    /* [s] NAN until the contact force reached the threshold (interpolated in the step) */
-  double last_time;    /* [s] and contact force [N] at the previous step, to interpolate the trip */
+  double trip_time;    /* [s] NAN until the contact force reached the threshold at a controller cycle */
+  double last_time;    /* [s] and contact force [N] at the previous step, to interpolate the force at a cycle */
   double last_force;
+  double origin;       /* [s] contact: the controller's cycles are at origin + k x cycle */
+  long cycle;          /* the next cycle k to check */
 } stop_drive;
 
 const char *phys_warning_name(unsigned bit) {
@@ -26,6 +28,7 @@ const char *phys_warning_name(unsigned bit) {
     case PHYS_WARN_NO_SEPARATION: return "no_separation";
     case PHYS_WARN_TIME_LIMIT: return "time_limit";
     case PHYS_WARN_NO_CONTACT: return "no_contact";
+    case PHYS_WARN_PAD_TABLE: return "pad_beyond_table";
     default: return NULL;
   }
 }
@@ -38,11 +41,21 @@ void phys_result_free(phys_result *r) {
 
 static double pad_compression(const phys_state *s) { return s->position[PHYS_LINK] - s->position[PHYS_BUMPER]; }
 
-/* Elastic energy [J] of the joint, PFMD spring and pad at the positions of s. */
+/* Extension [m] of the front's coupling (or mount): x_front - x_rest, the rest the carrier or the ground. */
+static double coupling_extension(const phys_model *m, const phys_state *s) {
+  return s->position[PHYS_FRONT] - (m->free_mass > 0 ? s->position[PHYS_CARRIER] : 0.0);
+}
+
+/* Elastic energy [J] of the joint, PFMD spring, front coupling and pad at the positions of s. */
 static double elastic_energy(const phys_model *m, const phys_state *s) {
   double e = phys_pad_energy(m, pad_compression(s));
-  double spring = s->position[PHYS_BUMPER] - s->position[PHYS_CARRIER];
+  double spring = s->position[PHYS_BUMPER] - s->position[PHYS_FRONT];
   e += 0.5 * m->spring_stiffness * spring * spring;
+  if (phys_model_has_front(m)) {
+    double k, d, x = coupling_extension(m, s);
+    phys_model_front_coupling(m, &k, &d);
+    e += 0.5 * k * x * x;
+  }
   if (m->drive_mass > 0) {
     double joint = s->position[PHYS_LINK] - s->position[PHYS_DRIVE];
     e += 0.5 * m->joint_stiffness * joint * joint;
@@ -52,8 +65,8 @@ static double elastic_energy(const phys_model *m, const phys_state *s) {
 
 /* Kinetic energy [J] with each velocity the mean of the half-step velocities around the positions. */
 static double kinetic_energy(const phys_model *m, const phys_state *a, const phys_state *b) {
-  double mass[PHYS_NBODY] = {m->drive_mass, m->link_mass, m->bumper_mass,
-                             m->free_mass > 0 ? m->free_mass - m->bumper_mass : 0};
+  double mass[PHYS_NBODY] = {m->drive_mass, m->link_mass, m->bumper_mass, phys_model_carrier_mass(m),
+                             phys_model_front_mass(m)};
   double e = 0;
   for (int i = 0; i < PHYS_NBODY; i++) {
     double v = 0.5 * (a->velocity[i] + b->velocity[i]);
@@ -79,6 +92,8 @@ static void book_step(const phys_model *m, energy_book *book, const phys_state *
                    (pre->position[PHYS_LINK] - pre->position[PHYS_DRIVE]);
     book->dissipated += post->joint_damping_force * moved;
   }
+  if (phys_model_has_front(m))
+    book->dissipated += post->coupling_damping_force * (coupling_extension(m, post) - coupling_extension(m, pre));
   book->dissipated -= post->friction_impulse * post->velocity[PHYS_CARRIER];
   book->input += post->drive_impulse * post->velocity[PHYS_DRIVE];
   /* gravity's work on the robot (a drop test): m g dx of drive and link; a rigid robot is its link */
@@ -95,14 +110,34 @@ static double stop_distance(const phys_model *m, double tb, double t) {
   return v * tb + v * braking - 0.5 * a * braking * braking;
 }
 
-/* The stop drive's velocity for the step [t, t + dt]: its mean over the step, so that the drive follows
- * the braking profile exactly at every step. `force` is the contact force at t; the trip time is
- * interpolated between the last two steps. */
-static double stop_velocity(const phys_model *m, stop_drive *sd, double t, double dt, double force) {
-  if (isnan(sd->trip_time) && force >= m->force_threshold) {
+/* Compares the contact force with the threshold at every controller cycle in (last step, t]: the force at
+ * a cycle is interpolated between the last two steps (`force` is the one at t). Without a cycle
+ * (continuous monitoring) the trip is where the interpolated force crosses the threshold. */
+static void check_trip(const phys_model *m, stop_drive *sd, double t, double force) {
+  double cycle = m->controller_cycle, span = t - sd->last_time;
+  if (!(cycle > 0)) {
+    if (force < m->force_threshold) return;
     double w = (force > sd->last_force) ? (m->force_threshold - sd->last_force) / (force - sd->last_force) : 1.0;
-    sd->trip_time = sd->last_time + w * (t - sd->last_time);
+    sd->trip_time = sd->last_time + w * span;
+    return;
   }
+  for (;;) {
+    double at = sd->origin + (double)sd->cycle * cycle;
+    if (at > t + 1e-9 * cycle) return;
+    double w = span > 0 ? (at - sd->last_time) / span : 1.0;
+    if (sd->last_force + w * (force - sd->last_force) >= m->force_threshold) {
+      sd->trip_time = at;
+      return;
+    }
+    sd->cycle++;
+  }
+}
+
+/* The stop drive's target velocity for the step [t, t + dt]: the speed ramp's mean over the step, so that
+ * an unsaturated drive follows the braking profile exactly at every step. `force` is the contact force at
+ * t. */
+static double stop_velocity(const phys_model *m, stop_drive *sd, double t, double dt, double force) {
+  if (isnan(sd->trip_time)) check_trip(m, sd, t, force);
   sd->last_time = t;
   sd->last_force = force;
   double tb = sd->trip_time + m->reaction_time;
@@ -153,15 +188,16 @@ static phys_status push_approach(const phys_options *o, double dt, phys_trace *t
  * E_rest. The book's worst energy error is added to E_rest, so that the bound holds for the run's numbers. */
 static double later_load_bound(const phys_model *m, const run_state *rs, const phys_state *pre,
                                const phys_state *post) {
-  double mass[PHYS_NBODY] = {m->drive_mass, m->link_mass, m->bumper_mass,
-                             m->free_mass > 0 ? m->free_mass - m->bumper_mass : 0};
+  double mass[PHYS_NBODY] = {m->drive_mass, m->link_mass, m->bumper_mass, phys_model_carrier_mass(m),
+                             phys_model_front_mass(m)};
   double v[PHYS_NBODY];
   for (int i = 0; i < PHYS_NBODY; i++) v[i] = 0.5 * (pre->velocity[i] + post->velocity[i]);
   double robot = phys_model_robot_mass(m), robot_v = (mass[PHYS_DRIVE] * v[PHYS_DRIVE] + mass[PHYS_LINK] * v[PHYS_LINK]) / robot;
-  double pfmd_v = m->free_mass > 0 ? (mass[PHYS_BUMPER] * v[PHYS_BUMPER] + mass[PHYS_CARRIER] * v[PHYS_CARRIER]) / m->free_mass : 0;
+  double pfmd_v = m->free_mass > 0 ? (mass[PHYS_BUMPER] * v[PHYS_BUMPER] + mass[PHYS_CARRIER] * v[PHYS_CARRIER] +
+                                      mass[PHYS_FRONT] * v[PHYS_FRONT]) / m->free_mass : 0;
   double e = kinetic_energy(m, pre, post) + elastic_energy(m, pre) + rs->book.worst * rs->book.input;
   if (!rs->bounded) return INFINITY;
-  if (m->free_mass > 0 && m->guide_friction == 0) {
+  if (m->free_mass > 0 && m->guide_friction == 0 && m->guide_static_friction == 0) {
     double total = robot + m->free_mass, mu = robot * m->free_mass / total, rel = robot_v - pfmd_v;
     double cm = (robot * robot_v + m->free_mass * pfmd_v) / total;
     e -= 0.5 * total * cm * cm;
@@ -203,7 +239,7 @@ static phys_status run_steps(phys_world *w, const phys_model *m, const phys_opti
                              phys_result *r, char *msg, size_t size) {
   run_state rs = {
       .book = {.input = 0.5 * phys_model_robot_mass(m) * m->speed * m->speed},
-      .sd = {NAN, 0.0, 0.0},
+      .sd = {.trip_time = NAN, .last_time = o->approach_time, .origin = o->approach_time},
       .after_peak = after_peak,
       .separated_at = NAN,
       /* A light bumper can leave the pad and come back; apart for a whole bumper-on-spring period, it won't. */
@@ -221,7 +257,7 @@ static phys_status run_steps(phys_world *w, const phys_model *m, const phys_opti
     r->steps++;
     if (!state_finite(&post)) { r->warnings |= PHYS_WARN_DIVERGED; break; }
     book_step(m, &rs.book, &pre, &post);
-    double load = m->spring_stiffness * (post.position[PHYS_BUMPER] - post.position[PHYS_CARRIER]);
+    double load = m->spring_stiffness * (post.position[PHYS_BUMPER] - post.position[PHYS_FRONT]);
     if (phys_trace_push(&r->load_cell, post.time, load) != PHYS_OK) return PHYS_ERR_NOMEM;
     double d = pad_compression(&post);
     rs.contact_force = post.pad_force;
@@ -234,6 +270,8 @@ static phys_status run_steps(phys_world *w, const phys_model *m, const phys_opti
   }
   r->energy_error = rs.book.error;
   r->end_time = post.time;
+  r->trip_time = rs.sd.trip_time;
+  if (r->max_pad_compression > phys_pad_table_end(m)) r->warnings |= PHYS_WARN_PAD_TABLE;
   return PHYS_OK;
 }
 
@@ -266,6 +304,7 @@ phys_status phys_simulate(phys_world *w, const phys_model *m, const phys_options
   r->warnings = 0;
   r->max_pad_compression = 0;
   r->energy_error = NAN;
+  r->trip_time = NAN;
   /* the world starts at contact: the approach is free flight, its samples are pushed without stepping */
   st = phys_world_setup(w, m, r->dt, 0.0, o->approach_time, o->solver_iterations, msg, size);
   if (st == PHYS_OK) st = run_steps(w, m, o, dev ? 2.0 / dev->sample_rate : 0.0, r, msg, size);

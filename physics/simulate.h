@@ -18,9 +18,10 @@ enum {
   PHYS_WARN_SATURATED = 1u << 1,     /* the device clipped readings at its range                        */
   PHYS_WARN_NO_SEPARATION = 1u << 2, /* the robot stayed in contact (e.g. the stop drive clamps)        */
   PHYS_WARN_TIME_LIMIT = 1u << 3,    /* the run hit max_duration before it ended by itself             */
-  PHYS_WARN_NO_CONTACT = 1u << 4     /* the load cell never saw force                                   */
+  PHYS_WARN_NO_CONTACT = 1u << 4,    /* the load cell never saw force                                   */
+  PHYS_WARN_PAD_TABLE = 1u << 5      /* a tabulated pad was compressed past its last point (extrapolated) */
 };
-#define PHYS_WARN_COUNT 5
+#define PHYS_WARN_COUNT 6
 
 /* What one run returns. Zero-initialise before the first run; reuse across runs to keep the storage. */
 typedef struct {
@@ -34,6 +35,8 @@ typedef struct {
   double dt;                     /* [s] the step used */
   long steps;                    /* Bullet steps taken (the approach before contact takes none)          */
   double end_time;               /* [s] time of the trace's last sample                                 */
+  double trip_time;              /* [s] drive STOP: the controller cycle at which the stop tripped; NAN
+                                    when it did not (or the drive is passive)                            */
   unsigned warnings;             /* PHYS_WARN_* bits */
 } phys_result;
 
@@ -46,8 +49,8 @@ phys_status phys_simulate(phys_world *world, const phys_model *model, const phys
 /* Frees the storage of *result (not the struct); NULL is allowed. */
 void phys_result_free(phys_result *result);
 
-/* Short name of one warning bit ("diverged", "saturated", "no_separation", "time_limit", "no_contact"),
- * or NULL for an unknown bit. */
+/* Short name of one warning bit ("diverged", "saturated", "no_separation", "time_limit", "no_contact",
+ * "pad_beyond_table"), or NULL for an unknown bit. */
 const char *phys_warning_name(unsigned bit);
 
 #ifdef __cplusplus

@@ -15,9 +15,11 @@
  * each step from phys_pad_coefficients() and disabled while it is not pushing (unilateral); in the step it
  * starts to push, its impulse is weighted by the part of the step after contact (1/2 at a run's start, which
  * is contact: a Kelvin-Voigt pad's force jumps to d_D v there). Guide friction and the stop-mode drive are
- * one-row velocity motors against a static body, bounded by the friction force (Coulomb friction, with
- * stiction) or effectively unbounded (a velocity-controlled drive); they are solved after the springs, so
- * one solver iteration is exact.
+ * one-row velocity motors against a static body, bounded by the friction force (Coulomb friction: the
+ * static friction while the carrier sticks, the sliding one while it slides) or by the drive's force limit
+ * (a torque-limited speed controller); they are solved after the springs, so one solver iteration is exact.
+ * A front body (structured free PFMD, compliant mount) is a body of its own between spring and carrier
+ * (or ground), joined by one more spring row.
  */
 #ifndef PHYS_WORLD_H
 #define PHYS_WORLD_H
@@ -29,10 +31,11 @@ extern "C" {
 #endif
 
 /* Bodies of the model, in the order of phys_state's arrays. */
-enum { PHYS_DRIVE = 0, PHYS_LINK = 1, PHYS_BUMPER = 2, PHYS_CARRIER = 3, PHYS_NBODY = 4 };
+enum { PHYS_DRIVE = 0, PHYS_LINK = 1, PHYS_BUMPER = 2, PHYS_CARRIER = 3, PHYS_FRONT = 4, PHYS_NBODY = 5 };
 
 /* State after a step. A rigid robot reports its one body as both drive and link; a fixed PFMD reports
- * the carrier at rest. */
+ * the carrier at rest; without a front body (phys_model_has_front) the front is reported as the carrier
+ * (the spring's base either way: the load cell reads c_S (x_B - x_F)). */
 typedef struct {
   double time;                  /* [s] */
   double position[PHYS_NBODY];  /* [m]; at first contact link and bumper are at 0, so compression = x_L - x_B */
@@ -46,6 +49,9 @@ typedef struct {
                                    this times the change of compression)                                 */
   double joint_damping_force;   /* [N] damping part of the joint's force during the step, c_T times the
                                    rate of x_L - x_D it used                                              */
+  double coupling_damping_force; /* [N] damping part of the front's coupling (or mount) force during the
+                                   step, d_C times the rate of x_front - x_rest it used (x_rest 0 on the
+                                   ground): times the change of x_front - x_rest, its energy loss        */
 } phys_state;
 
 typedef struct phys_world phys_world;
@@ -64,7 +70,8 @@ void phys_world_free(phys_world *world);
 phys_status phys_world_setup(phys_world *world, const phys_model *model, double dt, double gap, double start_time,
                              int solver_iterations, char *msg, size_t msg_size);
 
-/* Sets the velocity [m/s] the stop-mode drive holds from the next step on; ignored in passive mode. */
+/* Sets the velocity [m/s] the stop-mode drive aims at in the next step (with at most the model's
+ * drive_force_limit); ignored in passive mode. */
 void phys_world_set_drive_velocity(phys_world *world, double velocity);
 
 /* Advances one step: re-parameterises the pad from the current state, lets Bullet step, and fills

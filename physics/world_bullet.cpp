@@ -131,12 +131,14 @@ struct phys_world {
   double dt = 0;
   double start_time = 0;  // [s] the clock at setup
   long steps = 0;
-  std::unique_ptr<btRigidBody> ground, drive, link, bumper, carrier;
-  std::unique_ptr<AxisRow> joint, pad, spring, friction, motor;
+  std::unique_ptr<btRigidBody> ground, drive, link, bumper, carrier, front;
+  std::unique_ptr<AxisRow> joint, pad, spring, coupling, friction, motor;
   btRigidBody *drive_body = nullptr;  // the drive, or the link of a rigid robot
   bool extrapolate = false;           // damping rates extrapolated (AxisRow::advance_rate)
   double last_compression = 0;        // [m] pad compression at the start of the last step
   bool pad_was_active = false;        // the pad pushed in the last step
+  bool stuck = true;                  // the carrier sticks on its guide (static friction holds it)
+  double static_friction = 0, sliding_friction = 0;  // [N]
 };
 
 namespace {
@@ -146,12 +148,12 @@ void put(char *msg, size_t size, const char *text) {
 }
 
 void clear(phys_world *w) {
-  for (auto *c : {&w->joint, &w->pad, &w->spring, &w->friction, &w->motor})
+  for (auto *c : {&w->joint, &w->pad, &w->spring, &w->coupling, &w->friction, &w->motor})
     if (*c) {
       w->world.removeConstraint(c->get());
       c->reset();
     }
-  for (auto *b : {&w->ground, &w->drive, &w->link, &w->bumper, &w->carrier})
+  for (auto *b : {&w->ground, &w->drive, &w->link, &w->bumper, &w->carrier, &w->front})
     if (*b) {
       w->world.removeRigidBody(b->get());
       b->reset();
@@ -207,22 +209,34 @@ void build(phys_world *w, const phys_model *m, double gap) {
   w->pad = make_row(w, *w->link, *w->bumper);
   w->pad->set_spring(0, 0, 1.0);
   w->pad->setEnabled(false);
-  btRigidBody *base = w->ground.get();
+  btRigidBody *rest = w->ground.get(), *base;
   if (m->free_mass > 0) {
-    w->carrier = make_body(w, m->free_mass - m->bumper_mass, 0, 0);
-    base = w->carrier.get();
+    w->carrier = make_body(w, phys_model_carrier_mass(m), 0, 0);
+    rest = w->carrier.get();
+  }
+  base = rest;
+  if (phys_model_has_front(m)) {  // the spring's base is a body of its own, coupled to the rest
+    double k, d;
+    phys_model_front_coupling(m, &k, &d);
+    w->front = make_body(w, phys_model_front_mass(m), 0, 0);
+    base = w->front.get();
+    w->coupling = make_row(w, *w->front, *rest);
+    w->coupling->set_spring(k, d, 1.0);
   }
   w->spring = make_row(w, *w->bumper, *base);
   w->spring->set_spring(m->spring_stiffness, 0, 1.0);
   // The velocity motors come after every spring row: a spring row applies its fixed impulse whatever the
   // order, and a motor solved after them sees the velocities they leave, so one solver iteration is exact.
-  if (m->free_mass > 0 && m->guide_friction > 0) {
+  w->sliding_friction = m->guide_friction;
+  w->static_friction = std::fmax(m->guide_static_friction, m->guide_friction);
+  w->stuck = true;
+  if (m->free_mass > 0 && w->static_friction > 0) {
     w->friction = make_row(w, *w->carrier, *w->ground);
-    w->friction->set_motor(0, m->guide_friction);  // Coulomb: hold still with at most the friction force
+    w->friction->set_motor(0, w->static_friction);  // Coulomb: hold still with at most the friction force
   }
   if (m->drive == PHYS_DRIVE_STOP) {
     w->motor = make_row(w, *w->drive_body, *w->ground);
-    w->motor->set_motor(v, 1e9);  // a velocity-controlled drive: far stronger than any contact force
+    w->motor->set_motor(v, m->drive_force_limit);  // the speed controller, torque-limited
   }
 }
 
@@ -238,6 +252,7 @@ void update_pad(phys_world *w) {
   const double d = x_of(w->link.get()) - x_of(w->bumper.get());
   const double rate = w->pad->advance_rate(w->extrapolate);
   if (w->joint) w->joint->advance_rate(w->extrapolate);
+  if (w->coupling) w->coupling->advance_rate(w->extrapolate);
   double k = 0, c = 0, weight = 1;
   const bool touching = d > 0 || (d == 0 && rate > 0);
   const bool active = touching && phys_pad_coefficients(w->model, d > 0 ? d : DBL_MIN, rate, &k, &c);
@@ -249,6 +264,20 @@ void update_pad(phys_world *w) {
   w->pad->setEnabled(active);
   w->last_compression = d;
   w->pad_was_active = active;
+}
+
+// Coulomb friction with a breakaway force: the static bound while the carrier sticks (the last step's
+// friction held it, below its bound), the sliding bound while it slides.
+void update_friction(phys_world *w) {
+  if (!w->friction || w->static_friction == w->sliding_friction) return;
+  const double bound = w->stuck ? w->static_friction : w->sliding_friction;
+  w->friction->set_motor(0, bound);
+}
+
+void note_friction(phys_world *w) {
+  if (!w->friction || w->static_friction == w->sliding_friction) return;
+  const double bound = (w->stuck ? w->static_friction : w->sliding_friction) * w->dt;
+  w->stuck = std::fabs(w->friction->getAppliedImpulse()) < bound * (1 - 1e-9);
 }
 
 }  // namespace
@@ -315,7 +344,8 @@ void phys_world_state(const phys_world *w, phys_state *s) {
   *s = phys_state{};
   if (!w || !w->link) return;
   s->time = w->start_time + (double)w->steps * w->dt;
-  const btRigidBody *bodies[PHYS_NBODY] = {w->drive_body, w->link.get(), w->bumper.get(), w->carrier.get()};
+  const btRigidBody *bodies[PHYS_NBODY] = {w->drive_body, w->link.get(), w->bumper.get(), w->carrier.get(),
+                                           w->front ? w->front.get() : w->carrier.get()};
   for (int i = 0; i < PHYS_NBODY; i++) {
     s->position[i] = bodies[i] ? x_of(bodies[i]) : 0.0;
     s->velocity[i] = bodies[i] ? v_of(bodies[i]) : 0.0;
@@ -329,12 +359,15 @@ void phys_world_state(const phys_world *w, phys_state *s) {
                                   w->pad->next_rate(w->extrapolate));
   s->pad_damping_force = s->pad_active ? w->pad->damping_force() : 0.0;
   s->joint_damping_force = w->joint ? -w->joint->damping_force() : 0.0;  // the joint row's e is x_D - x_L
+  s->coupling_damping_force = w->coupling ? w->coupling->damping_force() : 0.0;  // e is x_front - x_rest
 }
 
 phys_status phys_world_step(phys_world *w, phys_state *s, char *msg, size_t msg_size) {
   try {
     update_pad(w);
+    update_friction(w);
     w->world.step(w->dt);
+    note_friction(w);
     w->steps++;
     phys_world_state(w, s);
     return PHYS_OK;

@@ -468,6 +468,7 @@ static const char *const warning_meanings[PHYS_WARN_COUNT] = {
     "the robot stayed in contact with the PFMD",
     "the run hit --max-duration before it ended by itself",
     "the load cell never saw a force",
+    "the pad was compressed past its table's last point: its force there is extrapolated",
 };
 
 /* Prints one result row: label, value scaled by `scale` with its unit, or n/a when not finite. */

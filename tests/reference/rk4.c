@@ -5,17 +5,21 @@
 #include <string.h>
 
 /* State vector: positions and velocities of drive, link, bumper, carrier, then the dissipated energy. */
-enum { XD = 0, VD, XL, VL, XB, VB, XC, VC, DISS, NSTATE };
+enum { XD = 0, VD, XL, VL, XB, VB, XC, VC, XF, VF, DISS, NSTATE };
 
 typedef struct {
   const phys_model *m;
   int rigid;            /* drive_mass == 0: one robot body (the link) */
   int free_base;        /* free carrier */
-  int stop;             /* drive STOP: the drive body (or the rigid body) is velocity-prescribed */
-  double carrier_mass;  /* m_H - m_B */
+  int stop;             /* drive STOP: the drive body (or the rigid body) has a torque-limited servo */
+  int tracking;         /* drive STOP: the servo follows its profile (within its force limit) */
+  int front;            /* the spring's base is a body of its own (front of a free PFMD, or a mount) */
+  double front_mass, front_k, front_c; /* its mass and its coupling to the carrier (free) or ground (fixed) */
+  double carrier_mass;  /* m_H - m_B (- m_F) */
   double friction;      /* [N], 0 when omitted */
   double friction_speed;
   double trip_time;     /* NaN until the threshold trips */
+  double lag_sign;      /* drive STOP, lagging: the sign of v - profile while it lags */
 } ref_ctx;
 
 void ref_options_default(ref_options *options) {
@@ -46,6 +50,16 @@ static double stop_profile_acceleration(const ref_ctx *c, double t) {
   return m->speed - m->brake_deceleration * (t - t_brake) > 0.0 ? -m->brake_deceleration : 0.0;
 }
 
+/* Tabulated curve: the quasi-static force at d (linear between the points, along the last segment past
+ * them) and its slope there. */
+static double table_force(const phys_model *m, double d, double *slope) {
+  int n = m->pad_table_count, i = 0;
+  while (i + 2 < n && d > m->pad_table_compression[i + 1]) i++;
+  const double *x = m->pad_table_compression, *f = m->pad_table_force;
+  *slope = (f[i + 1] - f[i]) / (x[i + 1] - x[i]);
+  return f[i] + *slope * (d - x[i]);
+}
+
 /* Pad force by the documented law, zero unless the pad is compressed, never negative. Also returns the
  * elastic (rate-independent) part of the law in *elastic. */
 static double pad_law(const phys_model *m, double d, double rate, double *elastic) {
@@ -54,7 +68,11 @@ static double pad_law(const phys_model *m, double d, double rate, double *elasti
     return 0.0;
   }
   double f;
-  if (m->pad_law == PHYS_PAD_HUNT_CROSSLEY) {
+  if (m->pad_law == PHYS_PAD_TABULATED) {
+    double slope;
+    *elastic = table_force(m, d, &slope);
+    f = *elastic + m->pad_loss_factor / (2.0 * M_PI * m->pad_loss_frequency) * slope * rate;
+  } else if (m->pad_law == PHYS_PAD_HUNT_CROSSLEY) {
     double dn = pow(d, m->pad_exponent);
     *elastic = m->pad_stiffness * dn;
     f = dn * (m->pad_stiffness + m->pad_damping * rate);
@@ -67,6 +85,17 @@ static double pad_law(const phys_model *m, double d, double rate, double *elasti
 
 static double pad_potential(const phys_model *m, double d) {
   if (d <= 0.0) return 0.0;
+  if (m->pad_law == PHYS_PAD_TABULATED) { /* Simpson on each piece: exact for the piecewise linear curve */
+    double e = 0.0, from = 0.0, slope;
+    for (int i = 1; i <= m->pad_table_count && from < d; i++) {
+      double to = i < m->pad_table_count - 1 ? fmin(d, m->pad_table_compression[i]) : d;
+      double mid = 0.5 * (from + to);
+      e += (to - from) / 6.0 * (table_force(m, from, &slope) + 4.0 * table_force(m, mid, &slope) +
+                                table_force(m, to, &slope));
+      from = to;
+    }
+    return e;
+  }
   if (m->pad_law == PHYS_PAD_HUNT_CROSSLEY)
     return m->pad_stiffness * pow(d, m->pad_exponent + 1.0) / (m->pad_exponent + 1.0);
   return 0.5 * m->pad_stiffness * d * d;
@@ -75,6 +104,20 @@ static double pad_potential(const phys_model *m, double d) {
 static double friction_force(const ref_ctx *c, double vc) {
   if (c->friction <= 0.0 || c->friction_speed <= 0.0) return 0.0;
   return c->friction * tanh(vc / c->friction_speed);
+}
+
+/* The servo's force on its body [N] when it follows the profile: what keeps the body's acceleration at
+ * the profile's, against the force `load` [N] the body pushes on the rest of the robot or the pad. */
+static double servo_force(const ref_ctx *c, double t, double mass, double load) {
+  return mass * stop_profile_acceleration(c, t) + load;
+}
+
+/* Force [N] of the stop drive's servo on its body: the tracking force, or at its limit towards the
+ * profile while it lags. */
+static double drive_force(const ref_ctx *c, double t, double v, double mass, double load) {
+  double limit = c->m->drive_force_limit;
+  if (c->tracking) return fmax(-limit, fmin(limit, servo_force(c, t, mass, load)));
+  return stop_profile(c, t) > v ? limit : -limit;
 }
 
 /* Right-hand side of the equations of motion. */
@@ -89,34 +132,55 @@ static void derivative(const ref_ctx *c, double t, const double *y, double *dy) 
   }
   double d = y[XL] - y[XB], drate = y[VL] - y[VB], fel;
   double fp = pad_law(m, d, drate, &fel);
-  double fs = m->spring_stiffness * (y[XB] - y[XC]);
+  double base = c->front ? y[XF] : y[XC];
+  double fs = m->spring_stiffness * (y[XB] - base);
   double ff = c->free_base ? friction_force(c, y[VC]) : 0.0;
+  double rest_x = c->free_base ? y[XC] : 0.0, rest_v = c->free_base ? y[VC] : 0.0;
+  double crate = c->front ? y[VF] - rest_v : 0.0;
+  double fc = c->front ? c->front_k * (y[XF] - rest_x) + c->front_c * crate : 0.0; /* pulls the front back */
 
   memset(dy, 0, sizeof(double) * NSTATE);
-  if (c->rigid) {
-    dy[XD] = 0.0;
-    dy[VD] = 0.0;
-  } else if (c->stop) {
-    dy[XD] = stop_profile(c, t);
-    dy[VD] = stop_profile_acceleration(c, t);
-  } else {
+  if (!c->rigid) {
     dy[XD] = y[VD];
-    dy[VD] = -fj / m->drive_mass;
+    double motor = c->stop ? drive_force(c, t, y[VD], m->drive_mass, fj) : 0.0;
+    dy[VD] = (motor - fj) / m->drive_mass;
   }
-  if (c->rigid && c->stop) {
-    dy[XL] = stop_profile(c, t);
-    dy[VL] = stop_profile_acceleration(c, t);
-  } else {
-    dy[XL] = y[VL];
-    dy[VL] = (fj - fp) / m->link_mass;
-  }
+  dy[XL] = y[VL];
+  double motor = (c->stop && c->rigid) ? drive_force(c, t, y[VL], m->link_mass, fp) : 0.0;
+  dy[VL] = (fj - fp + motor) / m->link_mass;
   dy[XB] = y[VB];
   dy[VB] = (fp - fs) / m->bumper_mass;
+  if (c->front) {
+    dy[XF] = y[VF];
+    dy[VF] = (fs - fc) / c->front_mass;
+  }
   if (c->free_base) {
     dy[XC] = y[VC];
-    dy[VC] = (fs - ff) / c->carrier_mass;
+    dy[VC] = ((c->front ? fc : fs) - ff) / c->carrier_mass;
   }
-  dy[DISS] = m->joint_damping * jrate * jrate * (c->rigid ? 0.0 : 1.0) + (fp - fel) * drate + ff * y[VC];
+  dy[DISS] = m->joint_damping * jrate * jrate * (c->rigid ? 0.0 : 1.0) + (fp - fel) * drate + ff * y[VC] +
+             c->front_c * crate * crate;
+}
+
+/* The servo's mode for the next step: it lags once the tracking force exceeds its limit, and follows again
+ * once the lagging body has come back to the profile's speed. */
+static void update_servo(ref_ctx *c, double t, double *y) {
+  const phys_model *m = c->m;
+  int v_index = c->rigid ? VL : VD;
+  double v = y[v_index], target = stop_profile(c, t);
+  if (!c->tracking) {
+    if ((v - target) * (c->lag_sign) <= 0.0) c->tracking = 1, y[v_index] = target;
+    return;
+  }
+  double load;
+  if (c->rigid) {
+    double fel;
+    load = pad_law(m, y[XL] - y[XB], y[VL] - y[VB], &fel);
+  } else {
+    load = m->joint_stiffness * (y[XD] - y[XL]) + m->joint_damping * (y[VD] - y[VL]);
+  }
+  double need = servo_force(c, t, c->rigid ? m->link_mass : m->drive_mass, load);
+  if (fabs(need) > m->drive_force_limit) c->tracking = 0, c->lag_sign = need > 0 ? -1.0 : 1.0;
 }
 
 static void rk4_step(const ref_ctx *c, double t, double h, double *y) {
@@ -129,12 +193,6 @@ static void rk4_step(const ref_ctx *c, double t, double h, double *y) {
   for (int i = 0; i < NSTATE; i++) tmp[i] = y[i] + h * k3[i];
   derivative(c, t + h, tmp, k4);
   for (int i = 0; i < NSTATE; i++) y[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
-  if (c->stop) { /* the prescribed body follows its profile exactly in velocity */
-    if (c->rigid)
-      y[VL] = stop_profile(c, t + h);
-    else
-      y[VD] = stop_profile(c, t + h);
-  }
 }
 
 static double energy(const ref_ctx *c, const double *y) {
@@ -145,21 +203,50 @@ static double energy(const ref_ctx *c, const double *y) {
     e += 0.5 * m->drive_mass * y[VD] * y[VD] + 0.5 * m->joint_stiffness * ej * ej;
   }
   if (c->free_base) e += 0.5 * c->carrier_mass * y[VC] * y[VC];
-  double s = y[XB] - y[XC];
+  if (c->front) {
+    double ec = y[XF] - (c->free_base ? y[XC] : 0.0);
+    e += 0.5 * c->front_mass * y[VF] * y[VF] + 0.5 * c->front_k * ec * ec;
+  }
+  double s = y[XB] - (c->front ? y[XF] : y[XC]);
   e += 0.5 * m->spring_stiffness * s * s + pad_potential(m, y[XL] - y[XB]) + y[DISS];
   return e;
 }
 
+/* The load cell: c_S times the spring's compression, against the front when there is one. */
+static double load_cell_force(const ref_ctx *c, const double *y) {
+  return c->m->spring_stiffness * (y[XB] - (c->front ? y[XF] : y[XC]));
+}
+
 static double trip_force(const ref_ctx *c, const ref_options *o, const double *y) {
-  if (o->trip == REF_TRIP_LOAD_CELL) return c->m->spring_stiffness * (y[XB] - y[XC]);
+  if (o->trip == REF_TRIP_LOAD_CELL) return load_cell_force(c, y);
   double fel;
   return pad_law(c->m, y[XL] - y[XB], y[VL] - y[VB], &fel);
+}
+
+/* The threshold checked at the controller's cycles (from contact, at o->gap / speed) within (t_prev, t],
+ * with the force interpolated between the step's ends; continuously without a cycle. */
+static void check_trip(ref_ctx *c, const ref_options *o, double t_prev, double f_prev, double t, double f) {
+  const phys_model *m = c->m;
+  double cycle = m->controller_cycle, contact = o->gap / m->speed;
+  if (!(cycle > 0.0)) {
+    if (f >= m->force_threshold)
+      c->trip_time = t_prev + ((f > f_prev) ? (m->force_threshold - f_prev) / (f - f_prev) : 1.0) * (t - t_prev);
+    return;
+  }
+  double k = ceil((t_prev - contact) / cycle - 1e-9);
+  for (double at = contact + k * cycle; at <= t + 1e-12; k += 1.0, at = contact + k * cycle) {
+    if (at <= t_prev - 1e-12) continue;
+    if (f_prev + (at - t_prev) / (t - t_prev) * (f - f_prev) >= m->force_threshold) {
+      c->trip_time = at;
+      return;
+    }
+  }
 }
 
 static int record(const ref_ctx *c, const double *y, double t, phys_trace *load_cell,
                   phys_trace *carrier_velocity, phys_trace *pad_force) {
   double fel;
-  if (phys_trace_push(load_cell, t, c->m->spring_stiffness * (y[XB] - y[XC])) != PHYS_OK) return -1;
+  if (phys_trace_push(load_cell, t, load_cell_force(c, y)) != PHYS_OK) return -1;
   if (carrier_velocity && phys_trace_push(carrier_velocity, t, y[VC]) != PHYS_OK) return -1;
   if (pad_force &&
       phys_trace_push(pad_force, t, pad_law(c->m, y[XL] - y[XB], y[VL] - y[VB], &fel)) != PHYS_OK)
@@ -180,7 +267,13 @@ int ref_rk4_simulate(const phys_model *model, const ref_options *o, phys_trace *
   c.rigid = model->drive_mass <= 0.0;
   c.free_base = model->free_mass > 0.0;
   c.stop = model->drive == PHYS_DRIVE_STOP;
-  c.carrier_mass = model->free_mass - model->bumper_mass;
+  c.tracking = 1;
+  c.lag_sign = 1.0;
+  c.front = c.free_base ? model->coupling_stiffness > 0.0 : model->mount_stiffness > 0.0;
+  c.front_mass = !c.front ? 0.0 : c.free_base ? model->front_mass : model->mount_mass;
+  c.front_k = !c.front ? 0.0 : c.free_base ? model->coupling_stiffness : model->mount_stiffness;
+  c.front_c = !c.front ? 0.0 : c.free_base ? model->coupling_damping : model->mount_damping;
+  c.carrier_mass = model->free_mass - model->bumper_mass - (c.free_base ? c.front_mass : 0.0);
   c.friction = model->guide_friction;
   c.friction_speed = o->friction_speed;
   c.trip_time = NAN;
@@ -229,20 +322,17 @@ int ref_rk4_simulate(const phys_model *model, const ref_options *o, phys_trace *
         if (isnan(r.separation_time)) r.separation_time = t;
       }
       if (c.stop && isnan(c.trip_time)) {
-        double f = trip_force(&c, o, y);
-        if (f >= model->force_threshold) {
-          double frac = (f > f_prev) ? (model->force_threshold - f_prev) / (f - f_prev) : 1.0;
-          c.trip_time = t_prev + frac * (t - t_prev);
-          r.trip_time = c.trip_time;
-        }
+        check_trip(&c, o, t_prev, f_prev, t, trip_force(&c, o, y));
+        r.trip_time = c.trip_time;
       }
+      if (c.stop) update_servo(&c, t, y);
       if (!c.stop && e0 > 0.0) {
         double err = fabs(energy(&c, y) - e0) / e0;
         if (err > r.energy_error) r.energy_error = err;
       }
     }
     if (record(&c, y, t, load_cell, carrier_velocity, pad_force)) return -1;
-    double load = model->spring_stiffness * (y[XB] - y[XC]);
+    double load = load_cell_force(&c, y);
     if (load < prev_load) peaked = 1;
     prev_load = load;
     if (o->stop_after_separation > 0.0 && peaked && !isnan(r.separation_time) &&

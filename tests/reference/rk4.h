@@ -14,9 +14,15 @@
  * Guide friction of the free carrier (mass m_H - m_B) is Coulomb friction regularised as
  * F tanh(v_C / friction_speed), or omitted when friction_speed is 0 (or guide_friction is 0).
  *
- * Drive STOP is modelled as a velocity-prescribed drive body (the single body of a rigid robot): it keeps
- * the speed until the trip force reaches force_threshold, then after reaction_time decelerates at
- * brake_deceleration to rest and holds there. The energy balance is not computed in STOP mode.
+ * A structured PFMD (coupling_stiffness > 0 on a free one, mount_stiffness > 0 on a fixed one) has a front
+ * body between spring and carrier (or ground): x_F, joined to the carrier (or the ground, at 0) by its
+ * stiffness and damping; the load cell then reads c_S (x_B - x_F). Static friction is not modelled.
+ *
+ * Drive STOP is a torque-limited servo on the drive body (the single body of a rigid robot): it follows a
+ * speed profile (the model's speed; after the trip at a controller cycle and reaction_time a ramp down at
+ * brake_deceleration; then rest) with the force that keeps the body on it, while that stays within
+ * drive_force_limit; beyond, it pushes with the limit towards the profile until the body is back at the
+ * profile's speed. The energy balance is not computed in STOP mode.
  */
 #ifndef TESTS_REFERENCE_RK4_H
 #define TESTS_REFERENCE_RK4_H
