@@ -32,6 +32,11 @@ add_executable(test_physics test_physics.c)
 target_include_directories(test_physics PRIVATE ${CMOCKA_INCLUDE_DIR})
 target_link_libraries(test_physics PRIVATE pfmd_test_reference pfmd_physics ${CMOCKA_LIBRARIES} ${MATH_LIBRARY})
 add_test(NAME physics COMMAND test_physics)
+# issue 16's mechanisms: progressive and tabulated pads, a structured PFMD, the cobot's stop drive
+add_executable(test_mechanisms test_mechanisms.c)
+target_include_directories(test_mechanisms PRIVATE ${CMOCKA_INCLUDE_DIR})
+target_link_libraries(test_mechanisms PRIVATE pfmd_test_reference pfmd_physics ${CMOCKA_LIBRARIES} ${MATH_LIBRARY})
+add_test(NAME mechanisms COMMAND test_mechanisms)
 set_tests_properties(physics PROPERTIES TIMEOUT 300)
 
 # explorer: reading force traces as PFMD software exports them

@@ -774,78 +774,7 @@ static void test_trace_half_sine(void **state) {
   phys_trace_free(&tr);
 }
 
-/* --- stop drive: a velocity-controlled robot brakes to rest while pressing on a fixed PFMD --- */
-
-static void test_stop_drive(void **state) {
-  (void)state;
-  phys_model m;
-  phys_model_default(&m); /* rigid 10 kg, 0.3 m/s, 25 N/mm spring, c_D 100 N/mm, d_D 50 N s/m, bumper 0.1 kg */
-  phys_options o;
-  phys_options_default(&o);
-  phys_result passive = {0}, stop = {0};
-  simulate(&m, &o, NULL, &passive);
-  m.drive = PHYS_DRIVE_STOP;
-  m.force_threshold = 50.0;
-  m.reaction_time = 0.010;
-  m.brake_deceleration = 10.0;
-  simulate(&m, &o, NULL, &stop);
-  /* The drive is velocity-controlled: nothing the PFMD does slows it before braking, and at rest it holds
-   * its position. It travels x_trip + v t_r + v^2 / (2 a) past contact, so the series springs are left
-   * compressed by that much: a quasi-static clamping force k_eff x that never goes away. */
-  double k_eff = m.pad_stiffness * m.spring_stiffness / (m.pad_stiffness + m.spring_stiffness);
-  double x_final = m.force_threshold / k_eff + m.speed * m.reaction_time +
-                   m.speed * m.speed / (2 * m.brake_deceleration);
-  double f_estimate = k_eff * x_final;
-  phys_trace ref = {0};
-  ref_result rr;
-  ref_options ro;
-  ref_options_default(&ro);
-  ro.gap = m.speed * o.approach_time;
-  ro.duration = stop.end_time;
-  ro.trip = REF_TRIP_PAD; /* the robot senses its contact force, as physics/simulate.c does */
-  assert_int_equal(ref_rk4_simulate(&m, &ro, &ref, NULL, NULL, &rr), 0);
-  double ref_peak = model_trace_max(&ref, NULL), ref_final = ref.force[ref.n - 1];
-  double final = stop.load_cell.force[stop.load_cell.n - 1];
-  print_message("stop drive (50 N, 10 ms, 10 m/s^2): passive peak %.2f N; stop peak %.2f N, final %.2f N at "
-                "%.3f s, warnings 0x%x; RK4 reference peak %.2f N (%+.3f %%), final %.2f N (%+.3f %%), trip at "
-                "%.5f s; quasi-static estimate k_eff (x_trip + v t_r + v^2/2a) = %.2f N\n",
-                passive.features.peak_force, stop.features.peak_force, final, stop.end_time, stop.warnings,
-                ref_peak, 100 * rel_err(stop.features.peak_force, ref_peak), ref_final,
-                100 * rel_err(final, ref_final), rr.trip_time, f_estimate);
-  /* the stop drive acts on step boundaries (the trip interpolated between steps, the braking ramp's mean
-   * over each step): at dt = 1e-5 s the run must agree with the reference to 0.5 % */
-  phys_result fine = {0};
-  phys_options fine_o = o;
-  fine_o.dt = 1e-5;
-  simulate(&m, &fine_o, NULL, &fine);
-  print_message("stop drive at dt = 1e-5 s: peak %.2f N (%+.3f %% vs RK4), final %.2f N; at the default dt %.3g s: "
-                "%+.3f %%\n",
-                fine.features.peak_force, 100 * rel_err(fine.features.peak_force, ref_peak),
-                fine.load_cell.force[fine.load_cell.n - 1], stop.dt,
-                100 * rel_err(stop.features.peak_force, ref_peak));
-  double fine_err = rel_err(fine.features.peak_force, ref_peak);
-  unsigned fine_warnings = fine.warnings;
-  phys_result_free(&fine);
-  const double stop_peak = stop.features.peak_force, passive_peak = passive.features.peak_force;
-  const unsigned stop_warnings = stop.warnings, passive_warnings = passive.warnings;
-  phys_trace_free(&ref);
-  phys_result_free(&passive);
-  phys_result_free(&stop);
-  assert_true(stop_peak > 1.2 * passive_peak);
-  assert_true(fabs(fine_err) < 5e-3);
-  assert_true(fine_warnings & PHYS_WARN_NO_SEPARATION);
-  assert_true(stop_warnings & PHYS_WARN_NO_SEPARATION);
-  assert_false(stop_warnings & PHYS_WARN_TIME_LIMIT);
-  assert_false(stop_warnings & PHYS_WARN_DIVERGED);
-  assert_false(passive_warnings & (PHYS_WARN_NO_SEPARATION | PHYS_WARN_TIME_LIMIT));
-  assert_true(final > 0.9 * stop_peak); /* clamped: the force is held, not released */
-  assert_true(fabs(rel_err(ref_final, f_estimate)) < 0.05);
-  /* At the default step the stop drive is within 0.1 % below and 1 % above the reference: the drive follows
-   * its braking profile exactly at each step, and the automatic step resolves the pad force's ringing, on
-   * which the trip time depends (-0.04 % at the default step, -0.000 % at dt = 1e-5 s). */
-  assert_true(rel_err(stop_peak, ref_peak) > -1e-3 && rel_err(stop_peak, ref_peak) < 1e-2);
-  assert_true(rel_err(final, ref_final) > -1e-3 && rel_err(final, ref_final) < 1e-2);
-}
+/* The stop drive (a torque-limited cobot drive that trips at controller cycles): tests/test_mechanisms.c. */
 
 /* --- the automatic step: the peers' cases and the test matrix against the RK4 reference (issues 16, 18) --- */
 
@@ -980,7 +909,6 @@ int main(void) {
       cmocka_unit_test(test_device_saturation),
       cmocka_unit_test(test_device_noise),
       cmocka_unit_test(test_trace_half_sine),
-      cmocka_unit_test(test_stop_drive),
       cmocka_unit_test(test_peer_cases),
       cmocka_unit_test(test_step_matrix),
       cmocka_unit_test(test_feature_stop),
