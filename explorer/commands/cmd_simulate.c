@@ -271,9 +271,7 @@ static int apply_body_area(const cases_set *set, const sim_args *args, sim_setup
   if (!a) return cli_usage(err, "body-area", "expected an ISO/TS 15066 body area ID 1..29, not '%s'", text);
   s->model.spring_stiffness = a->pfmd_spring;
   if (a->pfmd_material) {
-    s->model.pad_law = a->pfmd_material->pad_law;
-    s->model.pad_stiffness = a->pfmd_material->stiffness;
-    s->model.pad_damping = a->pfmd_material->damping;
+    cases_material_apply(a->pfmd_material, &s->model);
   }
   return 0;
 }

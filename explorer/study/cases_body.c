@@ -152,12 +152,81 @@ cases_status cases_load_body_areas(const char *path, cases_set *set, char *msg, 
 /* materials.yaml                                                                                    */
 
 static const ydoc_key MATERIAL_FILE_KEYS[] = {{"materials", 1}, {NULL, 0}};
-static const ydoc_key MATERIAL_KEYS[] = {{"name", 1},    {"shore_A", 1},          {"shore_tolerance_A", 1},
-                                         {"pad_law", 1}, {"stiffness_N_per_mm", 1}, {"damping_N_s_per_m", 1},
-                                         {"illustrative", 1}, {NULL, 0}};
+static const ydoc_key MATERIAL_KEYS[] = {{"name", 1},           {"shore_A", 1},         {"shore_tolerance_A", 1},
+                                         {"pad_law", 1},        {"illustrative", 1},    {"stiffness_N_per_mm", 0},
+                                         {"damping_N_s_per_m", 0}, {"force_at_1mm_N", 0}, {"exponent", 0},
+                                         {"damping_s_per_m", 0}, {"compression_mm", 0}, {"force_N", 0},
+                                         {"loss_factor", 0},    {"loss_frequency_Hz", 0}, {NULL, 0}};
 
-/* Pad laws a file may name. Hunt-Crossley needs its own stiffness unit (N/m^n) in the key: not yet. */
-static const char *const PAD_LAWS[] = {"kelvin-voigt", NULL};
+/* Pad laws a file may name, in the order of phys_pad_law, and the keys each takes (the others are refused). */
+static const char *const PAD_LAWS[] = {"kelvin-voigt", "hunt-crossley", "tabulated", NULL};
+static const char *const LAW_KEYS[3][5] = {
+    {"stiffness_N_per_mm", "damping_N_s_per_m", NULL},
+    {"force_at_1mm_N", "exponent", "damping_s_per_m", NULL},
+    {"compression_mm", "force_N", "loss_factor", "loss_frequency_Hz", NULL}};
+
+/* Refuses a key of another law, and asks for each key of the material's own. */
+static cases_status check_law_keys(ydoc *c, const yaml_node_t *n, int law) {
+  for (int other = 0; other < 3; other++)
+    for (int k = 0; LAW_KEYS[other][k]; k++) {
+      const yaml_node_t *key = ydoc_find(c, n, LAW_KEYS[other][k]);
+      if (other != law && key)
+        return ydoc_fail(c, key, "'%s' belongs to pad_law %s, not %s", LAW_KEYS[other][k], PAD_LAWS[other],
+                         PAD_LAWS[law]);
+      if (other == law && !key)
+        return ydoc_fail(c, n, "pad_law %s needs '%s'", PAD_LAWS[law], LAW_KEYS[law][k]);
+    }
+  return CASES_OK;
+}
+
+/* Reads the tabulated curve: as many compressions as forces, from 0 mm and 0 N, both increasing. */
+static cases_status parse_pad_table(ydoc *c, const yaml_node_t *n, cases_material *m) {
+  static const ydoc_range LOSS = {0.0, 10.0, 0};
+  double *x = NULL, *f = NULL;
+  size_t nx = 0, nf = 0;
+  cases_status st = ydoc_get_number_list(c, n, "compression_mm", &YDOC_NON_NEGATIVE, &x, &nx);
+  if (st == CASES_OK) st = ydoc_get_number_list(c, n, "force_N", &YDOC_NON_NEGATIVE, &f, &nf);
+  const yaml_node_t *fx = ydoc_find(c, n, "compression_mm"), *ff = ydoc_find(c, n, "force_N");
+  if (st == CASES_OK && (nx != nf || nx < 2 || nx > PHYS_PAD_TABLE_MAX))
+    st = ydoc_fail(c, ff, "'force_N' needs one force per compression, 2 to %d points (got %zu forces, %zu "
+                   "compressions)", PHYS_PAD_TABLE_MAX, nf, nx);
+  if (st == CASES_OK && (x[0] != 0 || f[0] != 0))
+    st = ydoc_fail(c, fx, "the curve starts at 0 mm and 0 N (got %g mm, %g N)", x[0], f[0]);
+  for (size_t i = 1; st == CASES_OK && i < nx; i++) {
+    if (!(x[i] > x[i - 1]))
+      st = ydoc_fail(c, ydoc_list_item(c, fx, i), "compressions must increase (%g mm after %g mm)", x[i], x[i - 1]);
+    else if (!(f[i] > f[i - 1]))
+      st = ydoc_fail(c, ydoc_list_item(c, ff, i), "forces must increase with compression (%g N after %g N): a pad "
+                     "stiffens or stays linear, it does not give way", f[i], f[i - 1]);
+  }
+  for (size_t i = 0; st == CASES_OK && i < nx; i++)
+    m->table_compression[i] = x[i] * MM, m->table_force[i] = f[i];
+  m->table_count = (int)nx;
+  free(x);
+  free(f);
+  if (st == CASES_OK) st = ydoc_get_number(c, n, "loss_factor", &LOSS, &m->loss_factor);
+  if (st == CASES_OK) st = ydoc_get_number(c, n, "loss_frequency_Hz", &YDOC_POSITIVE, &m->loss_frequency);
+  return st;
+}
+
+/* Reads the law's own keys into SI: c_D and d_D (Kelvin-Voigt), c, n, alpha (Hunt-Crossley), the curve. */
+static cases_status parse_pad_law(ydoc *c, const yaml_node_t *n, cases_material *m) {
+  static const ydoc_range EXPONENT = {1.0, 3.0, 0};
+  if (m->pad_law == PHYS_PAD_TABULATED) return parse_pad_table(c, n, m);
+  if (m->pad_law == PHYS_PAD_KELVIN_VOIGT) {
+    YDOC_TRY(ydoc_get_number(c, n, "stiffness_N_per_mm", &YDOC_POSITIVE, &m->stiffness));
+    YDOC_TRY(ydoc_get_number(c, n, "damping_N_s_per_m", &YDOC_NON_NEGATIVE, &m->damping));
+    m->stiffness *= N_PER_MM;
+    return CASES_OK;
+  }
+  double force_at_1mm = 0, alpha = 0; /* F = c (d / 1 mm)^n (1 + alpha d') */
+  YDOC_TRY(ydoc_get_number(c, n, "force_at_1mm_N", &YDOC_POSITIVE, &force_at_1mm));
+  YDOC_TRY(ydoc_get_number(c, n, "exponent", &EXPONENT, &m->exponent));
+  YDOC_TRY(ydoc_get_number(c, n, "damping_s_per_m", &YDOC_NON_NEGATIVE, &alpha));
+  m->stiffness = force_at_1mm / pow(MM, m->exponent);
+  m->damping = alpha * m->stiffness;
+  return CASES_OK;
+}
 
 /* Reads materials[i], a pad material, and rejects a repeated name. */
 static cases_status parse_material(ydoc *c, const yaml_node_t *n, cases_set *set, size_t i) {
@@ -170,11 +239,10 @@ static cases_status parse_material(ydoc *c, const yaml_node_t *n, cases_set *set
   YDOC_TRY(ydoc_get_number(c, n, "shore_A", &SHORE, &m->shore_a));
   YDOC_TRY(ydoc_get_number(c, n, "shore_tolerance_A", &YDOC_NON_NEGATIVE, &m->shore_a_tolerance));
   YDOC_TRY(ydoc_get_choice(c, n, "pad_law", PAD_LAWS, &law));
-  YDOC_TRY(ydoc_get_number(c, n, "stiffness_N_per_mm", &YDOC_POSITIVE, &m->stiffness));
-  YDOC_TRY(ydoc_get_number(c, n, "damping_N_s_per_m", &YDOC_NON_NEGATIVE, &m->damping));
+  YDOC_TRY(check_law_keys(c, n, law));
+  m->pad_law = (phys_pad_law)law;
+  YDOC_TRY(parse_pad_law(c, n, m));
   YDOC_TRY(ydoc_get_bool(c, n, "illustrative", &m->illustrative));
-  m->pad_law = PHYS_PAD_KELVIN_VOIGT;
-  m->stiffness *= N_PER_MM;
   for (size_t j = 0; j < i; j++)
     if (strcasecmp(set->materials[j].name, m->name) == 0)
       return ydoc_fail(c, ydoc_find(c, n, "name"), "duplicate material '%s' (first at line %d)", m->name,
@@ -237,6 +305,21 @@ const cases_material *cases_find_material(const cases_set *set, const char *name
   for (size_t i = 0; name && i < set->material_count; i++)
     if (strcasecmp(set->materials[i].name, name) == 0) return &set->materials[i];
   return NULL;
+}
+
+void cases_material_apply(const cases_material *mat, phys_model *m) {
+  m->pad_law = mat->pad_law;
+  if (mat->pad_law == PHYS_PAD_TABULATED) {
+    m->pad_table_count = mat->table_count;
+    for (int i = 0; i < mat->table_count; i++)
+      m->pad_table_compression[i] = mat->table_compression[i], m->pad_table_force[i] = mat->table_force[i];
+    m->pad_loss_factor = mat->loss_factor;
+    m->pad_loss_frequency = mat->loss_frequency;
+    return;
+  }
+  m->pad_stiffness = mat->stiffness;
+  m->pad_damping = mat->damping;
+  if (mat->pad_law == PHYS_PAD_HUNT_CROSSLEY) m->pad_exponent = mat->exponent;
 }
 
 double cases_transient_force_limit(const cases_body_area *area) {

@@ -43,6 +43,9 @@ const cases_material *cases_find_material(const cases_set *set, const char *name
 /* The transient force limit [N] of a body area: factor x quasi-static limit, or 0 when not permitted. */
 double cases_transient_force_limit(const cases_body_area *area);
 
+/* Sets the pad of *model (law and its parameters, physics/model.h) to material's; neither may be NULL. */
+void cases_material_apply(const cases_material *material, phys_model *model);
+
 #ifdef __cplusplus
 }
 #endif

@@ -12,7 +12,13 @@ static const ydoc_key IMPACTOR_KEYS[] = {{"shape", 1}, {"diameter_mm", 1}, {NULL
 static const ydoc_key DEVICE_KEYS[] = {{"name", 1},           {"maker", 1},          {"range_min_N", 1},
                                        {"range_max_N", 1},    {"sample_rate_Hz", 1}, {"free_masses_kg", 1},
                                        {"bumper_mass_kg", 1}, {"bumper_mass_basis", 1},
-                                       {"guide_friction_N", 1}, {"noise_std_N", 0},  {NULL, 0}};
+                                       {"guide_friction_N", 1}, {"noise_std_N", 0},
+                                       {"guide_static_friction_N", 0}, {"structure", 0}, {NULL, 0}};
+/* The PFMD's structure (physics/model.h): the free set-up's front and coupling, the fixed set-up's mount. */
+static const ydoc_key STRUCTURE_KEYS[] = {{"front_mass_kg", 0},          {"coupling_stiffness_N_per_mm", 0},
+                                          {"coupling_damping_N_s_per_m", 0}, {"mount_mass_kg", 0},
+                                          {"mount_stiffness_N_per_mm", 0}, {"mount_damping_N_s_per_m", 0},
+                                          {"basis", 1},                  {NULL, 0}};
 static const char *const IMPACTOR_SHAPES[] = {"cylinder", NULL};
 
 /* Reads the impactor mapping of devices.yaml. */
@@ -39,6 +45,30 @@ static cases_status check_device(ydoc *c, const yaml_node_t *n, const cases_devi
   return ydoc_check_distinct(c, masses, "free_masses_kg", dev->free_masses, dev->free_mass_count);
 }
 
+/* Reads `structure:` (optional): a free set-up's front and coupling and a fixed set-up's mount, each with
+ * its mass and stiffness together, and checks the front against the carrier masses. */
+static cases_status parse_structure(ydoc *c, const yaml_node_t *n, cases_device *dev) {
+  if (!n) return CASES_OK;
+  static const char *const front[] = {"front_mass_kg", "coupling_stiffness_N_per_mm", NULL};
+  static const char *const mount[] = {"mount_mass_kg", "mount_stiffness_N_per_mm", NULL};
+  YDOC_TRY(ydoc_check_mapping(c, n, "a PFMD structure", STRUCTURE_KEYS));
+  if (ydoc_count_keys(c, n, front) == 1) return ydoc_fail(c, n, "give front_mass_kg and coupling_stiffness_N_per_mm together");
+  if (ydoc_count_keys(c, n, mount) == 1) return ydoc_fail(c, n, "give mount_mass_kg and mount_stiffness_N_per_mm together");
+  YDOC_TRY(ydoc_get_number(c, n, "front_mass_kg", &YDOC_POSITIVE, &dev->front_mass));
+  YDOC_TRY(ydoc_get_number(c, n, "coupling_stiffness_N_per_mm", &YDOC_POSITIVE, &dev->coupling_stiffness));
+  YDOC_TRY(ydoc_get_number(c, n, "coupling_damping_N_s_per_m", &YDOC_NON_NEGATIVE, &dev->coupling_damping));
+  YDOC_TRY(ydoc_get_number(c, n, "mount_mass_kg", &YDOC_POSITIVE, &dev->mount_mass));
+  YDOC_TRY(ydoc_get_number(c, n, "mount_stiffness_N_per_mm", &YDOC_POSITIVE, &dev->mount_stiffness));
+  YDOC_TRY(ydoc_get_number(c, n, "mount_damping_N_s_per_m", &YDOC_NON_NEGATIVE, &dev->mount_damping));
+  dev->coupling_stiffness *= N_PER_MM;
+  dev->mount_stiffness *= N_PER_MM;
+  for (size_t i = 0; dev->front_mass > 0 && i < dev->free_mass_count; i++)
+    if (dev->bumper_mass + dev->front_mass >= dev->free_masses[i])
+      return ydoc_fail(c, ydoc_find(c, n, "front_mass_kg"), "front mass %g kg and bumper %g kg leave nothing of the "
+                       "free mass %g kg for the carrier", dev->front_mass, dev->bumper_mass, dev->free_masses[i]);
+  return ydoc_get_text(c, n, "basis", &dev->structure_basis);
+}
+
 /* Reads devices[i], a PFMD, and rejects a repeated name. */
 static cases_status parse_device(ydoc *c, const yaml_node_t *n, cases_set *set, size_t i) {
   cases_device *dev = &set->devices[i];
@@ -54,7 +84,14 @@ static cases_status parse_device(ydoc *c, const yaml_node_t *n, cases_set *set, 
   YDOC_TRY(ydoc_get_text(c, n, "bumper_mass_basis", &dev->bumper_mass_basis));
   YDOC_TRY(ydoc_get_number(c, n, "guide_friction_N", &YDOC_NON_NEGATIVE, &dev->guide_friction));
   YDOC_TRY(ydoc_get_number(c, n, "noise_std_N", &YDOC_NON_NEGATIVE, &dev->noise_std));
+  dev->guide_static_friction = dev->guide_friction;
+  YDOC_TRY(ydoc_get_number(c, n, "guide_static_friction_N", &YDOC_NON_NEGATIVE, &dev->guide_static_friction));
+  if (dev->guide_static_friction < dev->guide_friction)
+    return ydoc_fail(c, ydoc_find(c, n, "guide_static_friction_N"), "static friction %g N below the sliding "
+                     "guide_friction_N %g N: a guide breaks away at least at its sliding friction",
+                     dev->guide_static_friction, dev->guide_friction);
   YDOC_TRY(check_device(c, n, dev));
+  YDOC_TRY(parse_structure(c, ydoc_find(c, n, "structure"), dev));
   for (size_t j = 0; j < i; j++)
     if (strcasecmp(set->devices[j].name, dev->name) == 0)
       return ydoc_fail(c, ydoc_find(c, n, "name"), "duplicate device '%s' (first at line %d)", dev->name,
@@ -82,6 +119,7 @@ void cases_free_devices(cases_set *set) {
     free(set->devices[i].maker);
     free(set->devices[i].free_masses);
     free(set->devices[i].bumper_mass_basis);
+    free(set->devices[i].structure_basis);
   }
   free(set->devices);
   free(set->impactor.shape);

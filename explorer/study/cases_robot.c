@@ -33,7 +33,11 @@ static const ydoc_key ROBOT_KEYS[] = {{"name", 1},
                                       {"moving_mass_basis", 1},
                                       {"payloads", 1},
                                       {"kinematics", 0},
+                                      {"stop_drive", 0},
                                       {NULL, 0}};
+static const ydoc_key STOP_DRIVE_KEYS[] = {{"controller_cycle_ms", 1}, {"reaction_time_ms", 1},
+                                          {"brake_deceleration_m_per_s2", 1}, {"drive_force_limit_N", 1},
+                                          {"basis", 1}, {NULL, 0}};
 static const ydoc_key PAYLOAD_KEYS[] = {{"mass_kg", 1},      {"percent_of_rated_payload", 1},
                                         {"link_mass_kg", 1}, {"drive_mass_kg", 1},
                                         {"joint_stiffness_N_per_mm", 1}, {"basis", 1},
@@ -247,6 +251,21 @@ static cases_status parse_robot_limits(ydoc *c, const yaml_node_t *n, cases_robo
   return CASES_OK;
 }
 
+/* Reads the safety stop's drive (physics/model.h, PHYS_DRIVE_STOP): cycle, reaction, braking, force limit. */
+static cases_status parse_stop_drive(ydoc *c, const yaml_node_t *n, cases_robot *r) {
+  static const ydoc_range CYCLE_MS = {0.0, 1000.0, 0}, REACTION_MS = {0.0, 10000.0, 0};
+  r->has_stop_drive = n != NULL;
+  if (!n) return CASES_OK;
+  YDOC_TRY(ydoc_check_mapping(c, n, "the stop drive (stop_drive)", STOP_DRIVE_KEYS));
+  YDOC_TRY(ydoc_get_number(c, n, "controller_cycle_ms", &CYCLE_MS, &r->controller_cycle));
+  YDOC_TRY(ydoc_get_number(c, n, "reaction_time_ms", &REACTION_MS, &r->reaction_time));
+  YDOC_TRY(ydoc_get_number(c, n, "brake_deceleration_m_per_s2", &YDOC_POSITIVE, &r->brake_deceleration));
+  YDOC_TRY(ydoc_get_number(c, n, "drive_force_limit_N", &YDOC_POSITIVE, &r->drive_force_limit));
+  r->controller_cycle *= 1e-3;
+  r->reaction_time *= 1e-3;
+  return ydoc_get_text(c, n, "basis", &r->stop_drive_basis);
+}
+
 /* Reads robots[i], a robot, and rejects a name or alias an earlier robot has. */
 static cases_status parse_robot(ydoc *c, const yaml_node_t *n, cases_set *set, size_t i) {
   cases_robot *r = &set->robots[i];
@@ -264,6 +283,7 @@ static cases_status parse_robot(ydoc *c, const yaml_node_t *n, cases_set *set, s
   const yaml_node_t *kin = ydoc_find(c, n, "kinematics");
   r->has_kinematics = kin != NULL;
   if (kin) YDOC_TRY(parse_kinematics(c, kin, &r->kinematics));
+  YDOC_TRY(parse_stop_drive(c, ydoc_find(c, n, "stop_drive"), r));
   return check_robot_unique(c, n, set, i);
 }
 
@@ -297,6 +317,7 @@ static void free_robot(cases_robot *r) {
   free(r->kinematics.mass_properties_source);
   free(r->kinematics.rotor_inertia_basis);
   free(r->kinematics.tool_offset_basis);
+  free(r->stop_drive_basis);
 }
 
 void cases_free_robots(cases_set *set) {

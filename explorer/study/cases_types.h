@@ -45,14 +45,20 @@ typedef struct {
   cases_loc pad_loc;          /* of the pad name, for cross-file errors */
 } cases_body_area;
 
-/* A PFMD damping pad. */
+/* A PFMD damping pad: Kelvin-Voigt, Hunt-Crossley or a tabulated curve (physics/model.h's laws). */
 typedef struct cases_material {
   char *name;               /* "SH70" */
   double shore_a;           /* nominal hardness [Shore A] */
   double shore_a_tolerance; /* +- [Shore A] */
-  phys_pad_law pad_law;     /* only Kelvin-Voigt in files for now */
-  double stiffness;         /* c_D [N/m] */
-  double damping;           /* d_D [N s/m] */
+  phys_pad_law pad_law;
+  double stiffness;         /* c_D: [N/m] Kelvin-Voigt; [N/m^n] Hunt-Crossley (force_at_1mm_N / (1 mm)^n) */
+  double damping;           /* d_D: [N s/m] Kelvin-Voigt; [N s/m^(n+1)] Hunt-Crossley (alpha c_D) */
+  double exponent;          /* n [-], Hunt-Crossley */
+  int table_count;          /* tabulated: points of the quasi-static curve */
+  double table_compression[PHYS_PAD_TABLE_MAX]; /* [m] */
+  double table_force[PHYS_PAD_TABLE_MAX];       /* [N] */
+  double loss_factor;       /* eta [-], tabulated */
+  double loss_frequency;    /* [Hz] the frequency eta holds at, tabulated */
   int illustrative;         /* 1: placeholder values, not identified from measurements */
   cases_loc loc;
 } cases_material;
@@ -74,7 +80,15 @@ typedef struct {
   size_t free_mass_count;
   double bumper_mass;       /* m_B [kg] */
   char *bumper_mass_basis;  /* how m_B was chosen */
-  double guide_friction;    /* [N] Coulomb friction of the free carrier on its guide */
+  double guide_friction;    /* [N] Coulomb friction of the free carrier on its guide (sliding) */
+  double guide_static_friction; /* [N] to break it away; guide_friction unless the file gives it */
+  double front_mass;        /* [kg] free set-up: front (housing, load cell) on the carrier; 0: rigid carrier */
+  double coupling_stiffness; /* [N/m] front to carrier; 0 unless the file gives the structure */
+  double coupling_damping;  /* [N s/m] */
+  double mount_mass;        /* [kg] fixed set-up: the mount under the PFMD; 0: rigid */
+  double mount_stiffness;   /* [N/m] mount to ground; 0 unless the file gives it */
+  double mount_damping;     /* [N s/m] */
+  char *structure_basis;    /* where the structure's values come from (NULL without one) */
   double noise_std;         /* [N] recording noise; 0 unless the file gives noise_std_N */
   cases_loc loc;
 } cases_device;
@@ -134,6 +148,12 @@ typedef struct {
   size_t payload_count;
   int has_kinematics;
   cases_kinematics kinematics;
+  int has_stop_drive;                       /* 1 when the file gives the safety stop's drive (stop_drive:) */
+  double controller_cycle;                  /* [s] the force monitoring's cycle */
+  double reaction_time;                     /* [s] from the trip to the start of braking */
+  double brake_deceleration;                /* [m/s^2] of the braking ramp */
+  double drive_force_limit;                 /* [N] the drives' largest force at the contact point */
+  char *stop_drive_basis;                   /* where these come from */
   cases_loc loc;
 } cases_robot;
 

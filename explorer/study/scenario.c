@@ -17,15 +17,28 @@ void scenario_model(const cases_combination *c, double speed, phys_drive_mode dr
   m->speed = speed;
   m->drive = drive;
   m->force_threshold = c->robot->force_threshold;
-  m->spring_stiffness = c->body_area->pfmd_spring;
-  if (c->body_area->pfmd_material) {
-    m->pad_law = c->body_area->pfmd_material->pad_law;
-    m->pad_stiffness = c->body_area->pfmd_material->stiffness;
-    m->pad_damping = c->body_area->pfmd_material->damping;
+  if (c->robot->has_stop_drive) {
+    m->controller_cycle = c->robot->controller_cycle;
+    m->reaction_time = c->robot->reaction_time;
+    m->brake_deceleration = c->robot->brake_deceleration;
+    m->drive_force_limit = c->robot->drive_force_limit;
   }
+  m->spring_stiffness = c->body_area->pfmd_spring;
+  if (c->body_area->pfmd_material) cases_material_apply(c->body_area->pfmd_material, m);
   m->bumper_mass = c->device->bumper_mass;
   m->free_mass = c->free_mass;
   m->guide_friction = c->free_mass > 0 ? c->device->guide_friction : 0;
+  m->guide_static_friction = c->free_mass > 0 ? c->device->guide_static_friction : 0;
+  if (c->free_mass > 0 && c->device->coupling_stiffness > 0) {
+    m->front_mass = c->device->front_mass;
+    m->coupling_stiffness = c->device->coupling_stiffness;
+    m->coupling_damping = c->device->coupling_damping;
+  }
+  if (c->free_mass == 0 && c->device->mount_stiffness > 0) {
+    m->mount_mass = c->device->mount_mass;
+    m->mount_stiffness = c->device->mount_stiffness;
+    m->mount_damping = c->device->mount_damping;
+  }
   phys_device_default(d);
   d->sample_rate = c->device->sample_rate;
   d->range_max = c->device->range_max;
@@ -59,9 +72,62 @@ static void text(store_parameter *out, size_t *n, const char *name, const char *
   snprintf(p->text, sizeof p->text, "%s", value);
 }
 
+/* Appends a tabulated pad: its points, the SHA-256 (first 24 hex digits) of the whole curve, its last
+ * point, and the loss factor with its frequency. */
+static void pad_table_parameters(const phys_model *m, store_parameter *out, size_t *n) {
+  store_hash h;
+  char line[80], hex[STORE_HASH_HEX_SIZE], shown[25];
+  store_hash_init(&h);
+  for (int i = 0; i < m->pad_table_count; i++) {
+    snprintf(line, sizeof line, "%.17g %.17g\n", m->pad_table_compression[i], m->pad_table_force[i]);
+    store_hash_add_text(&h, line);
+  }
+  store_hash_hex(&h, hex);
+  snprintf(shown, sizeof shown, "%.24s", hex);
+  number(out, n, "pad_curve_points", m->pad_table_count);
+  text(out, n, "pad_curve_sha256", shown);
+  number(out, n, "pad_curve_last_compression_m", m->pad_table_compression[m->pad_table_count - 1]);
+  number(out, n, "pad_curve_last_force_N", m->pad_table_force[m->pad_table_count - 1]);
+  number(out, n, "pad_loss_factor", m->pad_loss_factor);
+  number(out, n, "pad_loss_frequency_Hz", m->pad_loss_frequency);
+}
+
+/* The pad of a model: its law and that law's parameters. */
+static void pad_parameters(const phys_model *m, store_parameter *out, size_t *n) {
+  int hunt_crossley = m->pad_law == PHYS_PAD_HUNT_CROSSLEY;
+  if (m->pad_law == PHYS_PAD_TABULATED) {
+    text(out, n, "pad_law", "tabulated");
+    pad_table_parameters(m, out, n);
+    return;
+  }
+  text(out, n, "pad_law", hunt_crossley ? "hunt_crossley" : "kelvin_voigt");
+  number(out, n, hunt_crossley ? "pad_stiffness_N_per_m^n" : "pad_stiffness_N_per_m", m->pad_stiffness);
+  number(out, n, hunt_crossley ? "pad_damping_N_s_per_m^(n+1)" : "pad_damping_N_s_per_m", m->pad_damping);
+  if (hunt_crossley) number(out, n, "pad_exponent", m->pad_exponent);
+}
+
+/* The mechanisms a model has only when asked for (issue 16), each named only then, so that the identities
+ * of today's models stay what they were: the stop drive's cycle and force limit, the front (or mount) of
+ * a structured PFMD, a static friction above the sliding one. */
+static void mechanism_parameters(const phys_model *m, store_parameter *out, size_t *n) {
+  if (m->drive == PHYS_DRIVE_STOP) {
+    number(out, n, "controller_cycle_s", m->controller_cycle);
+    number(out, n, "drive_force_limit_N", m->drive_force_limit);
+  }
+  if (phys_model_has_front(m)) {
+    double k, d;
+    phys_model_front_coupling(m, &k, &d);
+    int free = m->free_mass > 0;
+    number(out, n, free ? "front_mass_kg" : "mount_mass_kg", phys_model_front_mass(m));
+    number(out, n, free ? "coupling_stiffness_N_per_m" : "mount_stiffness_N_per_m", k);
+    number(out, n, free ? "coupling_damping_N_s_per_m" : "mount_damping_N_s_per_m", d);
+  }
+  if (m->free_mass > 0 && m->guide_static_friction > m->guide_friction)
+    number(out, n, "guide_static_friction_N", m->guide_static_friction);
+}
+
 /* The robot, its drive, the pad and the PFMD of a model (the speed is the scenario's, not here). */
 static void model_parameters(const phys_model *m, store_parameter *out, size_t *n) {
-  int hunt_crossley = m->pad_law == PHYS_PAD_HUNT_CROSSLEY;
   number(out, n, "link_mass_kg", m->link_mass);
   number(out, n, "drive_mass_kg", m->drive_mass);
   number(out, n, "joint_stiffness_N_per_m", m->joint_stiffness);
@@ -70,15 +136,13 @@ static void model_parameters(const phys_model *m, store_parameter *out, size_t *
   number(out, n, "force_threshold_N", m->force_threshold);
   number(out, n, "reaction_time_s", m->reaction_time);
   number(out, n, "brake_deceleration_m_per_s2", m->brake_deceleration);
-  text(out, n, "pad_law", hunt_crossley ? "hunt_crossley" : "kelvin_voigt");
-  number(out, n, hunt_crossley ? "pad_stiffness_N_per_m^n" : "pad_stiffness_N_per_m", m->pad_stiffness);
-  number(out, n, hunt_crossley ? "pad_damping_N_s_per_m^(n+1)" : "pad_damping_N_s_per_m", m->pad_damping);
-  if (hunt_crossley) number(out, n, "pad_exponent", m->pad_exponent);
+  pad_parameters(m, out, n);
   number(out, n, "bumper_mass_kg", m->bumper_mass);
   number(out, n, "spring_stiffness_N_per_m", m->spring_stiffness);
   number(out, n, "free_mass_kg", m->free_mass);
   number(out, n, "guide_friction_N", m->guide_friction);
   number(out, n, "gravity_m_per_s2", m->gravity);
+  mechanism_parameters(m, out, n);
 }
 
 size_t scenario_parameters(const scenario_setup *s, store_parameter out[STORE_MAX_PARAMETERS]) {
