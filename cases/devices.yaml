@@ -7,6 +7,22 @@
 #   seed Table 3 (KOLROBOT 6, 12, 17, 22 kg; PRMS 4, 10, 15, 20 kg).
 # - Guide friction: seed §4, "static friction force was approximately 2 N" of the linear guides
 #   carrying the free PFMD.
+# - Static friction: guide_static_friction_N (optional) is the force that breaks the carrier away from
+#   rest; without it the static friction is guide_friction_N, which also acts while it slides. The seed
+#   gives one number, the static friction (about 2 N), so both stay 2 N here.
+# - Structure (optional `structure:` mapping, physics/model.h; without it the carrier and the mount are
+#   rigid, the seed's simplified model): a free set-up's front_mass_kg (the part of the free mass that
+#   carries the spring: PFMD housing and load cell) with coupling_stiffness_N_per_mm and
+#   coupling_damping_N_s_per_m to the rest (carrier plate and added weights); a fixed set-up's
+#   mount_mass_kg on mount_stiffness_N_per_mm and mount_damping_N_s_per_m to the ground; each with
+#   `basis:`. The seed's set-up (§4): the PFMD sat on a movable carrier with added weights on low-friction
+#   linear guides, and a large industrial robot held the assembly of guides and PFMD; for the fixed tests
+#   the carrier was connected to the system's ground plate. None of these stiffnesses is published.
+#   Plausible bands for a study that asks for structure (order-of-magnitude estimates, not measured):
+#   front 1-3 kg; coupling of a bolted PFMD on a carrier plate with clamped weights 20-200 N/mm (the
+#   issue's +5.7 / +16.8 / +40.5 % at 200 / 50 / 20 N/mm for 2 kg on 15 kg); mount: the guides and ground
+#   plate on the holding industrial robot, 10-40 kg on 1000-10000 N/mm (large robots' static stiffness at
+#   the flange, 1-10 N/um).
 # - Impactor: seed §4, "a cylindrical impactor of 50 mm in diameter as a tool simulant".
 # - Bumper mass m_B: ASSUMED. Neither device's bumper mass is published; 0.1 kg is a parameter
 #   chosen here (the physics default), to be replaced by a measured value.

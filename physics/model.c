@@ -261,13 +261,25 @@ static double table_depth_of_energy(const phys_model *m, double e) {
 /* The viscous damping per unit tangent stiffness [s] of a tabulated pad: eta / (2 pi f). */
 static double table_damping_time(const phys_model *m) { return m->pad_loss_factor / (2 * M_PI * m->pad_loss_frequency); }
 
-/* Compression [m] the Hunt-Crossley or tabulated pad is checked at: twice the one that would absorb the
- * robot's whole kinetic energy. */
+/* Compression [m] of a tabulated pad's curve at force f [N] (along the last segment past its end). */
+static double table_depth_of_force(const phys_model *m, double f) {
+  int i = 0, last = m->pad_table_count - 2;
+  while (i < last && f > m->pad_table_force[i + 1]) i++;
+  return m->pad_table_compression[i] + (f - m->pad_table_force[i]) / table_slope(m, i);
+}
+
+/* Compression [m] the Hunt-Crossley or tabulated pad is checked at: twice the smaller of the one that
+ * would absorb the robot's whole kinetic energy E in the pad alone and the one at the force the PFMD
+ * spring alone would reach, sqrt(2 E c_S) (in series the force is lower; a stop drive may push up to its
+ * force limit). */
 static double pad_reference_depth(const phys_model *m) {
   double n = m->pad_exponent;
   double energy = 0.5 * phys_model_robot_mass(m) * m->speed * m->speed;
-  if (m->pad_law == PHYS_PAD_TABULATED) return 2.0 * table_depth_of_energy(m, energy);
-  return 2.0 * pow((n + 1) * energy / m->pad_stiffness, 1.0 / (n + 1));
+  double force = sqrt(2 * energy * m->spring_stiffness);
+  if (m->drive == PHYS_DRIVE_STOP) force = fmax(force, m->drive_force_limit);
+  if (m->pad_law == PHYS_PAD_TABULATED)
+    return 2.0 * fmin(table_depth_of_energy(m, energy), table_depth_of_force(m, force));
+  return 2.0 * fmin(pow((n + 1) * energy / m->pad_stiffness, 1.0 / (n + 1)), pow(force / m->pad_stiffness, 1.0 / n));
 }
 
 /* Pad stiffness [N/m] the step must resolve: c_D itself, the Hunt-Crossley tangent stiffness at the

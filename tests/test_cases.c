@@ -166,7 +166,7 @@ static void test_materials(void **state) {
     const char *name;
     double shore, tolerance;
   } expected[3] = {{"SH10", 10, 7}, {"SH30", 30, 5}, {"SH70", 70, 5}};
-  assert_int_equal(real.material_count, 3);
+  assert_int_equal(real.material_count, 7); /* and the progressive SH70-HC, SH10-HC, SH70-TAB, SH10-TAB */
   double previous_stiffness = 0;
   for (int i = 0; i < 3; i++) {
     const cases_material *m = cases_find_material(&real, expected[i].name);
@@ -180,6 +180,31 @@ static void test_materials(void **state) {
     previous_stiffness = m->stiffness;
   }
   assert_non_null(cases_find_material(&real, "sh70"));
+}
+
+/* The progressive pads in SI: Hunt-Crossley's c = F(1 mm) / (1 mm)^n and d_D = alpha c; the table in m. */
+static void test_progressive_materials(void **state) {
+  (void)state;
+  const cases_material *hc = cases_find_material(&real, "SH70-HC"), *tab = cases_find_material(&real, "SH10-TAB");
+  assert_non_null(hc);
+  assert_non_null(tab);
+  assert_int_equal(hc->pad_law, PHYS_PAD_HUNT_CROSSLEY);
+  assert_near(hc->exponent, 1.5, 0.0);
+  assert_near(hc->stiffness * pow(1e-3, 1.5), 1652, 1e-9);
+  assert_near(hc->damping / hc->stiffness, 0.47, 1e-12);
+  assert_int_equal(tab->pad_law, PHYS_PAD_TABULATED);
+  assert_int_equal(tab->table_count, 10);
+  assert_near(tab->table_compression[9], 9e-3, 1e-15);
+  assert_near(tab->table_force[9], 1667, 0.0);
+  assert_near(tab->loss_factor, 0.15, 0.0);
+  phys_model m;
+  phys_model_default(&m);
+  cases_material_apply(tab, &m);
+  assert_int_equal(m.pad_law, PHYS_PAD_TABULATED);
+  assert_near(phys_pad_force(&m, 1e-3, 0), 90.8, 1e-9);
+  phys_options o;
+  phys_options_default(&o);
+  assert_int_equal(phys_model_check(&m, &o, NULL, 0), PHYS_OK);
 }
 
 static void test_devices(void **state) {
@@ -512,6 +537,30 @@ static void test_duplicate_id(void **state) {
                2, 63, "duplicate key 'name' in a region");
 }
 
+#define MATERIAL_HEAD "materials:\n  - name: X\n    shore_A: 70\n    shore_tolerance_A: 5\n    illustrative: true\n"
+
+static void test_pad_law_errors(void **state) {
+  (void)state;
+  expect_error(cases_load_materials, "materials.yaml",
+               MATERIAL_HEAD "    pad_law: kelvin-voigt\n    stiffness_N_per_mm: 900\n    damping_N_s_per_m: 100\n"
+                             "    exponent: 1.5\n", 9, 15, "'exponent' belongs to pad_law hunt-crossley, not kelvin-voigt");
+  expect_error(cases_load_materials, "materials.yaml",
+               MATERIAL_HEAD "    pad_law: hunt-crossley\n    force_at_1mm_N: 52\n    exponent: 1.5\n", 2, 5,
+               "pad_law hunt-crossley needs 'damping_s_per_m'");
+  expect_error(cases_load_materials, "materials.yaml",
+               MATERIAL_HEAD "    pad_law: tabulated\n    compression_mm: [0, 1, 2]\n    force_N: [0, 90, 80]\n"
+                             "    loss_factor: 0.1\n    loss_frequency_Hz: 10\n", 8, 22,
+               "forces must increase with compression (80 N after 90 N)");
+  expect_error(cases_load_materials, "materials.yaml",
+               MATERIAL_HEAD "    pad_law: tabulated\n    compression_mm: [0, 1, 2]\n    force_N: [0, 90]\n"
+                             "    loss_factor: 0.1\n    loss_frequency_Hz: 10\n", 8, 14,
+               "'force_N' needs one force per compression");
+  expect_error(cases_load_materials, "materials.yaml",
+               MATERIAL_HEAD "    pad_law: tabulated\n    compression_mm: [1, 2]\n    force_N: [10, 90]\n"
+                             "    loss_factor: 0.1\n    loss_frequency_Hz: 10\n", 7, 21,
+               "the curve starts at 0 mm and 0 N");
+}
+
 static void test_unknown_reference(void **state) {
   (void)state;
   expect_error(cases_load_body_areas, "body_areas.yaml",
@@ -711,6 +760,7 @@ int main(void) {
   const struct CMUnitTest real_tests[] = {
       cmocka_unit_test(test_body_areas_table_a2), cmocka_unit_test(test_regions_table_a3),
       cmocka_unit_test(test_pfmd_combinations),   cmocka_unit_test(test_materials),
+      cmocka_unit_test(test_progressive_materials),
       cmocka_unit_test(test_devices),             cmocka_unit_test(test_robots),
       cmocka_unit_test(test_robot_kinematics),    cmocka_unit_test(test_seed_study),
       cmocka_unit_test(test_apply_combination),   cmocka_unit_test(test_cases_dir),
@@ -720,6 +770,7 @@ int main(void) {
       cmocka_unit_test(test_missing_key),          cmocka_unit_test(test_wrong_type),
       cmocka_unit_test(test_out_of_range),         cmocka_unit_test(test_negative_mass),
       cmocka_unit_test(test_duplicate_id),         cmocka_unit_test(test_unknown_reference),
+      cmocka_unit_test(test_pad_law_errors),
       cmocka_unit_test(test_not_yaml),             cmocka_unit_test(test_empty_file),
       cmocka_unit_test(test_missing_file),         cmocka_unit_test(test_robot_checks),
       cmocka_unit_test(test_study_errors),         cmocka_unit_test(test_unknown_pad_link),

@@ -32,10 +32,11 @@
 
 /* The options, in the order --help lists them and values are applied. */
 enum {
-  O_ROBOT, O_PAYLOAD, O_BODY_AREA, O_CASES, O_ROBOT_MASS, O_DRIVE_MASS, O_LINK_MASS, O_JOINT_STIFFNESS, O_JOINT_DAMPING, O_SPEED,
-  O_DRIVE, O_FORCE_THRESHOLD, O_REACTION_TIME, O_BRAKE_DECELERATION,
+  O_ROBOT, O_PAYLOAD, O_BODY_AREA, O_PAD, O_CASES, O_ROBOT_MASS, O_DRIVE_MASS, O_LINK_MASS, O_JOINT_STIFFNESS, O_JOINT_DAMPING, O_SPEED,
+  O_DRIVE, O_FORCE_THRESHOLD, O_CONTROLLER_CYCLE, O_REACTION_TIME, O_BRAKE_DECELERATION, O_DRIVE_FORCE_LIMIT,
   O_SPRING, O_PAD_MODEL, O_PAD_STIFFNESS, O_PAD_DAMPING, O_PAD_EXPONENT, O_BUMPER_MASS, O_FREE_MASS,
-  O_GUIDE_FRICTION,
+  O_GUIDE_FRICTION, O_GUIDE_STATIC_FRICTION, O_FRONT_MASS, O_COUPLING_STIFFNESS, O_COUPLING_DAMPING,
+  O_MOUNT_MASS, O_MOUNT_STIFFNESS, O_MOUNT_DAMPING,
   O_DEVICE, O_NOISE, O_SEED,
   O_DT, O_MAX_DURATION, O_TRACE, O_CHART, O_JSON, O_HELP,
   O_COUNT
@@ -70,6 +71,8 @@ static const sim_option sim_options[O_COUNT] = {
                    IN_NONE, "Cases", "MASS", "none", "one of the robot's payloads in cases/robots.yaml"},
     [O_BODY_AREA] = {OWN(KIND_INTEGER, "body-area"), "Cases", "ID", "none",
                      "ISO/TS 15066 body area 1..29: its PFMD spring and pad (cases/body_areas.yaml)"},
+    [O_PAD] = {OWN(KIND_PATH, "pad"), "Cases", "NAME", "none",
+               "pad material of cases/materials.yaml (SH70, SH70-HC, SH10-TAB, ...), after --body-area's"},
     [O_CASES] = {OWN(KIND_PATH, "cases"), "Cases", "DIR", "$PFMD_CASES or built-in",
                  "the cases/ folder to read robots, body areas, materials and devices from"},
     [O_ROBOT_MASS] = {MODEL(MOPT_ROBOT_MASS), "Robot", "MASS", NULL,
@@ -85,9 +88,14 @@ static const sim_option sim_options[O_COUNT] = {
                  "passive (no motor force after contact) or stop (brakes once the force trips)"},
     [O_FORCE_THRESHOLD] = {MODEL(MOPT_FORCE_THRESHOLD), "Drive", "FORCE", NULL,
                            "contact force that trips the stop (--drive stop)"},
+    [O_CONTROLLER_CYCLE] = {MODEL(MOPT_CONTROLLER_CYCLE), "Drive", "TIME", NULL,
+                            "the force is checked once a cycle; 0: continuously (--drive stop)"},
     [O_REACTION_TIME] = {MODEL(MOPT_REACTION_TIME), "Drive", "TIME", NULL,
                          "from trip to the start of braking (--drive stop)"},
-    [O_BRAKE_DECELERATION] = {MODEL(MOPT_BRAKE_DECELERATION), "Drive", "ACC", NULL, "braking (--drive stop)"},
+    [O_BRAKE_DECELERATION] = {MODEL(MOPT_BRAKE_DECELERATION), "Drive", "ACC", NULL,
+                              "the speed ramp while braking (--drive stop)"},
+    [O_DRIVE_FORCE_LIMIT] = {MODEL(MOPT_DRIVE_FORCE_LIMIT), "Drive", "FORCE", NULL,
+                             "the drives' largest force at the contact (torque limits; --drive stop)"},
     [O_SPRING] = {MODEL(MOPT_SPRING), "PFMD", "STIFF", NULL, "PFMD spring c_S under the bumper (10...75 N/mm in use)"},
     [O_PAD_MODEL] = {MODEL(MOPT_PAD_MODEL), "PFMD", "LAW", "kelvin-voigt",
                      "kelvin-voigt: c_D d + d_D d'; hunt-crossley: c_D d^n + d_D d^n d'"},
@@ -99,7 +107,18 @@ static const sim_option sim_options[O_COUNT] = {
     [O_BUMPER_MASS] = {MODEL(MOPT_BUMPER_MASS), "PFMD", "MASS", NULL, "bumper mass m_B between pad and spring"},
     [O_FREE_MASS] = {MODEL(MOPT_FREE_MASS), "PFMD", "MASS", "", "m_H of the whole free PFMD (absent: a fixed PFMD)"},
     [O_GUIDE_FRICTION] = {MODEL(MOPT_GUIDE_FRICTION), "PFMD", "FORCE", NULL,
-                          "Coulomb friction of the free PFMD on its guide"},
+                          "Coulomb friction of the free PFMD on its guide (sliding)"},
+    [O_GUIDE_STATIC_FRICTION] = {MODEL(MOPT_GUIDE_STATIC_FRICTION), "PFMD", "FORCE", "sliding",
+                                 "friction to break the free PFMD away from rest"},
+    [O_FRONT_MASS] = {MODEL(MOPT_FRONT_MASS), "PFMD", "MASS", NULL,
+                      "free: the part of m_H carrying the spring (with --coupling-stiffness)"},
+    [O_COUPLING_STIFFNESS] = {MODEL(MOPT_COUPLING_STIFFNESS), "PFMD", "STIFF", "rigid",
+                              "free: front to the rest (carrier, weights)"},
+    [O_COUPLING_DAMPING] = {MODEL(MOPT_COUPLING_DAMPING), "PFMD", "DAMP", NULL, "free: damping of that coupling"},
+    [O_MOUNT_MASS] = {MODEL(MOPT_MOUNT_MASS), "PFMD", "MASS", NULL,
+                      "fixed: mass of the mount (with --mount-stiffness)"},
+    [O_MOUNT_STIFFNESS] = {MODEL(MOPT_MOUNT_STIFFNESS), "PFMD", "STIFF", "rigid", "fixed: mount to the ground"},
+    [O_MOUNT_DAMPING] = {MODEL(MOPT_MOUNT_DAMPING), "PFMD", "DAMP", NULL, "fixed: damping of the mount"},
     [O_DEVICE] = {OWN(KIND_CHOICE, "device"), "Recording", "NAME", "none",
                   "record as a device of cases/devices.yaml (KOLROBOT, PRMS); sets its bumper mass"},
     [O_NOISE] = {OWN_QUANTITY("noise", "N", "N", MOPT_NONNEGATIVE, IN_DEVICE, phys_device, noise_std), "Recording",
@@ -146,6 +165,7 @@ typedef struct {
   const char *trace_path;  /* NULL: no trace file */
   const char *chart_path;  /* NULL: no chart */
   int json;
+  int pad_material;        /* a pad material of cases/ set the pad (--body-area, --pad): law and coefficients */
 } sim_setup;
 
 /* The value of a quantity option in its home struct (NULL for options without one). */
@@ -229,8 +249,7 @@ static int apply_device(const cases_set *set, const sim_args *args, sim_setup *s
   s->device.sample_rate = d->sample_rate;
   s->device.range_max = d->range_max;
   s->device.noise_std = d->noise_std;
-  s->model.bumper_mass = d->bumper_mass;
-  s->model.guide_friction = d->guide_friction;
+  cases_device_apply(d, &s->model);
   return 0;
 }
 
@@ -257,7 +276,7 @@ static int apply_robot(const units_system *sys, const cases_set *set, const sim_
   s->model.link_mass = p->link_mass;
   s->model.drive_mass = p->drive_mass;
   s->model.joint_stiffness = p->joint_stiffness;
-  s->model.force_threshold = r->force_threshold;
+  cases_robot_apply_stop(r, &s->model);
   return 0;
 }
 
@@ -270,9 +289,23 @@ static int apply_body_area(const cases_set *set, const sim_args *args, sim_setup
   const cases_body_area *a = (end != text && *end == '\0') ? cases_find_body_area(set, (int)id) : NULL;
   if (!a) return cli_usage(err, "body-area", "expected an ISO/TS 15066 body area ID 1..29, not '%s'", text);
   s->model.spring_stiffness = a->pfmd_spring;
-  if (a->pfmd_material) {
-    cases_material_apply(a->pfmd_material, &s->model);
+  if (a->pfmd_material) cases_material_apply(a->pfmd_material, &s->model), s->pad_material = 1;
+  return 0;
+}
+
+/* --pad: a pad material of cases/materials.yaml, whatever its law. */
+static int apply_pad(const cases_set *set, const sim_args *args, sim_setup *s, char *err) {
+  const char *name = args->given[O_PAD];
+  if (!name) return 0;
+  const cases_material *m = cases_find_material(set, name);
+  if (!m) {
+    char list[256] = "";
+    for (size_t i = 0; i < set->material_count; i++)
+      snprintf(list + strlen(list), sizeof list - strlen(list), "%s%s", i ? ", " : "", set->materials[i].name);
+    return cli_usage(err, "pad", "no material '%s' in %s (it has %s)", name, set->materials_path, list);
   }
+  cases_material_apply(m, &s->model);
+  s->pad_material = 1;
   return 0;
 }
 
@@ -280,7 +313,7 @@ static int apply_body_area(const cases_set *set, const sim_args *args, sim_setup
  * applied afterwards override. Returns 0, 1 (cases unreadable) or 2. */
 static int apply_cases(const units_system *sys, const sim_args *args, sim_setup *s, char *err) {
   const char *const *g = args->given;
-  if (!g[O_ROBOT] && !g[O_PAYLOAD] && !g[O_BODY_AREA] && !(g[O_DEVICE] && strcasecmp(g[O_DEVICE], "none")))
+  if (!g[O_ROBOT] && !g[O_PAYLOAD] && !g[O_BODY_AREA] && !g[O_PAD] && !(g[O_DEVICE] && strcasecmp(g[O_DEVICE], "none")))
     return 0;
   cases_set set = {0};
   char why[CLI_ERR_SIZE - 16];
@@ -288,6 +321,7 @@ static int apply_cases(const units_system *sys, const sim_args *args, sim_setup 
     return err_set(err, CLI_ERR_SIZE, 1, "cases: %s", why);
   int rc = apply_robot(sys, &set, args, s, err);
   if (!rc) rc = apply_body_area(&set, args, s, err);
+  if (!rc) rc = apply_pad(&set, args, s, err);
   if (!rc) rc = apply_device(&set, args, s, err);
   cases_free(&set);
   return rc;
@@ -323,6 +357,8 @@ static int apply_quantities(const units_system *sys, const sim_args *args, sim_s
   return parse_seed(args, s, err);
 }
 
+static int check_pfmd_relevance(const sim_args *args, const sim_setup *s, char *err);
+
 /* Rejects options that would have no effect in this setup, and --robot-mass mixed with the two-mass
  * options. Returns 0 or 2. */
 static int check_relevance(const sim_args *args, const sim_setup *s, char *err) {
@@ -339,16 +375,39 @@ static int check_relevance(const sim_args *args, const sim_setup *s, char *err) 
       return cli_usage(err, spec(joint[i])->name, "only applies to a two-mass robot: give --drive-mass");
   if (s->model.drive_mass > 0 && !g[O_JOINT_STIFFNESS] && !g[O_ROBOT])
     return cli_usage(err, "joint-stiffness", "needed with --drive-mass (the joint between drive and link)");
-  static const int stop[] = {O_FORCE_THRESHOLD, O_REACTION_TIME, O_BRAKE_DECELERATION};
-  for (int i = 0; i < 3; i++)
+  static const int stop[] = {O_FORCE_THRESHOLD, O_CONTROLLER_CYCLE, O_REACTION_TIME, O_BRAKE_DECELERATION,
+                             O_DRIVE_FORCE_LIMIT};
+  for (int i = 0; i < 5; i++)
     if (g[stop[i]] && s->model.drive != PHYS_DRIVE_STOP)
       return cli_usage(err, spec(stop[i])->name, "only applies with --drive stop");
   if (g[O_PAD_EXPONENT] && s->model.pad_law != PHYS_PAD_HUNT_CROSSLEY)
     return cli_usage(err, "pad-exponent", "only applies with --pad-model hunt-crossley");
-  if (s->model.pad_law == PHYS_PAD_HUNT_CROSSLEY && (!g[O_PAD_STIFFNESS] || !g[O_PAD_DAMPING]))
+  if (s->model.pad_law == PHYS_PAD_TABULATED && (g[O_PAD_STIFFNESS] || g[O_PAD_DAMPING] || g[O_PAD_MODEL]))
+    return cli_usage(err, g[O_PAD_MODEL] ? "pad-model" : g[O_PAD_STIFFNESS] ? "pad-stiffness" : "pad-damping",
+                     "does not apply to a tabulated pad (its curve and loss factor come from cases/materials.yaml)");
+  if (s->model.pad_law == PHYS_PAD_HUNT_CROSSLEY && !s->pad_material && (!g[O_PAD_STIFFNESS] || !g[O_PAD_DAMPING]))
     return mopt_hunt_crossley_needs(MOPT_SIMULATE, err);
-  if (g[O_GUIDE_FRICTION] && !g[O_FREE_MASS])
-    return cli_usage(err, "guide-friction", "only applies to a free PFMD: give --free-mass");
+  return check_pfmd_relevance(args, s, err);
+}
+
+/* The PFMD's options that only apply to a free (guide, coupling) or a fixed (mount) one. Returns 0 or 2. */
+static int check_pfmd_relevance(const sim_args *args, const sim_setup *s, char *err) {
+  const char *const *g = args->given;
+  static const int free_only[] = {O_GUIDE_FRICTION, O_GUIDE_STATIC_FRICTION, O_FRONT_MASS, O_COUPLING_STIFFNESS,
+                                  O_COUPLING_DAMPING};
+  for (int i = 0; i < 5; i++)
+    if (g[free_only[i]] && !g[O_FREE_MASS])
+      return cli_usage(err, spec(free_only[i])->name, "only applies to a free PFMD: give --free-mass");
+  static const int fixed_only[] = {O_MOUNT_MASS, O_MOUNT_STIFFNESS, O_MOUNT_DAMPING};
+  for (int i = 0; i < 3; i++)
+    if (g[fixed_only[i]] && g[O_FREE_MASS])
+      return cli_usage(err, spec(fixed_only[i])->name, "only applies to a fixed PFMD (no --free-mass)");
+  if ((g[O_FRONT_MASS] || g[O_COUPLING_DAMPING]) && !(s->model.coupling_stiffness > 0))
+    return cli_usage(err, g[O_FRONT_MASS] ? "front-mass" : "coupling-damping",
+                     "needs --coupling-stiffness (without it the front is part of a rigid carrier)");
+  if ((g[O_MOUNT_MASS] || g[O_MOUNT_DAMPING]) && !(s->model.mount_stiffness > 0))
+    return cli_usage(err, g[O_MOUNT_MASS] ? "mount-mass" : "mount-damping",
+                     "needs --mount-stiffness (without it the PFMD stands on a rigid mount)");
   if (s->model.free_mass > 0 && !(s->model.free_mass > s->model.bumper_mass))
     return cli_usage(err, "free-mass", "must exceed the bumper mass (%g kg), which is part of the moving "
                        "PFMD; got '%s'", s->model.bumper_mass, g[O_FREE_MASS]);
@@ -375,6 +434,9 @@ static const char *option_of_physics_message(const sim_args *args, const char *m
       {"free mass", O_FREE_MASS},          {"guide friction", O_GUIDE_FRICTION},
       {"force threshold", O_FORCE_THRESHOLD}, {"reaction time", O_REACTION_TIME},
       {"brake deceleration", O_BRAKE_DECELERATION}, {"time step", O_DT},
+      {"controller cycle", O_CONTROLLER_CYCLE}, {"drive force limit", O_DRIVE_FORCE_LIMIT},
+      {"static guide friction", O_GUIDE_STATIC_FRICTION}, {"a coupled free PFMD", O_FRONT_MASS},
+      {"front mass", O_FRONT_MASS}, {"a compliant mount", O_MOUNT_MASS}, {"mount mass", O_MOUNT_MASS},
       {"maximum duration", O_MAX_DURATION}, {"device noise", O_NOISE},
   };
   for (size_t i = 0; i < sizeof map / sizeof map[0]; i++) {
@@ -477,7 +539,13 @@ static void print_row(const char *label, double value, double scale, const char 
     printf("  %-28s n/a\n", label);
 }
 
-/* Prints one line describing the scenario: robot, drive, PFMD, pad. */
+/* The pad law's name for the scenario line. */
+static const char *pad_law_name(phys_pad_law law) {
+  return law == PHYS_PAD_HUNT_CROSSLEY ? "Hunt-Crossley" : law == PHYS_PAD_TABULATED ? "tabulated" : "Kelvin-Voigt";
+}
+
+/* Prints one line describing the scenario: robot, drive, PFMD, pad; a stop drive's and a structured
+ * PFMD's parameters on a second line. */
 static void print_scenario(const sim_setup *s) {
   const phys_model *m = &s->model;
   if (m->drive_mass > 0)
@@ -491,7 +559,17 @@ static void print_scenario(const sim_setup *s) {
   else
     printf("PFMD: fixed");
   printf(", spring %g N/mm, bumper %g kg, %s pad.\n", m->spring_stiffness * 1e-3, m->bumper_mass,
-         m->pad_law == PHYS_PAD_HUNT_CROSSLEY ? "Hunt-Crossley" : "Kelvin-Voigt");
+         pad_law_name(m->pad_law));
+  if (m->drive == PHYS_DRIVE_STOP)
+    printf("Stop: %g N checked every %g ms, reaction %g ms, braking %g m/s^2, drive force limit %g N.\n",
+           m->force_threshold, m->controller_cycle * 1e3, m->reaction_time * 1e3, m->brake_deceleration,
+           m->drive_force_limit);
+  if (phys_model_has_front(m) && m->free_mass > 0)
+    printf("Structure: front %g kg coupled through %g N/mm (%g N s/m) to the carrier's %g kg.\n", m->front_mass,
+           m->coupling_stiffness * 1e-3, m->coupling_damping, phys_model_carrier_mass(m));
+  else if (phys_model_has_front(m))
+    printf("Structure: mount %g kg on %g N/mm (%g N s/m) to the ground.\n", m->mount_mass, m->mount_stiffness * 1e-3,
+           m->mount_damping);
 }
 
 /* Prints the results as a table with units. */
@@ -538,6 +616,7 @@ static int print_json(const sim_setup *s, const phys_result *r, char *err) {
     if (r->warnings & (1u << i)) cJSON_AddItemToArray(warnings, cJSON_CreateString(phys_warning_name(1u << i)));
   json_number(obj, "dt_s", r->dt);
   json_number(obj, "steps", (double)r->steps);
+  json_number(obj, "stop_trip_time_s", r->trip_time);
   char *text = obj ? cJSON_PrintUnformatted(obj) : NULL;
   cJSON_Delete(obj);
   if (!text)

@@ -137,6 +137,18 @@ cases_status cases_load_devices(const char *path, cases_set *set, char *msg, siz
   return case_file_load(path, &DEVICES_FILE, set, msg, msg_size);
 }
 
+void cases_device_apply(const cases_device *d, phys_model *m) {
+  m->bumper_mass = d->bumper_mass;
+  m->guide_friction = d->guide_friction;
+  m->guide_static_friction = d->guide_static_friction;
+  m->front_mass = d->front_mass;
+  m->coupling_stiffness = d->coupling_stiffness;
+  m->coupling_damping = d->coupling_damping;
+  m->mount_mass = d->mount_mass;
+  m->mount_stiffness = d->mount_stiffness;
+  m->mount_damping = d->mount_damping;
+}
+
 const cases_device *cases_find_device(const cases_set *set, const char *name) {
   for (size_t i = 0; name && i < set->device_count; i++)
     if (strcasecmp(set->devices[i].name, name) == 0) return &set->devices[i];

@@ -21,6 +21,10 @@ void cases_free_devices(cases_set *set);
 /* The device named `name` (case-insensitive), or NULL (also when name is NULL). */
 const cases_device *cases_find_device(const cases_set *set, const char *name);
 
+/* Sets the PFMD parts of *model a device determines: bumper mass, guide friction (sliding and static) and
+ * the structure (front and coupling, mount; zeros: rigid). Neither may be NULL. */
+void cases_device_apply(const cases_device *device, phys_model *model);
+
 #ifdef __cplusplus
 }
 #endif

@@ -395,6 +395,15 @@ cases_status cases_robot_arm(const cases_robot *robot, phys_arm *arm, char *msg,
   return CASES_OK;
 }
 
+void cases_robot_apply_stop(const cases_robot *r, phys_model *m) {
+  m->force_threshold = r->force_threshold;
+  if (!r->has_stop_drive) return;
+  m->controller_cycle = r->controller_cycle;
+  m->reaction_time = r->reaction_time;
+  m->brake_deceleration = r->brake_deceleration;
+  m->drive_force_limit = r->drive_force_limit;
+}
+
 const cases_payload *cases_find_payload(const cases_robot *robot, double mass) {
   for (size_t i = 0; i < robot->payload_count; i++)
     if (fabs(robot->payloads[i].mass - mass) < PAYLOAD_MATCH_KG) return &robot->payloads[i];

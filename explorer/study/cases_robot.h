@@ -31,6 +31,10 @@ cases_status cases_robot_arm(const cases_robot *robot, phys_arm *arm, char *msg,
 /* The robot's payload of `mass` [kg] (within 1 g), or NULL. */
 const cases_payload *cases_find_payload(const cases_robot *robot, double mass);
 
+/* Sets the safety stop of *model from the robot: its force threshold and, when the file gives them, the
+ * stop drive's cycle, reaction, braking and force limit (else the physics defaults stay). */
+void cases_robot_apply_stop(const cases_robot *robot, phys_model *model);
+
 #ifdef __cplusplus
 }
 #endif

@@ -17,28 +17,13 @@ void scenario_model(const cases_combination *c, double speed, phys_drive_mode dr
   m->speed = speed;
   m->drive = drive;
   m->force_threshold = c->robot->force_threshold;
-  if (c->robot->has_stop_drive) {
-    m->controller_cycle = c->robot->controller_cycle;
-    m->reaction_time = c->robot->reaction_time;
-    m->brake_deceleration = c->robot->brake_deceleration;
-    m->drive_force_limit = c->robot->drive_force_limit;
-  }
+  /* a passive model keeps the physics' stop defaults, so that its identity stays what it was */
+  if (drive == PHYS_DRIVE_STOP) cases_robot_apply_stop(c->robot, m);
   m->spring_stiffness = c->body_area->pfmd_spring;
   if (c->body_area->pfmd_material) cases_material_apply(c->body_area->pfmd_material, m);
-  m->bumper_mass = c->device->bumper_mass;
+  cases_device_apply(c->device, m);
   m->free_mass = c->free_mass;
-  m->guide_friction = c->free_mass > 0 ? c->device->guide_friction : 0;
-  m->guide_static_friction = c->free_mass > 0 ? c->device->guide_static_friction : 0;
-  if (c->free_mass > 0 && c->device->coupling_stiffness > 0) {
-    m->front_mass = c->device->front_mass;
-    m->coupling_stiffness = c->device->coupling_stiffness;
-    m->coupling_damping = c->device->coupling_damping;
-  }
-  if (c->free_mass == 0 && c->device->mount_stiffness > 0) {
-    m->mount_mass = c->device->mount_mass;
-    m->mount_stiffness = c->device->mount_stiffness;
-    m->mount_damping = c->device->mount_damping;
-  }
+  if (!(c->free_mass > 0)) m->guide_friction = m->guide_static_friction = 0; /* a fixed PFMD has no guide */
   phys_device_default(d);
   d->sample_rate = c->device->sample_rate;
   d->range_max = c->device->range_max;
