@@ -240,6 +240,27 @@ static int chain_roots(int n, const double *mass, const double *k, double *roots
   return count;
 }
 
+/* The contact's modes against the closed form of a rigid robot on pad, bumper and spring (fixed), undamped. */
+static void test_contact_modes(void **state) {
+  (void)state;
+  phys_model m;
+  phys_modes modes;
+  double slow, fast;
+  phys_model_default(&m);
+  m.pad_damping = 0;
+  phys_model_modes(&m, &modes);
+  model_rigid_modes(&m, &slow, &fast);
+  print_message("modes: %.4f and %.4f rad/s (closed form %.4f, %.4f), decay %g, %g; load shares %g, %g\n",
+                modes.frequency[0], modes.frequency[1], slow, fast, modes.decay[0], modes.decay[1], modes.load_share[0],
+                modes.load_share[1]);
+  assert_int_equal(modes.count, 2);
+  assert_true(fabs(modes.frequency[0] / slow - 1) < 1e-12 && fabs(modes.frequency[1] / fast - 1) < 1e-12);
+  assert_true(modes.decay[0] == 0 && modes.decay[1] == 0 && modes.load_share[0] == 1);
+  m.free_mass = 4.4; /* the free PFMD's rigid motion is not a mode */
+  phys_model_modes(&m, &modes);
+  assert_int_equal(modes.count, 2);
+}
+
 /* The undamped modes of the coupled free PFMD and of the mounted fixed one against det(K - w^2 M) = 0; a
  * stiff coupling gives back the rigid base's modes. */
 static void test_coupled_modes(void **state) {
@@ -441,6 +462,7 @@ int main(void) {
       cmocka_unit_test(test_hunt_crossley_free_fixed_ratio),
       cmocka_unit_test(test_table_equals_kelvin_voigt),
       cmocka_unit_test(test_table_against_reference),
+      cmocka_unit_test(test_contact_modes),
       cmocka_unit_test(test_coupled_modes),
       cmocka_unit_test(test_structured_against_reference),
       cmocka_unit_test(test_static_friction),

@@ -866,27 +866,6 @@ static void test_feature_stop(void **state) {
   }
 }
 
-/* The contact's modes against the closed form of a rigid robot on pad, bumper and spring (fixed), undamped. */
-static void test_contact_modes(void **state) {
-  (void)state;
-  phys_model m;
-  phys_modes modes;
-  double slow, fast;
-  phys_model_default(&m);
-  m.pad_damping = 0;
-  phys_model_modes(&m, &modes);
-  model_rigid_modes(&m, &slow, &fast);
-  print_message("modes: %.4f and %.4f rad/s (closed form %.4f, %.4f), decay %g, %g; load shares %g, %g\n",
-                modes.frequency[0], modes.frequency[1], slow, fast, modes.decay[0], modes.decay[1], modes.load_share[0],
-                modes.load_share[1]);
-  assert_int_equal(modes.count, 2);
-  assert_true(fabs(modes.frequency[0] / slow - 1) < 1e-12 && fabs(modes.frequency[1] / fast - 1) < 1e-12);
-  assert_true(modes.decay[0] == 0 && modes.decay[1] == 0 && modes.load_share[0] == 1);
-  m.free_mass = 4.4; /* the free PFMD's rigid motion is not a mode */
-  phys_model_modes(&m, &modes);
-  assert_int_equal(modes.count, 2);
-}
-
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_closed_form_fixed),
@@ -912,7 +891,6 @@ int main(void) {
       cmocka_unit_test(test_peer_cases),
       cmocka_unit_test(test_step_matrix),
       cmocka_unit_test(test_feature_stop),
-      cmocka_unit_test(test_contact_modes),
   };
   return cmocka_run_group_tests(tests, group_setup, group_teardown);
 }

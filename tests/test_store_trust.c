@@ -108,11 +108,53 @@ static void assert_key_changes(const scenario_setup *s, const char *base, const 
   if (strcmp(key, base) == 0) fail_msg("changing %s does not change the configuration's key", what);
 }
 
+/* Changes `what` by the smallest step and fails unless the key changes. */
+static void assert_nudge_changes(const scenario_setup *s, double *field, const char *base, const char *what) {
+  scenario_setup t = *s;
+  double *x = (double *)((char *)&t + ((char *)field - (char *)s));
+  *x = nextafter(*x, INFINITY);
+  assert_key_changes(&t, base, what);
+}
+
+/* The mechanisms of issue 16 count once a model has them (and only then: an unused one leaves the key). */
+static void test_mechanism_identities(const scenario_setup *s, const char *base) {
+  char key[SCENARIO_KEY_SIZE];
+  scenario_setup t = *s;
+  t.model.controller_cycle *= 2, t.model.coupling_damping = 7, t.model.mount_mass = 3; /* unused: no change */
+  scenario_config_key(&t, key);
+  assert_string_equal(key, base);
+  t = *s, t.model.drive = PHYS_DRIVE_STOP;
+  scenario_config_key(&t, key);
+  assert_nudge_changes(&t, &t.model.controller_cycle, key, "the controller cycle");
+  assert_nudge_changes(&t, &t.model.drive_force_limit, key, "the drive force limit");
+  t = *s, t.model.front_mass = 2, t.model.coupling_stiffness = 5e4, t.model.coupling_damping = 20;
+  scenario_config_key(&t, key);
+  assert_key_changes(&t, base, "a coupled front");
+  assert_nudge_changes(&t, &t.model.front_mass, key, "the front mass");
+  assert_nudge_changes(&t, &t.model.coupling_stiffness, key, "the coupling stiffness");
+  assert_nudge_changes(&t, &t.model.coupling_damping, key, "the coupling damping");
+  t = *s, t.model.guide_static_friction = 2 * t.model.guide_friction;
+  assert_key_changes(&t, base, "a static friction above the sliding one");
+  t = *s, t.model.free_mass = 0, t.model.mount_mass = 20, t.model.mount_stiffness = 2e6, t.model.mount_damping = 9;
+  scenario_config_key(&t, key);
+  assert_nudge_changes(&t, &t.model.mount_mass, key, "the mount mass");
+  assert_nudge_changes(&t, &t.model.mount_stiffness, key, "the mount stiffness");
+  assert_nudge_changes(&t, &t.model.mount_damping, key, "the mount damping");
+  t = *s, t.model.pad_law = PHYS_PAD_TABULATED, t.model.pad_table_count = 3;
+  t.model.pad_table_compression[1] = 1e-3, t.model.pad_table_compression[2] = 2e-3;
+  t.model.pad_table_force[1] = 900, t.model.pad_table_force[2] = 2000, t.model.pad_loss_factor = 0.1;
+  scenario_config_key(&t, key);
+  assert_nudge_changes(&t, &t.model.pad_table_force[1], key, "a point of the pad curve");
+  assert_nudge_changes(&t, &t.model.pad_table_compression[1], key, "a compression of the pad curve");
+  assert_nudge_changes(&t, &t.model.pad_loss_factor, key, "the loss factor");
+  assert_nudge_changes(&t, &t.model.pad_loss_frequency, key, "the loss frequency");
+}
+
 /* Every parameter that determines a result changes the key; the speed does not (it is the scenario's).
  * The size checks fail when physics/ grows a field: add it to scenario_parameters, then here. */
 static void test_every_parameter_changes_the_identity(void **state) {
   (void)state;
-  assert_int_equal(sizeof(phys_model), 144);
+  assert_int_equal(sizeof(phys_model), 496);
   assert_int_equal(sizeof(phys_options), 72);
   assert_int_equal(sizeof(phys_device), 32);
   scenario_setup s = sample_setup();
@@ -160,6 +202,7 @@ static void test_every_parameter_changes_the_identity(void **state) {
   assert_key_changes(&t, base, "the stop rule");
   t = s, t.device.seed++;
   assert_key_changes(&t, base, "the noise seed");
+  test_mechanism_identities(&s, base);
   t = s, t.device_trace = 1;
   assert_key_changes(&t, base, "the trace analysed");
   t = s, t.model.speed = 0.3;

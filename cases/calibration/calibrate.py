@@ -373,6 +373,54 @@ def nelder_mead(f, x0, step, iterations):
     return pts[i], vals[i]
 
 
+# ---- the mechanism table (issue 16, item 6): each variant edits a scratch copy of cases/ ----
+
+def _edit(t, name, fn):
+    path = os.path.join(t.cases, name)
+    with open(path) as f:
+        text = f.read()
+    with open(path, "w") as f:
+        f.write(fn(text))
+
+
+def pads(suffix):
+    """Every body area's SH10/SH70 pad replaced by its progressive variant (materials.yaml)."""
+    return lambda t: _edit(t, "body_areas.yaml", lambda x: re.sub(r"pad: (SH10|SH70)\b", r"pad: \1" + suffix, x))
+
+
+# The structure's middle values of the plausible bands of devices.yaml: a 2 kg front on 50 N/mm, 20 N s/m;
+# the fixed PFMD on a 20 kg mount of 2000 N/mm, 200 N s/m.
+STRUCTURE = {"free": "      front_mass_kg: 2\n      coupling_stiffness_N_per_mm: 50\n      coupling_damping_N_s_per_m: 20\n",
+             "mount": "      mount_mass_kg: 20\n      mount_stiffness_N_per_mm: 2000\n      mount_damping_N_s_per_m: 200\n"}
+
+
+def structure(*parts):
+    block = "    structure:\n" + "".join(STRUCTURE[p] for p in parts) + "      basis: ablation (calibrate.py)\n"
+    return lambda t: _edit(t, "devices.yaml", lambda x: re.sub(r"(?m)^(    guide_friction_N: .*\n)", r"\1" + block, x))
+
+
+def stop_drive(t):
+    t.set_study_options("seed_test_plan.drive=stop")
+
+
+def together(*variants):
+    def apply(t):
+        for v in variants:
+            v(t)
+    return apply
+
+
+ABLATION = [
+    ("today's model (Kelvin-Voigt, rigid base, passive drive)", lambda t: None),
+    ("progressive pad: Hunt-Crossley SH70-HC / SH10-HC", pads("-HC")),
+    ("progressive pad: tabulated SH70-TAB / SH10-TAB", pads("-TAB")),
+    ("compliant free body: 2 kg front on 50 N/mm", structure("free")),
+    ("compliant fixed mount: 20 kg on 2000 N/mm", structure("mount")),
+    ("cobot stop drive (robots.yaml)", stop_drive),
+    ("all: Hunt-Crossley, free body and mount, stop drive", together(pads("-HC"), structure("free", "mount"), stop_drive)),
+]
+
+
 def main(argv):
     if len(argv) < 3:
         print(__doc__)
@@ -438,6 +486,25 @@ def main(argv):
             m = s[key]
             print("%s  mean dx_rel %+6.1f %%  mean dx_abs %+6.1f N  conservative %5.1f %%  (n = %d)" % (
                 label, 100 * m["mean_dx_rel"], m["mean_dx_abs_N"], 100 * m["share_conservative"], m["count"]))
+        return 0
+    if cmd == "ablation":
+        # issue 16, item 6: the test plan's conversion statistics with each mechanism alone and all together
+        import json
+        rows = []
+        for name, variant in ABLATION:
+            t = Trial(cases)
+            try:
+                variant(t)
+                _, summary = run_study(binary, t.cases, os.path.join(t.cases, "studies", "seed_test_plan.yaml"),
+                                       os.path.join(t.dir, "out"))
+            finally:
+                t.close()
+            s = json.loads(summary)
+            p, a = s["momentum"], s["triangle"]
+            rows.append("| %s | %+.1f %% | %+.1f N | %.1f %% | %+.1f %% | %+.1f N | %.1f %% |" % (
+                name, 100 * p["mean_dx_rel"], p["mean_dx_abs_N"], 100 * p["share_conservative"],
+                100 * a["mean_dx_rel"], a["mean_dx_abs_N"], 100 * a["share_conservative"]))
+            print(rows[-1], flush=True)
         return 0
     if cmd == "onset-force":
         # The seed's hypothesis (§6.1): a late t0. The study option onset_fraction sets t0 relative to the
