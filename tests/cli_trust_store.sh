@@ -57,8 +57,8 @@ edited() {
   check "$name: results as a fresh run's" 'cmp -s "$tmp/e_$name/results.csv" "$tmp/f_$name/results.csv"'
 }
 edited drive 's/drive: passive/drive: stop/'
-check "drive: stop gives a lower fixed speed than passive (341.6 -> 290.0 mm/s)" \
-  '[[ $(grep ",fixed," "$tmp/e_drive/permissible_speeds.csv" | cut -d, -f7 | cut -c1-5) == 289.9 ]]'
+check "drive: stop gives a lower fixed speed than passive (341.6 -> 233.4 mm/s, the UR10e's cobot stop)" \
+  '[[ $(grep ",fixed," "$tmp/e_drive/permissible_speeds.csv" | cut -d, -f7 | cut -c1-5) == 233.3 ]]'
 edited onset 's/drive: passive/onset_fraction: 0.02/'
 edited trace 's/drive: passive/trace: device/'
 edited dt 's/drive: passive/dt_s: 0.000002/'

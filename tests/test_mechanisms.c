@@ -30,9 +30,7 @@ static phys_world *world; /* one per process: building Bullet's configuration is
 
 static int group_setup(void **state) {
   (void)state;
-  char msg[256] = "";
-  world = phys_world_create(msg, sizeof msg);
-  if (!world) print_error("phys_world_create: %s\n", msg);
+  world = model_world_create();
   return world ? 0 : -1;
 }
 

@@ -2,6 +2,7 @@
 #include "tests/reference/models.h"
 
 #include <math.h>
+#include <stdio.h>
 
 #include "physics/world.h"
 
@@ -103,4 +104,11 @@ void model_stop_case(int i, phys_model *m) {
   if (i == 3) m->free_mass = 4.4;
   if (i == 4) m->drive = PHYS_DRIVE_STOP;
   if (i == 5) m->gravity = 9.81;
+}
+
+phys_world *model_world_create(void) {
+  char msg[256] = "";
+  phys_world *w = phys_world_create(msg, sizeof msg);
+  if (!w) fprintf(stderr, "phys_world_create: %s\n", msg);
+  return w;
 }

@@ -5,6 +5,7 @@
 
 #include "physics/model.h"
 #include "physics/trace.h"
+#include "physics/world.h"
 
 /* Undamped rigid robot of mass `mass` [kg] at v [m/s] on a pad and spring in series of effective stiffness
  * k [N/m] (pad = pad_ratio x spring, so c_S = k (1 + r) / r and c_D = k (1 + r)), bumper = bumper_ratio x
@@ -48,4 +49,7 @@ void model_rigid_modes(const phys_model *m, double *slow, double *fast);
 #define MODEL_STOP_BOUNDED 4
 void model_stop_case(int i, phys_model *m);
 
+/* Creates the one world a test program steps (building Bullet's configuration is costly); returns it, or
+ * NULL after printing why to stderr. */
+phys_world *model_world_create(void);
 #endif
