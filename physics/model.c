@@ -519,7 +519,8 @@ int phys_pad_coefficients(const phys_model *m, double d, double rate, double *st
   *stiffness = *damping = 0;
   if (!(d > 0)) return 0;
   double k = m->pad_stiffness, c = m->pad_damping;
-  if (m->pad_law == PHYS_PAD_HUNT_CROSSLEY) {
+  if (m->pad_law == PHYS_PAD_KELVIN_VOIGT) {
+  } else if (m->pad_law == PHYS_PAD_HUNT_CROSSLEY) {
     double dn = pow(d, m->pad_exponent);
     k *= dn / d; /* secant stiffness: k d = c_D d^n */
     c *= dn;

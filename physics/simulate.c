@@ -10,6 +10,9 @@ typedef struct {
   double dissipated;   /* [J] by joint and pad damping, guide friction, the pad's own recovery */
   double error;        /* relative error at the last booked step */
   double worst;        /* max relative error seen (a divergence check) */
+  double mass[PHYS_NBODY]; /* [kg] of each body (0 for one the model does not have), fixed for the run */
+  int front;           /* the spring's base is a body of its own (phys_model_has_front) */
+  double coupling;     /* [N/m] its coupling's stiffness (0 without one) */
 } energy_book;
 
 /* Drive logic of the stop mode: trip at a controller cycle, reaction, braking ramp, hold at rest. */
@@ -46,15 +49,24 @@ static double coupling_extension(const phys_model *m, const phys_state *s) {
   return s->position[PHYS_FRONT] - (m->free_mass > 0 ? s->position[PHYS_CARRIER] : 0.0);
 }
 
+/* The run's constants of the book: the bodies' masses and the front's coupling. */
+static void book_bodies(const phys_model *m, energy_book *book) {
+  double mass[PHYS_NBODY] = {m->drive_mass, m->link_mass, m->bumper_mass, phys_model_carrier_mass(m),
+                             phys_model_front_mass(m)};
+  for (int i = 0; i < PHYS_NBODY; i++) book->mass[i] = mass[i];
+  double damping;
+  book->front = phys_model_has_front(m);
+  phys_model_front_coupling(m, &book->coupling, &damping);
+}
+
 /* Elastic energy [J] of the joint, PFMD spring, front coupling and pad at the positions of s. */
-static double elastic_energy(const phys_model *m, const phys_state *s) {
+static double elastic_energy(const phys_model *m, const energy_book *book, const phys_state *s) {
   double e = phys_pad_energy(m, pad_compression(s));
   double spring = s->position[PHYS_BUMPER] - s->position[PHYS_FRONT];
   e += 0.5 * m->spring_stiffness * spring * spring;
-  if (phys_model_has_front(m)) {
-    double k, d, x = coupling_extension(m, s);
-    phys_model_front_coupling(m, &k, &d);
-    e += 0.5 * k * x * x;
+  if (book->front) {
+    double x = coupling_extension(m, s);
+    e += 0.5 * book->coupling * x * x;
   }
   if (m->drive_mass > 0) {
     double joint = s->position[PHYS_LINK] - s->position[PHYS_DRIVE];
@@ -64,13 +76,11 @@ static double elastic_energy(const phys_model *m, const phys_state *s) {
 }
 
 /* Kinetic energy [J] with each velocity the mean of the half-step velocities around the positions. */
-static double kinetic_energy(const phys_model *m, const phys_state *a, const phys_state *b) {
-  double mass[PHYS_NBODY] = {m->drive_mass, m->link_mass, m->bumper_mass, phys_model_carrier_mass(m),
-                             phys_model_front_mass(m)};
+static double kinetic_energy(const energy_book *book, const phys_state *a, const phys_state *b) {
   double e = 0;
   for (int i = 0; i < PHYS_NBODY; i++) {
     double v = 0.5 * (a->velocity[i] + b->velocity[i]);
-    e += 0.5 * mass[i] * v * v;
+    e += 0.5 * book->mass[i] * v * v;
   }
   return e;
 }
@@ -79,7 +89,7 @@ static double kinetic_energy(const phys_model *m, const phys_state *a, const phy
  * half-step velocities of a symplectic Euler step, so pre's and post's are averaged), then this step's
  * dissipation, computed from the same start-of-step forces Bullet applied. */
 static void book_step(const phys_model *m, energy_book *book, const phys_state *pre, const phys_state *post) {
-  double total = kinetic_energy(m, pre, post) + elastic_energy(m, pre) + book->dissipated;
+  double total = kinetic_energy(book, pre, post) + elastic_energy(m, book, pre) + book->dissipated;
   book->error = fabs(total - book->input) / book->input;
   if (book->error > book->worst) book->worst = book->error;
   double d = pad_compression(pre);
@@ -92,7 +102,7 @@ static void book_step(const phys_model *m, energy_book *book, const phys_state *
                    (pre->position[PHYS_LINK] - pre->position[PHYS_DRIVE]);
     book->dissipated += post->joint_damping_force * moved;
   }
-  if (phys_model_has_front(m))
+  if (book->front)
     book->dissipated += post->coupling_damping_force * (coupling_extension(m, post) - coupling_extension(m, pre));
   book->dissipated -= post->friction_impulse * post->velocity[PHYS_CARRIER];
   book->input += post->drive_impulse * post->velocity[PHYS_DRIVE];
@@ -188,14 +198,13 @@ static phys_status push_approach(const phys_options *o, double dt, phys_trace *t
  * E_rest. The book's worst energy error is added to E_rest, so that the bound holds for the run's numbers. */
 static double later_load_bound(const phys_model *m, const run_state *rs, const phys_state *pre,
                                const phys_state *post) {
-  double mass[PHYS_NBODY] = {m->drive_mass, m->link_mass, m->bumper_mass, phys_model_carrier_mass(m),
-                             phys_model_front_mass(m)};
+  const double *mass = rs->book.mass;
   double v[PHYS_NBODY];
   for (int i = 0; i < PHYS_NBODY; i++) v[i] = 0.5 * (pre->velocity[i] + post->velocity[i]);
   double robot = phys_model_robot_mass(m), robot_v = (mass[PHYS_DRIVE] * v[PHYS_DRIVE] + mass[PHYS_LINK] * v[PHYS_LINK]) / robot;
   double pfmd_v = m->free_mass > 0 ? (mass[PHYS_BUMPER] * v[PHYS_BUMPER] + mass[PHYS_CARRIER] * v[PHYS_CARRIER] +
                                       mass[PHYS_FRONT] * v[PHYS_FRONT]) / m->free_mass : 0;
-  double e = kinetic_energy(m, pre, post) + elastic_energy(m, pre) + rs->book.worst * rs->book.input;
+  double e = kinetic_energy(&rs->book, pre, post) + elastic_energy(m, &rs->book, pre) + rs->book.worst * rs->book.input;
   if (!rs->bounded) return INFINITY;
   if (m->free_mass > 0 && m->guide_friction == 0 && m->guide_static_friction == 0) {
     double total = robot + m->free_mass, mu = robot * m->free_mass / total, rel = robot_v - pfmd_v;
@@ -246,6 +255,7 @@ static phys_status run_steps(phys_world *w, const phys_model *m, const phys_opti
       .apart_long = 2 * M_PI * sqrt(m->bumper_mass / m->spring_stiffness),
       .bounded = m->drive == PHYS_DRIVE_PASSIVE && m->gravity == 0,
   };
+  book_bodies(m, &rs.book);
   phys_state pre, post;
   phys_world_state(w, &pre);
   if (push_approach(o, r->dt, &r->load_cell) != PHYS_OK) return PHYS_ERR_NOMEM;
