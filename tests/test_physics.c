@@ -18,29 +18,13 @@
 #include "physics/trace.h"
 #include "physics/world.h"
 #include "tests/reference/accuracy.h"
+#include "tests/reference/fixture.h"
 #include "tests/reference/matrix.h"
 #include "tests/reference/models.h"
 #include "tests/reference/peers.h"
 #include "tests/reference/rk4.h"
 
 #define PI 3.14159265358979323846
-
-static phys_world *world; /* one per process: building Bullet's configuration is costly */
-
-static int group_setup(void **state) {
-  (void)state;
-  world = model_world_create();
-  return world ? 0 : -1;
-}
-
-static int group_teardown(void **state) {
-  (void)state;
-  phys_world_free(world);
-  world = NULL;
-  return 0;
-}
-
-static double rel_err(double measured, double expected) { return measured / expected - 1.0; }
 
 /* Runs one impact and fails the test on an error status. */
 static void simulate(const phys_model *m, const phys_options *o, const phys_device *dev, phys_result *r) {

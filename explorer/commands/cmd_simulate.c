@@ -560,10 +560,12 @@ static void print_scenario(const sim_setup *s) {
     printf("PFMD: fixed");
   printf(", spring %g N/mm, bumper %g kg, %s pad.\n", m->spring_stiffness * 1e-3, m->bumper_mass,
          pad_law_name(m->pad_law));
-  if (m->drive == PHYS_DRIVE_STOP)
-    printf("Stop: %g N checked every %g ms, reaction %g ms, braking %g m/s^2, drive force limit %g N.\n",
-           m->force_threshold, m->controller_cycle * 1e3, m->reaction_time * 1e3, m->brake_deceleration,
-           m->drive_force_limit);
+  if (m->drive == PHYS_DRIVE_STOP) {
+    char cycle[48] = "continuously";
+    if (m->controller_cycle > 0) snprintf(cycle, sizeof cycle, "every %g ms", m->controller_cycle * 1e3);
+    printf("Stop: %g N checked %s, reaction %g ms, braking %g m/s^2, drive force limit %g N.\n", m->force_threshold,
+           cycle, m->reaction_time * 1e3, m->brake_deceleration, m->drive_force_limit);
+  }
   if (phys_model_has_front(m) && m->free_mass > 0)
     printf("Structure: front %g kg coupled through %g N/mm (%g N s/m) to the carrier's %g kg.\n", m->front_mass,
            m->coupling_stiffness * 1e-3, m->coupling_damping, phys_model_carrier_mass(m));
