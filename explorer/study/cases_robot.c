@@ -33,7 +33,11 @@ static const ydoc_key ROBOT_KEYS[] = {{"name", 1},
                                       {"moving_mass_basis", 1},
                                       {"payloads", 1},
                                       {"kinematics", 0},
+                                      {"stop_drive", 0},
                                       {NULL, 0}};
+static const ydoc_key STOP_DRIVE_KEYS[] = {{"controller_cycle_ms", 1}, {"reaction_time_ms", 1},
+                                          {"brake_deceleration_m_per_s2", 1}, {"drive_force_limit_N", 1},
+                                          {"basis", 1}, {NULL, 0}};
 static const ydoc_key PAYLOAD_KEYS[] = {{"mass_kg", 1},      {"percent_of_rated_payload", 1},
                                         {"link_mass_kg", 1}, {"drive_mass_kg", 1},
                                         {"joint_stiffness_N_per_mm", 1}, {"basis", 1},
@@ -315,6 +319,21 @@ static cases_status parse_joint_configuration(ydoc *c, const yaml_node_t *n, cas
   return CASES_OK;
 }
 
+/* Reads the safety stop's drive (physics/model.h, PHYS_DRIVE_STOP): cycle, reaction, braking, force limit. */
+static cases_status parse_stop_drive(ydoc *c, const yaml_node_t *n, cases_robot *r) {
+  static const ydoc_range CYCLE_MS = {0.0, 1000.0, 0}, REACTION_MS = {0.0, 10000.0, 0};
+  r->has_stop_drive = n != NULL;
+  if (!n) return CASES_OK;
+  YDOC_TRY(ydoc_check_mapping(c, n, "the stop drive (stop_drive)", STOP_DRIVE_KEYS));
+  YDOC_TRY(ydoc_get_number(c, n, "controller_cycle_ms", &CYCLE_MS, &r->controller_cycle));
+  YDOC_TRY(ydoc_get_number(c, n, "reaction_time_ms", &REACTION_MS, &r->reaction_time));
+  YDOC_TRY(ydoc_get_number(c, n, "brake_deceleration_m_per_s2", &YDOC_POSITIVE, &r->brake_deceleration));
+  YDOC_TRY(ydoc_get_number(c, n, "drive_force_limit_N", &YDOC_POSITIVE, &r->drive_force_limit));
+  r->controller_cycle *= 1e-3;
+  r->reaction_time *= 1e-3;
+  return ydoc_get_text(c, n, "basis", &r->stop_drive_basis);
+}
+
 /* Reads robots[i], a robot, and rejects a name or alias an earlier robot has. */
 static cases_status parse_robot(ydoc *c, const yaml_node_t *n, cases_set *set, size_t i) {
   cases_robot *r = &set->robots[i];
@@ -331,6 +350,7 @@ static cases_status parse_robot(ydoc *c, const yaml_node_t *n, cases_set *set, s
   YDOC_TRY(ydoc_get_number(c, n, "moving_mass_kg", &YDOC_POSITIVE, &r->moving_mass));
   YDOC_TRY(ydoc_get_text(c, n, "moving_mass_basis", &r->moving_mass_basis));
   YDOC_TRY(parse_payloads(c, ydoc_find(c, n, "payloads"), r));
+  YDOC_TRY(parse_stop_drive(c, ydoc_find(c, n, "stop_drive"), r));
   return check_robot_unique(c, n, set, i);
 }
 
@@ -367,6 +387,7 @@ static void free_robot(cases_robot *r) {
   free(r->kinematics.urdf_path);
   free(r->kinematics.base_link);
   free(r->kinematics.tool_link);
+  free(r->stop_drive_basis);
 }
 
 void cases_free_robots(cases_set *set) {
@@ -451,6 +472,15 @@ cases_status cases_robot_arm(const cases_robot *robot, phys_arm *arm, char *msg,
   if (phys_arm_check(arm, why, sizeof why) != PHYS_OK)
     return err_set(msg, msg_size, CASES_ERR_INVALID, "robot %s: %s", robot->name, why);
   return CASES_OK;
+}
+
+void cases_robot_apply_stop(const cases_robot *r, phys_model *m) {
+  m->force_threshold = r->force_threshold;
+  if (!r->has_stop_drive) return;
+  m->controller_cycle = r->controller_cycle;
+  m->reaction_time = r->reaction_time;
+  m->brake_deceleration = r->brake_deceleration;
+  m->drive_force_limit = r->drive_force_limit;
 }
 
 const cases_payload *cases_find_payload(const cases_robot *robot, double mass) {
