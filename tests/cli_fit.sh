@@ -234,4 +234,12 @@ expect_error "pad_exponent only applies" fit "$tmp/i200.csv" --speed 200 "${star
 expect_error "give --out" synth --speed 200
 expect_error "give one of" synth --out "$tmp/x.csv" --speed 200 --drop-height 10
 
+# A Hunt-Crossley material starts a fit in its own law and values; a tabulated one has nothing to fit.
+"$exe" synth --out "$tmp/hc_drop.csv" --drop-height 100mm --robot-mass 2kg --pad-model hunt-crossley \
+  --pad-stiffness 2.6e7 --pad-damping 2.1e7 --pad-exponent 1.5 >/dev/null 2>&1 || fail "synth hunt-crossley drop"
+check_json "abs(d['parameters']['pad_stiffness']['value'] / 2.6e7 - 1) < 0.01 and d['parameters']['pad_stiffness']['unit'] == 'N/m^n' and d['parameters']['pad_stiffness']['initial'] != 2.6e7" \
+  fit "$tmp/hc_drop.csv" --drop-height 100mm --robot-mass 2kg --material SH70-HC --fit pad_stiffness,pad_damping --json
+expect_error "--material: 'SH70-TAB' is a tabulated curve" fit "$tmp/hc_drop.csv" --drop-height 100mm --robot-mass 2kg \
+  --material SH70-TAB --fit pad_stiffness
+
 finish

@@ -113,7 +113,8 @@ static void print_help(void) {
       "  --pad-exponent N        n of hunt-crossley [-]\n"
       "  --spring C              c_S [N/mm]\n"
       "  --bumper-mass M         m_B [kg]\n"
-      "  --material NAME         start from a pad of cases/materials.yaml (SH10, SH30, SH70)\n"
+      "  --material NAME         start from a pad of cases/materials.yaml (SH10, SH70, SH70-HC, ...: its law\n"
+      "                          and values; a tabulated curve has nothing to fit)\n"
       "  --body-area ID          start from a body area's PFMD spring and pad (cases/body_areas.yaml)\n"
       "  --device NAME           the PFMD of cases/devices.yaml: its bumper mass\n"
       "Solver:\n"
@@ -326,10 +327,11 @@ static int apply_cases(fitcmd_args *a, char *err) {
   if (!rc && a->material_name) {
     const cases_material *m = cases_find_material(&set, a->material_name);
     if (!m) rc = cli_fail(err, "--material: no pad material '%s' in %s", a->material_name, set.materials_path);
+    else if (m->pad_law == PHYS_PAD_TABULATED)
+      rc = cli_fail(err, "--material: '%s' is a tabulated curve, which has no parameters to fit; start from a "
+                    "kelvin-voigt or hunt-crossley pad", m->name);
     else {
-      a->model.pad_law = m->pad_law;
-      a->model.pad_stiffness = m->stiffness;
-      a->model.pad_damping = m->damping;
+      cases_material_apply(m, &a->model); /* the law with its own parameters (a Hunt-Crossley exponent too) */
       if (isnan(a->shore_a)) a->shore_a = m->shore_a;
       if (isnan(a->shore_tolerance)) a->shore_tolerance = m->shore_a_tolerance;
       if (!a->material_out_name[0]) snprintf(a->material_out_name, sizeof a->material_out_name, "%s", m->name);
@@ -377,7 +379,10 @@ static int run_fit(const units_system *sys, int argc, char **argv, fitcmd_args *
   if (a->count == 0) return cli_fail(err, "no trace given (run '" PROG " --help')");
   if (!a->any_fitted) return cli_fail(err, "give --fit with the parameters to estimate, e.g. --fit pad_stiffness,pad_damping");
   if ((rc = apply_cases(a, err))) return rc;
-  if ((rc = mopt_apply_pad(sys, MOPT_FIT, a->given_pad_stiffness, a->given_pad_damping, &a->model, err))) return rc;
+  /* a --material brings its law with its own start values; --pad-stiffness and --pad-damping override them */
+  int material_only = a->material_name && !a->given_pad_stiffness && !a->given_pad_damping;
+  if (!material_only && (rc = mopt_apply_pad(sys, MOPT_FIT, a->given_pad_stiffness, a->given_pad_damping, &a->model, err)))
+    return rc;
   if ((rc = apply_bounds(sys, a, err))) return rc;
   if (a->model.bumper_mass == 0) a->model.bumper_mass = 0.1;
   if (a->material_out && a->model.pad_law == PHYS_PAD_KELVIN_VOIGT) { /* Hunt-Crossley pads have no Shore keys */
