@@ -5,6 +5,8 @@ add_executable(bench_impacts bench/bench_impacts.c)
 target_link_libraries(bench_impacts PRIVATE pfmd_test_reference pfmd_physics ${MATH_LIBRARY})
 add_executable(bench_sweep bench/bench_sweep.c)
 target_link_libraries(bench_sweep PRIVATE pfmd_commands)
+add_executable(bench_store bench/bench_store.c)
+target_link_libraries(bench_store PRIVATE pfmd_store)
 add_executable(bench_fit bench/bench_fit.c)
 target_link_libraries(bench_fit PRIVATE pfmd_fit pfmd_commands pfmd_physics ${MATH_LIBRARY})
 

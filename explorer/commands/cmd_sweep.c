@@ -310,6 +310,17 @@ static void print_interrupted(const cases_study *study, const sweep_report *r, i
   fprintf(stderr, "; the run is recorded as interrupted; run the same command again to continue\n");
 }
 
+/* Under mpirun: the ranks and what rank 0 sent and received, per scenario (what a cluster's network
+ * carries; tests/bench/bench_mpi.sh reads this line). */
+static void print_traffic(const sweep_cluster *cluster, const sweep_report *r) {
+  uint64_t bytes = 0, messages = 0;
+  sweep_mpi_traffic(cluster, &bytes, &messages);
+  double n = r->scenarios ? (double)r->scenarios : 1.0;
+  printf("cluster: %d ranks; rank 0 sent and received %llu bytes in %llu messages (%.0f bytes, %.2f messages "
+         "per scenario)\n", sweep_mpi_size(cluster), (unsigned long long)bytes, (unsigned long long)messages,
+         (double)bytes / n, (double)messages / n);
+}
+
 /* Runs the loaded study with SIGINT and SIGTERM caught; prints the outcome. Returns the exit status. On a
  * worker rank of an MPI job: runs what rank 0 hands out, silently. */
 static int run_study(const cases_study *study, sweep_args *a, sweep_cluster *cluster) {
@@ -335,6 +346,7 @@ static int run_study(const cases_study *study, sweep_args *a, sweep_cluster *clu
     rc = 128 + (stop_flag ? stop_flag : SIGINT);
   } else {
     print_summary(study, &report);
+    if (a->run.cluster) print_traffic(cluster, &report);
   }
   if (a->run.cluster) sweep_mpi_release(cluster, rc);
   return rc;
