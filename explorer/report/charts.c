@@ -27,7 +27,8 @@ int charts_save(vis_figure *fig, const char *path, int formats, char *msg, size_
   size_t png_n = 0, svg_n = 0;
   char why[512] = "", svg_path[1400];
   int want_png = formats & CHARTS_PNG, want_svg = (formats & CHARTS_SVG) != 0;
-  if (with_extension(path, ".svg", svg_path, sizeof svg_path) != 0) {
+  int named_png = with_extension(path, ".svg", svg_path, sizeof svg_path) == 0; /* else no SVG beside it */
+  if (want_svg && !named_png) {
     vis_figure_free(fig);
     return err_set(msg, size, -1, "%s: a chart's name must end in .png", path);
   }
@@ -38,8 +39,8 @@ int charts_save(vis_figure *fig, const char *path, int formats, char *msg, size_
   int rc = want_png ? outfile_write_bytes_regenerable(path, png, png_n, msg, size) : 0;
   if (rc == 0 && want_svg) rc = outfile_write_bytes_regenerable(svg_path, svg, svg_n, msg, size);
   /* a format not drawn now must not show an earlier run's chart under this name (report.html prefers SVG) */
-  if (rc == 0 && !want_svg) remove(svg_path);
-  if (rc == 0 && !want_png) remove(path);
+  if (rc == 0 && !(formats & CHARTS_TRACE) && !want_svg && named_png) remove(svg_path);
+  if (rc == 0 && !(formats & CHARTS_TRACE) && !want_png) remove(path);
   vis_free(png);
   vis_free(svg);
   return rc;

@@ -26,8 +26,13 @@ typedef struct {
 
 /* Says "out of memory" in msg; returns -1. */
 int charts_out_of_memory(char *msg, size_t size);
+/* A charts_save format bit: a chart file the user named (simulate/convert --chart), not a sweep's: files
+ * beside it are the user's and stay. */
+enum { CHARTS_TRACE = 4 };
+
 /* Draws fig once and writes it as `path` (PNG, name ending in ".png") and/or the same name ending in ".svg",
- * as formats says, each whole or not at all; frees fig. Returns 0 or -1 with msg. */
+ * as formats says, each whole or not at all, and removes a sweep chart's file of the format not drawn (an
+ * earlier run's, which report.html would show); frees fig. Returns 0 or -1 with msg. */
 int charts_save(vis_figure *fig, const char *path, int formats, char *msg, size_t size);
 /* New axes in cell (row, col) of fig with a title and axis labels (any may be NULL); NULL on failure. */
 vis_axes *charts_axes(vis_figure *fig, int row, int col, const char *title, const char *x, const char *y);

@@ -158,5 +158,5 @@ int charts_write_trace(const char *path, const char *title, const phys_trace *tr
   snprintf(text, sizeof text, "t_{max} = %.2f ms, F = %.1f N", f->peak_time * 1e3, f->peak_force);
   vis_vline(ax, f->peak_time * 1e3, text, &vl);
   free(t), free(force), free(rt), free(rf);
-  return charts_save(fig, path, CHARTS_PNG, msg, size);
+  return charts_save(fig, path, CHARTS_PNG | CHARTS_TRACE, msg, size);
 }
