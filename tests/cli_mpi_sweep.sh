@@ -14,17 +14,7 @@ mpi() { timeout 300 mpirun --oversubscribe "$@"; }
 # In the background: exec, without timeout, so that $! is mpirun and its children are the ranks.
 mpi_bg() { exec mpirun --oversubscribe "$@"; }
 
-stored() { sqlite3 -readonly "$1/results.sqlite" "select count(*) from impacts" 2>/dev/null || echo 0; }
 last_status() { sqlite3 -readonly "$1/results.sqlite" "select status from runs order by id desc limit 1"; }
-# Waits until the job writing to $1 has stored at least $2 scenarios, or its process $3 has ended.
-wait_stored() {
-  for _ in $(seq 1 1200); do
-    [[ $(stored "$1") -ge $2 ]] && return 0
-    kill -0 "$3" 2>/dev/null || return 1
-    sleep 0.05
-  done
-  return 1
-}
 # Exports equal to the reference's: the CSVs byte for byte, summary.json but for the run's record.
 same_exports() {
   cmp -s "$tmp/ref/results.csv" "$1/results.csv" && cmp -s "$tmp/ref/permissible_speeds.csv" "$1/permissible_speeds.csv" &&

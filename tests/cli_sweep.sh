@@ -8,23 +8,6 @@ trap 'rm -rf "$tmp"' EXIT
 source "$(dirname "$0")/lib.sh"
 
 rows() { python3 -c "import csv,sys; print(sum(1 for _ in csv.DictReader(open(sys.argv[1]))))" "$1"; }
-# Scenarios stored so far (sqlite3's CLI starts in milliseconds, so polling with it misses little).
-stored() {
-  local n=""
-  [[ -f "$1/results.sqlite" ]] && n=$(sqlite3 -readonly "$1/results.sqlite" "select count(*) from impacts" 2>/dev/null)
-  echo "${n:-0}"
-}
-
-# Waits until the sweep writing to $1 has stored at least $2 scenarios, or its process $3 has ended.
-wait_stored() {
-  for _ in $(seq 1 400); do
-    [[ $(stored "$1") -ge $2 ]] && return 0
-    kill -0 "$3" 2>/dev/null || return 1
-    sleep 0.02
-  done
-  return 1
-}
-
 # 1. The seed's test plan: 1500 scenarios, 24 fixed + 96 free configurations, 1200 conversions.
 "$exe" sweep --output "$tmp/a" --threads 2 --quiet >"$tmp/a.out" 2>&1 || fail "default study: $(cat "$tmp/a.out")"
 check "1500 scenarios" '[[ $(rows "$tmp/a/results.csv") -eq 1500 ]]'

@@ -14,7 +14,6 @@ source "$(dirname "$0")/lib.sh"
 now() { date +%s.%N; }
 pngs() { find "$1" -maxdepth 1 -name '*.png' 2>/dev/null | wc -l; }
 last_status() { sqlite3 -readonly "$1/results.sqlite" "select status from runs order by id desc limit 1"; }
-stored() { sqlite3 -readonly "$1/results.sqlite" "select count(*) from impacts" 2>/dev/null || echo 0; }
 lines() { wc -l <"$1"; }
 
 # ---- 1. Stopping: the default study's numbers first (no charts), so later runs go straight to charts -----

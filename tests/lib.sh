@@ -34,6 +34,25 @@ check_json() {
   fi
 }
 
+# stored DIR: the impacts stored so far in DIR/results.sqlite (0 before there is one; sqlite3's CLI starts
+# in milliseconds, so polling with it misses little).
+stored() {
+  local n=""
+  [[ -f "$1/results.sqlite" ]] && n=$(sqlite3 -readonly "$1/results.sqlite" "select count(*) from impacts" 2>/dev/null)
+  echo "${n:-0}"
+}
+
+# wait_stored DIR N PID: waits (up to a minute) until the sweep writing to DIR has stored at least N
+# scenarios; 1 when its process PID ended first or the minute passed.
+wait_stored() {
+  for _ in $(seq 1 3000); do
+    [[ $(stored "$1") -ge $2 ]] && return 0
+    kill -0 "$3" 2>/dev/null || return 1
+    sleep 0.02
+  done
+  return 1
+}
+
 # finish: the counts; exit status 0 only when nothing failed (use as a script's last command).
 finish() {
   echo "$passed passed, $failed failed"
