@@ -34,6 +34,12 @@
 # measurements with physical anchors (Khatib's apparent mass from the kinematics above, harmonic-drive
 # joint stiffness); the UR3e's and M0607's follow the same reasoning with no published target. Each
 # payload's `basis:` says how; cases/calibration/README.md gives the procedure and what it reproduces.
+#
+# ANY PAYLOAD: a study's payloads_kg and `--payload` take any mass >= 0. A payload pinned in `payloads:`
+# uses its values; any other one is computed from the robot's `payload_model:` (explorer/study/robot_payload.h):
+# m_L = Khatib's link-side apparent mass at the joint configuration and contact offset (with the payload),
+# m_D = Khatib's drive side with the rotor inertias x rotor_inertia_factor (calibrated: the factor that makes
+# the kinematic m_D equal a pinned one), c_T = joint_stiffness_N_per_mm; each with its basis.
 
 robots:
   - name: UR3e
@@ -59,6 +65,13 @@ robots:
           + 2.76 kg (Khatib link side, tool axis); m_D = 3.48 kg (Khatib with the rotor inertias x 5.4,
           the UR10e's calibrated factor); c_T = 0.52 x the UR10e's = 128 N/mm (harmonic-drive stiffness
           on the tool axis: about 73-135 vs 141-260 N/mm)
+    payload_model:                                  # payloads not pinned above (robot_payload.h)
+      rotor_inertia_factor: 5.39
+      rotor_inertia_factor_basis: >-
+        the factor on rotor_inertias_kg_m2 that makes Khatib's m_D at the pinned 2.1 kg payload equal its
+        m_D of 3.48 kg (the UR10e's calibrated factor, 5.38, re-fitted to this robot's pinned value)
+      joint_stiffness_N_per_mm: 128
+      joint_stiffness_basis: the pinned payload's c_T (0.52 x the UR10e's calibrated 246 N/mm)
     kinematics:
       model: UR3e
       source: UR DH page and UniversalRobots ROS 2 description (config/ur3e/*.yaml)
@@ -148,6 +161,14 @@ robots:
           rotor inertias x 5.4: 12.8-13.3 kg); c_T = 246 N/mm (harmonic-drive joint stiffness on the
           tool axis: about 140-260 N/mm); a, m_D, c_T fitted with the SH70 pad to the seed's Section 7
           speeds (Nelder-Mead, calibrate.py); m_L + m_D <= 29.1 kg, the moving mass
+    payload_model:                                  # payloads not pinned above (robot_payload.h)
+      rotor_inertia_factor: 5.383
+      rotor_inertia_factor_basis: >-
+        calibrated: the factor on rotor_inertias_kg_m2 that makes Khatib's m_D at the pinned 6.9 kg payload
+        equal the calibrated 12.93 kg (cases/calibration/README.md); it gives 13.29 kg at 3.6 kg and
+        12.82 kg at 10.2 kg, where the table pins 12.93 kg
+      joint_stiffness_N_per_mm: 246
+      joint_stiffness_basis: the calibrated c_T of the pinned payloads (the same for every payload)
     kinematics:
       model: UR10e
       source: UR DH page and UniversalRobots ROS 2 description (config/ur10e/*.yaml)
@@ -212,6 +233,13 @@ robots:
           17.28 kg = moving mass 24.2 kg - 6.92 kg, the bound (Khatib with the rotor inertias x 5.4
           gives 44 kg, more than the arm moves); c_T = the UR10e's 246 N/mm (joint torques about half,
           reach 0.9 vs 1.3 m; uncertain by a factor 2)
+    payload_model:                                  # payloads not pinned above (robot_payload.h)
+      rotor_inertia_factor: 1.933
+      rotor_inertia_factor_basis: >-
+        the factor on rotor_inertias_kg_m2 that makes Khatib's m_D at the pinned 0.6 kg payload equal its
+        m_D of 17.28 kg (the moving-mass bound; M0609 stand-in data, no published target)
+      joint_stiffness_N_per_mm: 246
+      joint_stiffness_basis: the pinned payload's c_T (the UR10e's 246 N/mm; uncertain by a factor 2)
     kinematics:
       model: M0609
       source: >-
@@ -284,6 +312,12 @@ robots:
           with the payload 50 mm out on the flange axis (`pfmd-explorer mass --robot Panda --payload 1`);
           m_D = 0 (a rigid robot: the Panda's reflected rotor inertias are not published, so the URDF robot
           has none); c_T assumed as the UR3e's 128 N/mm (without effect while m_D = 0)
+    payload_model:                                  # payloads not pinned above (robot_payload.h)
+      rotor_inertia_factor: 1
+      rotor_inertia_factor_basis: >-
+        no rotor inertias are known (the URDF holds none), so m_D = 0 whatever the factor
+      joint_stiffness_N_per_mm: 128
+      joint_stiffness_basis: assumed as the pinned payload's 128 N/mm (without effect while m_D = 0)
     kinematics:
       model: Panda
       source: >-

@@ -40,6 +40,7 @@ pfmd_layer(pfmd_study
   study/cases_body.c
   study/cases_device.c
   study/cases_robot.c
+  study/robot_payload.c
   study/study.c
   study/study_published.c
   study/study_expand.c

@@ -33,6 +33,7 @@ static const ydoc_key ROBOT_KEYS[] = {{"name", 1},
                                       {"moving_mass_basis", 1},
                                       {"payloads", 1},
                                       {"kinematics", 0},
+                                      {"payload_model", 0},
                                       {NULL, 0}};
 static const ydoc_key PAYLOAD_KEYS[] = {{"mass_kg", 1},      {"percent_of_rated_payload", 1},
                                         {"link_mass_kg", 1}, {"drive_mass_kg", 1},
@@ -111,6 +112,29 @@ static cases_status parse_payloads(ydoc *c, const yaml_node_t *seq, cases_robot 
   r->payloads = mem;
   YDOC_TRY(ydoc_need_items(c, seq, "payloads"));
   for (size_t i = 0; i < r->payload_count; i++) YDOC_TRY(parse_payload(c, ydoc_list_item(c, seq, i), r, i));
+  return CASES_OK;
+}
+
+static const ydoc_key PAYLOAD_MODEL_KEYS[] = {{"rotor_inertia_factor", 1}, {"rotor_inertia_factor_basis", 1},
+                                              {"joint_stiffness_N_per_mm", 1}, {"joint_stiffness_basis", 1},
+                                              {NULL, 0}};
+
+/* Reads the optional `payload_model:` (after the kinematics): how payloads not in the table get m_L, m_D
+ * and c_T. It needs kinematics with mass properties (Khatib's apparent mass). */
+static cases_status parse_payload_model(ydoc *c, const yaml_node_t *n, cases_robot *r) {
+  static const ydoc_range FACTOR = {0.0, 1000.0, 1};
+  cases_payload_model *m = &r->payload_model;
+  if (!n) return CASES_OK;
+  YDOC_TRY(ydoc_check_mapping(c, n, "the payload model", PAYLOAD_MODEL_KEYS));
+  if (!r->has_kinematics || !r->kinematics.has_mass_properties)
+    return ydoc_fail(c, n, "'payload_model' computes m_L and m_D from the kinematics: the robot needs "
+                           "'kinematics' with centres of mass and inertias");
+  YDOC_TRY(ydoc_get_number(c, n, "rotor_inertia_factor", &FACTOR, &m->rotor_inertia_factor));
+  YDOC_TRY(ydoc_get_text(c, n, "rotor_inertia_factor_basis", &m->rotor_inertia_factor_basis));
+  YDOC_TRY(ydoc_get_number(c, n, "joint_stiffness_N_per_mm", &YDOC_POSITIVE, &m->joint_stiffness));
+  YDOC_TRY(ydoc_get_text(c, n, "joint_stiffness_basis", &m->joint_stiffness_basis));
+  m->joint_stiffness *= N_PER_MM;
+  m->given = 1;
   return CASES_OK;
 }
 
@@ -331,6 +355,7 @@ static cases_status parse_robot(ydoc *c, const yaml_node_t *n, cases_set *set, s
   YDOC_TRY(ydoc_get_number(c, n, "moving_mass_kg", &YDOC_POSITIVE, &r->moving_mass));
   YDOC_TRY(ydoc_get_text(c, n, "moving_mass_basis", &r->moving_mass_basis));
   YDOC_TRY(parse_payloads(c, ydoc_find(c, n, "payloads"), r));
+  YDOC_TRY(parse_payload_model(c, ydoc_find(c, n, "payload_model"), r));
   return check_robot_unique(c, n, set, i);
 }
 
@@ -359,6 +384,8 @@ static void free_robot(cases_robot *r) {
   free(r->moving_mass_basis);
   for (size_t i = 0; r->payloads && i < r->payload_count; i++) free(r->payloads[i].basis);
   free(r->payloads);
+  free(r->payload_model.rotor_inertia_factor_basis);
+  free(r->payload_model.joint_stiffness_basis);
   free(r->kinematics.model);
   free(r->kinematics.source);
   free(r->kinematics.mass_properties_source);

@@ -90,8 +90,21 @@ typedef struct {
   double drive_mass;      /* m_D [kg], reflected drive inertia; 0 for a rigid robot */
   double joint_stiffness; /* c_T [N/m] */
   char *basis;            /* how m_L, m_D, c_T were chosen */
+  int from_kinematics;    /* 0: pinned in robots.yaml's payload table; 1: computed (robot_payload.h) */
+  int above_rated;        /* 1: mass exceeds the robot's rated payload */
   cases_loc loc;
 } cases_payload;
+
+/* How a robot's payloads that robots.yaml does not pin get their two-mass parameters (`payload_model:`,
+ * explorer/study/robot_payload.h): m_L and m_D from Khatib's apparent mass at the joint configuration and
+ * contact offset, m_D with the rotor inertias scaled by a calibrated factor, c_T as given. */
+typedef struct {
+  int given;                   /* 1 when the robot has a payload_model */
+  double rotor_inertia_factor; /* [-] on rotor_inertias_kg_m2: makes Khatib's m_D the calibrated one */
+  char *rotor_inertia_factor_basis;
+  double joint_stiffness;      /* c_T [N/m] of every unpinned payload */
+  char *joint_stiffness_basis;
+} cases_payload_model;
 
 /* Public kinematic data of a robot (or of a stand-in model). The joints are described either by standard
  * DH parameters (has_dh; centres of mass and inertias then in DH frame i, at the link's far end, as
@@ -141,6 +154,7 @@ typedef struct {
   char *moving_mass_basis;
   cases_payload *payloads;
   size_t payload_count;
+  cases_payload_model payload_model;        /* for payloads not in `payloads` */
   int has_kinematics;
   cases_kinematics kinematics;
   cases_loc loc;

@@ -6,7 +6,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "physics/robot_mass.h"
+#include "explorer/study/robot_payload.h"
 
 void scenario_model(const cases_combination *c, double speed, phys_drive_mode drive, phys_model *m,
                     phys_device *d) {
@@ -180,23 +180,6 @@ void scenario_configuration(const cases_combination *c, const scenario_setup *s,
 
 int scenario_kinematic_masses(const cases_combination *c, double *link_mass, double *drive_mass, char *msg,
                               size_t size) {
-  const cases_kinematics *k = &c->robot->kinematics;
-  phys_arm arm;
-  if (cases_robot_arm(c->robot, &arm, msg, size) != CASES_OK) return -1;
-  phys_mass_query q;
-  phys_mass_query_default(&q);
-  q.payload_mass = c->payload->mass;
-  if (k->has_tool_offset) memcpy(q.offset, k->tool_offset, sizeof q.offset);
-  phys_mass_result r;
-  /* a first pass finds the tool axis at the pose: the impactor's axis, the direction of the impact */
-  if (phys_arm_apparent_mass(&arm, c->robot->joint_configuration, &q, &r, msg, size) != PHYS_OK) return -1;
-  memcpy(q.direction, r.tool_axis, sizeof q.direction);
-  if (phys_arm_apparent_mass(&arm, c->robot->joint_configuration, &q, &r, msg, size) != PHYS_OK) return -1;
-  if (r.warnings || !isfinite(r.apparent_mass) || !isfinite(r.link_mass)) {
-    snprintf(msg, size, "%s: the apparent mass at its joint configuration is near a singular pose", c->robot->name);
-    return -1;
-  }
-  *link_mass = r.link_mass;
-  *drive_mass = r.drive_mass;
-  return 0;
+  /* `masses: kinematics`: Khatib with the rotor inertias as robots.yaml gives them */
+  return cases_robot_khatib(c->robot, c->payload->mass, 1.0, link_mass, drive_mass, msg, size) == CASES_OK ? 0 : -1;
 }

@@ -2,6 +2,7 @@
  * name resolved in the case files, its `published:` (study_published.c) and its companion studies. */
 #include "explorer/study/study.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -12,6 +13,7 @@
 #include "explorer/study/cases_body.h"
 #include "explorer/study/cases_device.h"
 #include "explorer/study/cases_robot.h"
+#include "explorer/study/robot_payload.h"
 #include "explorer/study/study_published.h"
 
 static const ydoc_key STUDY_KEYS[] = {{"name", 1},      {"description", 0}, {"options", 0}, {"campaigns", 1},
@@ -96,33 +98,28 @@ static cases_status resolve_robot(ydoc *c, const yaml_node_t *n, const cases_set
   return st;
 }
 
-/* "3.6, 6.9, 10.2": a robot's payload masses, for messages. */
-static const char *payload_list(const cases_robot *r, char *buf, size_t size) {
-  buf[0] = '\0';
-  for (size_t i = 0; i < r->payload_count; i++) {
-    size_t used = strlen(buf);
-    snprintf(buf + used, size - used, "%s%g", i ? ", " : "", r->payloads[i].mass);
-  }
-  return buf;
-}
-
-/* Resolves payloads_kg against the campaign's robot (which must be resolved first). */
+/* Resolves payloads_kg against the campaign's robot (which must be resolved first): a payload pinned in
+ * robots.yaml is the robot's own, any other one is computed from its payload model (robot_payload.h). */
 static cases_status resolve_payloads(ydoc *c, const yaml_node_t *seq, cases_campaign *cp) {
-  char buf[160];
   void *mem;
   YDOC_TRY(ydoc_alloc_list(c, seq, "payloads_kg", sizeof *cp->payloads, &mem, &cp->payload_count));
   cp->payloads = mem;
   YDOC_TRY(ydoc_need_items(c, seq, "payloads_kg"));
+  cp->computed_payloads = calloc(cp->payload_count, sizeof *cp->computed_payloads);
+  if (!cp->computed_payloads) return ydoc_no_memory(c);
   for (size_t i = 0; i < cp->payload_count; i++) {
     const yaml_node_t *n = ydoc_list_item(c, seq, i);
     double mass = 0;
+    char why[512];
     YDOC_TRY(ydoc_number(c, n, "payloads_kg", &YDOC_NON_NEGATIVE, &mass));
-    cp->payloads[i] = cases_find_payload(cp->robot, mass);
-    if (!cp->payloads[i])
-      return ydoc_fail(c, n, "robot %s has no payload %g kg (its payloads: %s kg)", cp->robot->name, mass,
-                       payload_list(cp->robot, buf, sizeof buf));
+    cases_payload *own = &cp->computed_payloads[i];
+    cases_status st = cases_robot_two_mass(cp->robot, mass, own, why, sizeof why);
+    if (st == CASES_ERR_NOMEM) return ydoc_no_memory(c);
+    if (st != CASES_OK) return ydoc_fail(c, n, "%s", why);
+    cp->payloads[i] = own->from_kinematics ? own : cases_find_payload(cp->robot, mass);
     for (size_t j = 0; j < i; j++)
-      if (cp->payloads[j] == cp->payloads[i]) return ydoc_fail(c, n, "payload %g kg is listed twice", mass);
+      if (fabs(cp->payloads[j]->mass - mass) < 1e-3)
+        return ydoc_fail(c, n, "payload %g kg is listed twice", mass);
   }
   return CASES_OK;
 }
@@ -354,6 +351,8 @@ cases_status cases_load_study(const char *path, const cases_set *set, cases_stud
 
 static void free_campaign(cases_campaign *cp) {
   free((void *)cp->payloads);
+  for (size_t i = 0; cp->computed_payloads && i < cp->payload_count; i++) cases_two_mass_free(&cp->computed_payloads[i]);
+  free(cp->computed_payloads);
   free((void *)cp->devices);
   free((void *)cp->body_areas);
   free(cp->free_masses);

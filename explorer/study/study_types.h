@@ -16,8 +16,10 @@ extern "C" {
 /* One campaign of a study: one robot, its payloads x devices x body areas at a range of speeds. */
 typedef struct {
   const cases_robot *robot;
-  const cases_payload **payloads;
+  const cases_payload **payloads;  /* the robot's pinned payloads, or entries of computed_payloads */
   size_t payload_count;
+  cases_payload *computed_payloads; /* payload_count slots; those not pinned in robots.yaml are computed
+                                       from the robot's payload model (robot_payload.h) and owned here */
   const cases_device **devices;
   size_t device_count;
   const cases_body_area **body_areas;
