@@ -219,6 +219,31 @@ static void print_flags(store *db) {
            "(extrapolated = yes)\n", above);
 }
 
+/* Says which payloads robots.yaml does not pin (their masses computed from the kinematics) and which exceed
+ * the robot's rated payload, one line per campaign; summary.json's computed_payloads has each. */
+static void print_computed_payloads(const cases_study *study) {
+  for (size_t k = 0; k < study->campaign_count; k++) {
+    const cases_campaign *cp = &study->campaigns[k];
+    size_t computed = 0, above = 0;
+    double heaviest = 0;
+    for (size_t i = 0; i < cp->payload_count; i++) {
+      if (!cp->payloads[i]->from_kinematics) continue;
+      computed++;
+      above += cp->payloads[i]->above_rated;
+      if (cp->payloads[i]->mass > heaviest) heaviest = cp->payloads[i]->mass;
+    }
+    const cases_payload_model *m = &cp->robot->payload_model;
+    if (computed)
+      printf("note: %zu payloads of %s are not pinned in robots.yaml: m_L and m_D from its kinematics (Khatib at "
+             "its joint configuration, rotor inertias x %g), c_T %g N/mm, from its payload_model (summary.json "
+             "computed_payloads)\n", computed, cp->robot->name, m->rotor_inertia_factor, m->joint_stiffness / 1e3);
+    if (above)
+      printf("warning: %zu computed payloads of %s exceed its rated payload of %g kg (up to %g kg, %.0f %%): the "
+             "robot is not rated for them (above_rated_payload in summary.json)\n", above, cp->robot->name,
+             cp->robot->rated_payload, heaviest, 100.0 * heaviest / cp->robot->rated_payload);
+  }
+}
+
 static void print_summary(const cases_study *study, const sweep_report *r) {
   char path[1100];
   layout_path(r->output_dir, LAYOUT_STORE, path, sizeof path);
@@ -240,6 +265,7 @@ static void print_summary(const cases_study *study, const sweep_report *r) {
            s.triangle.count);
   }
   if (db) print_flags(db);
+  print_computed_payloads(study);
   if (db) print_comparison(study, db, r->output_dir);
   store_close(db, NULL, 0);
   printf("results in %s/: results.sqlite, results.csv, permissible_speeds.csv, summary.json", r->output_dir);

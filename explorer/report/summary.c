@@ -145,6 +145,36 @@ static int write_text_line(FILE *out, void *data, char *msg, size_t size) {
   return fputs(data, out) >= 0 && fputc('\n', out) != EOF ? 0 : -1;
 }
 
+/* "computed_payloads": the study's payloads not pinned in robots.yaml, with the m_L, m_D, c_T computed for
+ * them (explorer/study/robot_payload.h), whether they exceed the rated payload, and how; absent when the
+ * study pins every payload. */
+static void computed_payloads_json(const cases_study *study, cJSON *root) {
+  cJSON *list = NULL;
+  for (size_t k = 0; k < study->campaign_count; k++) {
+    const cases_campaign *cp = &study->campaigns[k];
+    for (size_t i = 0; i < cp->payload_count; i++) {
+      const cases_payload *p = cp->payloads[i];
+      if (!p->from_kinematics) continue;
+      if (!list) list = cJSON_AddArrayToObject(root, "computed_payloads");
+      cJSON *o = cJSON_CreateObject();
+      cJSON_AddStringToObject(o, "robot", cp->robot->name);
+      cJSON_AddNumberToObject(o, "payload_kg", p->mass);
+      cJSON_AddNumberToObject(o, "percent_of_rated_payload", p->percent_of_rated);
+      cJSON_AddBoolToObject(o, "above_rated_payload", p->above_rated);
+      if (!cp->kinematic_masses) { /* `masses: kinematics` replaces them: the configurations' parameters */
+        cJSON_AddNumberToObject(o, "link_mass_kg", p->link_mass);
+        cJSON_AddNumberToObject(o, "drive_mass_kg", p->drive_mass);
+      }
+      cJSON_AddNumberToObject(o, "joint_stiffness_N_per_mm", p->joint_stiffness / 1e3);
+      cJSON_AddStringToObject(o, "masses_source", cp->kinematic_masses ? "masses: kinematics (rotor inertias as "
+                                                                         "given; see configurations' parameters)"
+                                                                       : "kinematics with the payload_model");
+      cJSON_AddStringToObject(o, "basis", p->basis);
+      cJSON_AddItemToArray(list, o);
+    }
+  }
+}
+
 static int write_summary(store *db, const cases_study *study, const char *dir, const char *path, char *msg,
                          size_t size) {
   store_summary s;
@@ -158,6 +188,7 @@ static int write_summary(store *db, const cases_study *study, const char *dir, c
   cJSON_AddStringToObject(root, "definitions",
                           "dx_rel = F_conv / F_free - 1, dx_abs = F_conv - F_free (seed Eqs. 6.6, 6.7), against "
                           "the free PFMD simulated; conservative: dx_abs >= 0");
+  computed_payloads_json(study, root);
   if (speed_flags_json(db, root, msg, size) != 0 || configurations_json(db, root, msg, size) != 0 ||
       comparisons_json(db, study, dir, root, msg, size) != 0) {
     cJSON_Delete(root);
