@@ -16,6 +16,7 @@
 
 #include "explorer/cli/cli.h"
 #include "explorer/study/cases.h"
+#include "explorer/study/robot_payload.h"
 #include "explorer/report/charts.h"
 #include "explorer/commands/commands.h"
 #include "explorer/commands/model_options.h"
@@ -67,7 +68,7 @@ static const sim_option sim_options[O_COUNT] = {
                  "robot of cases/robots.yaml (UR3e, UR10e, M0607): m_D, m_L, c_T of --payload"},
     [O_PAYLOAD] = {KIND_QUANTITY, 0, {.name = "payload", .si_unit = "kg", .bare_unit = "kg", .rule = MOPT_NONNEGATIVE,
                                       .offset = MOPT_NO_FIELD},
-                   IN_NONE, "Cases", "MASS", "none", "one of the robot's payloads in cases/robots.yaml"},
+                   IN_NONE, "Cases", "MASS", "none", "payload with impactor: pinned in cases/robots.yaml, else from the kinematics"},
     [O_BODY_AREA] = {OWN(KIND_INTEGER, "body-area"), "Cases", "ID", "none",
                      "ISO/TS 15066 body area 1..29: its PFMD spring and pad (cases/body_areas.yaml)"},
     [O_CASES] = {OWN(KIND_PATH, "cases"), "Cases", "DIR", "$PFMD_CASES or built-in",
@@ -146,6 +147,8 @@ typedef struct {
   const char *trace_path;  /* NULL: no trace file */
   const char *chart_path;  /* NULL: no chart */
   int json;
+  char masses_source[160]; /* with --robot: where m_L, m_D, c_T come from; "" otherwise */
+  int above_rated;         /* with --robot: 1 when --payload exceeds the rated payload */
 } sim_setup;
 
 /* The value of a quantity option in its home struct (NULL for options without one). */
@@ -241,22 +244,24 @@ static int apply_robot(const units_system *sys, const cases_set *set, const sim_
   if (!name) return args->given[O_PAYLOAD] ? cli_usage(err, "payload", "goes with --robot") : 0;
   const cases_robot *r = cases_find_robot(set, name);
   if (!r) return cli_usage(err, "robot", "no robot '%s' in %s", name, set->robots_path);
-  if (!args->given[O_PAYLOAD]) return cli_usage(err, "robot", "needs --payload (one of the robot's payloads)");
+  if (!args->given[O_PAYLOAD]) return cli_usage(err, "robot", "needs --payload (payload with impactor, kg)");
   double mass;
   char why[CLI_ERR_SIZE];
   if (units_parse(sys, args->given[O_PAYLOAD], "kg", "kg", &mass, why, sizeof why) != UNITS_OK)
     return cli_usage(err, "payload", "%s", why);
-  const cases_payload *p = cases_find_payload(r, mass);
-  if (!p) {
-    char list[256] = "";
-    for (size_t i = 0; i < r->payload_count; i++)
-      snprintf(list + strlen(list), sizeof list - strlen(list), "%s%g kg", i ? ", " : "", r->payloads[i].mass);
-    return cli_usage(err, "payload", "%s has no payload of %g kg in %s (it has %s)", r->name, mass,
-                       set->robots_path, list);
-  }
-  s->model.link_mass = p->link_mass;
-  s->model.drive_mass = p->drive_mass;
-  s->model.joint_stiffness = p->joint_stiffness;
+  cases_payload p;
+  cases_status st = cases_robot_two_mass(r, mass, &p, why, sizeof why);
+  if (st == CASES_ERR_NOMEM) return err_set(err, CLI_ERR_SIZE, 1, "out of memory");
+  if (st != CASES_OK) return cli_usage(err, "payload", "%s", why);
+  snprintf(s->masses_source, sizeof s->masses_source, "%s", p.from_kinematics ? "kinematics" : "pinned");
+  s->above_rated = p.above_rated;
+  if (p.above_rated)
+    fprintf(stderr, "pfmd-explorer simulate: warning: --payload %g kg exceeds %s's rated payload of %g kg (%.0f %%)\n",
+            mass, r->name, r->rated_payload, p.percent_of_rated);
+  cases_two_mass_free(&p);
+  s->model.link_mass = p.link_mass;
+  s->model.drive_mass = p.drive_mass;
+  s->model.joint_stiffness = p.joint_stiffness;
   s->model.force_threshold = r->force_threshold;
   return 0;
 }
@@ -499,6 +504,11 @@ static void print_scenario(const sim_setup *s) {
 static void print_table(const sim_setup *s, const phys_result *r) {
   const phys_trace_features *f = &r->features;
   print_scenario(s);
+  if (s->masses_source[0])
+    printf("m_L, m_D, c_T: %s\n", strcmp(s->masses_source, "pinned") == 0
+                                      ? "the payload's values pinned in cases/robots.yaml"
+                                      : "from the robot's kinematics and payload_model in cases/robots.yaml (the "
+                                        "payload is not pinned there; `pfmd-explorer mass` shows how)");
   printf("\n");
   print_row("peak force", f->peak_force, 1, "N");
   print_row("peak time", f->peak_time, 1e3, "ms");
@@ -539,6 +549,13 @@ static int print_json(const sim_setup *s, const phys_result *r, char *err) {
     if (r->warnings & (1u << i)) cJSON_AddItemToArray(warnings, cJSON_CreateString(phys_warning_name(1u << i)));
   json_number(obj, "dt_s", r->dt);
   json_number(obj, "steps", (double)r->steps);
+  json_number(obj, "link_mass_kg", s->model.link_mass);
+  json_number(obj, "drive_mass_kg", s->model.drive_mass);
+  json_number(obj, "joint_stiffness_N_per_mm", s->model.joint_stiffness * 1e-3);
+  if (s->masses_source[0]) {
+    cJSON_AddStringToObject(obj, "masses_source", s->masses_source);
+    cJSON_AddBoolToObject(obj, "payload_above_rated", s->above_rated);
+  }
   char *text = obj ? cJSON_PrintUnformatted(obj) : NULL;
   cJSON_Delete(obj);
   if (!text)

@@ -67,7 +67,7 @@ cases_status cases_robot_two_mass(const cases_robot *robot, double payload_kg, c
                                   size_t msg_size) {
   memset(out, 0, sizeof *out);
   if (!(payload_kg >= 0) || !isfinite(payload_kg))
-    return err_set(msg, msg_size, CASES_ERR_INVALID, "payload %g kg: a payload must be >= 0 kg", payload_kg);
+    return err_set(msg, msg_size, CASES_ERR_INVALID, "a payload must be >= 0 kg, not %g kg", payload_kg);
   const cases_payload *pinned = cases_find_payload(robot, payload_kg);
   if (pinned) {
     *out = *pinned;
