@@ -165,8 +165,8 @@ robots:
       rotor_inertia_factor: 5.383
       rotor_inertia_factor_basis: >-
         calibrated: the factor on rotor_inertias_kg_m2 that makes Khatib's m_D at the pinned 6.9 kg payload
-        equal the calibrated 12.93 kg (cases/calibration/README.md); it gives 13.29 kg at 3.6 kg and
-        12.82 kg at 10.2 kg, where the table pins 12.93 kg
+        equal the calibrated 12.93 kg (cases/calibration/README.md); it gives 13.26 kg at 3.6 kg and
+        12.79 kg at 10.2 kg, where the table pins 12.93 kg (the old basis's x 5.4 rounded this)
       joint_stiffness_N_per_mm: 246
       joint_stiffness_basis: the calibrated c_T of the pinned payloads (the same for every payload)
     kinematics:

@@ -18,6 +18,7 @@
 
 #include "explorer/cli/cli.h"
 #include "explorer/study/cases.h"
+#include "explorer/study/robot_payload.h"
 #include "explorer/commands/commands.h"
 #include "explorer/cli/units.h"
 #include "explorer/io/json.h"
@@ -98,7 +99,11 @@ static void print_help(void) {
          "  m_R  links, payload and the joints' reflected rotor inertias (assumed values: see robots.yaml)\n"
          "  m_L  links and payload only (the link side of the two-mass model)\n"
          "  m_D  m_R - m_L, the drive side\n"
-         "beside ISO/TS 15066 Annex A's M/2 + m_L (M: the robot's moving mass, m_L: the payload).\n\n"
+         "beside ISO/TS 15066 Annex A's M/2 + m_L (M: the robot's moving mass, m_L: the payload).\n"
+         "With --robot it then prints the two-mass model `simulate --robot` and `sweep` use for this payload\n"
+         "(m_L, m_D, c_T at robots.yaml's pose and contact offset): a payload pinned in robots.yaml keeps its\n"
+         "values; any other one takes m_L from Khatib, m_D from Khatib with the rotor inertias x the robot's\n"
+         "calibrated payload_model factor, c_T from the payload_model, and says so.\n\n"
          "  --robot NAME        a robot of cases/robots.yaml (UR3e, UR10e, M0607, Panda)\n"
          "  --urdf FILE         instead, a robot of your own from its URDF: the chain of joints from the link\n"
          "  --base LINK         --base (fixed) to the link --tool (the flange), links fixed to them merged;\n"
@@ -338,6 +343,81 @@ static int compute(const mass_setup *s, phys_mass_result *r, char *err) {
   return err_set(err, CLI_ERR_SIZE, st == PHYS_ERR_INVALID ? 2 : 1, "%s", why);
 }
 
+/* ---- the two-mass model of simulate and sweep ---- */
+
+/* m_L, m_D, c_T as `simulate --robot` and `sweep` take them for this payload (robot_payload.h), with
+ * Khatib's values at the robot's pose and offset beside them. */
+typedef struct {
+  int available;                /* 0: the robot pins no such payload and has no payload_model (why) */
+  char why[256];
+  cases_payload used;           /* what simulate and sweep use */
+  double khatib_link, khatib_drive; /* [kg] rotor inertias as given (factor 1) */
+  double calibrated_drive;      /* [kg] rotor inertias x the payload model's factor; NAN without a model */
+} mass_two_mass;
+
+static int two_mass_of(const mass_setup *s, mass_two_mass *t, char *err) {
+  memset(t, 0, sizeof *t);
+  t->calibrated_drive = NAN;
+  cases_status st = cases_robot_two_mass(s->robot, s->payload, &t->used, t->why, sizeof t->why);
+  if (st == CASES_ERR_NOMEM) return err_set(err, CLI_ERR_SIZE, 1, "out of memory");
+  t->available = st == CASES_OK;
+  if (!t->available) return 0;
+  const cases_payload_model *m = &s->robot->payload_model;
+  if (cases_robot_khatib(s->robot, s->payload, 1.0, &t->khatib_link, &t->khatib_drive, t->why, sizeof t->why) ||
+      (m->given && cases_robot_khatib(s->robot, s->payload, m->rotor_inertia_factor, &t->khatib_link,
+                                      &t->calibrated_drive, t->why, sizeof t->why))) {
+    cases_two_mass_free(&t->used);
+    t->available = 0;
+  }
+  return 0;
+}
+
+static void json_two_mass(cJSON *o, const mass_setup *s, const mass_two_mass *t) {
+  cJSON *tm = cJSON_AddObjectToObject(o, "two_mass");
+  if (!t->available) {
+    cJSON_AddStringToObject(tm, "unavailable", t->why);
+    return;
+  }
+  cJSON_AddStringToObject(tm, "masses_source", t->used.from_kinematics ? "kinematics" : "pinned");
+  json_number(tm, "link_mass_kg", t->used.link_mass);
+  json_number(tm, "drive_mass_kg", t->used.drive_mass);
+  json_number(tm, "joint_stiffness_N_per_mm", t->used.joint_stiffness * 1e-3);
+  json_number(tm, "khatib_link_mass_kg", t->khatib_link);
+  json_number(tm, "khatib_drive_mass_kg", t->khatib_drive);
+  json_number(tm, "calibrated_drive_mass_kg", t->calibrated_drive);
+  json_number(tm, "rotor_inertia_factor", s->robot->payload_model.given ? s->robot->payload_model.rotor_inertia_factor : NAN);
+  cJSON_AddBoolToObject(tm, "payload_above_rated", t->used.above_rated);
+  cJSON_AddStringToObject(tm, "basis", t->used.basis);
+}
+
+static void print_two_mass(const mass_setup *s, const mass_two_mass *t) {
+  printf("\ntwo-mass model of `simulate --robot` and `sweep` (robots.yaml's pose and contact offset, tool axis):\n");
+  if (!t->available) {
+    printf("  not available: %s\n", t->why);
+    return;
+  }
+  const cases_payload *p = &t->used;
+  double factor = s->robot->payload_model.rotor_inertia_factor;
+  if (p->from_kinematics) {
+    printf("  %-4s %9.3f kg    from the kinematics: Khatib's link side\n", "m_L", p->link_mass);
+    printf("  %-4s %9.3f kg    from the kinematics: Khatib's drive side with the rotor inertias x %g, the "
+           "calibrated factor of robots.yaml's payload_model (%.3f kg with them as given)\n", "m_D", p->drive_mass,
+           factor, t->khatib_drive);
+    printf("  %-4s %9.4g N/mm  robots.yaml's payload_model\n", "c_T", p->joint_stiffness * 1e-3);
+  } else {
+    printf("  %-4s %9.3f kg    pinned in robots.yaml's payload table (Khatib: %.3f kg)\n", "m_L", p->link_mass,
+           t->khatib_link);
+    printf("  %-4s %9.3f kg    pinned (Khatib: %.3f kg with the rotor inertias as given", "m_D", p->drive_mass,
+           t->khatib_drive);
+    if (isfinite(t->calibrated_drive)) printf(", %.3f kg with them x %g, the calibrated factor", t->calibrated_drive, factor);
+    printf(")\n  %-4s %9.4g N/mm  pinned\n", "c_T", p->joint_stiffness * 1e-3);
+  }
+  printf("  basis: %s\n", p->basis);
+  if (p->above_rated)
+    printf("  warning: the payload exceeds the rated %g kg (%.0f %%): the robot is not rated for it\n",
+           s->robot->rated_payload, p->percent_of_rated);
+}
+
 /* ---- output ---- */
 
 
@@ -362,8 +442,10 @@ static void json_urdf(cJSON *o, const mass_setup *s, const mass_args *a) {
   cJSON_AddNumberToObject(o, "locked_joints", s->urdf->locked_joints);
 }
 
-static int print_json(const mass_setup *s, const mass_args *a, const phys_mass_result *r, double iso) {
+static int print_json(const mass_setup *s, const mass_args *a, const phys_mass_result *r, double iso,
+                      const mass_two_mass *t) {
   cJSON *o = cJSON_CreateObject();
+  if (s->robot) json_two_mass(o, s, t);
   cJSON_AddStringToObject(o, "robot", s->name);
   cJSON_AddStringToObject(o, "kinematics_model", s->model);
   double degrees[PHYS_ARM_MAX_JOINTS];
@@ -469,17 +551,21 @@ static int run(const units_system *sys, const mass_args *a, char *err) {
   mass_setup s;
   phys_mass_result r;
   urdf_robot urdf;
+  mass_two_mass t = {0};
   int rc = build_setup(sys, &set, a, &urdf, &s, err);
   if (!rc) rc = compute(&s, &r, err);
+  if (!rc && s.robot) rc = two_mass_of(&s, &t, err);
   if (!rc) {
     double iso = phys_iso_robot_mass(s.moving_mass, s.payload);
-    if (a->json) rc = print_json(&s, a, &r, iso);
+    if (a->json) rc = print_json(&s, a, &r, iso, &t);
     else print_table(&s, a, &r, iso);
+    if (!a->json && s.robot) print_two_mass(&s, &t);
     for (int i = 0; a->json && i < PHYS_MASS_WARN_COUNT; i++)
       if (r.warnings & (1 << i))
         fprintf(stderr, PROG ": warning: %s: %s\n", phys_mass_warning_name(1 << i), warning_meanings[i]);
     if (!rc && (fflush(stdout) != 0 || ferror(stdout))) rc = err_set(err, CLI_ERR_SIZE, 1, "cannot write the output");
   }
+  if (t.available) cases_two_mass_free(&t.used);
   cases_free(&set);
   return rc;
 }
