@@ -16,6 +16,7 @@
 #include <unistd.h>
 
 #include "explorer/study/cases.h"
+#include "explorer/study/robot_payload.h"
 #include "explorer/study/scenario.h"
 
 #ifndef PFMD_CASES_DIR
@@ -586,6 +587,57 @@ static void test_robot_checks(void **state) {
 /* A study's first two lines; each test writes one campaign with one thing wrong. */
 #define STUDY_HEAD "name: t\ncampaigns:\n"
 
+/* Any payload (robot_payload.h): between two pinned UR10e payloads the kinematics with the calibrated
+ * factor give the pinned masses back (m_D to the factor's rounding where it was calibrated, within the
+ * spread of Khatib's m_D elsewhere; m_L within the spread of Khatib's arm share, 4.9-5.4 vs 5.29 kg), c_T
+ * the calibrated one; a pinned payload keeps its values; negative payloads and robots without a payload
+ * model are refused. */
+static void test_any_payload(void **state) {
+  (void)state;
+  const cases_robot *ur10e = cases_find_robot(&real, "UR10e");
+  cases_payload p;
+  assert_int_equal(cases_robot_two_mass(ur10e, 5.0, &p, msg, sizeof msg), CASES_OK);
+  assert_true(p.from_kinematics);
+  assert_false(p.above_rated);
+  assert_near(p.percent_of_rated, 50, 1e-9);
+  double ml_lo = cases_find_payload(ur10e, 3.6)->link_mass, ml_hi = cases_find_payload(ur10e, 6.9)->link_mass;
+  double interpolated = ml_lo + (5.0 - 3.6) / (6.9 - 3.6) * (ml_hi - ml_lo);
+  assert_near(p.link_mass, interpolated, 0.4);
+  assert_true(p.link_mass > ml_lo && p.link_mass < ml_hi);
+  assert_near(p.drive_mass, 12.93, 0.03 * 12.93);
+  assert_near(p.joint_stiffness, cases_find_payload(ur10e, 6.9)->joint_stiffness, 0.0);
+  assert_non_null(strstr(p.basis, "payload_model"));
+  cases_two_mass_free(&p);
+  /* where each robot's factor was calibrated, its kinematic m_D is the pinned one */
+  static const struct { const char *robot; double payload; } calibrated[] = {{"UR10e", 6.9}, {"UR3e", 2.1},
+                                                                              {"M0607", 0.6}};
+  for (size_t i = 0; i < sizeof calibrated / sizeof calibrated[0]; i++) {
+    const cases_robot *r = cases_find_robot(&real, calibrated[i].robot);
+    double ml = 0, md = 0;
+    assert_int_equal(cases_robot_khatib(r, calibrated[i].payload, r->payload_model.rotor_inertia_factor, &ml, &md,
+                                        msg, sizeof msg), CASES_OK);
+    assert_near(md, cases_find_payload(r, calibrated[i].payload)->drive_mass, 0.01);
+    /* m_L: Khatib's; the UR10e's pinned arm share (5.29 kg) was fitted, Khatib gives 5.26 kg at 6.9 kg */
+    assert_near(ml, cases_find_payload(r, calibrated[i].payload)->link_mass, 0.05);
+  }
+  /* a pinned payload is the table's, flagged above the rated 10 kg */
+  assert_int_equal(cases_robot_two_mass(ur10e, 10.2, &p, msg, sizeof msg), CASES_OK);
+  assert_false(p.from_kinematics);
+  assert_true(p.above_rated);
+  assert_near(p.drive_mass, 12.93, 0.0);
+  assert_near(p.link_mass, 15.49, 0.0);
+  assert_int_equal(cases_robot_two_mass(ur10e, 12.5, &p, msg, sizeof msg), CASES_OK);
+  assert_true(p.from_kinematics && p.above_rated);
+  assert_true(p.link_mass > 12.5);
+  cases_two_mass_free(&p);
+  assert_int_equal(cases_robot_two_mass(ur10e, -0.5, &p, msg, sizeof msg), CASES_ERR_INVALID);
+  assert_non_null(strstr(msg, "must be >= 0 kg"));
+  cases_robot bare = *ur10e;
+  bare.payload_model.given = 0;
+  assert_int_equal(cases_robot_two_mass(&bare, 5.0, &p, msg, sizeof msg), CASES_ERR_INVALID);
+  assert_non_null(strstr(msg, "pins only the payloads 3.6, 6.9, 10.2 kg and has no payload_model"));
+}
+
 static void test_study_errors(void **state) {
   (void)state;
   expect_error(load_study_file, "study.yaml",
@@ -593,9 +645,13 @@ static void test_study_errors(void **state) {
                           "    body_areas: [10]\n    speeds: {from_mm_s: 50, to_mm_s: 450, step_mm_s: 50}\n",
                3, 12, "unknown robot 'UR5e'; did you mean 'UR3e'?");
   expect_error(load_study_file, "study.yaml",
-               STUDY_HEAD "  - robot: UR10e\n    payloads_kg: [7]\n    devices: [KOLROBOT]\n"
+               STUDY_HEAD "  - robot: UR10e\n    payloads_kg: [-1]\n    devices: [KOLROBOT]\n"
                           "    body_areas: [10]\n    speeds: {from_mm_s: 50, to_mm_s: 450, step_mm_s: 50}\n",
-               4, 19, "robot UR10e has no payload 7 kg (its payloads: 3.6, 6.9, 10.2 kg)");
+               4, 19, "'payloads_kg' must be >= 0 (got -1)");
+  expect_error(load_study_file, "study.yaml",
+               STUDY_HEAD "  - robot: UR10e\n    payloads_kg: [5, 5.0004]\n    devices: [KOLROBOT]\n"
+                          "    body_areas: [10]\n    speeds: {from_mm_s: 50, to_mm_s: 450, step_mm_s: 50}\n",
+               4, 22, "payload 5.0004 kg is listed twice");
   expect_error(load_study_file, "study.yaml",
                STUDY_HEAD "  - robot: UR10e\n    payloads_kg: [6.9]\n    devices: [KOLROBOT, PRMZ]\n"
                           "    body_areas: [10]\n    speeds: {from_mm_s: 50, to_mm_s: 450, step_mm_s: 50}\n",
@@ -714,6 +770,7 @@ int main(void) {
       cmocka_unit_test(test_devices),             cmocka_unit_test(test_robots),
       cmocka_unit_test(test_robot_kinematics),    cmocka_unit_test(test_seed_study),
       cmocka_unit_test(test_apply_combination),   cmocka_unit_test(test_cases_dir),
+      cmocka_unit_test(test_any_payload),
   };
   const struct CMUnitTest malformed_tests[] = {
       cmocka_unit_test(test_valid_template_loads), cmocka_unit_test(test_unknown_key_suggests),
