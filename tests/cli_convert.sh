@@ -73,7 +73,7 @@ expect_error "--robot-mass: must be positive" limits --robot-mass 0
 
 # simulate with cases: robot payloads, body areas and devices by name.
 check_json "d['sampled_peak_force_N'] > 0" simulate --robot UR10e --payload 10.2kg --body-area 8 --device KOLROBOT --json
-expect_error "has no payload of 5 kg" simulate --robot ur10e --payload 5kg
+expect_error "--payload: a payload must be >= 0 kg, not -5 kg" simulate --robot ur10e --payload -5kg
 expect_error "--robot: needs --payload" simulate --robot ur10e
 expect_error "no device 'FOO'" simulate --device FOO
 

@@ -62,7 +62,7 @@ campaigns:
   - {robot: UR10, payloads_kg: [10.2], devices: [KOLROBOT], body_areas: [8], speeds: {from_mm_s: 50, to_mm_s: 100, step_mm_s: 50}}"
 study payload "name: x
 campaigns:
-  - {robot: UR10e, payloads_kg: [5], devices: [KOLROBOT], body_areas: [8], speeds: {from_mm_s: 50, to_mm_s: 100, step_mm_s: 50}}"
+  - {robot: UR10e, payloads_kg: [-5], devices: [KOLROBOT], body_areas: [8], speeds: {from_mm_s: 50, to_mm_s: 100, step_mm_s: 50}}"
 study device "name: x
 campaigns:
   - {robot: UR10e, payloads_kg: [10.2], devices: [KOLROBT], body_areas: [8], speeds: {from_mm_s: 50, to_mm_s: 100, step_mm_s: 50}}"
@@ -216,7 +216,7 @@ rows=(
   "2|noname.yaml:1:1: missing key 'name' in the study file|sweep @T@/noname.yaml"
   "2|nocampaigns.yaml:2:12: 'campaigns' must list at least one item|sweep @T@/nocampaigns.yaml"
   "2|robot.yaml:3:13: unknown robot 'UR10'; did you mean|sweep @T@/robot.yaml"
-  "2|payload.yaml:3:34: robot UR10e has no payload 5 kg (its payloads:|sweep @T@/payload.yaml"
+  "2|payload.yaml:3:34: 'payloads_kg' must be >= 0 (got -5)|sweep @T@/payload.yaml"
   "2|device.yaml:3:51: unknown device 'KOLROBT'; did you mean 'KOLROBOT'?|sweep @T@/device.yaml"
   "2|area.yaml:3:75: 'body_areas' must lie in [1, 29] (got 30)|sweep @T@/area.yaml"
   "2|twice.yaml:3:61: device KOLROBOT is listed twice|sweep @T@/twice.yaml"
