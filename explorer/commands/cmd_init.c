@@ -27,7 +27,7 @@ static const char template_text[] =
     "\n"
     "campaigns:                     # each: robot x payloads x devices x body areas x speeds\n"
     "  - robot: UR10e               # cases/robots.yaml: UR3e, UR10e, M0607\n"
-    "    payloads_kg: [10.2]        # payloads listed for the robot in cases/robots.yaml\n"
+    "    payloads_kg: [10.2]        # any masses >= 0 kg: pinned in cases/robots.yaml, else from the kinematics\n"
     "    devices: [KOLROBOT]        # cases/devices.yaml: KOLROBOT, PRMS (each brings its free masses)\n"
     "    body_areas: [8]            # ISO/TS 15066 IDs 1..29 (cases/body_areas.yaml)\n"
     "    speeds: {from_mm_s: 50, to_mm_s: 650, step_mm_s: 50}\n"
