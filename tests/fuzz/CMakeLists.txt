@@ -27,6 +27,7 @@ add_library(pfmd_fuzz_code STATIC
   ${PROJECT_SOURCE_DIR}/explorer/study/cases_body.c
   ${PROJECT_SOURCE_DIR}/explorer/study/cases_device.c
   ${PROJECT_SOURCE_DIR}/explorer/study/cases_robot.c
+  ${PROJECT_SOURCE_DIR}/explorer/study/robot_payload.c
   ${PROJECT_SOURCE_DIR}/explorer/study/study.c
   ${PROJECT_SOURCE_DIR}/explorer/study/study_published.c
   ${PROJECT_SOURCE_DIR}/explorer/study/study_expand.c
