@@ -76,7 +76,8 @@ text = sys.stdin.read()
 assert "NaN" not in text and "Infinity" not in text, text
 d = json.loads(text)
 keys = {"peak_force_N", "peak_time_s", "contact_start_s", "momentum_Ns", "momentum_triangle_Ns",
-        "contact_duration_s", "energy_error", "sampled_peak_force_N", "warnings", "dt_s", "steps"}
+        "contact_duration_s", "energy_error", "sampled_peak_force_N", "warnings", "dt_s", "steps",
+        "link_mass_kg", "drive_mass_kg", "joint_stiffness_N_per_mm"}
 assert set(d) == keys, set(d) ^ keys
 assert d["sampled_peak_force_N"] is None and isinstance(d["warnings"], list)
 assert d["peak_force_N"] > 0 and d["steps"] > 0

@@ -30,7 +30,7 @@ campaigns:
   - {robot: UR10e, payloads_kg: [6.9], devices: [PRMS], body_areas: [25],
      speeds: {from_mm_s: 200, to_mm_s: 400, step_mm_s: 200}, free_masses_kg: [7]}
 EOF
-printf 'name: bad\ncampaigns:\n  - {robot: UR10e, payloads_kg: [5], devices: [KOLROBOT], body_areas: [8], speeds: {from_mm_s: 50, to_mm_s: 100, step_mm_s: 50}}\n' >"$tmp/bad.yaml"
+printf 'name: bad\ncampaigns:\n  - {robot: UR10e, payloads_kg: [5, 5], devices: [KOLROBOT], body_areas: [8], speeds: {from_mm_s: 50, to_mm_s: 100, step_mm_s: 50}}\n' >"$tmp/bad.yaml"
 printf 'Time [ms];Force [N]\n0,0;0\n1,0;40\n2,0;80\n3,0;95\n4,0;60\n5,0;20\n6,0;0\n' >"$tmp/trace.csv"
 printf 'time_s,force_N\n0,1\n0.001,2\n0.001,3\n' >"$tmp/dup.csv"
 : >"$tmp/plain"
