@@ -10,9 +10,12 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 source "$(dirname "$0")/lib.sh"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 # CI runs as root
-mpi() { timeout 300 mpirun --oversubscribe "$@"; }
+# Under AddressSanitizer (CI's second pass) the ranks keep every check but LeakSanitizer's: Open MPI's own
+# components leak at MPI_Finalize and are unloaded before it looks, leaving no frame to suppress by name.
+no_leaks="${ASAN_OPTIONS:-}${ASAN_OPTIONS:+:}detect_leaks=0"
+mpi() { ASAN_OPTIONS=$no_leaks timeout 300 mpirun --oversubscribe "$@"; }
 # In the background: exec, without timeout, so that $! is mpirun and its children are the ranks.
-mpi_bg() { exec mpirun --oversubscribe "$@"; }
+mpi_bg() { ASAN_OPTIONS=$no_leaks exec mpirun --oversubscribe "$@"; }
 
 last_status() { sqlite3 -readonly "$1/results.sqlite" "select status from runs order by id desc limit 1"; }
 # Exports equal to the reference's: the CSVs byte for byte, summary.json but for the run's record.
