@@ -43,14 +43,26 @@ target_compile_definitions(pfmd_fuzz_code PRIVATE PFMD_CASES_DIR="${PROJECT_SOUR
 # pfmd_physics (not instrumented) supplies the Bullet adapter robot_mass.c calls.
 target_link_libraries(pfmd_fuzz_code PUBLIC pfmd_udunits PkgConfig::YAML LibXml2::LibXml2 pfmd_physics ${MATH_LIBRARY})
 
+# seeds.txt: the seeds each harness takes from the repository's cases/ and tests/ besides corpus/.
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/seeds.txt seed_lines REGEX "^fuzz_")
 foreach(harness fuzz_trace_read fuzz_cases fuzz_units fuzz_urdf)
+  file(GLOB inputs ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${harness}/*)
+  foreach(line IN LISTS seed_lines)
+    separate_arguments(words UNIX_COMMAND "${line}")
+    list(POP_FRONT words name)
+    if(name STREQUAL harness)
+      foreach(glob IN LISTS words)
+        file(GLOB more ${PROJECT_SOURCE_DIR}/${glob})
+        list(APPEND inputs ${more})
+      endforeach()
+    endif()
+  endforeach()
   add_executable(${harness} ${harness}.c)
   target_compile_options(${harness} PRIVATE -fsanitize=fuzzer ${PFMD_FUZZ_SANITIZERS})
   target_link_options(${harness} PRIVATE -fsanitize=fuzzer ${PFMD_FUZZ_SANITIZERS})
   target_link_libraries(${harness} PRIVATE pfmd_fuzz_code stdc++)
   # clang links (libFuzzer's driver), also when the C++ compiler is g++; stdc++ for the Bullet adapter
   set_target_properties(${harness} PROPERTIES LINKER_LANGUAGE C)
-  # Regression: every input of the seed corpus (found crashes are kept there) runs once, read-only.
-  add_test(NAME ${harness}_corpus
-           COMMAND ${harness} -runs=0 ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${harness})
+  # Regression: every seed (found crashes are kept in corpus/) runs once, read-only: files, not folders.
+  add_test(NAME ${harness}_corpus COMMAND ${harness} ${inputs})
 endforeach()

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # tests/fuzz/run.sh BUILD_DIR SECONDS [HARNESS...]: runs each libFuzzer harness (default: all four) for
-# SECONDS on a copy of its seed corpus (the repository is not modified), with its dictionary. Fails when
+# SECONDS on a copy of its seed corpus and of its seeds.txt files (the repository is not modified), with its dictionary. Fails when
 # any harness finds a crash, a leak, a timeout or an out-of-memory; the input is then kept in a temporary
 # folder whose path is printed: add it to tests/fuzz/corpus/HARNESS/ as a regression once fixed.
 # Prints the executions of each harness. Build the harnesses first (tests/fuzz/CMakeLists.txt).
@@ -13,6 +13,9 @@ harnesses=("$@")
 [[ ${#harnesses[@]} -gt 0 ]] || harnesses=(fuzz_trace_read fuzz_cases fuzz_units fuzz_urdf)
 declare -A dict=([fuzz_trace_read]=trace_read.dict [fuzz_cases]=cases.dict [fuzz_units]=units.dict
                 [fuzz_urdf]=urdf.dict)
+root=$(cd "$here/../.." && pwd)
+declare -A more_seeds=()   # seeds.txt: the repository's own case and URDF files
+while read -r name globs; do more_seeds[$name]=$globs; done < <(grep -v '^#' "$here/seeds.txt")
 
 work=$(mktemp -d "${TMPDIR:-/tmp}/pfmd_fuzz.XXXXXX")
 failed=0
@@ -26,6 +29,7 @@ for h in "${harnesses[@]}"; do
   fi
   mkdir -p "$work/$h/corpus" "$work/$h/artifacts"
   cp "$here/corpus/$h/." "$work/$h/corpus/" -r
+  for seed in ${more_seeds[$h]:-}; do cp "$root"/$seed "$work/$h/corpus/"; done
   args=(-max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1
         -artifact_prefix="$work/$h/artifacts/")
   [[ -n ${dict[$h]:-} ]] && args+=(-dict="$here/${dict[$h]}")
