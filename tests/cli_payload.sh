@@ -2,7 +2,7 @@
 # tests/cli_payload.sh PFMD_EXPLORER CASES_DIR: any payload (issue 17, item 1). For a payload robots.yaml
 # does not pin (UR10e 5 kg) `mass`, `simulate --robot` and `sweep` agree on m_L, m_D and c_T and say they
 # come from the kinematics; a pinned payload (6.9 kg) keeps the table's values in all three; a payload above
-# the rated one is computed and flagged; negative payloads exit 2.
+# the rated one is computed and flagged; a c_T given on the command line is said to be; negative payloads exit 2.
 set -u
 exe=${1:?usage: cli_payload.sh PATH/TO/pfmd-explorer CASES_DIR}
 cases=${2:?usage: cli_payload.sh PATH/TO/pfmd-explorer CASES_DIR}
@@ -61,6 +61,9 @@ check_json "d['two_mass']['payload_above_rated'] and d['two_mass']['masses_sourc
   mass --robot UR10e --payload 12.5 --json
 "$exe" simulate --robot UR10e --payload 12.5 --speed 200mm/s >/dev/null 2>"$tmp/err"
 check "simulate warns above the rated payload" "grep -q 'exceeds UR10e.s rated payload of 10 kg (125 %)' '$tmp/err'"
+check_json "d['masses_source'] == 'pinned; c_T from --joint-stiffness' and d['joint_stiffness_N_per_mm'] == 100" \
+  simulate --robot UR10e --payload 6.9 --speed 200mm/s --joint-stiffness 100 --json
+expect_error "--robot: takes m_L and m_D from cases/robots.yaml" simulate --robot UR10e --payload 6.9 --link-mass 3
 expect_error "--payload: a payload must be >= 0 kg, not -1 kg" simulate --robot UR10e --payload -1kg
 expect_error "--payload: must be >= 0" mass --robot UR10e --payload -1
 finish

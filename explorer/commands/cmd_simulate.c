@@ -272,7 +272,9 @@ static int apply_robot(const units_system *sys, const cases_set *set, const sim_
   cases_status st = cases_robot_two_mass(r, mass, &p, why, sizeof why);
   if (st == CASES_ERR_NOMEM) return err_set(err, CLI_ERR_SIZE, 1, "out of memory");
   if (st != CASES_OK) return cli_usage(err, "payload", "%s", why);
-  snprintf(s->masses_source, sizeof s->masses_source, "%s", p.from_kinematics ? "kinematics" : "pinned");
+  /* c_T may be overridden on the command line (m_L, m_D may not: check_relevance); the source says so */
+  snprintf(s->masses_source, sizeof s->masses_source, "%s%s", p.from_kinematics ? "kinematics" : "pinned",
+           args->given[O_JOINT_STIFFNESS] ? "; c_T from --joint-stiffness" : "");
   s->above_rated = p.above_rated;
   if (p.above_rated)
     fprintf(stderr, "pfmd-explorer simulate: warning: --payload %g kg exceeds %s's rated payload of %g kg (%.0f %%)\n",
@@ -372,8 +374,8 @@ static int check_relevance(const sim_args *args, const sim_setup *s, char *err) 
     return cli_usage(err, "robot-mass", "is the single rigid mass; do not combine it with --%s",
                        g[O_DRIVE_MASS] ? "drive-mass" : "link-mass");
   if (g[O_ROBOT] && (g[O_ROBOT_MASS] || g[O_LINK_MASS] || g[O_DRIVE_MASS]))
-    return cli_usage(err, "robot", "takes its masses from cases/; to override one give --link-mass or "
-                       "--drive-mass without --robot-mass");
+    return cli_usage(err, "robot", "takes m_L and m_D from cases/robots.yaml; to set masses yourself give "
+                       "--link-mass, --drive-mass and --joint-stiffness instead of --robot");
   static const int joint[] = {O_JOINT_STIFFNESS, O_JOINT_DAMPING};
   for (int i = 0; i < 2; i++)
     if (g[joint[i]] && !(s->model.drive_mass > 0))
@@ -584,10 +586,11 @@ static void print_table(const sim_setup *s, const phys_result *r) {
   const phys_trace_features *f = &r->features;
   print_scenario(s);
   if (s->masses_source[0])
-    printf("m_L, m_D, c_T: %s\n", strcmp(s->masses_source, "pinned") == 0
-                                      ? "the payload's values pinned in cases/robots.yaml"
-                                      : "from the robot's kinematics and payload_model in cases/robots.yaml (the "
-                                        "payload is not pinned there; `pfmd-explorer mass` shows how)");
+    printf("m_L, m_D, c_T: %s%s\n", strncmp(s->masses_source, "pinned", 6) == 0
+                                        ? "the payload's values pinned in cases/robots.yaml"
+                                        : "from the robot's kinematics and payload_model in cases/robots.yaml (the "
+                                          "payload is not pinned there; `pfmd-explorer mass` shows how)",
+           strchr(s->masses_source, ';') ? "; c_T from --joint-stiffness instead" : "");
   printf("\n");
   print_row("peak force", f->peak_force, 1, "N");
   print_row("peak time", f->peak_time, 1e3, "ms");
