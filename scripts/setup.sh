@@ -8,7 +8,8 @@ packages=(
   build-essential cmake pkg-config
   libbullet-dev        # Bullet, with its float64 (double-precision) build
   libceres-dev         # Ceres Solver (fit/)
-  libopencv-dev        # OpenCV core, imgproc, imgcodecs (vision/)
+  libopencv-dev        # OpenCV core, imgproc (vision/: the raster)
+  libpng-dev           # PNG encoding of the charts (vision/png.c)
   libsqlite3-dev       # results store
   sqlite3              # to read results.sqlite by hand
   libyaml-dev          # case and study files

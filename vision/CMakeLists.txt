@@ -19,7 +19,8 @@ add_library(pfmd_vision STATIC
   colormap.c       # viridis and RdBu
   arena.c          # bump allocator of one drawing
   svg.c            # the SVG backend: the display list as an SVG document
+  png.c            # PNG encoding with libpng (not OpenCV's imgcodecs: it drags GDAL into every start)
   chart_opencv.cpp)  # the only C++ file of vision/: measures text and rasterises (internal.h)
 target_include_directories(pfmd_vision PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(pfmd_vision PRIVATE ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(pfmd_vision PRIVATE ${OpenCV_LIBS} PkgConfig::NETTLE PUBLIC ${MATH_LIBRARY})
+target_link_libraries(pfmd_vision PRIVATE ${OpenCV_LIBS} PNG::PNG PkgConfig::NETTLE PUBLIC ${MATH_LIBRARY})

@@ -1,12 +1,12 @@
 // vision/chart_opencv.cpp: the OpenCV adapter of vision/, the only C++ file of vision/.
 // It measures Hershey text and rasterises the display list that the draw_*.c files build (vision/internal.h):
 // anti-aliased lines, polygons and circles with sub-pixel positions, text through a coverage mask (so it
-// can be rotated and blended), RGBA images; then it returns raw RGB or PNG bytes (cv::imencode).
+// can be rotated and blended), RGBA images; then it returns raw RGB rows (png.c encodes them: OpenCV's
+// imgcodecs would pull in GDAL and cost every start of the program 0.2 s).
 // Every entry point validates its arguments before OpenCV sees them and catches every exception.
 #include "vision/internal.h"
 
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -15,6 +15,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <exception>
+#include <memory>
 #include <new>
 #include <vector>
 
@@ -244,33 +245,8 @@ extern "C" vis_status vis_backend_text_size(int font, double scale, int thicknes
   }
 }
 
-extern "C" vis_status vis_backend_rgba_png(const unsigned char *rgba, int w, int h, unsigned char **out,
-                                           size_t *out_size) {
-  if (!out || !out_size) return VIS_ERR_INVALID;
-  *out = nullptr;
-  *out_size = 0;
-  if (!rgba || w < 1 || h < 1 || w > 20000 || h > 20000) return VIS_ERR_INVALID;
-  try {
-    cv::Mat src(h, w, CV_8UC4, const_cast<unsigned char *>(rgba)), bgra;
-    cv::cvtColor(src, bgra, cv::COLOR_RGBA2BGRA);
-    std::vector<unsigned char> buf;
-    if (!cv::imencode(".png", bgra, buf, {cv::IMWRITE_PNG_STRATEGY, cv::IMWRITE_PNG_STRATEGY_FILTERED}) || buf.empty())
-      return VIS_ERR_BACKEND;
-    unsigned char *bytes = static_cast<unsigned char *>(std::malloc(buf.size()));
-    if (!bytes) return VIS_ERR_NOMEM;
-    std::memcpy(bytes, buf.data(), buf.size());
-    *out = bytes;
-    *out_size = buf.size();
-    return VIS_OK;
-  } catch (const std::bad_alloc &) {
-    return VIS_ERR_NOMEM;
-  } catch (...) {
-    return VIS_ERR_BACKEND;
-  }
-}
-
 extern "C" vis_status vis_backend_render(const vis_op *ops, size_t count, int width, int height,
-                                         vis_color background, int want_png, unsigned char **out,
+                                         vis_color background, unsigned char **out,
                                          size_t *out_size, char *msg, size_t msg_size) {
   if (!out || !out_size) {
     put(msg, msg_size, "render: no output pointers");
@@ -285,39 +261,16 @@ extern "C" vis_status vis_backend_render(const vis_op *ops, size_t count, int wi
   try {
     cv::Mat img(height, width, CV_8UC3, bgr(background));
     render(ops, count, img);
-    if (want_png) {
-      std::vector<unsigned char> buf;
-      // No compression level: OpenCV then uses libpng's SUB filter and zlib's fastest level, with this
-      // strategy. Measured on the default study's charts: 5x faster than level 6 with adaptive filters
-      // (which libpng tries row by row), for files about 20 % larger.
-      const std::vector<int> params{cv::IMWRITE_PNG_STRATEGY, cv::IMWRITE_PNG_STRATEGY_FILTERED};
-      if (!cv::imencode(".png", img, buf, params) || buf.empty()) {
-        put(msg, msg_size, "render: PNG encoding failed");
-        return VIS_ERR_BACKEND;
-      }
-      unsigned char *bytes = static_cast<unsigned char *>(std::malloc(buf.size()));
-      if (!bytes) {
-        put(msg, msg_size, "render: out of memory");
-        return VIS_ERR_NOMEM;
-      }
-      std::memcpy(bytes, buf.data(), buf.size());
-      *out = bytes;
-      *out_size = buf.size();
-    } else {
-      cv::Mat rgb;
-      cv::cvtColor(img, rgb, cv::COLOR_BGR2RGB);
-      const size_t n = static_cast<size_t>(width) * static_cast<size_t>(height) * 3u;
-      unsigned char *bytes = static_cast<unsigned char *>(std::malloc(n));
-      if (!bytes) {
-        put(msg, msg_size, "render: out of memory");
-        return VIS_ERR_NOMEM;
-      }
-      for (int r = 0; r < height; ++r)
-        std::memcpy(bytes + static_cast<size_t>(r) * width * 3u, rgb.ptr<unsigned char>(r),
-                    static_cast<size_t>(width) * 3u);
-      *out = bytes;
-      *out_size = n;
+    const size_t n = static_cast<size_t>(width) * static_cast<size_t>(height) * 3u;
+    std::unique_ptr<unsigned char, void (*)(void *)> bytes(static_cast<unsigned char *>(std::malloc(n)), std::free);
+    if (!bytes) {
+      put(msg, msg_size, "render: out of memory");
+      return VIS_ERR_NOMEM;
     }
+    cv::Mat rgb(height, width, CV_8UC3, bytes.get());  // converted in place into the caller's buffer
+    cv::cvtColor(img, rgb, cv::COLOR_BGR2RGB);
+    *out = bytes.release();
+    *out_size = n;
     return VIS_OK;
   } catch (const cv::Exception &e) {
     if (msg && msg_size) std::snprintf(msg, msg_size, "OpenCV: %s", e.what());

@@ -105,12 +105,19 @@ static vis_status lay_and_draw(vis_ctx *c, vis_layout *L, vis_axes *ax) {
 static vis_status render_outputs(vis_ctx *c, const vis_draw_outputs *out, char *msg, size_t msg_size) {
   const vis_figure *fig = c->fig;
   vis_status st = VIS_OK;
+  unsigned char *rgb = NULL;
+  size_t rgb_size = 0;
+  if (out->rgb || out->png)
+    st = vis_backend_render(c->dl.ops, c->dl.count, fig->width, fig->height, fig->theme.background, &rgb,
+                            &rgb_size, msg, msg_size);
+  if (st == VIS_OK && out->png) {
+    st = vis_png_encode(rgb, fig->width, fig->height, 3, out->png, out->png_size);
+    if (st != VIS_OK) snprintf(msg, msg_size, "render: PNG encoding failed%s", st == VIS_ERR_NOMEM ? ": out of memory" : "");
+  }
   if (out->rgb)
-    st = vis_backend_render(c->dl.ops, c->dl.count, fig->width, fig->height, fig->theme.background, 0, out->rgb,
-                            out->rgb_size, msg, msg_size);
-  if (st == VIS_OK && out->png)
-    st = vis_backend_render(c->dl.ops, c->dl.count, fig->width, fig->height, fig->theme.background, 1, out->png,
-                            out->png_size, msg, msg_size);
+    *out->rgb = rgb, *out->rgb_size = rgb_size;
+  else
+    free(rgb);
   if (st == VIS_OK && out->svg)
     st = vis_svg_render(c->dl.ops, c->dl.count, fig->width, fig->height, fig->theme.background, out->svg,
                         out->svg_size, msg, msg_size);

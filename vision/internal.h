@@ -99,14 +99,17 @@ typedef struct {
 vis_status vis_backend_text_size(int font, double scale, int thickness, const char *ascii, double *width,
                                  double *ascent, double *descent);
 
-/* Rasterises ops onto a width x height canvas of colour background. want_png 0: *out gets RGB rows
- * (width*3 bytes each); 1: *out gets PNG bytes. *out is malloc'd; *out_size its size. */
+/* Rasterises ops onto a width x height canvas of colour background: *out gets RGB rows (width*3 bytes
+ * each), malloc'd; *out_size its size. */
 vis_status vis_backend_render(const vis_op *ops, size_t count, int width, int height, vis_color background,
-                              int want_png, unsigned char **out, size_t *out_size, char *msg,
-                              size_t msg_size);
+                              unsigned char **out, size_t *out_size, char *msg, size_t msg_size);
 
-/* Encodes w x h RGBA pixels (rows of w * 4 bytes) as PNG: *out malloc'd, *out_size its size. */
-vis_status vis_backend_rgba_png(const unsigned char *rgba, int w, int h, unsigned char **out, size_t *out_size);
+/* ---- PNG encoding (png.c, libpng) ---- */
+
+/* Encodes w x h pixels of `channels` bytes (3: RGB, 4: RGBA; rows of w * channels bytes) as PNG: *out
+ * malloc'd, *out_size its size. VIS_ERR_INVALID for bad arguments, VIS_ERR_NOMEM, VIS_ERR_BACKEND. */
+vis_status vis_png_encode(const unsigned char *pixels, int w, int h, int channels, unsigned char **out,
+                          size_t *out_size);
 
 /* ---- the SVG backend (svg.c) ---- */
 

@@ -152,7 +152,7 @@ static void image(svg_buf *b, const vis_op *op) {
   if (!op->rgba || op->iw <= 0 || op->ih <= 0) return;
   unsigned char *png = NULL;
   size_t n = 0;
-  if (vis_backend_rgba_png(op->rgba, op->iw, op->ih, &png, &n) != VIS_OK) {
+  if (vis_png_encode(op->rgba, op->iw, op->ih, 4, &png, &n) != VIS_OK) {
     b->failed = 1;
     return;
   }
