@@ -80,10 +80,14 @@ target_include_directories(test_published PRIVATE ${CMOCKA_INCLUDE_DIR})
 target_link_libraries(test_published PRIVATE pfmd_commands ${CMOCKA_LIBRARIES} ${MATH_LIBRARY})
 target_compile_definitions(test_published PRIVATE PFMD_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
 add_test(NAME published COMMAND test_published)
-add_executable(test_store test_store.c)
+add_executable(test_store test_store.c store_fixture.c)
 target_include_directories(test_store PRIVATE ${CMOCKA_INCLUDE_DIR})
 target_link_libraries(test_store PRIVATE pfmd_commands SQLite::SQLite3 ${CMOCKA_LIBRARIES} ${MATH_LIBRARY})
 add_test(NAME store COMMAND test_store)
+add_executable(test_store_export test_store_export.c store_fixture.c)
+target_include_directories(test_store_export PRIVATE ${CMOCKA_INCLUDE_DIR})
+target_link_libraries(test_store_export PRIVATE pfmd_commands ${CMOCKA_LIBRARIES} ${MATH_LIBRARY})
+add_test(NAME store_export COMMAND test_store_export)
 
 # fit: identification with Ceres (recovery, coverage, joint fits, compression, identifiability) and its CLI
 add_executable(test_fit test_fit.c)
@@ -147,7 +151,7 @@ set_tests_properties(cli_trust_sweep PROPERTIES TIMEOUT 600)
 # issue 14, results you can trust: identities of parameters, the plan of a run, extrapolated and
 # conservative marks, integrity and version checks, the folder lock (cmocka); and end to end (bash):
 # stale results after an edit, narrowing, provenance, report status, two sweeps, a damaged store, a full disk
-add_executable(test_store_trust test_store_trust.c)
+add_executable(test_store_trust test_store_trust.c store_fixture.c)
 target_include_directories(test_store_trust PRIVATE ${CMOCKA_INCLUDE_DIR})
 target_link_libraries(test_store_trust PRIVATE pfmd_commands SQLite::SQLite3 ${CMOCKA_LIBRARIES} ${MATH_LIBRARY})
 add_test(NAME store_trust COMMAND test_store_trust)

@@ -27,14 +27,6 @@
 
 static char msg[1024];
 
-static store *open_store(const char *path) {
-  store *s = NULL;
-  CHECK(store_open(path, &s, msg, sizeof msg));
-  return s;
-}
-
-static void close_store(store *s) { CHECK(store_close(s, msg, sizeof msg)); }
-
 /* Runs SQL on a file with plain SQLite. */
 static void raw_exec(const char *path, const char *sql) {
   sqlite3 *db = NULL;
@@ -42,16 +34,6 @@ static void raw_exec(const char *path, const char *sql) {
   char *error = NULL;
   if (sqlite3_exec(db, sql, NULL, NULL, &error) != SQLITE_OK) fail_msg("%s: %s", sql, error ? error : "?");
   assert_int_equal(sqlite3_close(db), SQLITE_OK);
-}
-
-static char *read_file(const char *path) {
-  FILE *fp = fopen(path, "rb");
-  if (!fp) return NULL;
-  static char buf[65536];
-  size_t n = fread(buf, 1, sizeof buf - 1, fp);
-  fclose(fp);
-  buf[n] = '\0';
-  return buf;
 }
 
 /* ---- SHA-256 ------------------------------------------------------------------------------------ */
@@ -365,13 +347,17 @@ static void test_exports_hold_the_latest_plan_only(void **state) {
   snprintf(results, sizeof results, "%s/results.csv", f->dir);
   snprintf(speeds, sizeof speeds, "%s/permissible_speeds.csv", f->dir);
   CHECK(store_export_results_csv(s, results, msg, sizeof msg));
-  assert_int_equal(lines_of(read_file(results)), 1 + 4);
+  char *text = read_file(results);
+  assert_int_equal(lines_of(text), 1 + 4);
+  free(text);
   CHECK(store_export_permissible_speeds_csv(s, speeds, msg, sizeof msg));
-  assert_string_equal(read_file(speeds),
+  text = read_file(speeds);
+  assert_string_equal(text,
                       "robot,payload_kg,device,body_area,free_mass_kg,method,permissible_speed_mm_s,extrapolated,"
                       "conservative\n"
                       "UR10e,10.2,KOLROBOT,8,17.1,free,500,no,\n"
                       "UR10e,10.2,KOLROBOT,8,17.1,converted,520,yes,no\n");
+  free(text);
   store_speed_flags flags[STORE_METHOD_COUNT];
   CHECK(store_speed_flags_count(s, flags, msg, sizeof msg));
   assert_int_equal(flags[STORE_METHOD_CONVERTED].count, 1);
