@@ -14,6 +14,7 @@
 
 #include <cmocka.h>
 
+#include "explorer/commands/fit_build.h"
 #include "explorer/commands/fit_precontact.h"
 #include "explorer/study/fit_forward.h"
 #include "fit/fit.h"
@@ -122,9 +123,10 @@ static void fit_add_compression(fit_case *c, forward_element element, const doub
   assert_int_equal(fit_add_trace(c->problem, &ft, msg, sizeof msg), FIT_OK);
 }
 
+/* Solves as `fit` does: the fixed step chosen again at the solution. */
 static void fit_run(fit_case *c) {
   char msg[256] = "";
-  fit_status st = fit_solve(c->problem, &c->result, msg, sizeof msg);
+  fit_status st = fitcmd_solve(c->forward, c->problem, 1, &c->result, NULL, msg, sizeof msg);
   if (st != FIT_OK) fail_msg("fit_solve: %s", msg);
   assert_true(c->result.stop != FIT_STOP_FAILURE);
 }
@@ -372,6 +374,46 @@ static void test_drop_gravity(void **state) {
   phys_trace_free(&data);
 }
 
+/* The answer does not depend on the start through the fixed step: an ordinary pad (300 N/mm) and a stiff one
+ * (2000 N/mm on 25 N/mm: the bumper chatters), each fitted from c_D 200 and 5000 N/mm, agree within 2 % of
+ * their standard errors (measured: 3e-4; with the step kept from the start they differed by 1.3 standard
+ * errors on the stiff pad). */
+static void test_start_independence(void **state) {
+  (void)state;
+  const double speeds[3] = {0.2, 0.35, 0.5}, starts[2] = {200e3, 5000e3};
+  phys_trace data[3] = {{0}};
+  for (int stiff = 0; stiff < 2; stiff++) {
+    phys_model truth;
+    truth_model(&truth);
+    truth.pad_stiffness = stiff ? 2000e3 : 300e3;
+    truth.pad_damping = 150;
+    for (int k = 0; k < 3; k++) synthesize(&truth, FORWARD_IMPACT, speeds[k], 0.005, 40 + (unsigned long)k, 0, &data[k]);
+    double value[2][2], se[2][2], dt[2];
+    for (int s = 0; s < 2; s++) {
+      phys_model start = truth;
+      start.pad_stiffness = starts[s];
+      start.pad_damping = 100;
+      fit_case c;
+      fit_begin(&c, &start, BIT(FORWARD_PAD_STIFFNESS) | BIT(FORWARD_PAD_DAMPING));
+      for (int k = 0; k < 3; k++) fit_add_time_trace(&c, FORWARD_IMPACT, speeds[k], &data[k], 1);
+      fit_run(&c);
+      for (int i = 0; i < 2; i++) value[s][i] = estimate(&c, i)->value, se[s][i] = estimate(&c, i)->std_error;
+      dt[s] = forward_step(c.forward);
+      fit_end(&c);
+    }
+    for (int i = 0; i < 2; i++) {
+      double z = fabs(value[0][i] - value[1][i]) / se[0][i];
+      print_message("%s pad, %s from c_D 200 and 5000 N/mm: %.6g and %.6g (+- %.3g): %.2g std errors apart; steps %.4g "
+                    "and %.4g s\n", stiff ? "stiff" : "ordinary", forward_param_name(i), value[0][i], value[1][i],
+                    se[0][i], z, dt[0], dt[1]);
+      assert_true(z < 0.02);
+      assert_true(fabs(se[0][i] / se[1][i] - 1) < 0.02);
+    }
+    assert_true(dt[0] == dt[1]);
+  }
+  for (int k = 0; k < 3; k++) phys_trace_free(&data[k]);
+}
+
 /* A measured-like trace: contact `lead_in` after the start, 30 ms recorded after the run's end (separated),
  * the load cell's baseline b + s t added before a 10 kHz device reads it with noise noise_fraction x peak
  * (and reads what falls below 0 as 0). */
@@ -561,6 +603,7 @@ int main(void) {
       cmocka_unit_test(test_coverage),         cmocka_unit_test(test_joint_speeds),
       cmocka_unit_test(test_compression),      cmocka_unit_test(test_unidentifiable),
       cmocka_unit_test(test_drop_gravity),     cmocka_unit_test(test_coverage_measured),
+      cmocka_unit_test(test_start_independence),
   };
   return cmocka_run_group_tests(tests, setup, teardown);
 }

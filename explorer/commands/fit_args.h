@@ -72,7 +72,8 @@ typedef struct {
   forward_model *forward;
   fit_problem *problem;
   fit_result result;
-  double dt;                              /* [s] the forward model's fixed step */
+  double dt;                              /* [s] the forward model's fixed step (at the end: the solution's) */
+  int solves;                             /* fit_solve runs: 1, or more when the step was chosen again */
   double params[FORWARD_PARAM_COUNT];     /* start values */
 } fitcmd_run;
 

@@ -175,19 +175,10 @@ static int check_traces(fitcmd_args *a, fitcmd_run *run, char *err) {
 
 /* ---- the forward model and the problem ---- */
 
-/* The fixed step: --dt, else the finest any trace's scenario asks for. */
-static double fixed_step(const fitcmd_args *a, const phys_options *o) {
-  if (a->dt > 0) return a->dt;
-  double dt = FORWARD_STEP_MAX;
-  for (size_t k = 0; k < a->count; k++) {
-    phys_model m = a->model;
-    if (a->items[k].test.kind == FORWARD_COMPRESSION) continue;
-    m.speed = a->items[k].test.speed;
-    m.link_mass = a->items[k].set.mass;
-    m.drive_mass = 0;
-    dt = fmin(dt, forward_fit_step(&m, o, a->extrapolate));
-  }
-  return dt;
+/* [s] How long the model of time trace it runs: past its last sample by its span (the offsets' bounds). */
+static double run_duration(const fitcmd_item *it) {
+  double span = it->data.time[it->data.n - 1] - it->data.time[0];
+  return fmin(3600, fmax(it->data.time[it->data.n - 1], 0) + fmax(span, 0.05) + 0.01);
 }
 
 /* Creates the forward model with one test per trace, whose duration covers its samples (and the offsets'
@@ -195,7 +186,7 @@ static double fixed_step(const fitcmd_args *a, const phys_options *o) {
 static int create_forward(const fitcmd_args *a, fitcmd_run *run, char *err) {
   phys_options o;
   phys_options_default(&o);
-  o.dt = run->dt = fixed_step(a, &o);
+  o.dt = a->dt > 0 ? a->dt : FORWARD_STEP_MAX;
   char why[CLI_ERR_SIZE - 64] = "";
   run->forward = forward_create(&a->model, &o, a->extrapolate, why, sizeof why);
   if (!run->forward) return err_set(err, CLI_ERR_SIZE, 1, "%s", why);
@@ -203,19 +194,19 @@ static int create_forward(const fitcmd_args *a, fitcmd_run *run, char *err) {
     const fitcmd_item *it = &a->items[k];
     forward_test t = {.kind = it->test.kind, .speed = it->test.speed, .element = it->test.element,
                       .mass = it->test.kind == FORWARD_COMPRESSION ? 0 : it->set.mass};
-    if (it->test.kind != FORWARD_COMPRESSION) {
-      double span = it->data.time[it->data.n - 1] - it->data.time[0];
-      t.duration = fmin(3600, fmax(it->data.time[it->data.n - 1], 0) + fmax(span, 0.05) + 0.01);
-      phys_model m = a->model;
-      m.speed = it->test.speed;
-      m.link_mass = it->set.mass;
-      m.drive_mass = 0;
-      m.gravity = it->test.kind == FORWARD_DROP ? FORWARD_GRAVITY : 0;
-      phys_options oo = o;
-      oo.max_duration = t.duration;
-      if (phys_model_check(&m, &oo, why, sizeof why) != PHYS_OK) return cli_fail(err, "%s: %s", it->path, why);
-    }
+    if (it->test.kind != FORWARD_COMPRESSION) t.duration = run_duration(it);
     if (forward_add_test(run->forward, &t)) return err_set(err, CLI_ERR_SIZE, 1, "out of memory");
+  }
+  /* the fixed step: --dt, else the finest any trace's scenario asks for at the start values (chosen again
+   * at the solution by fitcmd_solve) */
+  if (!(a->dt > 0)) forward_set_step(run->forward, forward_choose_step(run->forward, run->params));
+  o.dt = run->dt = forward_step(run->forward);
+  for (size_t k = 0; k < a->count; k++) {
+    if (a->items[k].test.kind == FORWARD_COMPRESSION) continue;
+    phys_model m;
+    forward_scenario(run->forward, k, run->params, &m);
+    o.max_duration = run_duration(&a->items[k]);
+    if (phys_model_check(&m, &o, why, sizeof why) != PHYS_OK) return cli_fail(err, "%s: %s", a->items[k].path, why);
   }
   return 0;
 }
@@ -285,4 +276,35 @@ int fitcmd_build(fitcmd_args *a, fitcmd_run *run, char *err) {
   run->problem = fit_create(forward_evaluate, run->forward, why, sizeof why);
   if (!run->problem) return err_set(err, CLI_ERR_SIZE, 1, "%s", why);
   return add_to_problem(a, run, err);
+}
+
+/* Adds the counts of an earlier solve *before to *r and keeps its start values (r started where it ended). */
+static void merge_passes(const fit_result *before, fit_result *r) {
+  for (size_t v = 0; v < r->count && v < before->count; v++) r->estimates[v].initial = before->estimates[v].initial;
+  r->initial_cost = before->initial_cost;
+  r->iterations += before->iterations;
+  r->model_calls += before->model_calls;
+  r->seconds += before->seconds;
+}
+
+fit_status fitcmd_solve(forward_model *f, fit_problem *p, int restep, fit_result *r, int *solves, char *msg,
+                  size_t size) {
+  fit_result first = {0};
+  int n = 0;
+  fit_status st = FIT_OK;
+  for (;;) {
+    st = fit_solve(p, r, msg, size);
+    n++;
+    if (st != FIT_OK) break;
+    if (n > 1) merge_passes(&first, r);
+    double dt = forward_choose_step(f, r->values);
+    if (!restep || dt == forward_step(f) || n == FITCMD_MAX_SOLVES || r->stop == FIT_STOP_FAILURE) break;
+    forward_set_step(f, dt);
+    fit_result_free(&first);
+    first = *r; /* moved: r is filled afresh by the next solve */
+    *r = (fit_result){0};
+  }
+  fit_result_free(&first);
+  if (solves) *solves = n;
+  return st;
 }

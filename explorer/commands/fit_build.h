@@ -12,4 +12,19 @@
  * free, also on failure. */
 int fitcmd_build(fitcmd_args *a, fitcmd_run *run, char *err);
 
+/* Most solves fitcmd_solve() makes. */
+#define FITCMD_MAX_SOLVES 3
+
+/* Solves problem p, whose forward model is `model` (fit_solve), and, with `restep`, chooses the fixed step
+ * again at the solution (forward_choose_step) and, when it differs from the step the solution was found
+ * with, solves again from that solution at the new step, up to FITCMD_MAX_SOLVES times. A step chosen from
+ * the start values would make the answer depend on the start: a stiffer start takes a finer step, which
+ * moves the estimates (a stiff pad's chatter) and their covariance. The result is the last solve's
+ * (its standard errors from the Jacobian at the solution, at that step), with the first solve's start
+ * values and initial cost and the iterations, model calls and seconds of all; the number of solves into
+ * *solves (may be NULL). Returns fit_solve's status and message. */
+fit_status fitcmd_solve(forward_model *model, fit_problem *p, int restep, fit_result *result, int *solves,
+                  char *msg, size_t msg_size);
+
+
 #endif

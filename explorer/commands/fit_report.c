@@ -203,9 +203,12 @@ void fitcmd_print_table(const fitcmd_args *a, const fitcmd_run *run, char warn[]
     printf("Quality: the model describes every trace (R^2 >= %.2f, no strongly autocorrelated residual above %.0f %% of "
            "the peak)\n", FITCMD_MIN_R_SQUARED, 100 * FITCMD_MAX_SYSTEMATIC);
   printf("Ceres: %d iterations, stopped on %s: %s\n", r->iterations, fit_stop_name(r->stop), r->stop_message);
-  printf("Forward model: %ld simulations (%ld evaluations), fixed step %.4g s%s; %.3g s\n",
+  printf("Forward model: %ld simulations (%ld evaluations), fixed step %.4g s%s%s; %.3g s\n",
          forward_simulations(run->forward), r->model_calls, run->dt,
-         a->extrapolate ? ", Richardson-extrapolated from dt and dt/2" : "", r->seconds);
+         a->extrapolate ? ", Richardson-extrapolated from dt and dt/2" : "",
+         a->dt > 0 ? " (given)" : run->solves > 1 ? " (chosen again at the solution, which was solved again there)"
+                                                 : " (chosen at the start and confirmed at the solution)",
+         r->seconds);
   for (size_t i = 0; i < nwarn; i++) printf("warning: %s\n", warn[i]);
   if (a->material_out && !fitcmd_fit_poor(a, run)) printf("Material written to %s\n", a->material_out);
 }
@@ -301,6 +304,7 @@ int fitcmd_print_json(const fitcmd_args *a, const fitcmd_run *run, char warn[][F
   cJSON_AddNumberToObject(root, "model_evaluations", (double)r->model_calls);
   json_number(root, "seconds", r->seconds);
   json_number(root, "dt_s", run->dt);
+  cJSON_AddNumberToObject(root, "solves", run->solves);
   cJSON_AddBoolToObject(root, "extrapolated", a->extrapolate);
   cJSON_AddBoolToObject(root, "identifiable", !r->rank_deficient && !r->correlated);
   json_number(root, "reciprocal_condition", r->reciprocal_condition);

@@ -21,7 +21,8 @@ typedef struct {
 
 struct forward_model {
   phys_model base;
-  phys_options options;
+  phys_options options;  /* its approach time moved off the step grid (forward_contact_approach) */
+  double approach_time;  /* [s] the approach time as given */
   int extrapolate;
   phys_world *world;
   forward_trace *traces;
@@ -87,6 +88,7 @@ forward_model *forward_create(const phys_model *base, const phys_options *option
   }
   f->base = *base;
   f->options = *options;
+  f->approach_time = options->approach_time;
   f->options.approach_time = forward_contact_approach(options);
   /* A run ends after separation once the load falls below onset_fraction x peak: at 0 that is the first
    * negative load, where the device reads 0 anyway, so where the run ends does not change the model
@@ -127,6 +129,29 @@ int forward_add_test(forward_model *f, const forward_test *test) {
 }
 
 long forward_simulations(const forward_model *f) { return f->simulations; }
+
+double forward_step(const forward_model *f) { return f->options.dt; }
+
+double forward_choose_step(const forward_model *f, const double *params) {
+  phys_options o = f->options;
+  o.approach_time = f->approach_time;
+  double dt = FORWARD_STEP_MAX;
+  for (size_t k = 0; k < f->count; k++) {
+    if (f->traces[k].test.kind == FORWARD_COMPRESSION) continue;
+    phys_model m;
+    forward_scenario(f, k, params, &m);
+    dt = fmin(dt, forward_fit_step(&m, &o, f->extrapolate));
+  }
+  return dt; /* each test's step is the approach time over a whole number, and so is the smallest */
+}
+
+void forward_set_step(forward_model *f, double dt) {
+  if (!(dt > 0) || dt == f->options.dt) return;
+  f->options.dt = dt;
+  f->options.approach_time = f->approach_time;
+  f->options.approach_time = forward_contact_approach(&f->options);
+  for (size_t k = 0; k < f->count; k++) f->traces[k].have_run = 0; /* the kept runs are of the old step */
+}
 
 void forward_scenario(const forward_model *f, size_t k, const double *params, phys_model *out) {
   *out = f->base;

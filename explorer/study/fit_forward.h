@@ -94,6 +94,16 @@ int forward_add_test(forward_model *model, const forward_test *test);
 int forward_evaluate(void *user, size_t trace, const double *params, size_t n_params, const double *x, size_t n,
                      double *out, char *msg, size_t msg_size);
 
+/* The fixed step [s] it runs at now. */
+double forward_step(const forward_model *model);
+
+/* The fixed step [s] for its time traces at parameters params (FORWARD_PARAM_COUNT values): the smallest
+ * forward_fit_step() of their scenarios; FORWARD_STEP_MAX when there are none. */
+double forward_choose_step(const forward_model *model, const double *params);
+
+/* Runs at step dt [s] (> 0; else nothing changes) from now on: the kept runs are dropped. */
+void forward_set_step(forward_model *model, double dt);
+
 /* Number of physics simulations run so far. */
 long forward_simulations(const forward_model *model);
 

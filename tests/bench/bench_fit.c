@@ -1,4 +1,4 @@
-/* tests/bench/bench_fit.c: time of a fit from 3 traces of ~1000 samples (prints a table): 2 and 3 model
+/* tests/bench/bench_fit.c: time of a fit from 3 traces of ~1000 samples (prints tables): 2 and 3 model
  * parameters, alone, with each trace's time offset (as `fit` runs by default), and with its baseline too.
  *
  * Not a timed test: it prints figures, each the median of several repetitions. The traces are the seed's
@@ -12,6 +12,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "explorer/commands/fit_build.h"
 #include "explorer/study/fit_forward.h"
 #include "fit/fit.h"
 #include "physics/simulate.h"
@@ -54,7 +55,7 @@ static void synthesize(phys_world *w, const phys_model *truth, double speed, uns
 
 typedef struct {
   double seconds;
-  int iterations;
+  int iterations, solves;
   long evaluations, simulations;
   double error[3];  /* relative errors of c_D, d_D, c_S */
   double rel_se[3]; /* relative standard errors */
@@ -97,7 +98,7 @@ static void fit_once(const phys_model *truth, const phys_model *start, int npara
     if (fit_add_trace(p, &ft, msg, sizeof msg) != FIT_OK) die("trace", msg);
   }
   fit_result r = {0};
-  if (fit_solve(p, &r, msg, sizeof msg) != FIT_OK) die("solve", msg);
+  if (fitcmd_solve(fw, p, 1, &r, &out->solves, msg, sizeof msg) != FIT_OK) die("solve", msg); /* as `fit` solves */
   out->seconds = now() - t0;
   out->iterations = r.iterations;
   out->evaluations = r.model_calls;
@@ -112,6 +113,46 @@ static void fit_once(const phys_model *truth, const phys_model *start, int npara
   forward_free(fw);
 }
 
+/* The table of fits of the three traces of `truth` from 30 % off (c_D: `stiffer` times the truth), rows
+ * [first, last) of: 2 or 3 parameters, alone, with offsets, with offsets and baselines. */
+static void bench_set(phys_world *w, const phys_model *truth, double stiffer, const char *what, int first, int last,
+                      int reps) {
+  const double speeds[3] = {0.2, 0.35, 0.5};
+  phys_trace data[3] = {{0}};
+  size_t samples = 0;
+  for (int k = 0; k < 3; k++) {
+    synthesize(w, truth, speeds[k], 11 + (unsigned long)k, &data[k]);
+    samples += data[k].n;
+  }
+  phys_model start = *truth;
+  start.pad_stiffness *= stiffer;
+  start.pad_damping *= 0.7;
+  start.spring_stiffness *= 1.2;
+  printf("%s: fit of 3 traces (%zu samples in all, 1 %% noise), start c_D x %g, d_D x 0.7, c_S x 1.2; median of %d "
+         "runs\n", what, samples, stiffer, reps);
+  printf("%-34s %9s %6s %6s %6s %6s  %s\n", "parameters", "time [s]", "solves", "iter", "evals", "sims",
+         "errors / std errors [%]");
+  static const char *const extra[3] = {"", " + 3 offsets", " + offsets, baselines"};
+  for (int row = first; row < last; row++) {
+    int np = 2 + row % 2, aligned = row / 2;
+    phys_model s = start;
+    if (np == 2) s.spring_stiffness = truth->spring_stiffness;
+    double t[64];
+    fit_figures f = {0};
+    for (int r = 0; r < reps; r++) {
+      fit_once(truth, &s, np, aligned, speeds, data, &f);
+      t[r] = f.seconds;
+    }
+    qsort(t, (size_t)reps, sizeof *t, cmp);
+    char label[64];
+    snprintf(label, sizeof label, "%s%s", np == 2 ? "c_D, d_D" : "c_D, d_D, c_S", extra[aligned]);
+    printf("%-34s %9.3f %6d %6d %6ld %6ld ", label, t[reps / 2], f.solves, f.iterations, f.evaluations, f.simulations);
+    for (int v = 0; v < np; v++) printf(" %+.3f/%.3f", 100 * f.error[v], 100 * f.rel_se[v]);
+    printf("\n");
+  }
+  for (int k = 0; k < 3; k++) phys_trace_free(&data[k]);
+}
+
 int main(int argc, char **argv) {
   int reps = argc > 1 ? atoi(argv[1]) : 5;
   if (reps < 1 || reps > 64) reps = 5;
@@ -124,38 +165,14 @@ int main(int argc, char **argv) {
   truth.pad_stiffness = 30e3;
   truth.pad_damping = 40;
   truth.bumper_mass = 0.1;
-  const double speeds[3] = {0.2, 0.35, 0.5};
-  phys_trace data[3] = {{0}};
-  size_t samples = 0;
-  for (int k = 0; k < 3; k++) {
-    synthesize(w, &truth, speeds[k], 11 + (unsigned long)k, &data[k]);
-    samples += data[k].n;
-  }
-  phys_model start = truth;
-  start.pad_stiffness *= 1.3;
-  start.pad_damping *= 0.7;
-  start.spring_stiffness *= 1.2;
-  printf("fit of 3 traces (%zu samples in all, 1 %% noise), start 30 %% off; median of %d runs\n", samples, reps);
-  printf("%-34s %9s %6s %6s %6s  %s\n", "parameters", "time [s]", "iter", "evals", "sims", "errors / std errors [%]");
-  static const char *const extra[3] = {"", " + 3 offsets", " + offsets, baselines"};
-  for (int row = 0; row < 6; row++) {
-    int np = 2 + row % 2, aligned = row / 2;
-    phys_model s = start;
-    if (np == 2) s.spring_stiffness = truth.spring_stiffness;
-    double t[64];
-    fit_figures f = {0};
-    for (int r = 0; r < reps; r++) {
-      fit_once(&truth, &s, np, aligned, speeds, data, &f);
-      t[r] = f.seconds;
-    }
-    qsort(t, (size_t)reps, sizeof *t, cmp);
-    char label[64];
-    snprintf(label, sizeof label, "%s%s", np == 2 ? "c_D, d_D" : "c_D, d_D, c_S", extra[aligned]);
-    printf("%-34s %9.3f %6d %6ld %6ld ", label, t[reps / 2], f.iterations, f.evaluations, f.simulations);
-    for (int v = 0; v < np; v++) printf(" %+.3f/%.3f", 100 * f.error[v], 100 * f.rel_se[v]);
-    printf("\n");
-  }
-  for (int k = 0; k < 3; k++) phys_trace_free(&data[k]);
+  bench_set(w, &truth, 1.3, "abdomen (SH10-like 30 N/mm on 10 N/mm)", 0, 6, reps);
+  /* a stiffer pad started at twice its c_D: the step (from the fastest mode) differs at the start and at the
+   * solution, so fit solves again at the solution's step */
+  truth.spring_stiffness = 25e3;
+  truth.pad_stiffness = 300e3;
+  truth.pad_damping = 150;
+  printf("\n");
+  bench_set(w, &truth, 2.0, "SH70-like 300 N/mm on 25 N/mm", 2, 4, reps);
   phys_world_free(w);
   return 0;
 }
