@@ -175,16 +175,21 @@ done
   fail "synth Hunt-Crossley compression"
 if "$exe" fit --pad-model hunt-crossley --pad-stiffness 1e6 --pad-damping 1e6 --pad-exponent 1.3 --spring 25 --robot-mass 2kg \
   "$tmp/hd30.csv" --drop-height 30mm "$tmp/hd60.csv" --drop-height 60mm "$tmp/hcpad.csv" --compression pad \
-  --fit pad_stiffness,pad_damping,pad_exponent --material-out "$tmp/hc.yaml" --material-name SH50-fit >/dev/null 2>&1 &&
+  --fit pad_stiffness,pad_damping,pad_exponent --material-out "$tmp/hc.yaml" --material-name SH50-fit --shore-a 50 \
+  --shore-tolerance 5 >/dev/null 2>&1 &&
   python3 -c "
 import re
 text = open('$tmp/hc.yaml').read()
 keys = dict(re.findall(r'^\s+(\w+): (\S+)$', text, re.M))
 assert keys['pad_law'] == 'hunt-crossley' and keys['illustrative'] == 'false', keys
 assert abs(float(keys['force_at_1mm_N']) / 50 - 1) < 0.02 and abs(float(keys['exponent']) - 1.5) < 0.01
-assert abs(float(keys['damping_s_per_m']) / 0.8 - 1) < 0.06 and 'shore_A' not in keys, keys
+assert abs(float(keys['damping_s_per_m']) / 0.8 - 1) < 0.06 and keys['shore_A'] == '50', keys
 assert 'force_at_1mm_N   c, the static force at 1 mm' in text
-"; then pass; else fail "Hunt-Crossley material: $(cat "$tmp/hc.yaml" 2>&1)"; fi
+"; then
+  # a complete materials.yaml entry: a study's cases load it, and simulate runs its pad
+  grep -v '^materials:' "$tmp/hc.yaml" | sed 's/^/  /' >>"$tmp/cases/materials.yaml"
+  check_json "d['peak_force_N'] > 0" simulate --cases "$tmp/cases" --body-area 8 --pad SH50-fit --json
+else fail "Hunt-Crossley material: $(cat "$tmp/hc.yaml" 2>&1)"; fi
 
 # --chart: a PNG of the fit (one column per trace)
 if "$exe" fit "${start[@]}" "${measured[@]}" --fit pad_stiffness,pad_damping --chart "$tmp/fit.png" >/dev/null 2>&1 &&
@@ -237,7 +242,8 @@ expect_error "give one of" synth --out "$tmp/x.csv" --speed 200 --drop-height 10
 # A Hunt-Crossley material starts a fit in its own law and values; a tabulated one has nothing to fit.
 "$exe" synth --out "$tmp/hc_drop.csv" --drop-height 100mm --robot-mass 2kg --pad-model hunt-crossley \
   --pad-stiffness 2.6e7 --pad-damping 2.1e7 --pad-exponent 1.5 >/dev/null 2>&1 || fail "synth hunt-crossley drop"
-check_json "abs(d['parameters']['pad_stiffness']['value'] / 2.6e7 - 1) < 0.01 and d['parameters']['pad_stiffness']['unit'] == 'N/m^n' and d['parameters']['pad_stiffness']['initial'] != 2.6e7" \
+# (fitted in the force at 1 mm, 2.6e7 N/m^1.5 x (1 mm)^1.5 = 822.2 N, SH70-HC's is 1652 N)
+check_json "abs(d['parameters']['force_at_1mm']['value'] / 822.2 - 1) < 0.01 and d['parameters']['force_at_1mm']['unit'] == 'N' and abs(d['parameters']['force_at_1mm']['initial'] / 1652 - 1) < 1e-9" \
   fit "$tmp/hc_drop.csv" --drop-height 100mm --robot-mass 2kg --material SH70-HC --fit pad_stiffness,pad_damping --json
 expect_error "--material: 'SH70-TAB' is a tabulated curve" fit "$tmp/hc_drop.csv" --drop-height 100mm --robot-mass 2kg \
   --material SH70-TAB --fit pad_stiffness

@@ -83,7 +83,7 @@ static void fit_begin(fit_case *c, const phys_model *start, unsigned fitted) {
   for (int i = 0; i < FORWARD_PARAM_COUNT; i++) {
     fit_parameter q;
     fit_parameter_default(&q);
-    q.name = forward_param_name(i);
+    q.name = forward_param_label(i, start->pad_law);
     q.unit = forward_param_unit(i, start->pad_law);
     q.value = forward_param_get(start, i);
     q.fitted = (fitted >> i) & 1u;
@@ -292,10 +292,11 @@ static void test_compression(void **state) {
     fit_begin(&c, &start, BIT(FORWARD_PAD_STIFFNESS) | BIT(FORWARD_PAD_EXPONENT));
     fit_add_compression(&c, el, d, f, N);
     fit_run(&c);
-    double cd = estimate(&c, FORWARD_PAD_STIFFNESS)->value, n = estimate(&c, FORWARD_PAD_EXPONENT)->value;
-    print_message("progressive pad (%s): c_D %.6g (truth %.6g), n %.5f (truth %.5f)\n", pass ? "on the spring" : "alone",
-                  cd, hc.pad_stiffness, n, hc.pad_exponent);
-    assert_true(fabs(cd / hc.pad_stiffness - 1) < 0.02);
+    double f1 = estimate(&c, FORWARD_PAD_STIFFNESS)->value, n = estimate(&c, FORWARD_PAD_EXPONENT)->value;
+    double f1_truth = forward_param_get(&hc, FORWARD_PAD_STIFFNESS);
+    print_message("progressive pad (%s): force at 1 mm %.6g N (truth %.6g), n %.5f (truth %.5f)\n",
+                  pass ? "on the spring" : "alone", f1, f1_truth, n, hc.pad_exponent);
+    assert_true(fabs(f1 / f1_truth - 1) < 0.005);
     assert_true(fabs(n - hc.pad_exponent) < 0.005);
     fit_end(&c);
   }
@@ -372,6 +373,60 @@ static void test_drop_gravity(void **state) {
   }
   fit_end(&c);
   phys_trace_free(&data);
+}
+
+/* A Hunt-Crossley pad from two drop tests and a compression test around 1 mm is fitted in the force at 1 mm
+ * F1 and n (materials.yaml's keys): they come back within 3 standard errors, F1 and n correlate as the traces
+ * say (measured -0.87, no warning), where c_D [N/m^n] and n would have correlated 0.999 through the unit. */
+static void test_hunt_crossley(void **state) {
+  (void)state;
+  phys_model truth;
+  truth_model(&truth);
+  truth.link_mass = 2;
+  truth.pad_law = PHYS_PAD_HUNT_CROSSLEY;
+  truth.pad_exponent = 1.5;
+  truth.pad_stiffness = 200 / pow(1e-3, 1.5); /* F1 200 N */
+  truth.pad_damping = 0.8 * truth.pad_stiffness; /* alpha 0.8 s/m */
+  phys_model start = truth;
+  start.pad_exponent = 1.3;
+  start.pad_stiffness = 150 / pow(1e-3, 1.3);
+  start.pad_damping = 0.5 * start.pad_stiffness;
+  const double heights[2] = {0.03, 0.06};
+  phys_trace drops[2] = {{0}};
+  fit_case c;
+  fit_begin(&c, &start, BIT(FORWARD_PAD_STIFFNESS) | BIT(FORWARD_PAD_DAMPING) | BIT(FORWARD_PAD_EXPONENT));
+  for (int k = 0; k < 2; k++) {
+    double v = sqrt(2 * FORWARD_GRAVITY * heights[k]);
+    synthesize(&truth, FORWARD_DROP, v, 0.005, 60 + (unsigned long)k, 0.15, &drops[k]);
+    fit_add_time_trace(&c, FORWARD_DROP, v, &drops[k], 1);
+  }
+  enum { N = 200 };
+  double d[N], f[N];
+  unsigned short rng[3] = {4, 5, 6};
+  for (int i = 0; i < N; i++) {
+    d[i] = 2e-3 * (i + 1) / N;
+    f[i] = forward_compression_force(&truth, FORWARD_ELEMENT_PAD, d[i]) + 0.6 * (erand48(rng) - 0.5) * 3.46;
+  }
+  fit_add_compression(&c, FORWARD_ELEMENT_PAD, d, f, N);
+  fit_run(&c);
+  const int ids[3] = {FORWARD_PAD_STIFFNESS, FORWARD_PAD_DAMPING, FORWARD_PAD_EXPONENT};
+  for (int j = 0; j < 3; j++) {
+    const fit_estimate *e = estimate(&c, ids[j]);
+    double t = forward_param_get(&truth, ids[j]);
+    print_message("Hunt-Crossley %-14s %.6g +- %.3g %s (truth %.6g)\n", e->name, e->value, e->std_error, e->unit, t);
+    assert_true(fabs(e->value - t) < 3 * e->std_error);
+  }
+  assert_string_equal(estimate(&c, FORWARD_PAD_STIFFNESS)->name, "force_at_1mm");
+  /* estimates 0, 1, 2 are F1, alpha, n; the correlation of ln c_D = ln F1 + n ln(1000) with n from theirs */
+  const fit_result *r = &c.result;
+  double rho = r->correlation[0 * r->count + 2], a = r->estimates[0].std_error / r->estimates[0].value;
+  double b = r->estimates[2].std_error, L = log(1e3), cov = rho * a * b;
+  double raw = (cov + L * b * b) / (sqrt(a * a + 2 * L * cov + L * L * b * b) * b);
+  print_message("correlation of F1 and n %+.4f; c_D and n would be %+.4f\n", rho, raw);
+  assert_true(fabs(rho) < 0.95 && !r->correlated);
+  assert_true(fabs(raw) > 0.99);
+  fit_end(&c);
+  for (int k = 0; k < 2; k++) phys_trace_free(&drops[k]);
 }
 
 /* The answer does not depend on the start through the fixed step: an ordinary pad (300 N/mm) and a stiff one
@@ -603,7 +658,7 @@ int main(void) {
       cmocka_unit_test(test_coverage),         cmocka_unit_test(test_joint_speeds),
       cmocka_unit_test(test_compression),      cmocka_unit_test(test_unidentifiable),
       cmocka_unit_test(test_drop_gravity),     cmocka_unit_test(test_coverage_measured),
-      cmocka_unit_test(test_start_independence),
+      cmocka_unit_test(test_start_independence), cmocka_unit_test(test_hunt_crossley),
   };
   return cmocka_run_group_tests(tests, setup, teardown);
 }

@@ -102,8 +102,13 @@ static void print_help(void) {
       "What is fitted:\n"
       "  --fit LIST              comma-separated among pad_stiffness, pad_damping, spring, bumper_mass,\n"
       "                          pad_exponent, baseline_offset, baseline_drift (one of each per time\n"
-      "                          trace); time offsets are fitted anyway (time_offset is accepted)\n"
-      "  --bound NAME=LO:HI      bounds in the option's units (either may be empty: pad_damping=0:500)\n"
+      "                          trace); time offsets are fitted anyway (time_offset is accepted). A\n"
+      "                          hunt-crossley pad is fitted as materials.yaml gives it, F = F1 (d / 1 mm)^n\n"
+      "                          (1 + alpha d'): pad_stiffness is F1, the force at 1 mm [N] (force_at_1mm),\n"
+      "                          pad_damping alpha [s/m] (damping_factor), so that F1 and n correlate only as\n"
+      "                          the traces make them, not through the unit of c_D [N/m^n]\n"
+      "  --bound NAME=LO:HI      bounds in the option's units (either may be empty: pad_damping=0:500;\n"
+      "                          hunt-crossley: force_at_1mm in N, damping_factor in s/m)\n"
       "  --loss huber|cauchy     robust loss, bending at --loss-scale F [N] (default: least squares)\n"
       "Scenario (start values of fitted parameters, values of the others; units as in 'simulate'):\n"
 
@@ -127,7 +132,8 @@ static void print_help(void) {
       "  --max-iterations N      (default 100)\n"
       "Input and output:\n"
       "  --time-column C, --force-column C   columns of the trace files (see 'convert --help')\n"
-      "  --material-out FILE     write the fitted pad as a cases/materials.yaml file, with its origin\n"
+      "  --material-out FILE     write the fitted pad as a cases/materials.yaml file (one complete entry a\n"
+      "                          study or 'simulate --pad' loads), with its origin in comments\n"
       "  --material-name NAME    its name, any text (default: --material's, else 'fitted')\n"
       "  --shore-a X, --shore-tolerance X    its nominal hardness [Shore A] (default: --material's)\n"
       "  --cases DIR             the cases/ folder (default: $PFMD_CASES, else the installed cases)\n"
@@ -385,7 +391,7 @@ static int run_fit(const units_system *sys, int argc, char **argv, fitcmd_args *
     return rc;
   if ((rc = apply_bounds(sys, a, err))) return rc;
   if (a->model.bumper_mass == 0) a->model.bumper_mass = 0.1;
-  if (a->material_out && a->model.pad_law == PHYS_PAD_KELVIN_VOIGT) { /* Hunt-Crossley pads have no Shore keys */
+  if (a->material_out) { /* a materials.yaml entry names its nominal hardness */
     if (isnan(a->shore_a))
       return cli_fail(err, "--material-out: give --shore-a (the materials schema needs the nominal hardness) or "
                   "--material NAME");

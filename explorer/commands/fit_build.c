@@ -218,7 +218,7 @@ static int add_to_problem(const fitcmd_args *a, fitcmd_run *run, char *err) {
   for (int i = 0; i < FORWARD_PARAM_COUNT; i++) {
     fit_parameter q;
     fit_parameter_default(&q);
-    q.name = forward_param_name(i);
+    q.name = forward_param_label(i, a->model.pad_law);
     q.unit = forward_param_unit(i, a->model.pad_law);
     q.value = run->params[i];
     q.fitted = a->fitted[i];

@@ -22,42 +22,19 @@ static void value_of(const fitcmd_run *run, int i, double *value, double *std_er
     if (run->result.estimates[v].model_index == i) *std_error = run->result.estimates[v].std_error, *fitted = 1;
 }
 
-/* Covariance [SI] of model parameters i and j from the fit (0 when either is fixed, NAN when unknown). */
-static double covariance_of(const fitcmd_run *run, int i, int j) {
-  const fit_result *r = &run->result;
-  int a = -1, b = -1;
-  for (size_t v = 0; v < r->count; v++) {
-    if (r->estimates[v].model_index == i) a = (int)v;
-    if (r->estimates[v].model_index == j) b = (int)v;
-  }
-  if (a < 0 || b < 0) return 0;
-  double rho = a == b ? 1 : r->correlation[(size_t)a * r->count + (size_t)b];
-  return rho * r->estimates[a].std_error * r->estimates[b].std_error;
-}
-
-/* A Hunt-Crossley pad F = c_D d^n + d_D d^n d' in the materials.yaml form F = F1 (d / 1 mm)^n (1 + alpha d'):
- * F1 = c_D (1 mm)^n [N], alpha = d_D / c_D [s/m], with standard errors by the delta method (g' C g). */
+/* A Hunt-Crossley pad as fitted and as materials.yaml takes it: F = F1 (d / 1 mm)^n (1 + alpha d'), with
+ * F1 [N], n and alpha [s/m] and their standard errors (NAN when fixed). */
 typedef struct {
   double force_at_1mm, exponent, alpha;
   double force_at_1mm_se, exponent_se, alpha_se;
 } hc_material;
 
 static hc_material hunt_crossley_of(const fitcmd_run *run) {
-  const double *v = run->result.values;
-  double c = v[FORWARD_PAD_STIFFNESS], d = v[FORWARD_PAD_DAMPING], n = v[FORWARD_PAD_EXPONENT];
-  hc_material m = {.force_at_1mm = c * pow(1e-3, n), .exponent = n, .alpha = d / c};
-  const int ids[3] = {FORWARD_PAD_STIFFNESS, FORWARD_PAD_DAMPING, FORWARD_PAD_EXPONENT};
-  const double g1[3] = {pow(1e-3, n), 0, m.force_at_1mm * log(1e-3)}, g2[3] = {-d / (c * c), 1 / c, 0};
-  double v1 = 0, v2 = 0;
-  for (int a = 0; a < 3; a++)
-    for (int b = 0; b < 3; b++) {
-      double cov = covariance_of(run, ids[a], ids[b]);
-      v1 += g1[a] * g1[b] * cov;
-      v2 += g2[a] * g2[b] * cov;
-    }
-  m.force_at_1mm_se = sqrt(v1);
-  m.alpha_se = sqrt(v2);
-  m.exponent_se = sqrt(covariance_of(run, FORWARD_PAD_EXPONENT, FORWARD_PAD_EXPONENT));
+  hc_material m;
+  int fitted;
+  value_of(run, FORWARD_PAD_STIFFNESS, &m.force_at_1mm, &m.force_at_1mm_se, &fitted);
+  value_of(run, FORWARD_PAD_EXPONENT, &m.exponent, &m.exponent_se, &fitted);
+  value_of(run, FORWARD_PAD_DAMPING, &m.alpha, &m.alpha_se, &fitted);
   return m;
 }
 
@@ -95,8 +72,9 @@ static void write_origin(FILE *fp, const fitcmd_args *a, const fitcmd_run *run) 
     value_of(run, i, &v, &se, &fitted);
     const char *unit;
     double fac = fitcmd_shown_factor(i, a->model.pad_law, &unit);
-    if (fitted) fprintf(fp, "#   %-14s %.6g +- %.3g %s (fitted)\n", forward_param_name(i), v * fac, se * fac, unit);
-    else fprintf(fp, "#   %-14s %.6g %s (fixed)\n", forward_param_name(i), v * fac, unit);
+    const char *name = forward_param_label(i, a->model.pad_law);
+    if (fitted) fprintf(fp, "#   %-14s %.6g +- %.3g %s (fitted)\n", name, v * fac, se * fac, unit);
+    else fprintf(fp, "#   %-14s %.6g %s (fixed)\n", name, v * fac, unit);
   }
   fprintf(fp, "# RMS residual %.4g N, R^2 %.6f, Durbin-Watson %.3f; Ceres: %d iterations, %s.\n", run->result.rms,
           run->result.r_squared, run->result.durbin_watson, run->result.iterations, fit_stop_name(run->result.stop));
@@ -117,9 +95,9 @@ static void key_number(yaml_out *y, const char *key, double value) {
   yaml_out_number(y, value);
 }
 
-/* The document: materials: [{name, shore_A, ..., illustrative: false}]. */
-static void write_kelvin_voigt(yaml_out *y, const fitcmd_args *a, const fitcmd_run *run);
-
+/* The document: materials: [{name, shore_A, shore_tolerance_A, pad_law, the law's keys, illustrative: false}],
+ * every key materials.yaml asks for (explorer/study/cases_body.c), so that a study or `simulate --material`
+ * loads it as it is. */
 static void write_document(yaml_out *y, const fitcmd_args *a, const fitcmd_run *run) {
   yaml_out_map_begin(y);
   yaml_out_plain(y, "materials");
@@ -127,35 +105,29 @@ static void write_document(yaml_out *y, const fitcmd_args *a, const fitcmd_run *
   yaml_out_map_begin(y);
   yaml_out_plain(y, "name");
   yaml_out_string(y, a->material_out_name[0] ? a->material_out_name : "fitted");
+  key_number(y, "shore_A", a->shore_a);
+  key_number(y, "shore_tolerance_A", a->shore_tolerance);
+  yaml_out_plain(y, "pad_law");
   if (a->model.pad_law == PHYS_PAD_HUNT_CROSSLEY) {
     hc_material m = hunt_crossley_of(run);
-    yaml_out_plain(y, "pad_law");
     yaml_out_plain(y, "hunt-crossley");
     key_number(y, "force_at_1mm_N", m.force_at_1mm);
     key_number(y, "exponent", m.exponent);
     key_number(y, "damping_s_per_m", m.alpha);
   } else {
-    write_kelvin_voigt(y, a, run);
+    double cd, cd_se, dd, dd_se;
+    int fitted;
+    value_of(run, FORWARD_PAD_STIFFNESS, &cd, &cd_se, &fitted);
+    value_of(run, FORWARD_PAD_DAMPING, &dd, &dd_se, &fitted);
+    yaml_out_plain(y, "kelvin-voigt");
+    key_number(y, "stiffness_N_per_mm", cd * 1e-3);
+    key_number(y, "damping_N_s_per_m", dd);
   }
   yaml_out_plain(y, "illustrative");
   yaml_out_plain(y, "false");
   yaml_out_map_end(y);
   yaml_out_seq_end(y);
   yaml_out_map_end(y);
-}
-
-/* The Kelvin-Voigt keys: shore_A, shore_tolerance_A, pad_law, stiffness_N_per_mm, damping_N_s_per_m. */
-static void write_kelvin_voigt(yaml_out *y, const fitcmd_args *a, const fitcmd_run *run) {
-  double cd, cd_se, dd, dd_se;
-  int f1, f2;
-  value_of(run, FORWARD_PAD_STIFFNESS, &cd, &cd_se, &f1);
-  value_of(run, FORWARD_PAD_DAMPING, &dd, &dd_se, &f2);
-  key_number(y, "shore_A", a->shore_a);
-  key_number(y, "shore_tolerance_A", a->shore_tolerance);
-  yaml_out_plain(y, "pad_law");
-  yaml_out_plain(y, "kelvin-voigt");
-  key_number(y, "stiffness_N_per_mm", cd * 1e-3);
-  key_number(y, "damping_N_s_per_m", dd);
 }
 
 int fitcmd_write_material(const fitcmd_args *a, const fitcmd_run *run, char *err) {

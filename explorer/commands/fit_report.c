@@ -14,8 +14,8 @@ void fitcmd_param_units(int i, phys_pad_law law, const char **si, const char **b
   int hc = law == PHYS_PAD_HUNT_CROSSLEY;
   *si = *bare = NULL;
   switch (i) {
-    case FORWARD_PAD_STIFFNESS: if (!hc) *si = "N/m", *bare = "N/mm"; break;
-    case FORWARD_PAD_DAMPING: if (!hc) *si = "N s/m", *bare = "N s/m"; break;
+    case FORWARD_PAD_STIFFNESS: *si = hc ? "N" : "N/m", *bare = hc ? "N" : "N/mm"; break;
+    case FORWARD_PAD_DAMPING: *si = *bare = hc ? "s/m" : "N s/m"; break;
     case FORWARD_SPRING: *si = "N/m", *bare = "N/mm"; break;
     case FORWARD_BUMPER_MASS: *si = "kg", *bare = "kg"; break;
     default: break;
@@ -291,7 +291,7 @@ int fitcmd_print_json(const fitcmd_args *a, const fitcmd_run *run, char warn[][F
   cJSON *fixed = cJSON_AddObjectToObject(root, "fixed");
   for (int i = 0; i < FORWARD_PARAM_COUNT; i++)
     if (!a->fitted[i] && (i != FORWARD_PAD_EXPONENT || a->model.pad_law == PHYS_PAD_HUNT_CROSSLEY))
-      json_number(fixed, forward_param_name(i), run->params[i]);
+      json_number(fixed, forward_param_label(i, a->model.pad_law), run->params[i]);
   if (!isnan(a->defaults.mass)) json_number(fixed, "robot_mass", a->defaults.mass);
   json_number(root, "rms_N", r->rms);
   json_number(root, "r_squared", r->r_squared);

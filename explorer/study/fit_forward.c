@@ -32,14 +32,24 @@ struct forward_model {
 
 static const char *const names[FORWARD_PARAM_COUNT] = {"pad_stiffness", "pad_damping", "spring", "bumper_mass",
                                                        "pad_exponent"};
+/* A Hunt-Crossley pad's first two, as materials.yaml names them */
+static const char *const hc_names[2] = {"force_at_1mm", "damping_factor"};
+
+/* 1 mm [m]: a Hunt-Crossley pad's reference compression */
+#define HC_REFERENCE 1e-3
 
 const char *forward_param_name(int i) { return i >= 0 && i < FORWARD_PARAM_COUNT ? names[i] : NULL; }
+
+const char *forward_param_label(int i, phys_pad_law law) {
+  if (law == PHYS_PAD_HUNT_CROSSLEY && (i == FORWARD_PAD_STIFFNESS || i == FORWARD_PAD_DAMPING)) return hc_names[i];
+  return forward_param_name(i);
+}
 
 const char *forward_param_unit(int i, phys_pad_law law) {
   int hc = law == PHYS_PAD_HUNT_CROSSLEY;
   switch (i) {
-    case FORWARD_PAD_STIFFNESS: return hc ? "N/m^n" : "N/m";
-    case FORWARD_PAD_DAMPING: return hc ? "N s/m^(n+1)" : "N s/m";
+    case FORWARD_PAD_STIFFNESS: return hc ? "N" : "N/m";
+    case FORWARD_PAD_DAMPING: return hc ? "s/m" : "N s/m";
     case FORWARD_SPRING: return "N/m";
     case FORWARD_BUMPER_MASS: return "kg";
     case FORWARD_PAD_EXPONENT: return "1";
@@ -49,14 +59,15 @@ const char *forward_param_unit(int i, phys_pad_law law) {
 
 int forward_param_index(const char *name) {
   for (int i = 0; name && i < FORWARD_PARAM_COUNT; i++)
-    if (strcmp(names[i], name) == 0) return i;
+    if (strcmp(names[i], name) == 0 || (i < 2 && strcmp(hc_names[i], name) == 0)) return i;
   return -1;
 }
 
 double forward_param_get(const phys_model *m, int i) {
+  int hc = m->pad_law == PHYS_PAD_HUNT_CROSSLEY;
   switch (i) {
-    case FORWARD_PAD_STIFFNESS: return m->pad_stiffness;
-    case FORWARD_PAD_DAMPING: return m->pad_damping;
+    case FORWARD_PAD_STIFFNESS: return hc ? m->pad_stiffness * pow(HC_REFERENCE, m->pad_exponent) : m->pad_stiffness;
+    case FORWARD_PAD_DAMPING: return hc ? m->pad_damping / m->pad_stiffness : m->pad_damping;
     case FORWARD_SPRING: return m->spring_stiffness;
     case FORWARD_BUMPER_MASS: return m->bumper_mass;
     case FORWARD_PAD_EXPONENT: return m->pad_exponent;
@@ -64,14 +75,15 @@ double forward_param_get(const phys_model *m, int i) {
   }
 }
 
-void forward_param_set(phys_model *m, int i, double v) {
-  switch (i) {
-    case FORWARD_PAD_STIFFNESS: m->pad_stiffness = v; break;
-    case FORWARD_PAD_DAMPING: m->pad_damping = v; break;
-    case FORWARD_SPRING: m->spring_stiffness = v; break;
-    case FORWARD_BUMPER_MASS: m->bumper_mass = v; break;
-    case FORWARD_PAD_EXPONENT: m->pad_exponent = v; break;
-    default: break;
+void forward_params_set(phys_model *m, const double *params) {
+  m->pad_exponent = params[FORWARD_PAD_EXPONENT];
+  m->spring_stiffness = params[FORWARD_SPRING];
+  m->bumper_mass = params[FORWARD_BUMPER_MASS];
+  m->pad_stiffness = params[FORWARD_PAD_STIFFNESS];
+  m->pad_damping = params[FORWARD_PAD_DAMPING];
+  if (m->pad_law == PHYS_PAD_HUNT_CROSSLEY) { /* F1 = c_D (1 mm)^n, alpha = d_D / c_D */
+    m->pad_stiffness = params[FORWARD_PAD_STIFFNESS] / pow(HC_REFERENCE, m->pad_exponent);
+    m->pad_damping = params[FORWARD_PAD_DAMPING] * m->pad_stiffness;
   }
 }
 
@@ -155,7 +167,7 @@ void forward_set_step(forward_model *f, double dt) {
 
 void forward_scenario(const forward_model *f, size_t k, const double *params, phys_model *out) {
   *out = f->base;
-  for (int i = 0; i < FORWARD_PARAM_COUNT; i++) forward_param_set(out, i, params[i]);
+  forward_params_set(out, params);
   const forward_test *t = &f->traces[k].test;
   if (t->kind != FORWARD_COMPRESSION) out->speed = t->speed;
   if (t->mass > 0) out->link_mass = t->mass, out->drive_mass = 0;

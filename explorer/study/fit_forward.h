@@ -24,13 +24,16 @@ extern "C" {
 /* Standard gravity [m/s^2] of drop tests. */
 #define FORWARD_GRAVITY 9.80665
 
-/* The model parameters, in the order fit/ gets them. */
+/* The model parameters, in the order fit/ gets them. A Hunt-Crossley pad F = c_D d^n + d_D d^n d' is
+ * fitted as materials.yaml gives it, F = F1 (d / 1 mm)^n (1 + alpha d'): in c_D [N/m^n] and n, c_D would
+ * move by a factor 1000 per unit of n at a fixed force near 1 mm, so the two would come out 0.999
+ * correlated whatever the traces say; F1 and alpha mean the same at any n. */
 enum {
-  FORWARD_PAD_STIFFNESS = 0, /* c_D [N/m] (Kelvin-Voigt) or [N/m^n] (Hunt-Crossley) */
-  FORWARD_PAD_DAMPING = 1,   /* d_D [N s/m] or [N s/m^(n+1)]                       */
-  FORWARD_SPRING = 2,        /* c_S [N/m]                                           */
-  FORWARD_BUMPER_MASS = 3,   /* m_B [kg]                                            */
-  FORWARD_PAD_EXPONENT = 4,  /* n of Hunt-Crossley [-]                              */
+  FORWARD_PAD_STIFFNESS = 0, /* c_D [N/m] (Kelvin-Voigt); F1 = c_D (1 mm)^n [N], the force at 1 mm (Hunt-Crossley) */
+  FORWARD_PAD_DAMPING = 1,   /* d_D [N s/m] (Kelvin-Voigt); alpha = d_D / c_D [s/m] (Hunt-Crossley)               */
+  FORWARD_SPRING = 2,        /* c_S [N/m]                                                                       */
+  FORWARD_BUMPER_MASS = 3,   /* m_B [kg]                                                                        */
+  FORWARD_PAD_EXPONENT = 4,  /* n of Hunt-Crossley [-]                                                          */
   FORWARD_PARAM_COUNT = 5
 };
 
@@ -61,18 +64,24 @@ typedef struct {
 typedef struct forward_model forward_model;
 
 /* Name ("pad_stiffness", "pad_damping", "spring", "bumper_mass", "pad_exponent") of parameter i, or
- * NULL when i is out of range. */
+ * NULL when i is out of range: what --fit and --bound take for any pad law. */
 const char *forward_param_name(int i);
 
-/* SI unit of parameter i for the pad law `law` ("N/m", "N s/m", "N/m^n", ...); "" when out of range. */
+/* The name parameter i is reported by for pad law `law`: forward_param_name(), but "force_at_1mm" and
+ * "damping_factor" for a Hunt-Crossley pad's first two; NULL when i is out of range. */
+const char *forward_param_label(int i, phys_pad_law law);
+
+/* SI unit of parameter i for the pad law `law` ("N/m", "N s/m", "N", "s/m", ...); "" when out of range. */
 const char *forward_param_unit(int i, phys_pad_law law);
 
-/* The index of the parameter called `name`, or -1. */
+/* The index of the parameter called `name` (forward_param_name or _label), or -1. */
 int forward_param_index(const char *name);
 
-/* The value of parameter i in *model (i in range); and setting it. */
+/* The value of parameter i (in range) of *model, in its pad law's parametrisation. */
 double forward_param_get(const phys_model *model, int i);
-void forward_param_set(phys_model *model, int i, double value);
+
+/* Sets all FORWARD_PARAM_COUNT parameters `params` into *model (its pad law's parametrisation). */
+void forward_params_set(phys_model *model, const double *params);
 
 /* Creates a forward model of scenario `base` (robot, pad law, PFMD; copied) run with `options` (copied;
  * options->dt must be > 0: a fixed step; its approach time becomes forward_contact_approach()). With
