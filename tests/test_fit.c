@@ -375,6 +375,45 @@ static void test_drop_gravity(void **state) {
   phys_trace_free(&data);
 }
 
+/* A 20 ms half-sine pulse of amplitude a [N] from t = t0 on a baseline b, at 10 kHz, Gaussian noise sigma,
+ * read by a device that cuts at 0. */
+static void pulse_trace(double a, double t0, double b, double sigma, unsigned short seed, double *t, double *f,
+                        size_t n) {
+  unsigned short rng[3] = {seed, 11, 12};
+  for (size_t i = 0; i < n; i++) {
+    t[i] = 1e-4 * (double)i;
+    double s = t[i] > t0 && t[i] < t0 + 0.02 ? a * sin(M_PI * (t[i] - t0) / 0.02) : 0;
+    double u1 = fmax(erand48(rng), 1e-300), u2 = erand48(rng);
+    f[i] = fmax(0, b + s + sigma * sqrt(-2 * log(u1)) * cos(2 * M_PI * u2));
+  }
+}
+
+/* The baseline outside the contact: a zero baseline cut at 0 comes out at 0 on average (from the fraction of
+ * samples that read 0; their median sat a few tenths of the noise above, which biased d_D by +8 % on noisy
+ * traces with a large d_D v: measured over 8 seeds of three 1 %-noise traces, now +0.2 %), and a baseline of
+ * 15 % of the peak no longer hides the contact (the levels that find it are above a provisional baseline). */
+static void test_precontact(void **state) {
+  (void)state;
+  enum { N = 600 };
+  double t[N], f[N], sum = 0;
+  fitcmd_precontact pre;
+  for (unsigned short seed = 1; seed <= 40; seed++) {
+    pulse_trace(100, 0.005, 0, 1, seed, t, f, N); /* about 30 samples before the contact */
+    assert_int_equal(fitcmd_precontact_analyse(t, f, N, 1, &pre), 0);
+    assert_true(pre.clipped && pre.baseline_estimated);
+    sum += pre.baseline_offset;
+  }
+  print_message("zero baseline cut at 0: mean estimate %+.3f N (noise 1 N)\n", sum / 40);
+  assert_true(fabs(sum / 40) < 0.04); /* their median: +0.074 N */
+  pulse_trace(100, 0.02, 15, 1, 1, t, f, N);
+  assert_int_equal(fitcmd_precontact_analyse(t, f, N, 1, &pre), 0);
+  double onset = 0.02 + 0.02 * asin(pre.threshold / 100) / M_PI;
+  print_message("baseline 15 N under a 100 N pulse: %.3f N, onset %.5f s (expected %.5f s)\n", pre.baseline_offset,
+                pre.onset, onset);
+  assert_true(fabs(pre.baseline_offset - 15) < 0.3 && !pre.clipped);
+  assert_true(fabs(pre.onset - onset) < 1e-4);
+}
+
 /* A Hunt-Crossley pad from two drop tests and a compression test around 1 mm is fitted in the force at 1 mm
  * F1 and n (materials.yaml's keys): they come back within 3 standard errors, F1 and n correlate as the traces
  * say (measured -0.87, no warning), where c_D [N/m^n] and n would have correlated 0.999 through the unit. */
@@ -659,6 +698,7 @@ int main(void) {
       cmocka_unit_test(test_compression),      cmocka_unit_test(test_unidentifiable),
       cmocka_unit_test(test_drop_gravity),     cmocka_unit_test(test_coverage_measured),
       cmocka_unit_test(test_start_independence), cmocka_unit_test(test_hunt_crossley),
+      cmocka_unit_test(test_precontact),
   };
   return cmocka_run_group_tests(tests, setup, teardown);
 }

@@ -21,12 +21,13 @@
 /* What the samples before the contact give. */
 typedef struct {
   size_t samples;          /* before the contact (those with x < end) */
-  double end;              /* [s] where they end: ahead of the onset by the rise from 10 % to 50 % of the peak */
+  double end;              /* [s] where they end: ahead of the onset by the rise from 10 % to 50 % of the peak
+                              (levels above the median of the samples before 50 %: a provisional baseline) */
   size_t samples_after;    /* after the contact (x > start_after; impact tests only, else 0) */
   double start_after;      /* [s] where they start: after the last fall through 10 % of the peak by the fall
                               from 50 % to 10 % */
-  double baseline_offset;  /* [N] at the trace's first sample: the median before the contact (drift removed);
-                              0 with too few samples */
+  double baseline_offset;  /* [N] at the trace's first sample: the median before the contact (drift removed;
+                              with too few samples there, the median after it); 0 with too few of both */
   double baseline_drift;   /* [N/s]; 0 unless significant (FITCMD_DRIFT_SIGNIFICANCE) */
   double drift_estimate;   /* [N/s] the medians' slope before to after the contact, significant or not (0
                               without samples after the contact) */
@@ -35,7 +36,8 @@ typedef struct {
                               their line, or from the whole trace's second differences (below) when they
                               are too few or clipped at 0 (a fifth of them read exactly 0) */
   int noise_from_precontact; /* 1: from the baseline samples; 0: from second differences */
-  int baseline_estimated;  /* 1: enough samples before the contact (FITCMD_PRECONTACT_MIN); else baseline 0 */
+  int baseline_estimated;  /* 1: enough samples before or after the contact (FITCMD_PRECONTACT_MIN); else
+                              baseline 0 */
   int clipped;             /* 1: a fifth of the baseline samples read exactly 0 (a device clipping at 0) */
   double onset;            /* [s] the first rise through threshold above the baseline (interpolated) */
   double threshold;        /* [N] that threshold above the baseline: max(4 noise, 2 % of the peak) */
