@@ -194,6 +194,11 @@ else fail "Hunt-Crossley material: $(cat "$tmp/hc.yaml" 2>&1)"; fi
 # --chart: a PNG of the fit (one column per trace)
 if "$exe" fit "${start[@]}" "${measured[@]}" --fit pad_stiffness,pad_damping --chart "$tmp/fit.png" >/dev/null 2>&1 &&
   [ "$(head -c 8 "$tmp/fit.png" | od -An -tx1 | tr -d ' \n')" = "89504e470d0a1a0a" ]; then pass; else fail "--chart"; fi
+# more traces than the chart has columns for: it says which it draws, in words and in the JSON
+nine=()
+for k in 1 2 3 4 5 6 7 8 9; do nine+=("$tmp/spring.csv" --compression spring); done
+check_json "any('draws the first 8 of the 9 traces' in w for w in d['warnings'])" \
+  fit "${nine[@]}" --spring 40 --fit spring --chart "$tmp/nine.png" --json
 
 # Unidentifiable: c_D and c_S from one trace with a 1 g bumper act in series; the fit says so.
 "$exe" synth --out "$tmp/light.csv" --speed 300mm/s --robot-mass 6.5kg "${pfmd[@]}" --bumper-mass 1g --noise 1% \

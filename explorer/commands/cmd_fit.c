@@ -408,7 +408,10 @@ static int run_fit(const units_system *sys, int argc, char **argv, fitcmd_args *
   if (a->chart && (rc = fitcmd_write_chart(a, run, err))) return rc;
   if (a->material_out && !poor && (rc = fitcmd_write_material(a, run, err))) return rc;
   char warn[FITCMD_MAX_WARNINGS][FITCMD_WARNING_SIZE];
-  size_t nwarn = fitcmd_warnings(a, run, warn, FITCMD_MAX_WARNINGS - 1);
+  size_t nwarn = fitcmd_warnings(a, run, warn, FITCMD_MAX_WARNINGS - 2);
+  if (a->chart && a->count > FITCMD_CHART_MAX_TRACES)
+    snprintf(warn[nwarn++], FITCMD_WARNING_SIZE, "%s draws the first %d of the %zu traces (a column each would be "
+             "too narrow to read); fit the others apart to see them", a->chart, FITCMD_CHART_MAX_TRACES, a->count);
   if (poor && a->material_out)
     snprintf(warn[nwarn++], FITCMD_WARNING_SIZE, "%s not written: a material from a fit that does not describe its "
              "traces would carry its errors into every study", a->material_out);

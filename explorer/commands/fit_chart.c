@@ -87,9 +87,10 @@ int fitcmd_write_chart(const fitcmd_args *a, fitcmd_run *run, char *err) {
   int rc = 0;
   if (!fig || !model || !x || !e || vis_figure_set_grid(fig, 2, (int)count) != VIS_OK)
     rc = err_set(err, CLI_ERR_SIZE, 1, "--chart: out of memory");
-  char title[160];
+  char title[160], drawn[64] = "";
+  if (a->count > count) snprintf(drawn, sizeof drawn, " (the first %zu drawn)", count);
   snprintf(title, sizeof title, "Fit of %zu trace%s: measured against the fitted model%s", a->count,
-           a->count == 1 ? "" : "s", a->count > count ? " (the first 8 drawn)" : "");
+           a->count == 1 ? "" : "s", drawn);
   if (!rc) vis_figure_set_title(fig, title);
   for (size_t k = 0; !rc && k < count; k++) {
     char why[256];
