@@ -14,6 +14,7 @@
 
 #include <cmocka.h>
 
+#include "explorer/commands/fit_build.h"
 #include "explorer/commands/fit_precontact.h"
 #include "explorer/study/fit_forward.h"
 #include "fit/fit.h"
@@ -82,7 +83,7 @@ static void fit_begin(fit_case *c, const phys_model *start, unsigned fitted) {
   for (int i = 0; i < FORWARD_PARAM_COUNT; i++) {
     fit_parameter q;
     fit_parameter_default(&q);
-    q.name = forward_param_name(i);
+    q.name = forward_param_label(i, start->pad_law);
     q.unit = forward_param_unit(i, start->pad_law);
     q.value = forward_param_get(start, i);
     q.fitted = (fitted >> i) & 1u;
@@ -122,9 +123,10 @@ static void fit_add_compression(fit_case *c, forward_element element, const doub
   assert_int_equal(fit_add_trace(c->problem, &ft, msg, sizeof msg), FIT_OK);
 }
 
+/* Solves as `fit` does: the fixed step chosen again at the solution. */
 static void fit_run(fit_case *c) {
   char msg[256] = "";
-  fit_status st = fit_solve(c->problem, &c->result, msg, sizeof msg);
+  fit_status st = fitcmd_solve(c->forward, c->problem, 1, &c->result, NULL, msg, sizeof msg);
   if (st != FIT_OK) fail_msg("fit_solve: %s", msg);
   assert_true(c->result.stop != FIT_STOP_FAILURE);
 }
@@ -290,10 +292,11 @@ static void test_compression(void **state) {
     fit_begin(&c, &start, BIT(FORWARD_PAD_STIFFNESS) | BIT(FORWARD_PAD_EXPONENT));
     fit_add_compression(&c, el, d, f, N);
     fit_run(&c);
-    double cd = estimate(&c, FORWARD_PAD_STIFFNESS)->value, n = estimate(&c, FORWARD_PAD_EXPONENT)->value;
-    print_message("progressive pad (%s): c_D %.6g (truth %.6g), n %.5f (truth %.5f)\n", pass ? "on the spring" : "alone",
-                  cd, hc.pad_stiffness, n, hc.pad_exponent);
-    assert_true(fabs(cd / hc.pad_stiffness - 1) < 0.02);
+    double f1 = estimate(&c, FORWARD_PAD_STIFFNESS)->value, n = estimate(&c, FORWARD_PAD_EXPONENT)->value;
+    double f1_truth = forward_param_get(&hc, FORWARD_PAD_STIFFNESS);
+    print_message("progressive pad (%s): force at 1 mm %.6g N (truth %.6g), n %.5f (truth %.5f)\n",
+                  pass ? "on the spring" : "alone", f1, f1_truth, n, hc.pad_exponent);
+    assert_true(fabs(f1 / f1_truth - 1) < 0.005);
     assert_true(fabs(n - hc.pad_exponent) < 0.005);
     fit_end(&c);
   }
@@ -370,6 +373,139 @@ static void test_drop_gravity(void **state) {
   }
   fit_end(&c);
   phys_trace_free(&data);
+}
+
+/* A 20 ms half-sine pulse of amplitude a [N] from t = t0 on a baseline b, at 10 kHz, Gaussian noise sigma,
+ * read by a device that cuts at 0. */
+static void pulse_trace(double a, double t0, double b, double sigma, unsigned short seed, double *t, double *f,
+                        size_t n) {
+  unsigned short rng[3] = {seed, 11, 12};
+  for (size_t i = 0; i < n; i++) {
+    t[i] = 1e-4 * (double)i;
+    double s = t[i] > t0 && t[i] < t0 + 0.02 ? a * sin(M_PI * (t[i] - t0) / 0.02) : 0;
+    double u1 = fmax(erand48(rng), 1e-300), u2 = erand48(rng);
+    f[i] = fmax(0, b + s + sigma * sqrt(-2 * log(u1)) * cos(2 * M_PI * u2));
+  }
+}
+
+/* The baseline outside the contact: a zero baseline cut at 0 comes out at 0 on average (from the fraction of
+ * samples that read 0; their median sat a few tenths of the noise above, which biased d_D by +8 % on noisy
+ * traces with a large d_D v: measured over 8 seeds of three 1 %-noise traces, now +0.2 %), and a baseline of
+ * 15 % of the peak no longer hides the contact (the levels that find it are above a provisional baseline). */
+static void test_precontact(void **state) {
+  (void)state;
+  enum { N = 600 };
+  double t[N], f[N], sum = 0;
+  fitcmd_precontact pre;
+  for (unsigned short seed = 1; seed <= 40; seed++) {
+    pulse_trace(100, 0.005, 0, 1, seed, t, f, N); /* about 30 samples before the contact */
+    assert_int_equal(fitcmd_precontact_analyse(t, f, N, 1, &pre), 0);
+    assert_true(pre.clipped && pre.baseline_estimated);
+    sum += pre.baseline_offset;
+  }
+  print_message("zero baseline cut at 0: mean estimate %+.3f N (noise 1 N)\n", sum / 40);
+  assert_true(fabs(sum / 40) < 0.04); /* their median: +0.074 N */
+  pulse_trace(100, 0.02, 15, 1, 1, t, f, N);
+  assert_int_equal(fitcmd_precontact_analyse(t, f, N, 1, &pre), 0);
+  double onset = 0.02 + 0.02 * asin(pre.threshold / 100) / M_PI;
+  print_message("baseline 15 N under a 100 N pulse: %.3f N, onset %.5f s (expected %.5f s)\n", pre.baseline_offset,
+                pre.onset, onset);
+  assert_true(fabs(pre.baseline_offset - 15) < 0.3 && !pre.clipped);
+  assert_true(fabs(pre.onset - onset) < 1e-4);
+}
+
+/* A Hunt-Crossley pad from two drop tests and a compression test around 1 mm is fitted in the force at 1 mm
+ * F1 and n (materials.yaml's keys): they come back within 3 standard errors, F1 and n correlate as the traces
+ * say (measured -0.87, no warning), where c_D [N/m^n] and n would have correlated 0.999 through the unit. */
+static void test_hunt_crossley(void **state) {
+  (void)state;
+  phys_model truth;
+  truth_model(&truth);
+  truth.link_mass = 2;
+  truth.pad_law = PHYS_PAD_HUNT_CROSSLEY;
+  truth.pad_exponent = 1.5;
+  truth.pad_stiffness = 200 / pow(1e-3, 1.5); /* F1 200 N */
+  truth.pad_damping = 0.8 * truth.pad_stiffness; /* alpha 0.8 s/m */
+  phys_model start = truth;
+  start.pad_exponent = 1.3;
+  start.pad_stiffness = 150 / pow(1e-3, 1.3);
+  start.pad_damping = 0.5 * start.pad_stiffness;
+  const double heights[2] = {0.03, 0.06};
+  phys_trace drops[2] = {{0}};
+  fit_case c;
+  fit_begin(&c, &start, BIT(FORWARD_PAD_STIFFNESS) | BIT(FORWARD_PAD_DAMPING) | BIT(FORWARD_PAD_EXPONENT));
+  for (int k = 0; k < 2; k++) {
+    double v = sqrt(2 * FORWARD_GRAVITY * heights[k]);
+    synthesize(&truth, FORWARD_DROP, v, 0.005, 60 + (unsigned long)k, 0.15, &drops[k]);
+    fit_add_time_trace(&c, FORWARD_DROP, v, &drops[k], 1);
+  }
+  enum { N = 200 };
+  double d[N], f[N];
+  unsigned short rng[3] = {4, 5, 6};
+  for (int i = 0; i < N; i++) {
+    d[i] = 2e-3 * (i + 1) / N;
+    f[i] = forward_compression_force(&truth, FORWARD_ELEMENT_PAD, d[i]) + 0.6 * (erand48(rng) - 0.5) * 3.46;
+  }
+  fit_add_compression(&c, FORWARD_ELEMENT_PAD, d, f, N);
+  fit_run(&c);
+  const int ids[3] = {FORWARD_PAD_STIFFNESS, FORWARD_PAD_DAMPING, FORWARD_PAD_EXPONENT};
+  for (int j = 0; j < 3; j++) {
+    const fit_estimate *e = estimate(&c, ids[j]);
+    double t = forward_param_get(&truth, ids[j]);
+    print_message("Hunt-Crossley %-14s %.6g +- %.3g %s (truth %.6g)\n", e->name, e->value, e->std_error, e->unit, t);
+    assert_true(fabs(e->value - t) < 3 * e->std_error);
+  }
+  assert_string_equal(estimate(&c, FORWARD_PAD_STIFFNESS)->name, "force_at_1mm");
+  /* estimates 0, 1, 2 are F1, alpha, n; the correlation of ln c_D = ln F1 + n ln(1000) with n from theirs */
+  const fit_result *r = &c.result;
+  double rho = r->correlation[0 * r->count + 2], a = r->estimates[0].std_error / r->estimates[0].value;
+  double b = r->estimates[2].std_error, L = log(1e3), cov = rho * a * b;
+  double raw = (cov + L * b * b) / (sqrt(a * a + 2 * L * cov + L * L * b * b) * b);
+  print_message("correlation of F1 and n %+.4f; c_D and n would be %+.4f\n", rho, raw);
+  assert_true(fabs(rho) < 0.95 && !r->correlated);
+  assert_true(fabs(raw) > 0.99);
+  fit_end(&c);
+  for (int k = 0; k < 2; k++) phys_trace_free(&drops[k]);
+}
+
+/* The answer does not depend on the start through the fixed step: an ordinary pad (300 N/mm) and a stiff one
+ * (2000 N/mm on 25 N/mm: the bumper chatters), each fitted from c_D 200 and 5000 N/mm, agree within 2 % of
+ * their standard errors (measured: 3e-4; with the step kept from the start they differed by 1.3 standard
+ * errors on the stiff pad). */
+static void test_start_independence(void **state) {
+  (void)state;
+  const double speeds[3] = {0.2, 0.35, 0.5}, starts[2] = {200e3, 5000e3};
+  phys_trace data[3] = {{0}};
+  for (int stiff = 0; stiff < 2; stiff++) {
+    phys_model truth;
+    truth_model(&truth);
+    truth.pad_stiffness = stiff ? 2000e3 : 300e3;
+    truth.pad_damping = 150;
+    for (int k = 0; k < 3; k++) synthesize(&truth, FORWARD_IMPACT, speeds[k], 0.005, 40 + (unsigned long)k, 0, &data[k]);
+    double value[2][2], se[2][2], dt[2];
+    for (int s = 0; s < 2; s++) {
+      phys_model start = truth;
+      start.pad_stiffness = starts[s];
+      start.pad_damping = 100;
+      fit_case c;
+      fit_begin(&c, &start, BIT(FORWARD_PAD_STIFFNESS) | BIT(FORWARD_PAD_DAMPING));
+      for (int k = 0; k < 3; k++) fit_add_time_trace(&c, FORWARD_IMPACT, speeds[k], &data[k], 1);
+      fit_run(&c);
+      for (int i = 0; i < 2; i++) value[s][i] = estimate(&c, i)->value, se[s][i] = estimate(&c, i)->std_error;
+      dt[s] = forward_step(c.forward);
+      fit_end(&c);
+    }
+    for (int i = 0; i < 2; i++) {
+      double z = fabs(value[0][i] - value[1][i]) / se[0][i];
+      print_message("%s pad, %s from c_D 200 and 5000 N/mm: %.6g and %.6g (+- %.3g): %.2g std errors apart; steps %.4g "
+                    "and %.4g s\n", stiff ? "stiff" : "ordinary", forward_param_name(i), value[0][i], value[1][i],
+                    se[0][i], z, dt[0], dt[1]);
+      assert_true(z < 0.02);
+      assert_true(fabs(se[0][i] / se[1][i] - 1) < 0.02);
+    }
+    assert_true(dt[0] == dt[1]);
+  }
+  for (int k = 0; k < 3; k++) phys_trace_free(&data[k]);
 }
 
 /* A measured-like trace: contact `lead_in` after the start, 30 ms recorded after the run's end (separated),
@@ -561,6 +697,8 @@ int main(void) {
       cmocka_unit_test(test_coverage),         cmocka_unit_test(test_joint_speeds),
       cmocka_unit_test(test_compression),      cmocka_unit_test(test_unidentifiable),
       cmocka_unit_test(test_drop_gravity),     cmocka_unit_test(test_coverage_measured),
+      cmocka_unit_test(test_start_independence), cmocka_unit_test(test_hunt_crossley),
+      cmocka_unit_test(test_precontact),
   };
   return cmocka_run_group_tests(tests, setup, teardown);
 }

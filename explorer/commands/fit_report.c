@@ -14,8 +14,8 @@ void fitcmd_param_units(int i, phys_pad_law law, const char **si, const char **b
   int hc = law == PHYS_PAD_HUNT_CROSSLEY;
   *si = *bare = NULL;
   switch (i) {
-    case FORWARD_PAD_STIFFNESS: if (!hc) *si = "N/m", *bare = "N/mm"; break;
-    case FORWARD_PAD_DAMPING: if (!hc) *si = "N s/m", *bare = "N s/m"; break;
+    case FORWARD_PAD_STIFFNESS: *si = hc ? "N" : "N/m", *bare = hc ? "N" : "N/mm"; break;
+    case FORWARD_PAD_DAMPING: *si = *bare = hc ? "s/m" : "N s/m"; break;
     case FORWARD_SPRING: *si = "N/m", *bare = "N/mm"; break;
     case FORWARD_BUMPER_MASS: *si = "kg", *bare = "kg"; break;
     default: break;
@@ -203,9 +203,12 @@ void fitcmd_print_table(const fitcmd_args *a, const fitcmd_run *run, char warn[]
     printf("Quality: the model describes every trace (R^2 >= %.2f, no strongly autocorrelated residual above %.0f %% of "
            "the peak)\n", FITCMD_MIN_R_SQUARED, 100 * FITCMD_MAX_SYSTEMATIC);
   printf("Ceres: %d iterations, stopped on %s: %s\n", r->iterations, fit_stop_name(r->stop), r->stop_message);
-  printf("Forward model: %ld simulations (%ld evaluations), fixed step %.4g s%s; %.3g s\n",
+  printf("Forward model: %ld simulations (%ld evaluations), fixed step %.4g s%s%s; %.3g s\n",
          forward_simulations(run->forward), r->model_calls, run->dt,
-         a->extrapolate ? ", Richardson-extrapolated from dt and dt/2" : "", r->seconds);
+         a->extrapolate ? ", Richardson-extrapolated from dt and dt/2" : "",
+         a->dt > 0 ? " (given)" : run->solves > 1 ? " (chosen again at the solution, which was solved again there)"
+                                                 : " (chosen at the start and confirmed at the solution)",
+         r->seconds);
   for (size_t i = 0; i < nwarn; i++) printf("warning: %s\n", warn[i]);
   if (a->material_out && !fitcmd_fit_poor(a, run)) printf("Material written to %s\n", a->material_out);
 }
@@ -288,7 +291,7 @@ int fitcmd_print_json(const fitcmd_args *a, const fitcmd_run *run, char warn[][F
   cJSON *fixed = cJSON_AddObjectToObject(root, "fixed");
   for (int i = 0; i < FORWARD_PARAM_COUNT; i++)
     if (!a->fitted[i] && (i != FORWARD_PAD_EXPONENT || a->model.pad_law == PHYS_PAD_HUNT_CROSSLEY))
-      json_number(fixed, forward_param_name(i), run->params[i]);
+      json_number(fixed, forward_param_label(i, a->model.pad_law), run->params[i]);
   if (!isnan(a->defaults.mass)) json_number(fixed, "robot_mass", a->defaults.mass);
   json_number(root, "rms_N", r->rms);
   json_number(root, "r_squared", r->r_squared);
@@ -301,6 +304,7 @@ int fitcmd_print_json(const fitcmd_args *a, const fitcmd_run *run, char warn[][F
   cJSON_AddNumberToObject(root, "model_evaluations", (double)r->model_calls);
   json_number(root, "seconds", r->seconds);
   json_number(root, "dt_s", run->dt);
+  cJSON_AddNumberToObject(root, "solves", run->solves);
   cJSON_AddBoolToObject(root, "extrapolated", a->extrapolate);
   cJSON_AddBoolToObject(root, "identifiable", !r->rank_deficient && !r->correlated);
   json_number(root, "reciprocal_condition", r->reciprocal_condition);
