@@ -271,11 +271,17 @@ static void draw_heatmap(vis_ctx *c, vis_layout *L, const vis_series *s) {
     double g = 0.0, d = vis_transform_to_data(&L->tf[1], iy0 + v);
     int row_ok = smooth ? locate(s->gy, fy, ly, d, &j, &g) : locate_cell(sy, s->gy, fy, ly, d, &j);
     unsigned char *out = rgba + (size_t)v * w * 4;
+    size_t last_i = (size_t)-1; /* cells: the colour of the cell left of this pixel, computed once per cell */
+    vis_color cell = 0;
     for (int u = 0; u < w; u++, out += 4) {
       if (!row_ok || !col_ok[u]) continue;
       size_t i = col_i[u];
       double f = col_f[u], z;
-      if (s->heat.smooth) {
+      if (!smooth && i == last_i) {
+        vis_put_pixel(out, cell);
+        continue;
+      }
+      if (smooth) {
         double z00 = s->z[j * s->nx + i], z10 = s->z[j * s->nx + i + 1];
         double z01 = s->z[(j + 1) * s->nx + i], z11 = s->z[(j + 1) * s->nx + i + 1];
         z = (1 - f) * (1 - g) * z00 + f * (1 - g) * z10 + (1 - f) * g * z01 + f * g * z11;
@@ -286,7 +292,9 @@ static void draw_heatmap(vis_ctx *c, vis_layout *L, const vis_series *s) {
       } else {
         z = s->z[j * s->nx + i]; /* the cell of grid point (i, j) */
       }
-      vis_put_pixel(out, vis_heat_color(s, z, c->th->no_data));
+      cell = vis_heat_color(s, z, c->th->no_data);
+      last_i = smooth ? (size_t)-1 : i;
+      vis_put_pixel(out, cell);
     }
   }
   vis_emit_image(c, rgba, ix0, iy0, w, h);

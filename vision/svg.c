@@ -74,6 +74,14 @@ static double num(double v) {
   return v < -1e6 ? -1e6 : v > 1e6 ? 1e6 : v;
 }
 
+/* One byte appended (text is written byte by byte: no printf per character). */
+static void put_byte(svg_buf *b, char c) {
+  reserve(b, 1);
+  if (b->failed) return;
+  b->data[b->len++] = c;
+  b->data[b->len] = '\0';
+}
+
 /* Text with &, <, > and " escaped; bytes below 0x20 dropped (not allowed in XML). */
 static void put_escaped(svg_buf *b, const char *s) {
   for (; s && *s; s++) {
@@ -82,7 +90,7 @@ static void put_escaped(svg_buf *b, const char *s) {
     else if (c == '<') put(b, "&lt;");
     else if (c == '>') put(b, "&gt;");
     else if (c == '"') put(b, "&quot;");
-    else if (c >= 0x20) put(b, "%c", c);
+    else if (c >= 0x20) put_byte(b, (char)c);
   }
 }
 
