@@ -45,6 +45,28 @@ for f in sim.png conv.png conv_2.png; do
   else fail "chart $f missing, blank or not a PNG"; fi
 done
 
+# The same charts as SVG when the name ends in .svg: a valid document with its text as text (the title, the
+# p and p_app labels), the second trace's chart FILE_2.svg; another extension is refused before any work.
+"$exe" simulate --robot-mass 20kg --chart "$tmp/sim.svg" >/dev/null 2>&1 || fail "simulate --chart FILE.svg"
+"$exe" convert "$tmp/t200.csv" --speed 200 "$tmp/t300.csv" --speed 300 --free-mass 17.1 --chart "$tmp/conv.svg" \
+  >/dev/null 2>&1 || fail "convert --chart FILE.svg"
+for f in sim.svg:mm/s conv.svg:t200.csv conv_2.svg:t300.csv; do
+  if python3 - "$tmp/${f%%:*}" "${f#*:}" <<'PY'; then pass; else fail "chart ${f%%:*} missing or not the trace's SVG"; fi
+import sys, xml.etree.ElementTree as ET
+root = ET.parse(sys.argv[1]).getroot()
+ns = "{http://www.w3.org/2000/svg}"
+text = " ".join("".join(t.itertext()) for t in root.iter(ns + "text"))
+traces = [p for p in root.iter(ns + "polyline") if len(p.get("points", "").split()) > 50]
+assert root.tag == ns + "svg" and root.get("width") == "1600", root.tag
+assert "p = area from t" in text and "triangle p" in text and sys.argv[2] in text, text[:300]
+assert traces, "no force trace drawn"
+PY
+done
+expect_error "--chart: expected a file name ending in .png or .svg, not" simulate --robot-mass 20kg --chart "$tmp/sim.pdf"
+expect_error "--chart: expected a file name ending in .png or .svg, not" convert "$tmp/t200.csv" --speed 200 \
+  --free-mass 17.1 --chart "$tmp/conv.jpg"
+[[ ! -e "$tmp/sim.pdf" && ! -e "$tmp/conv.jpg" ]] && pass || fail "a refused chart name left a file"
+
 # Bad input: status 2, one line naming the problem.
 printf 'time_s,force_N\n0,1\n' >"$tmp/one.csv"
 printf 'time_s,force_N\n0,1\n0.001,abc\n' >"$tmp/text.csv"

@@ -67,7 +67,7 @@ typedef struct {
   const char *device;      /* --device NAME; NULL: none */
   convck_range range;      /* the device's range, or the widest of cases/devices.yaml */
   const char *cases_dir;
-  const char *chart;       /* --chart FILE.png; NULL: none */
+  const char *chart;       /* --chart FILE.png or FILE.svg; NULL: none */
   const char *given[OPT_END - OPT_SPEED]; /* the value of each option given once */
   int json;
 } convert_args;
@@ -117,7 +117,8 @@ static void print_help(void) {
       "  --speed-uncertainty V   uncertainty of v [mm/s], default 0\n"
       "  --momentum-uncertainty P  uncertainty of p [N s], default 0\n"
       "  --cases DIR             the cases/ folder (default: $PFMD_CASES, else the installed cases)\n"
-      "  --chart FILE.png        draw each trace with t0, t_max, p and p_app (FILE_2.png, ... for more)\n"
+      "  --chart FILE.png        draw each trace with t0, t_max, p and p_app (FILE_2.png, ... for more);\n"
+      "                          FILE.svg: the same chart as SVG\n"
       "  --json                  print the results as JSON\n"
       "  --help                  show this text\n\n"
       "Units: a header's unit is used (an option contradicting it is an error). Where the file names none\n"
@@ -203,7 +204,9 @@ static int apply_option(const units_system *sys, int code, const char *arg, conv
     case OPT_DMOMENTUM:
       return cli_quantity(sys, "momentum-uncertainty", arg, "N s", "N s", 1, &a->uncertainty.momentum, err);
     case OPT_CASES: a->cases_dir = arg; return 0;
-    case OPT_CHART: a->chart = arg; return 0;
+    case OPT_CHART:
+      a->chart = arg;
+      return charts_path_format(arg) ? 0 : cli_usage(err, "chart", "expected a file name ending in .png or .svg, not '%s'", arg);
     case OPT_JSON: a->json = 1; return 0;
     case OPT_HELP: print_help(); return -1;
     default: return cli_fail(err, "unknown option '%s' (run '" PROG " --help')", arg ? arg : "?");
@@ -502,7 +505,7 @@ static void print_table(const convert_args *a, const convert_speeds *sp) {
   for (size_t w = 0; w < sp->warning_count; w++) printf("  warning: %s\n", sp->warnings[w]);
 }
 
-/* Draws trace i into the --chart file: FILE.png for the first, FILE_2.png, ... for the others. */
+/* Draws trace i into the --chart file: FILE.png (or .svg) for the first, FILE_2.png, ... for the others. */
 static int write_charts(const convert_args *a, char *err) {
   for (size_t i = 0; a->chart && i < a->count; i++) {
     char path[1200], title[256];

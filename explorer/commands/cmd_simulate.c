@@ -133,7 +133,7 @@ static const sim_option sim_options[O_COUNT] = {
     [O_TRACE] = {OWN(KIND_PATH, "trace"), "Output", "FILE.csv", "none",
                  "write time_s,force_N at every step (+ FILE_recorded.csv with --device)"},
     [O_CHART] = {OWN(KIND_PATH, "chart"), "Output", "FILE.png", "none",
-                 "draw the load-cell trace with t0, t_max, the area p and the triangle p_app"},
+                 "draw the load-cell trace with t0, t_max, the area p and the triangle p_app (FILE.svg: as SVG)"},
     [O_JSON] = {OWN(KIND_FLAG, "json"), "Output", NULL, NULL, "print the results as one JSON object"},
     [O_HELP] = {OWN(KIND_FLAG, "help"), "Output", NULL, NULL, "show this text"},
 };
@@ -464,6 +464,8 @@ static int build_setup(const units_system *sys, const sim_args *args, sim_setup 
   s->trace_path = args->given[O_TRACE];
   s->chart_path = args->given[O_CHART];
   if (s->chart_path && s->chart_path[0] == '\0') return cli_usage(err, "chart", "empty file name");
+  if (s->chart_path && !charts_path_format(s->chart_path))
+    return cli_usage(err, "chart", "expected a file name ending in .png or .svg, not '%s'", s->chart_path);
   if (s->trace_path && s->trace_path[0] == '\0') return cli_usage(err, "trace", "empty file name");
   s->json = args->given[O_JSON] != NULL;
   char why[CLI_ERR_SIZE] = "";

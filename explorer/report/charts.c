@@ -6,6 +6,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 
 #include "base/error.h"
 #include "explorer/io/outfile.h"
@@ -22,12 +23,20 @@ static int with_extension(const char *path, const char *ext, char *out, size_t s
   return 0;
 }
 
+int charts_path_format(const char *path) {
+  size_t n = path ? strlen(path) : 0;
+  if (n < 4) return 0;
+  if (strcasecmp(path + n - 4, ".png") == 0) return CHARTS_PNG;
+  return strcasecmp(path + n - 4, ".svg") == 0 ? CHARTS_SVG : 0;
+}
+
 int charts_save(vis_figure *fig, const char *path, int formats, char *msg, size_t size) {
   unsigned char *png = NULL, *svg = NULL;
   size_t png_n = 0, svg_n = 0;
   char why[512] = "", svg_path[1400];
   int want_png = formats & CHARTS_PNG, want_svg = (formats & CHARTS_SVG) != 0;
   int named_png = with_extension(path, ".svg", svg_path, sizeof svg_path) == 0; /* else no SVG beside it */
+  if ((formats & CHARTS_TRACE) && !want_png) named_png = snprintf(svg_path, sizeof svg_path, "%s", path) > 0;
   if (want_svg && !named_png) {
     vis_figure_free(fig);
     return err_set(msg, size, -1, "%s: a chart's name must end in .png", path);

@@ -53,7 +53,8 @@ typedef struct {
   void *context;                /* passed to on_chart */
 } charts_sweep_options;
 
-/* Fills *options: one thread, PNG and SVG, no stop flag, no callback. */
+/* Fills *options: one thread, SVG only (a PNG raster on request: README, "Charts"), no stop flag, no
+ * callback. */
 void charts_sweep_options_default(charts_sweep_options *options);
 
 /* Number of charts charts_write_sweep draws for `plan`. */
@@ -72,8 +73,13 @@ int charts_write_sweep(const sweep_plan *plan, store *db, const char *dir, const
 int charts_write_sensitivity(const char *dir, const double m_h[2], const double m_r[2], const double v[2],
                              const double p[2], int formats, char *msg, size_t msg_size);
 
+/* The format a chart file name asks for by its extension: CHARTS_PNG for ".png", CHARTS_SVG for ".svg"
+ * (either case), 0 for any other name (path may be NULL). */
+int charts_path_format(const char *path);
+
 /* Draws one impact trace (seed Fig. 8): force over time, t0 and t_max, the area p shaded and the triangle
- * p_app, into `path` (PNG). Returns 0, or -1 with msg. */
+ * p_app, into `path`, as PNG or SVG by its extension (charts_path_format; another name is refused). Returns 0,
+ * or -1 with msg. */
 int charts_write_trace(const char *path, const char *title, const phys_trace *trace,
                        const phys_trace_features *features, char *msg, size_t msg_size);
 

@@ -27,7 +27,7 @@ typedef struct {
 /* Says "out of memory" in msg; returns -1. */
 int charts_out_of_memory(char *msg, size_t size);
 /* A charts_save format bit: a chart file the user named (simulate/convert --chart), not a sweep's: files
- * beside it are the user's and stay. */
+ * beside it are the user's and stay; with CHARTS_SVG alone, `path` itself gets the SVG. */
 enum { CHARTS_TRACE = 4 };
 
 /* Draws fig once and writes it as `path` (PNG, name ending in ".png") and/or the same name ending in ".svg",

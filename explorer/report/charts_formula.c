@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/error.h"
 #include "explorer/report/charts_draw.h"
 #include "physics/conversion.h"
 
@@ -117,6 +118,8 @@ int charts_write_sensitivity(const char *dir, const double m_h[2], const double 
 
 int charts_write_trace(const char *path, const char *title, const phys_trace *tr, const phys_trace_features *f,
                        char *msg, size_t size) {
+  int format = charts_path_format(path);
+  if (!format) return err_set(msg, size, -1, "%s: a chart's name must end in .png or .svg", path ? path : "(none)");
   double *t = malloc((tr->n + 2) * sizeof *t), *force = malloc((tr->n + 2) * sizeof *force);
   vis_figure *fig = vis_figure_create(CHARTS_W, CHARTS_H);
   if (!t || !force || !fig) {
@@ -158,5 +161,5 @@ int charts_write_trace(const char *path, const char *title, const phys_trace *tr
   snprintf(text, sizeof text, "t_{max} = %.2f ms, F = %.1f N", f->peak_time * 1e3, f->peak_force);
   vis_vline(ax, f->peak_time * 1e3, text, &vl);
   free(t), free(force), free(rt), free(rf);
-  return charts_save(fig, path, CHARTS_PNG | CHARTS_TRACE, msg, size);
+  return charts_save(fig, path, format | CHARTS_TRACE, msg, size);
 }
