@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # tests/cli_charts.sh EXE SOURCE_DIR: the charts and report.html of the default study as a reader gets them —
-# every chart as PNG and as valid SVG (xmllint, else python3's parser) with its text as text; what the
+# every chart as PNG and as valid SVG (--chart-format both; SVG alone by default) (xmllint, else python3's parser) with its text as text; what the
 # charts must say (extrapolated speeds marked and listed, histogram marks, map samples, the limit in no
 # series colour); --chart-format png|svg and a wrong value; then report.html in headless Chromium
 # (tests/browser_report.py: images load, no console error, not blank, A4 PDF <= 30 pages and <= 8 MB).
@@ -12,8 +12,8 @@ trap 'rm -rf "$tmp"' EXIT
 source "$(dirname "$0")/lib.sh"
 
 out="$tmp/sweep"
-"$exe" sweep --output "$out" --quiet >"$tmp/log" 2>&1
-check "the default sweep runs" '[[ $? -eq 0 ]]'
+"$exe" sweep --output "$out" --quiet --chart-format both >"$tmp/log" 2>&1
+check "the default sweep runs (--chart-format both)" '[[ $? -eq 0 ]]'
 charts="$out/charts"
 png=$(ls "$charts"/*.png | wc -l)
 svg=$(ls "$charts"/*.svg | wc -l)
@@ -91,10 +91,10 @@ check "the summary comes first" '[[ $(grep -n "Summary: permissible speeds" "$ou
 check "chart --chart-format png runs" '[[ $? -eq 0 ]]'
 check "chart --chart-format png leaves no older SVG for report.html to show" \
   '[[ $(ls "$out/charts" | grep -c "\.svg$") -eq 0 ]] && grep -q "<img src=\"charts/force_speed_UR10e_3.6kg_KOLROBOT_area8.png\"" "$out/report.html"'
-"$exe" chart "$out/results.sqlite" >/dev/null 2>&1 || fail "chart (both formats again, for the browser test)"
+"$exe" chart "$out/results.sqlite" --chart-format both >/dev/null 2>&1 || fail "chart (both formats again, for the browser test)"
 rm -rf "$tmp/only_svg"
-"$exe" sweep --output "$tmp/only_svg" --quiet --chart-format svg >"$tmp/log" 2>&1
-check "sweep --chart-format svg writes no PNG" '[[ $? -eq 0 && $(ls "$tmp/only_svg/charts" | grep -c "\.png$") -eq 0 && $(ls "$tmp/only_svg/charts" | grep -c "\.svg$") -gt 100 ]]'
+"$exe" sweep --output "$tmp/only_svg" --quiet >"$tmp/log" 2>&1
+check "sweep writes SVG only by default (no PNG)" '[[ $? -eq 0 && $(ls "$tmp/only_svg/charts" | grep -c "\.png$") -eq 0 && $(ls "$tmp/only_svg/charts" | grep -c "\.svg$") -gt 100 ]]'
 expect_error "--chart-format: expected png, svg or both, not 'jpg'" sweep --output "$tmp/x" --chart-format jpg
 expect_error "--chart-format: expected png, svg or both, not 'PNG'" chart "$out/results.sqlite" --chart-format PNG
 

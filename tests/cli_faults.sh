@@ -199,7 +199,7 @@ if mount_tmpfs "$tmp/small" 64k; then
   d="$tmp/small_chart"
   mount_tmpfs "$d" "$(($(du -k "$tmp/ref/results.sqlite" | cut -f1) + 48))k" && cp "$tmp/ref/results.sqlite" "$d/" &&
     cp "$d/results.sqlite" "$tmp/small_chart.bak"
-  expect_fault "chart on a full disk" "no space left|disk is full" "$exe" chart "$d/results.sqlite" --threads 1
+  expect_fault "chart on a full disk" "no space left|disk is full" "$exe" chart "$d/results.sqlite" --threads 1 --chart-format png
   check "chart on a full disk left the store as it was" 'cmp -s "$d/results.sqlite" "$tmp/small_chart.bak"'
   check "chart on a full disk: every PNG complete" 'python3 - "$d" <<"EOF"
 import os, sys

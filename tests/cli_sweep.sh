@@ -9,7 +9,7 @@ source "$(dirname "$0")/lib.sh"
 
 rows() { python3 -c "import csv,sys; print(sum(1 for _ in csv.DictReader(open(sys.argv[1]))))" "$1"; }
 # 1. The seed's test plan: 1500 scenarios, 24 fixed + 96 free configurations, 1200 conversions.
-"$exe" sweep --output "$tmp/a" --threads 2 --quiet >"$tmp/a.out" 2>&1 || fail "default study: $(cat "$tmp/a.out")"
+"$exe" sweep --output "$tmp/a" --threads 2 --quiet --chart-format both >"$tmp/a.out" 2>&1 || fail "default study: $(cat "$tmp/a.out")"
 check "1500 scenarios" '[[ $(rows "$tmp/a/results.csv") -eq 1500 ]]'
 check "24 fixed + 96 x 4 permissible speeds" '[[ $(rows "$tmp/a/permissible_speeds.csv") -eq 408 ]]'
 check "summary over 1200 conversions" \
@@ -19,7 +19,7 @@ check "permissible speeds header" \
 # every method appears with a speed where the body area allows transient contact
 check "five methods" '[[ $(cut -d, -f6 "$tmp/a/permissible_speeds.csv" | sort -u | grep -vc method) -eq 5 ]]'
 
-# Charts and report: every chart of the default study is there, is a PNG and is not blank (a blank
+# Charts and report (--chart-format both): every chart of the default study is there, is a PNG and is not blank (a blank
 # 1600 x 1000 chart compresses to a few kB); the report shows only files that exist.
 check "121 study charts + 24 set-up overviews + 2 sensitivity maps" '[[ $(ls "$tmp/a/charts"/*.png | wc -l) -eq 147 ]]'
 # the companion studies (seed Fig. 2, seed §7) ran into their own folders, with their charts
@@ -52,10 +52,10 @@ EOF'
 check "chart of a missing store: status 2" '[[ $? -eq 2 ]]'
 
 # 2. Determinism: one thread gives the same numbers to the last digit.
-"$exe" sweep --output "$tmp/b" --threads 1 --quiet >/dev/null 2>&1 || fail "one thread"
+"$exe" sweep --output "$tmp/b" --threads 1 --quiet --chart-format both >/dev/null 2>&1 || fail "one thread"
 check "1 vs 2 threads: results.csv identical" 'cmp -s "$tmp/a/results.csv" "$tmp/b/results.csv"'
 check "1 vs 2 threads: permissible_speeds.csv identical" 'cmp -s "$tmp/a/permissible_speeds.csv" "$tmp/b/permissible_speeds.csv"'
-"$exe" chart "$tmp/a/results.sqlite" --threads 1 >/dev/null 2>"$tmp/chart.err" || fail "chart: $(cat "$tmp/chart.err")"
+"$exe" chart "$tmp/a/results.sqlite" --threads 1 --chart-format both >/dev/null 2>"$tmp/chart.err" || fail "chart: $(cat "$tmp/chart.err")"
 check "chart redraws, from the store, the charts a one-thread sweep drew" \
   'cmp -s "$tmp/a/charts/error_histograms.png" "$tmp/b/charts/error_histograms.png" &&
    cmp -s "$tmp/a/charts/force_speed_UR10e_10.2kg_PRMS_area8_free15kg.png" "$tmp/b/charts/force_speed_UR10e_10.2kg_PRMS_area8_free15kg.png"'

@@ -12,7 +12,7 @@ trap 'rm -rf "$tmp"' EXIT
 source "$(dirname "$0")/lib.sh"
 
 now() { date +%s.%N; }
-pngs() { find "$1" -maxdepth 1 -name '*.png' 2>/dev/null | wc -l; }
+chart_files() { find "$1" -maxdepth 1 -name '*.svg' 2>/dev/null | wc -l; }
 last_status() { sqlite3 -readonly "$1/results.sqlite" "select status from runs order by id desc limit 1"; }
 lines() { wc -l <"$1"; }
 
@@ -27,7 +27,7 @@ stop_in_charts() {
   "$exe" sweep --output "$tmp/s" --threads 2 --quiet >"$tmp/stop.out" 2>"$tmp/stop.err" &
   local pid=$! t0
   for _ in $(seq 1 1200); do
-    [[ $(pngs "$tmp/s/charts") -ge 3 ]] && break
+    [[ $(chart_files "$tmp/s/charts") -ge 3 ]] && break
     kill -0 $pid 2>/dev/null || break
     sleep 0.05
   done
@@ -47,7 +47,7 @@ for sig in INT TERM; do
     '[[ $(lines "$tmp/stop.err") -eq 1 ]] &&
      grep -q "interrupted by SIG$sig while drawing the charts of seed_test_plan: its 1500 scenarios and their permissible speeds are stored, [0-9]* of its 147 charts drawn" "$tmp/stop.err"'
   check "SIG$sig in the charts: the run is recorded as interrupted" '[[ $(last_status "$tmp/s") == interrupted ]]'
-  check "SIG$sig in the charts: stopped before the last chart" '[[ $(pngs "$tmp/s/charts") -lt 147 ]]'
+  check "SIG$sig in the charts: stopped before the last chart" '[[ $(chart_files "$tmp/s/charts") -lt 147 ]]'
   check "SIG$sig in the charts: no report.html beside half the charts" '[[ ! -e "$tmp/s/report.html" ]]'
   check "SIG$sig in the charts: no summary printed" '[[ ! -s "$tmp/stop.out" ]]'
 done
@@ -95,7 +95,7 @@ rm -f "$tmp/s/charts/other.png.tmp.$$" "$tmp/s/charts/notes.tmp.txt"
 "$exe" sweep --output "$tmp/s" --threads 2 >"$tmp/full.out" 2>"$tmp/full.err"
 rc=$?
 check "the next run finishes (status $rc)" '[[ $rc -eq 0 && $(last_status "$tmp/s") == finished && -s "$tmp/s/report.html" ]]'
-check "all 147 charts of the study drawn" '[[ $(pngs "$tmp/s/charts") -eq 147 ]]'
+check "all 147 charts of the study drawn" '[[ $(chart_files "$tmp/s/charts") -eq 147 ]]'
 check "the chart phase removed a leftover too" '[[ ! -e "$tmp/s/charts/late.png.tmp.$dead" ]]'
 check "the summary counts the study's own charts and the companions' apart ($(tail -1 "$tmp/full.out"))" \
   'grep -q "report.html and 147 charts in charts/; companion studies in seed_fig2/, seed_section7/ (with 12 charts of their own)" "$tmp/full.out"'
@@ -223,11 +223,11 @@ EOF
 "$exe" sweep "$tmp/names.yaml" --cases "$tmp/cases_names" --threads 2 --quiet >"$tmp/names.out" 2>"$tmp/err" ||
   fail "names study: $(cat "$tmp/err")"
 # per device a force-speed chart and an overview; the histograms and the two sensitivity maps
-check "5 devices, 5 x 2 + 3 charts, none lost ($(pngs "$tmp/names/charts"))" '[[ $(pngs "$tmp/names/charts") -eq 13 ]]'
+check "5 devices, 5 x 2 + 3 charts, none lost ($(chart_files "$tmp/names/charts"))" '[[ $(chart_files "$tmp/names/charts") -eq 13 ]]'
 check "the summary counts them all" 'grep -q "report.html and 13 charts in charts/" "$tmp/names.out"'
-check "a plain name keeps its file name" '[[ -e "$tmp/names/charts/force_speed_UR10e_10.2kg_PRMS_area8_free15kg.png" ]]'
+check "a plain name keeps its file name" '[[ -e "$tmp/names/charts/force_speed_UR10e_10.2kg_PRMS_area8_free15kg.svg" ]]'
 check "PRMS? and PRMS! get a hash each" \
-  '[[ $(find "$tmp/names/charts" -name "force_speed_UR10e_10.2kg_PRMS_-????????_area8_free15kg.png" | wc -l) -eq 2 ]]'
+  '[[ $(find "$tmp/names/charts" -name "force_speed_UR10e_10.2kg_PRMS_-????????_area8_free15kg.svg" | wc -l) -eq 2 ]]'
 check "report.html shows every chart it names" 'python3 - "$tmp/names" <<"EOF"
 import os, re, sys
 d = sys.argv[1]

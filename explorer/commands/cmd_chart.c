@@ -58,7 +58,7 @@ static int collect(int argc, char **argv, int *threads, int *formats, const char
              "Draws the charts (charts/) and report.html of a sweep again from its results store, without\n"
              "simulating; the study and the cases folder are the ones the store's last run recorded (--cases:\n"
              "another). Only results of exactly the parameters the study and case files give are shown; a\n"
-             "damaged store is refused. --chart-format: each chart as PNG, SVG or both (default both).\n");
+             "damaged store is refused. --chart-format: each chart as SVG, PNG or both (default svg).\n");
       return -1;
     }
     if (code == 't') {

@@ -248,7 +248,7 @@ static int check_names(const sweep_plan *p, const chart_task *tasks, size_t n, c
 }
 
 void charts_sweep_options_default(charts_sweep_options *o) {
-  *o = (charts_sweep_options){.threads = 1, .formats = CHARTS_PNG | CHARTS_SVG, .stop = NULL, .on_chart = NULL,
+  *o = (charts_sweep_options){.threads = 1, .formats = CHARTS_SVG, .stop = NULL, .on_chart = NULL,
                               .context = NULL};
 }
 

@@ -24,7 +24,7 @@ typedef struct {
   int fresh;                        /* 1: discard stored results and start over                      */
   int progress;                     /* 1: show each phase's progress on stderr (cli/progress.h)      */
   int no_charts;                    /* 1: skip the charts and report.html                             */
-  int chart_formats;                /* CHARTS_PNG and/or CHARTS_SVG (explorer/report/charts.h); 0: both */
+  int chart_formats;                /* CHARTS_PNG and/or CHARTS_SVG (explorer/report/charts.h); 0: SVG  */
   double commit_interval;           /* [s] finished scenarios are committed at least this often; a kill -9
                                        loses at most those of the last interval and those in flight     */
   const char *output_dir;           /* where results go; NULL: the study's output option             */

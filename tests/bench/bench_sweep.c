@@ -1,6 +1,6 @@
 /* tests/bench/bench_sweep.c: wall time of the default study with 1 and 2 threads, and peak memory of a
- * synthetic study of about 100 000 scenarios, the main job with its charts against --no-charts, and the time
- * to draw every chart (prints tables; not a timed test).
+ * synthetic study of about 100 000 scenarios, the main job with its charts (SVG, the default; also with
+ * PNG) against --no-charts, and the time to draw every chart (prints tables; not a timed test).
  *   build/tests/bench_sweep [repetitions] [--memory]
  */
 #include <stdio.h>
@@ -10,6 +10,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "explorer/report/charts.h"
 #include "explorer/study/cases.h"
 #include "explorer/sweep/sweep.h"
 
@@ -30,9 +31,9 @@ static void die(const char *what, const char *msg) {
 }
 
 /* Median wall time of `reps` fresh runs of `study` with `threads` threads into `dir`, with or without its
- * charts and report. */
+ * charts and report; chart_formats as sweep_options (0: the default, SVG). */
 static double time_run(const cases_study *study, int threads, int reps, const char *dir, int charts,
-                       size_t *scenarios) {
+                       int chart_formats, size_t *scenarios) {
   double t[16];
   char msg[768];
   for (int k = 0; k < reps; k++) {
@@ -42,6 +43,7 @@ static double time_run(const cases_study *study, int threads, int reps, const ch
     o.fresh = 1;
     o.output_dir = dir;
     o.no_charts = !charts;
+    o.chart_formats = chart_formats;
     sweep_report r;
     if (sweep_run(study, &o, &r, msg, sizeof msg) != 0) die("sweep", msg);
     t[k] = r.seconds;
@@ -92,18 +94,20 @@ int main(int argc, char **argv) {
   const cases_study *study = cases_find_study(&set, "seed_test_plan");
   if (!study) die("cases", "no seed_test_plan study");
   size_t n = 0;
-  double t1 = time_run(study, 1, reps, dir, 0, &n);
-  double t2 = time_run(study, 2, reps, dir, 0, &n);
-  double main_job = time_run(study, 2, reps, dir, 1, &n);
+  double t1 = time_run(study, 1, reps, dir, 0, 0, &n);
+  double t2 = time_run(study, 2, reps, dir, 0, 0, &n);
+  double main_job = time_run(study, 2, reps, dir, 1, 0, &n);
+  double with_png = time_run(study, 2, reps, dir, 1, CHARTS_PNG | CHARTS_SVG, &n);
   printf("default study (seed_test_plan, %zu scenarios, all permissible speeds and exports), median of %d\n", n,
          reps);
   printf("%8s %10s %14s\n", "threads", "wall [s]", "scenarios/s");
   printf("%8d %10.2f %14.0f\n", 1, t1, n / t1);
   printf("%8d %10.2f %14.0f\n", 2, t2, n / t2);
   printf("speed-up 1 -> 2 threads: %.2fx\n", t1 / t2);
-  printf("\nmain job (fresh, 2 threads, all charts as PNG and SVG, report.html): %.2f s, %.2fx the run with "
+  printf("\nmain job (fresh, 2 threads, all charts as SVG, report.html): %.2f s, %.2fx the run with "
          "--no-charts (%.2f s), median of %d\n", main_job, main_job / t2, t2, reps);
-  printf("\ndrawing every chart and report.html of the default study from its store, median of %d\n", reps);
+  printf("the same with every chart also as PNG (--chart-format both): %.2f s, %.2fx\n", with_png, with_png / t2);
+  printf("\ndrawing every chart (SVG) and report.html of the default study from its store, median of %d\n", reps);
   printf("%8s %10s %8s\n", "threads", "wall [s]", "charts");
   for (int threads = 1; threads <= 2; threads++) {
     double t[16];
