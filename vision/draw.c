@@ -105,6 +105,7 @@ static vis_status lay_and_draw(vis_ctx *c, vis_layout *L, vis_axes *ax) {
 static vis_status render_outputs(vis_ctx *c, const vis_draw_outputs *out, char *msg, size_t msg_size) {
   const vis_figure *fig = c->fig;
   vis_status st = VIS_OK;
+  if (out->visit) out->visit(c->dl.ops, c->dl.count, out->visit_context);
   if (out->rgb)
     st = vis_backend_render(c->dl.ops, c->dl.count, fig->width, fig->height, fig->theme.background, 0, out->rgb,
                             out->rgb_size, msg, msg_size);
@@ -157,6 +158,13 @@ vis_status vis_draw_figure(vis_figure *fig, const vis_draw_outputs *out) {
   snprintf(fig->message, sizeof fig->message, "%s", c.warn);
   ctx_release(&c);
   return VIS_OK;
+}
+
+vis_status vis_draw_visit(vis_figure *fig, void (*visit)(const vis_op *ops, size_t count, void *context),
+                          void *context) {
+  if (!fig || !visit) return VIS_ERR_INVALID;
+  vis_draw_outputs out = {.visit = visit, .visit_context = context};
+  return vis_draw_figure(fig, &out);
 }
 
 vis_status vis_draw_axes_geometry(vis_axes *ax, double rect[4], vis_transform *x_map, vis_transform *y_map) {

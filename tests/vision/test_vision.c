@@ -1,5 +1,6 @@
 /* tests/vision/test_vision.c: ticks and scaling, contours on analytic fields, pixels landing where their
- * data say, and every bad-data case giving a status or a "no data" chart instead of a crash. */
+ * data say, and every bad-data case giving a status or a "no data" chart instead of a crash (labels and
+ * colours: test_vision_labels.c; the SVG backend: test_vision_svg.c). */
 #include <math.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -13,81 +14,17 @@
 
 #include "vision/chart.h"
 #include "vision/contour.h"
-#include "vision/draw.h"     /* vis_draw_axes_labels: where labels went */
 #include "vision/internal.h" /* vis_colormap_at: the expected colours */
 #include "vision/ticks.h"
 
-/* ---- helpers ---- */
+#include "tests/vision/vision_support.h"
 
-/* |a - b| <= eps (this cmocka has no assert_double_equal) */
-#define assert_near(a, b, eps)                                                                            \
-  do {                                                                                                    \
-    double a_ = (a), b_ = (b), e_ = (eps);                                                                \
-    if (!(fabs(a_ - b_) <= e_)) fail_msg("%s = %.17g, expected %.17g +- %g", #a, a_, b_, e_);             \
-  } while (0)
+/* ---- helpers ---- */
 
 static int is_nice(double step) {
   double e = floor(log10(step));
   double m = step / pow(10.0, e);
   return fabs(m - 1.0) < 1e-9 || fabs(m - 2.0) < 1e-9 || fabs(m - 5.0) < 1e-9 || fabs(m - 10.0) < 1e-9;
-}
-
-typedef struct {
-  unsigned char *rgb;
-  int w, h;
-} image;
-
-static image render(vis_figure *fig) {
-  image im = {NULL, 0, 0};
-  char msg[512];
-  vis_status st = vis_figure_render_rgb(fig, &im.rgb, &im.w, &im.h, msg, sizeof msg);
-  if (st != VIS_OK) fprintf(stderr, "render: %s: %s\n", vis_status_text(st), msg);
-  assert_int_equal(st, VIS_OK);
-  assert_non_null(im.rgb);
-  return im;
-}
-
-static vis_color pixel(const image *im, double x, double y) {
-  int ix = (int)lround(x), iy = (int)lround(y);
-  assert_true(ix >= 0 && iy >= 0 && ix < im->w && iy < im->h);
-  const unsigned char *p = im->rgb + ((size_t)iy * im->w + ix) * 3;
-  return ((vis_color)p[0] << 16) | ((vis_color)p[1] << 8) | p[2];
-}
-
-/* Largest channel difference between two colours. */
-static int color_distance(vis_color a, vis_color b) {
-  int d = 0;
-  for (int s = 0; s <= 16; s += 8) {
-    int x = (int)((a >> s) & 0xFF) - (int)((b >> s) & 0xFF);
-    if (abs(x) > d) d = abs(x);
-  }
-  return d;
-}
-
-/* 1 when some pixel within r px of (x, y) is within tol of colour c. */
-static int colour_near(const image *im, double x, double y, int r, vis_color c, int tol) {
-  for (int dy = -r; dy <= r; dy++)
-    for (int dx = -r; dx <= r; dx++) {
-      int ix = (int)lround(x) + dx, iy = (int)lround(y) + dy;
-      if (ix < 0 || iy < 0 || ix >= im->w || iy >= im->h) continue;
-      if (color_distance(pixel(im, ix, iy), c) <= tol) return 1;
-    }
-  return 0;
-}
-
-/* An axes with fixed ranges [0, 10] x [0, 10], no grid, no legend. */
-static vis_axes *plain_axes(vis_figure *fig) {
-  vis_axes_options o;
-  vis_axes_options_default(&o);
-  o.x_min = 0;
-  o.x_max = 10;
-  o.y_min = 0;
-  o.y_max = 10;
-  o.grid = 0;
-  o.legend = VIS_LEGEND_NONE;
-  vis_axes *ax = vis_axes_create(fig, &o);
-  assert_non_null(ax);
-  return ax;
 }
 
 /* ---- ticks ---- */
@@ -860,147 +797,6 @@ static void test_extreme_values_do_not_crash(void **state) {
   vis_figure_free(fig);
 }
 
-/* A force-speed chart with crowded reference lines: no two labels overlap, all stay inside the plot, and
- * the legend covers no marker. */
-static void test_labels_never_overlap(void **state) {
-  (void)state;
-  vis_figure *fig = vis_figure_create(1600, 1000);
-  vis_axes_options o;
-  vis_axes_options_default(&o);
-  o.x_label = "robot speed v [mm/s]";
-  o.y_label = "peak force F [N]";
-  o.x_min = 0;
-  o.y_min = 0;
-  vis_axes *ax = vis_axes_create(fig, &o);
-  double v[7], f[7];
-  for (int i = 0; i < 7; i++) {
-    v[i] = 50 + 100 * i;
-    f[i] = 1.07 * v[i];
-  }
-  vis_style m = vis_style_markers(VIS_COLOR_FIXED, VIS_MARKER_CIRCLE, "fixed PFMD");
-  assert_int_equal(vis_plot(ax, v, f, 7, &m), VIS_OK);
-  double lv[2] = {0, 700}, lf[2] = {0, 430};
-  vis_style line = vis_style_line(VIS_COLOR_CONVERTED, VIS_LINE_SOLID, "converted with p");
-  assert_int_equal(vis_plot(ax, lv, lf, 2, &line), VIS_OK);
-  assert_int_equal(vis_hline(ax, 280, "limit F_{max} = 280 N", NULL), VIS_OK);
-  const double speeds[] = {261, 300, 447, 454, 459, 462};
-  for (int k = 0; k < 6; k++) {
-    char text[64];
-    snprintf(text, sizeof text, "v_{%d} = %.0f mm/s", k, speeds[k]);
-    vis_style s = vis_style_line(vis_palette(k), VIS_LINE_DOTTED, NULL);
-    assert_int_equal(vis_vline(ax, speeds[k], text, &s), VIS_OK);
-  }
-  assert_int_equal(vis_note(ax, "6 methods"), VIS_OK);
-  double boxes[32][4], l, t, r, b;
-  size_t n = 0;
-  assert_int_equal(vis_draw_axes_labels(ax, boxes, 32, &n), VIS_OK);
-  assert_int_equal(vis_axes_plot_area(ax, &l, &t, &r, &b), VIS_OK);
-  assert_true(n >= 8); /* hline, six vlines, note (and the legend when inside) */
-  for (size_t i = 0; i < n; i++) {
-    assert_true(boxes[i][0] >= l - 0.5 && boxes[i][2] <= r + 0.5 && boxes[i][1] >= t - 0.5 && boxes[i][3] <= b + 0.5);
-    for (size_t j = i + 1; j < n; j++) {
-      int overlap = boxes[i][0] < boxes[j][2] && boxes[j][0] < boxes[i][2] && boxes[i][1] < boxes[j][3] &&
-                    boxes[j][1] < boxes[i][3];
-      if (overlap) fail_msg("label boxes %zu and %zu overlap", i, j);
-    }
-  }
-  /* no box hides a marker */
-  for (int k = 0; k < 7; k++) {
-    double px, py;
-    assert_int_equal(vis_axes_data_to_pixel(ax, v[k], f[k], &px, &py), VIS_OK);
-    for (size_t i = 0; i < n; i++)
-      assert_false(px > boxes[i][0] - 7 && px < boxes[i][2] + 7 && py > boxes[i][1] - 7 && py < boxes[i][3] + 7);
-  }
-  vis_figure_free(fig);
-}
-
-/* Text is at least ~14 px high on the default figure, and grows with the figure. */
-static void test_text_sizes(void **state) {
-  (void)state;
-  vis_theme th;
-  vis_theme_default(&th);
-  assert_true(th.tick_size >= 14.0 && th.legend_size >= 14.0 && th.annotation_size >= 14.0);
-  assert_true(th.label_size >= th.tick_size && th.title_size > th.label_size);
-  vis_theme big = th;
-  vis_theme_scale(&big, 2.0);
-  assert_near(big.tick_size, 2.0 * th.tick_size, 1e-12);
-  assert_int_equal(big.title_thickness, 2 * th.title_thickness);
-  vis_theme same = th;
-  vis_theme_scale(&same, 100.0); /* out of range: unchanged */
-  assert_near(same.tick_size, th.tick_size, 0.0);
-  /* a rendered capital of the tick labels is >= 14 px high: measure the "0" under the y axis */
-  vis_figure *fig = vis_figure_create(1600, 1000);
-  vis_axes_options o;
-  vis_axes_options_default(&o);
-  o.x_min = o.y_min = 0;
-  o.x_max = o.y_max = 1;
-  o.grid = 0;
-  vis_axes *ax = vis_axes_create(fig, &o);
-  double x[2] = {0, 1};
-  assert_int_equal(vis_plot(ax, x, x, 2, NULL), VIS_OK);
-  double l, t, r, b;
-  assert_int_equal(vis_axes_plot_area(ax, &l, &t, &r, &b), VIS_OK);
-  image im = render(fig);
-  /* dark pixels of the tick label "1.0" left of the top of the y axis */
-  int top = -1, bottom = -1;
-  for (int y = (int)fmax(0, t - 30); y <= (int)t + 30; y++)
-    for (int xx = (int)fmax(0, l - 80); xx < (int)l - 12; xx++)
-      if (color_distance(pixel(&im, xx, y), 0x000000u) < 120) {
-        if (top < 0) top = y;
-        bottom = y;
-      }
-  assert_true(top >= 0);
-  assert_true(bottom - top + 1 >= 14);
-  vis_free(im.rgb);
-  vis_figure_free(fig);
-}
-
-/* The SVG backend: one drawing gives PNG and SVG; the SVG is a document with the figure's text as text
- * (escaped, glyphs the raster strokes written as characters), its clip paths closed, and the same size. */
-static void test_svg_from_the_display_list(void **state) {
-  (void)state;
-  vis_figure *fig = vis_figure_create(800, 500);
-  vis_figure_set_title(fig, "speeds & forces <UR10e>");
-  vis_axes_options o;
-  vis_axes_options_default(&o);
-  o.x_label = "\xce\x94x_{rel} [%]";
-  o.y_label = "F [N]";
-  vis_axes *ax = vis_axes_create(fig, &o);
-  double x[] = {1, 2, 3, 4}, y[] = {2, 3, 5, 4};
-  vis_style st = vis_style_line(VIS_COLOR_FIXED, VIS_LINE_SOLID, "fixed PFMD");
-  assert_int_equal(vis_plot(ax, x, y, 4, &st), VIS_OK);
-  assert_int_equal(vis_hline(ax, 4.5, "limit 4.5 N", NULL), VIS_OK);
-  unsigned char *png = NULL, *svg = NULL;
-  size_t png_n = 0, svg_n = 0;
-  char msg[256];
-  assert_int_equal(vis_figure_draw(fig, &png, &png_n, &svg, &svg_n, msg, sizeof msg), VIS_OK);
-  assert_non_null(png);
-  assert_true(png_n > 1000 && memcmp(png + 1, "PNG", 3) == 0);
-  assert_non_null(svg);
-  const char *text = (const char *)svg;
-  assert_int_equal(strlen(text), svg_n);
-  assert_true(strncmp(text, "<?xml", 5) == 0);
-  assert_non_null(strstr(text, "width=\"800\" height=\"500\""));
-  assert_non_null(strstr(text, "speeds &amp; forces &lt;UR10e&gt;"));
-  assert_null(strstr(text, "<UR10e>"));
-  assert_non_null(strstr(text, ">fixed PFMD</tspan>"));
-  assert_non_null(strstr(text, ">limit 4.5 N</tspan>"));
-  assert_non_null(strstr(text, ">\xce\x94</tspan>")); /* the Delta the raster draws as strokes */
-  assert_non_null(strstr(text, ">rel</tspan>"));            /* the subscript as its own run */
-  size_t opened = 0, closed = 0;
-  for (const char *p = text; (p = strstr(p, "<g clip-path")); p++) opened++;
-  for (const char *p = text; (p = strstr(p, "</g>")); p++) closed++;
-  assert_true(opened >= 1 && opened == closed);
-  assert_non_null(strstr(text, "</svg>\n"));
-  vis_free(png);
-  vis_free(svg);
-  assert_int_equal(vis_figure_svg(fig, &svg, &svg_n, msg, sizeof msg), VIS_OK);
-  assert_true(svg_n > 1000);
-  vis_free(svg);
-  assert_int_equal(vis_figure_draw(fig, NULL, NULL, NULL, NULL, msg, sizeof msg), VIS_ERR_INVALID);
-  vis_figure_free(fig);
-}
-
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_nice_step),
@@ -1023,9 +819,6 @@ int main(void) {
       cmocka_unit_test(test_text_markup_and_glyphs),
       cmocka_unit_test(test_histogram_edges),
       cmocka_unit_test(test_extreme_values_do_not_crash),
-      cmocka_unit_test(test_labels_never_overlap),
-      cmocka_unit_test(test_text_sizes),
-      cmocka_unit_test(test_svg_from_the_display_list),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
