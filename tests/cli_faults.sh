@@ -158,8 +158,11 @@ fi
 full=/dev/full
 mknod "$tmp/full" c 1 7 2>/dev/null && full="$tmp/full"
 expect_fault "simulate --trace to a full disk" "no space left" "$exe" simulate --trace "$full"
+# a chart's name says its format (.png or .svg): the node again, under such a name
+mknod "$tmp/full.png" c 1 7 2>/dev/null || ln -s /dev/full "$tmp/full.png"
 expect_fault "convert --chart to a full disk" "no space left" \
-  "$exe" convert "$tmp/trace.csv" --speed 300 --free-mass 10 --chart "$full"
+  "$exe" convert "$tmp/trace.csv" --speed 300 --free-mass 10 --chart "$tmp/full.png"
+check "full.png is still the device" '[[ -c $tmp/full.png ]]'
 expect_fault "synth --out to a full disk" "no space left" "$exe" synth --out "$full" --speed 200
 check "$full is still the device" '[[ -c $full ]]'
 # A sweep on a tiny file system: it fails where the space runs out (schema, scenarios, speeds or an

@@ -18,11 +18,8 @@
 
 #include "tests/vision/vision_support.h"
 
-/* A force-speed chart with crowded reference lines: no two labels overlap, all stay inside the plot, and
- * the legend covers no marker. */
-static void test_labels_never_overlap(void **state) {
-  (void)state;
-  vis_figure *fig = vis_figure_create(1600, 1000);
+/* Axes as a force-speed chart has them: speed and force from 0, the legend where it fits. */
+static vis_axes *charts_like_axes(vis_figure *fig) {
   vis_axes_options o;
   vis_axes_options_default(&o);
   o.x_label = "robot speed v [mm/s]";
@@ -30,6 +27,16 @@ static void test_labels_never_overlap(void **state) {
   o.x_min = 0;
   o.y_min = 0;
   vis_axes *ax = vis_axes_create(fig, &o);
+  assert_non_null(ax);
+  return ax;
+}
+
+/* A force-speed chart with crowded reference lines: no two labels overlap, all stay inside the plot, and
+ * the legend covers no marker. */
+static void test_labels_never_overlap(void **state) {
+  (void)state;
+  vis_figure *fig = vis_figure_create(1600, 1000);
+  vis_axes *ax = charts_like_axes(fig);
   double v[7], f[7];
   for (int i = 0; i < 7; i++) {
     v[i] = 50 + 100 * i;
@@ -113,19 +120,6 @@ static void test_text_sizes(void **state) {
   vis_figure_free(fig);
 }
 /* ---- the display list of a crowded force-speed chart ---- */
-
-/* Axes as a force-speed chart has them: speed and force from 0, the legend where it fits. */
-static vis_axes *charts_like_axes(vis_figure *fig) {
-  vis_axes_options o;
-  vis_axes_options_default(&o);
-  o.x_label = "robot speed v [mm/s]";
-  o.y_label = "peak force F [N]";
-  o.x_min = 0;
-  o.y_min = 0;
-  vis_axes *ax = vis_axes_create(fig, &o);
-  assert_non_null(ax);
-  return ax;
-}
 
 enum { MAX_SEEN = 4096 };
 
