@@ -1,8 +1,8 @@
 /* vision/svg.c: the SVG backend of vision/ (internal.h): the display list that the OpenCV adapter rasterises,
  * written as an SVG document instead, so that a chart stays sharp at any size and its text stays text.
  *
- * Same geometry as the raster: every op is in figure pixels (the SVG's user units), lines keep their
- * widths, text sits where the raster puts it, each run stretched (textLength) to the width the Hershey font
+ * Same geometry as the raster: every op is in figure pixels (the SVG's user units), lines as wide as the
+ * raster draws them, text sits where the raster puts it, each run stretched (textLength) to the width the Hershey font
  * measured, so that a label never grows over what the layout kept clear for it whatever font the viewer
  * has. Glyphs the Hershey fonts lack are written as their characters. Heat-map pixels are an embedded PNG.
  */
@@ -94,6 +94,13 @@ static void put_escaped(svg_buf *b, const char *s) {
   }
 }
 
+/* The width the raster's anti-aliased lines and circle outlines of thickness t really cover: OpenCV rounds
+ * the half width up to a whole pixel and adds a pixel and a half of blending (measured: 1 -> 1.4, 2 -> 3.6,
+ * 3 and 4 -> 5.6, 6 -> 7.6 px), so that the SVG shows lines as heavy as the PNG's. */
+static double raster_width(int t) {
+  return t <= 1 ? 1.4 : 2.0 * ((t + 1) / 2) + 1.6;
+}
+
 static void put_points(svg_buf *b, const vis_point *p, size_t n) {
   for (size_t k = 0; k < n; k++) put(b, "%s%.2f,%.2f", k ? " " : "", num(p[k].x), num(p[k].y));
 }
@@ -106,8 +113,8 @@ static void polyline(svg_buf *b, const vis_op *op) {
         num(op->points[0].y), fmax(1.0, 0.75 * t), op->color);
     return;
   }
-  put(b, "<%s fill=\"none\" stroke=\"#%06X\" stroke-width=\"%d\" stroke-linejoin=\"round\" stroke-linecap=\"round\" "
-         "points=\"", op->closed ? "polygon" : "polyline", op->color, t);
+  put(b, "<%s fill=\"none\" stroke=\"#%06X\" stroke-width=\"%.1f\" stroke-linejoin=\"round\" stroke-linecap=\"round\" "
+         "points=\"", op->closed ? "polygon" : "polyline", op->color, raster_width(t));
   put_points(b, op->points, op->count);
   put(b, "\"/>\n");
 }
@@ -125,7 +132,7 @@ static void circle(svg_buf *b, const vis_op *op) {
   if (!(op->radius > 0.0) || !isfinite(op->radius) || op->radius > 1e4) return;
   put(b, "<circle cx=\"%.2f\" cy=\"%.2f\" r=\"%.2f\"", num(op->x), num(op->y), op->radius);
   if (op->thickness <= 0) put(b, " fill=\"#%06X\"", op->color);
-  else put(b, " fill=\"none\" stroke=\"#%06X\" stroke-width=\"%d\"", op->color, op->thickness);
+  else put(b, " fill=\"none\" stroke=\"#%06X\" stroke-width=\"%.1f\"", op->color, raster_width(op->thickness));
   if (op->alpha < 0.999) put(b, " opacity=\"%.3f\"", op->alpha);
   put(b, "/>\n");
 }

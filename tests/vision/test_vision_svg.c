@@ -1,5 +1,5 @@
 /* tests/vision/test_vision_svg.c: the SVG backend — one drawing gives PNG and SVG from the same display
- * list; the SVG is a document of the figure's size with its text as text. */
+ * list; the SVG is a document of the figure's size with its text as text and lines as heavy as the PNG's. */
 #include <math.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -58,10 +58,49 @@ static void test_svg_from_the_display_list(void **state) {
   assert_int_equal(vis_figure_draw(fig, NULL, NULL, NULL, NULL, msg, sizeof msg), VIS_ERR_INVALID);
   vis_figure_free(fig);
 }
+/* Lines in the SVG are as heavy as in the PNG: the stroke width of a horizontal 3 px line equals the width
+ * its anti-aliased raster covers (summed coverage across the line), within half a pixel. */
+static void test_svg_line_width_as_raster(void **state) {
+  (void)state;
+  vis_figure *fig = vis_figure_create(400, 300);
+  vis_axes_options o;
+  vis_axes_options_default(&o);
+  o.x_min = o.y_min = 0;
+  o.x_max = o.y_max = 10;
+  o.grid = 0;
+  o.legend = VIS_LEGEND_NONE;
+  vis_axes *ax = vis_axes_create(fig, &o);
+  double x[2] = {0, 10}, y[2] = {5, 5};
+  vis_style st = vis_style_line(VIS_COLOR_FIXED, VIS_LINE_SOLID, NULL);
+  assert_true(st.line_width == 3.0);
+  assert_int_equal(vis_plot(ax, x, y, 2, &st), VIS_OK);
+  unsigned char *rgb = NULL, *svg = NULL;
+  int w = 0, h = 0;
+  size_t n = 0;
+  char msg[256];
+  assert_int_equal(vis_figure_render_rgb(fig, &rgb, &w, &h, msg, sizeof msg), VIS_OK);
+  assert_int_equal(vis_figure_svg(fig, &svg, &n, msg, sizeof msg), VIS_OK);
+  double left, top, right, bottom, covered = 0.0;
+  assert_int_equal(vis_axes_plot_area(ax, &left, &top, &right, &bottom), VIS_OK);
+  int column = (int)(0.5 * (left + right));
+  for (int row = (int)top; row < (int)bottom; row++) { /* red: 255 on white, 0 on the blue; grey (frame) skipped */
+    const unsigned char *px = rgb + ((size_t)row * w + column) * 3;
+    if (px[2] > px[0] + 30) covered += (255.0 - px[0]) / 255.0;
+  }
+  const char *line = strstr((const char *)svg, "<polyline fill=\"none\" stroke=\"#0072B2\" stroke-width=\"");
+  assert_non_null(line);
+  double stroke = atof(line + strlen("<polyline fill=\"none\" stroke=\"#0072B2\" stroke-width=\""));
+  if (fabs(stroke - covered) > 0.5) fail_msg("SVG stroke %.2f px, raster %.2f px", stroke, covered);
+  assert_true(covered > 4.0); /* heavier than the nominal 3 px: what the SVG must match */
+  vis_free(rgb);
+  vis_free(svg);
+  vis_figure_free(fig);
+}
 
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_svg_from_the_display_list),
+      cmocka_unit_test(test_svg_line_width_as_raster),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
