@@ -13,6 +13,8 @@
 
 #include "vision/chart.h"
 
+#include "tests/vision/vision_support.h"
+
 /* The SVG backend: one drawing gives PNG and SVG; the SVG is a document with the figure's text as text
  * (escaped, glyphs the raster strokes written as characters), its clip paths closed, and the same size. */
 static void test_svg_from_the_display_list(void **state) {
@@ -58,18 +60,13 @@ static void test_svg_from_the_display_list(void **state) {
   assert_int_equal(vis_figure_draw(fig, NULL, NULL, NULL, NULL, msg, sizeof msg), VIS_ERR_INVALID);
   vis_figure_free(fig);
 }
+
 /* Lines in the SVG are as heavy as in the PNG: the stroke width of a horizontal 3 px line equals the width
  * its anti-aliased raster covers (summed coverage across the line), within half a pixel. */
 static void test_svg_line_width_as_raster(void **state) {
   (void)state;
   vis_figure *fig = vis_figure_create(400, 300);
-  vis_axes_options o;
-  vis_axes_options_default(&o);
-  o.x_min = o.y_min = 0;
-  o.x_max = o.y_max = 10;
-  o.grid = 0;
-  o.legend = VIS_LEGEND_NONE;
-  vis_axes *ax = vis_axes_create(fig, &o);
+  vis_axes *ax = plain_axes(fig);
   double x[2] = {0, 10}, y[2] = {5, 5};
   vis_style st = vis_style_line(VIS_COLOR_FIXED, VIS_LINE_SOLID, NULL);
   assert_true(st.line_width == 3.0);
