@@ -133,7 +133,7 @@ static const sim_option sim_options[O_COUNT] = {
     [O_TRACE] = {OWN(KIND_PATH, "trace"), "Output", "FILE.csv", "none",
                  "write time_s,force_N at every step (+ FILE_recorded.csv with --device)"},
     [O_CHART] = {OWN(KIND_PATH, "chart"), "Output", "FILE.png", "none",
-                 "draw the load-cell trace with t0, t_max, the area p and the triangle p_app (FILE.svg: as SVG)"},
+                 "draw the load-cell trace with t0, t_max, p and p_app (FILE.svg: as SVG)"},
     [O_JSON] = {OWN(KIND_FLAG, "json"), "Output", NULL, NULL, "print the results as one JSON object"},
     [O_HELP] = {OWN(KIND_FLAG, "help"), "Output", NULL, NULL, "show this text"},
 };
