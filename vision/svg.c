@@ -1,8 +1,8 @@
 /* vision/svg.c: the SVG backend of vision/ (internal.h): the display list that the OpenCV adapter rasterises,
  * written as an SVG document instead, so that a chart stays sharp at any size and its text stays text.
  *
- * Same geometry as the raster: every op is in figure pixels (the SVG's user units), lines keep their
- * widths, text sits where the raster puts it, each run stretched (textLength) to the width the Hershey font
+ * Same geometry as the raster: every op is in figure pixels (the SVG's user units), lines as wide as the
+ * raster draws them, text sits where the raster puts it, each run stretched (textLength) to the width the Hershey font
  * measured, so that a label never grows over what the layout kept clear for it whatever font the viewer
  * has. Glyphs the Hershey fonts lack are written as their characters. Heat-map pixels are an embedded PNG.
  */
@@ -74,6 +74,14 @@ static double num(double v) {
   return v < -1e6 ? -1e6 : v > 1e6 ? 1e6 : v;
 }
 
+/* One byte appended (text is written byte by byte: no printf per character). */
+static void put_byte(svg_buf *b, char c) {
+  reserve(b, 1);
+  if (b->failed) return;
+  b->data[b->len++] = c;
+  b->data[b->len] = '\0';
+}
+
 /* Text with &, <, > and " escaped; bytes below 0x20 dropped (not allowed in XML). */
 static void put_escaped(svg_buf *b, const char *s) {
   for (; s && *s; s++) {
@@ -82,8 +90,15 @@ static void put_escaped(svg_buf *b, const char *s) {
     else if (c == '<') put(b, "&lt;");
     else if (c == '>') put(b, "&gt;");
     else if (c == '"') put(b, "&quot;");
-    else if (c >= 0x20) put(b, "%c", c);
+    else if (c >= 0x20) put_byte(b, (char)c);
   }
+}
+
+/* The width the raster's anti-aliased lines and circle outlines of thickness t really cover: OpenCV rounds
+ * the half width up to a whole pixel and adds a pixel and a half of blending (measured: 1 -> 1.4, 2 -> 3.6,
+ * 3 and 4 -> 5.6, 6 -> 7.6 px), so that the SVG shows lines as heavy as the PNG's. */
+static double raster_width(int t) {
+  return t <= 1 ? 1.4 : 2.0 * ((t + 1) / 2) + 1.6;
 }
 
 static void put_points(svg_buf *b, const vis_point *p, size_t n) {
@@ -98,8 +113,8 @@ static void polyline(svg_buf *b, const vis_op *op) {
         num(op->points[0].y), fmax(1.0, 0.75 * t), op->color);
     return;
   }
-  put(b, "<%s fill=\"none\" stroke=\"#%06X\" stroke-width=\"%d\" stroke-linejoin=\"round\" stroke-linecap=\"round\" "
-         "points=\"", op->closed ? "polygon" : "polyline", op->color, t);
+  put(b, "<%s fill=\"none\" stroke=\"#%06X\" stroke-width=\"%.1f\" stroke-linejoin=\"round\" stroke-linecap=\"round\" "
+         "points=\"", op->closed ? "polygon" : "polyline", op->color, raster_width(t));
   put_points(b, op->points, op->count);
   put(b, "\"/>\n");
 }
@@ -117,7 +132,7 @@ static void circle(svg_buf *b, const vis_op *op) {
   if (!(op->radius > 0.0) || !isfinite(op->radius) || op->radius > 1e4) return;
   put(b, "<circle cx=\"%.2f\" cy=\"%.2f\" r=\"%.2f\"", num(op->x), num(op->y), op->radius);
   if (op->thickness <= 0) put(b, " fill=\"#%06X\"", op->color);
-  else put(b, " fill=\"none\" stroke=\"#%06X\" stroke-width=\"%d\"", op->color, op->thickness);
+  else put(b, " fill=\"none\" stroke=\"#%06X\" stroke-width=\"%.1f\"", op->color, raster_width(op->thickness));
   if (op->alpha < 0.999) put(b, " opacity=\"%.3f\"", op->alpha);
   put(b, "/>\n");
 }
