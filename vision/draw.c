@@ -113,7 +113,8 @@ static vis_status render_outputs(vis_ctx *c, const vis_draw_outputs *out, char *
                             &rgb_size, msg, msg_size);
   if (st == VIS_OK && out->png) {
     st = vis_png_encode(rgb, fig->width, fig->height, 3, out->png, out->png_size);
-    if (st != VIS_OK) snprintf(msg, msg_size, "render: PNG encoding failed%s", st == VIS_ERR_NOMEM ? ": out of memory" : "");
+    if (st != VIS_OK && msg && msg_size)
+      snprintf(msg, msg_size, "render: PNG encoding failed%s", st == VIS_ERR_NOMEM ? ": out of memory" : "");
   }
   if (out->rgb)
     *out->rgb = rgb, *out->rgb_size = rgb_size;
