@@ -37,6 +37,8 @@ import subprocess
 import sys
 import tempfile
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 CASES = os.path.dirname(HERE)
 
@@ -421,6 +423,142 @@ ABLATION = [
 ]
 
 
+# ---- the recalibration (issue 16, item 5): robot, pad and mechanism parameters against (a)(b)(c) at once ----
+
+ROBOT_NOW = [5.29, 12.93, 245.6, 913.6, 131.6]   # a, m_D, c_T, c_D, d_D in cases/ before issue 16
+
+
+def _values(opts):
+    """(robot parameters p5, mechanism values, mechanisms on) from --robot, --set and --on."""
+    import mechanisms as mech
+    p5 = [float(x) for x in opts["robot"].split(",")] if "robot" in opts else list(mech.CHOSEN_ROBOT)
+    v = dict(mech.CHOSEN)
+    for item in filter(None, opts.get("set", "").split(",")):
+        k, x = item.split("=")
+        if k not in v:
+            raise SystemExit("calibrate.py: unknown mechanism parameter %s (one of %s)" % (k, ", ".join(v)))
+        v[k] = float(x)
+    on = dict(mech.CHOSEN_ON)
+    if "on" in opts:
+        on = dict(mech.NONE)
+        for item in filter(None, opts["on"].split(",")):
+            if item == "stop":
+                on["drive"] = "stop"
+            elif item.startswith("pads="):
+                on["pads"] = item[5:]
+            else:
+                on[item] = True
+    return p5, v, on
+
+
+def score(binary, t, p5, v, on):
+    """The 13 figures with these values in the scratch copy t: (rows, test plan summary text)."""
+    import mechanisms as mech
+    t.apply(p5)
+    mech.apply(t.cases, v, on)
+    out = os.path.join(t.dir, "out")
+    fig = figures(binary, t.cases, out)
+    _, summary = run_study(binary, t.cases, os.path.join(t.cases, "studies", "seed_test_plan.yaml"), out + "_c")
+    return mech.figures13(fig, mech.plan_stats(summary)), summary
+
+
+ROBOT_KEYS = {"a": 0, "m_D": 1, "c_T": 2, "c_D": 3, "d_D": 4}
+
+
+def recalibrate(binary, cases, cmd, opts):
+    """score: the 13 figures; scan --grid "k=v:v:v;k=v:v"; refit --free k,k [--iterations N]."""
+    import itertools
+    import mechanisms as mech
+    p5, v, on = _values(opts)
+    wa = float(opts.get("weight-fig2", "0.1"))
+    t = Trial(cases)
+    try:
+        if cmd == "score":
+            mech.print13(score(binary, t, p5, v, on)[0])
+            return 0
+        if cmd == "scan":
+            grid = [(k, [float(x) for x in xs.split(":")]) for k, xs in
+                    (g.split("=") for g in opts["grid"].split(";"))]
+            for combo in itertools.product(*[xs for _, xs in grid]):
+                pp, vv = list(p5), dict(v)
+                for (k, _), x in zip(grid, combo):
+                    if k in ROBOT_KEYS:
+                        pp[ROBOT_KEYS[k]] = x
+                    else:
+                        vv[k] = x
+                rows, _ = score(binary, t, pp, vv, on)
+                print("%s  cost %8.2f  pass %2d  %s" % (" ".join("%s=%s" % (k, fmt(x)) for (k, _), x in zip(grid, combo)),
+                      mech.cost13(rows, wa), sum(r[5] for r in rows),
+                      " ".join("%+.3f" % r[3] for r in rows[4:])), flush=True)
+            return 0
+        free = opts["free"].split(",")
+        best = [float("inf"), None]
+
+        def bounds(k):
+            return BOUNDS[ROBOT_KEYS[k]] if k in ROBOT_KEYS else mech.BANDS[k][:2]
+
+        def f(x):
+            pp, vv, outside = list(p5), dict(v), 0.0
+            for k, xi in zip(free, x):
+                lo, hi = bounds(k)
+                val = min(max(math.exp(xi), lo), hi)
+                outside += math.log(math.exp(xi) / val) ** 2
+                if k in ROBOT_KEYS:
+                    pp[ROBOT_KEYS[k]] = val
+                else:
+                    vv[k] = val
+            rows, _ = score(binary, t, pp, vv, on)
+            c = mech.cost13(rows, wa) + 1e3 * outside
+            if c < best[0]:
+                best[0], best[1] = c, (pp, vv, rows)
+                print("cost %.3f pass %d  %s" % (c, sum(r[5] for r in rows), " ".join(
+                    "%s=%s" % (k, fmt(pp[ROBOT_KEYS[k]] if k in ROBOT_KEYS else vv[k])) for k in free)), flush=True)
+            return c
+
+        start = [math.log(pp) for pp in ((p5[ROBOT_KEYS[k]] if k in ROBOT_KEYS else v[k]) for k in free)]
+        nelder_mead(f, start, float(opts.get("step", "0.2")), int(opts.get("iterations", "20")))
+        pp, vv, rows = best[1]
+        print("best robot:", ",".join(fmt(x) for x in pp))
+        print("best set:", ",".join("%s=%s" % (k, fmt(vv[k])) for k in free if k not in ROBOT_KEYS))
+        mech.print13(rows)
+        return 0
+    finally:
+        t.close()
+
+
+def ablation_file(binary, cases, opts):
+    """The mechanism table: the default study with no mechanism, each alone, all (the real cases/ as they are);
+    written to mechanisms.csv with the real run's study and cases digests."""
+    import json
+    import mechanisms as mech
+    p5, v, on = _values(opts)
+    rows = []
+    study = os.path.join(cases, "studies", "seed_test_plan.yaml")
+    for name, variant in mech.ablation_variants(on):
+        if variant == on:  # all together: the cases as they are, whose digests the file records
+            out = tempfile.mkdtemp(prefix="pfmd_calib_")
+            try:
+                _, summary = run_study(binary, cases, study, os.path.join(out, "o"))
+            finally:
+                shutil.rmtree(out, ignore_errors=True)
+            run = json.loads(summary)["run"]
+        else:
+            t = Trial(cases)
+            try:
+                t.apply(p5)
+                mech.apply(t.cases, v, variant)
+                _, summary = run_study(binary, t.cases, os.path.join(t.cases, "studies", "seed_test_plan.yaml"),
+                                       os.path.join(t.dir, "out"))
+            finally:
+                t.close()
+        rows.append(mech.table_row(name, summary))
+        print(rows[-1], flush=True)
+    path = opts.get("output", os.path.join(HERE, "mechanisms.csv"))
+    mech.write_table(path, "seed_test_plan", run["study_hash"], run["cases_hash"], rows)
+    print("wrote", path)
+    return 0
+
+
 def main(argv):
     if len(argv) < 3:
         print(__doc__)
@@ -487,7 +625,11 @@ def main(argv):
             print("%s  mean dx_rel %+6.1f %%  mean dx_abs %+6.1f N  conservative %5.1f %%  (n = %d)" % (
                 label, 100 * m["mean_dx_rel"], m["mean_dx_abs_N"], 100 * m["share_conservative"], m["count"]))
         return 0
+    if cmd in ("score", "scan", "refit"):
+        return recalibrate(binary, cases, cmd, opts)
     if cmd == "ablation":
+        return ablation_file(binary, cases, opts)
+    if cmd == "ablation-old":
         # issue 16, item 6: the test plan's conversion statistics with each mechanism alone and all together
         import json
         rows = []
