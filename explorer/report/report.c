@@ -9,6 +9,7 @@
 
 #include "explorer/report/charts.h"
 #include "explorer/io/outfile.h"
+#include "explorer/report/mechanisms.h"
 #include "explorer/report/published.h"
 #include "explorer/store/method.h"
 #include "explorer/study/layout.h"
@@ -34,7 +35,7 @@ static void head(FILE *f, const char *study) {
         "td.n{text-align:right;font-variant-numeric:tabular-nums}th{background:#eef3f8}\n"
         "img{width:100%;height:auto;border:1px solid #ddd;margin:6px 0}a.fig{display:block}\n"
         ".pair{display:flex;gap:10px;flex-wrap:wrap}.pair a.fig{width:calc(50% - 8px)}.note{color:#444;font-size:14px}\n"
-        "td.within{color:#006400}td.outside{color:#b00000;font-weight:bold}td.not{color:#666}\n"
+        "p.stale{color:#b00000}td.within{color:#006400}td.outside{color:#b00000;font-weight:bold}td.not{color:#666}\n"
         "td.extrapolated{background:#fff1c7}td.notconservative{color:#b00000;font-weight:bold;background:#fde3e3}\n"
         "table.params td{font-size:13px;padding:2px 6px}td.label{min-width:150px}td.code{font-family:monospace;font-size:12px;word-break:break-all}\n"
         "table.summary td,table.summary th{font-size:13px;padding:2px 6px}\n"
@@ -446,6 +447,7 @@ static void body(FILE *f, const sweep_plan *p, store *db, const cases_study *stu
   metadata(f, db);
   comparison(f, study, db, dir);
   summary(f, study, db, dir);
+  mechanisms_html(f, study, db, esc);
   fputs("<h2>Permissible speeds</h2>\n<p class=note>The speed at which each method's peak force reaches the body "
         "area's transient limit (2 &times; the quasi-static limit of ISO/TS 15066 Table A.2), found by root "
         "finding on simulated forces to 0.5 mm/s and never above the true crossing. &mdash;: none (hover for "

@@ -10,6 +10,7 @@
 
 #include "base/error.h"
 #include "explorer/io/outfile.h"
+#include "explorer/report/mechanisms.h"
 #include "explorer/report/published.h"
 #include "explorer/io/json.h"
 #include "explorer/store/method.h"
@@ -190,7 +191,8 @@ static int write_summary(store *db, const cases_study *study, const char *dir, c
                           "the free PFMD simulated; conservative: dx_abs >= 0");
   computed_payloads_json(study, root);
   if (speed_flags_json(db, root, msg, size) != 0 || configurations_json(db, root, msg, size) != 0 ||
-      comparisons_json(db, study, dir, root, msg, size) != 0) {
+      comparisons_json(db, study, dir, root, msg, size) != 0 ||
+      (mechanisms_json(root, study, db) != 0 && err_set(msg, size, -1, "out of memory writing %s", path))) {
     cJSON_Delete(root);
     return -1;
   }

@@ -32,6 +32,7 @@ add_library(pfmd_fuzz_code STATIC
   ${PROJECT_SOURCE_DIR}/explorer/study/study_published.c
   ${PROJECT_SOURCE_DIR}/explorer/study/study_expand.c
   ${PROJECT_SOURCE_DIR}/explorer/study/cases.c
+  ${PROJECT_SOURCE_DIR}/explorer/study/mechanism_table.c
   ${PROJECT_SOURCE_DIR}/explorer/cli/units.c
   ${PROJECT_SOURCE_DIR}/explorer/store/method.c
   ${PROJECT_SOURCE_DIR}/physics/trace.c

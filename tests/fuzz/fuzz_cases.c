@@ -5,7 +5,8 @@
  *     then counted and expanded as the sweep does;
  *   - as body_areas.yaml, materials.yaml, devices.yaml and robots.yaml into a scratch set, which is then
  *     linked (fuzzed body areas' pads -> the real materials) and whose robots build their arms, as `mass`
- *     and studies do.
+ *     and studies do;
+ *   - as the mechanism table cases/calibration/mechanisms.csv (explorer/study/mechanism_table.h).
  * Checked: every status is OK, INVALID or (for nothing but a full disk) IO/NOMEM; every failure has a
  * one-line message "FILE:LINE:COLUMN: ..." naming the file; a loaded study has campaigns whose counts
  * agree with its expansion; a loaded set has what its counts say. */
@@ -17,6 +18,7 @@
 #include <unistd.h>
 
 #include "explorer/study/cases.h"
+#include "explorer/study/mechanism_table.h"
 
 #define CHECK(cond)                                                                  \
   do {                                                                               \
@@ -122,6 +124,16 @@ static void load_set(void) {
   cases_free(&set);
 }
 
+/* The input as a mechanism table: read with a one-line message naming the file, or refused so. */
+static void load_mechanisms(void) {
+  mechanism_table t;
+  char msg[768];
+  int rc = mechanism_table_read(path, &t, msg, sizeof msg);
+  CHECK(rc == 1 || rc == -1);
+  if (rc == 1) CHECK(t.count > 0 && t.count <= MECHANISM_ROWS_MAX);
+  else check_message(msg, sizeof msg);
+}
+
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   FILE *f = fopen(path, "wb");
   if (!f) abort();
@@ -129,5 +141,6 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   if (fclose(f) != 0) abort();
   load_study();
   load_set();
+  load_mechanisms();
   return 0;
 }
