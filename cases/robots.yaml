@@ -33,7 +33,8 @@
 #   after the reaction time the speed controller ramps the speed down at the braking deceleration and then
 #   holds still; the motors' force at the contact point never exceeds drive_force_limit_N, so the drive
 #   lags the ramp (and gives way at rest) when the contact pushes harder. Each robot's `basis:` says where
-#   the numbers come from; the reaction time and deceleration are ASSUMED (plausible bands given there).
+#   the numbers come from; the reaction time and deceleration are calibrated within plausible bands
+#   (given there) against the seed's measurements (cases/calibration/README.md, Recalibration).
 #
 # CALIBRATED: the two-mass parameters of each payload (link_mass_kg = m_L, the link-side apparent mass
 # at the contact point incl. payload and impactor; drive_mass_kg = m_D, the reflected drive inertia;
@@ -63,15 +64,17 @@ robots:
       11.2 kg also counts the fixed base, which does not move
     stop_drive:
       controller_cycle_ms: 2              # 500 Hz: the e-Series controller's real-time cycle
-      reaction_time_ms: 10                # ASSUMED, see basis
-      brake_deceleration_m_per_s2: 5      # ASSUMED, see basis
+      reaction_time_ms: 9                # calibrated in its band, see basis
+      brake_deceleration_m_per_s2: 17.5      # calibrated in its band, see basis
       drive_force_limit_N: 177            # elbow: 28 N m over 0.158 m, see basis
       basis: >-
         cycle: UR e-Series controllers run their control and safety loop at 500 Hz (RTDE, real-time
-        interface). Reaction: assumed 10 ms (plausible 2-250 ms: one to a few cycles of filtering of the
-        force estimate; UR's CB3 manual gives 250 ms as the worst-case detection time of its TCP force
-        limit). Braking: assumed 5 m/s^2 at the tool (plausible 2-20 m/s^2: a stop ramp of 0.1-0.3 s from
-        the test speeds). Force limit: the joint torque ratings (sizes 2, 2, 1, 0, 0, 0: 56, 56, 28, 12, 12,
+        interface). Reaction: 9 ms and braking: 17.5 m/s^2 at the tool, calibrated within their plausible
+        bands (reaction 2-250 ms: one to a few cycles of filtering of the force estimate, UR's CB3 manual
+        gives 250 ms as the worst-case detection time of its TCP force limit; braking 2-20 m/s^2: a stop
+        ramp of 0.1-0.3 s from the test speeds) against the seed's measured Section 7 and test plan with
+        the seed's thresholds (Table 3), the same for every robot (cases/calibration/README.md,
+        Recalibration). Force limit: the joint torque ratings (sizes 2, 2, 1, 0, 0, 0: 56, 56, 28, 12, 12,
         12 N m) over their lever arms along the impact direction at the Table 2 pose, scaled from the
         UR10e's (cases/calibration/README.md step 3) by the reach 0.457 / 1.184 m: 0.066, 0.046, 0.158,
         0.046 m; the elbow limits, 28 / 0.158 = 177 N (of order: the arms are scaled, not computed)
@@ -147,15 +150,17 @@ robots:
       33.5 kg also counts the fixed base, which does not move
     stop_drive:
       controller_cycle_ms: 2              # 500 Hz: the e-Series controller's real-time cycle
-      reaction_time_ms: 10                # ASSUMED, see basis
-      brake_deceleration_m_per_s2: 5      # ASSUMED, see basis
+      reaction_time_ms: 9                # calibrated in its band, see basis
+      brake_deceleration_m_per_s2: 17.5      # calibrated in its band, see basis
       drive_force_limit_N: 366            # elbow: 150 N m over 0.41 m, see basis
       basis: >-
         cycle: UR e-Series controllers run their control and safety loop at 500 Hz (RTDE, real-time
-        interface). Reaction: assumed 10 ms (plausible 2-250 ms: one to a few cycles of filtering of the
-        force estimate; UR's CB3 manual gives 250 ms as the worst-case detection time of its TCP force
-        limit). Braking: assumed 5 m/s^2 at the tool (plausible 2-20 m/s^2: a stop ramp of 0.1-0.3 s from
-        the test speeds). Force limit: the joint torque ratings (sizes 4, 4, 3, 2, 2, 2: 330, 330, 150, 56,
+        interface). Reaction: 9 ms and braking: 17.5 m/s^2 at the tool, calibrated within their plausible
+        bands (reaction 2-250 ms: one to a few cycles of filtering of the force estimate, UR's CB3 manual
+        gives 250 ms as the worst-case detection time of its TCP force limit; braking 2-20 m/s^2: a stop
+        ramp of 0.1-0.3 s from the test speeds) against the seed's measured Section 7 and test plan with
+        the seed's thresholds (Table 3), the same for every robot (cases/calibration/README.md,
+        Recalibration). Force limit: the joint torque ratings (sizes 4, 4, 3, 2, 2, 2: 330, 330, 150, 56,
         56, 56 N m) over their lever arms along the impact direction at the Table 2 pose (0.17, 0.12, 0.41,
         0.12 m, cases/calibration/README.md step 3): the elbow limits, 150 / 0.41 = 366 N
     payloads:
@@ -257,12 +262,13 @@ robots:
       Doosan publishes no M0607 data
     stop_drive:
       controller_cycle_ms: 1              # 1 kHz: Doosan's real-time control cycle
-      reaction_time_ms: 10                # ASSUMED, see basis
-      brake_deceleration_m_per_s2: 5      # ASSUMED, see basis
+      reaction_time_ms: 9                # calibrated in its band, see basis
+      brake_deceleration_m_per_s2: 17.5      # calibrated in its band, see basis
       drive_force_limit_N: 220            # ASSUMED, scaled from the UR10e, see basis
       basis: >-
-        cycle: Doosan's controllers run real-time control at 1 kHz. Reaction and braking: assumed as for
-        the UR robots (10 ms, plausible 2-250 ms; 5 m/s^2, plausible 2-20 m/s^2). Force limit: no joint
+        cycle: Doosan's controllers run real-time control at 1 kHz. Reaction and braking: as calibrated for
+        the UR robots (9 ms, plausible 2-250 ms; 17.5 m/s^2, plausible 2-20 m/s^2; no M0607 target of its
+        own). Force limit: no joint
         torque ratings of the M0607 are public here; the UR10e's 366 N scaled by payload x reach (torque
         demand, 6 kg x 0.9 m vs 10 kg x 1.3 m) over reach (lever arms): 366 x 0.415 / 0.69 = 220 N,
         uncertain by a factor 2

@@ -495,7 +495,7 @@ def recalibrate(binary, cases, cmd, opts):
         best = [float("inf"), None]
 
         def bounds(k):
-            return BOUNDS[ROBOT_KEYS[k]] if k in ROBOT_KEYS else mech.BANDS[k][:2]
+            return mech.BANDS[k][:2]
 
         def f(x):
             pp, vv, outside = list(p5), dict(v), 0.0
@@ -624,6 +624,13 @@ def main(argv):
             m = s[key]
             print("%s  mean dx_rel %+6.1f %%  mean dx_abs %+6.1f N  conservative %5.1f %%  (n = %d)" % (
                 label, 100 * m["mean_dx_rel"], m["mean_dx_abs_N"], 100 * m["share_conservative"], m["count"]))
+        return 0
+    if cmd == "write-mechanisms":
+        # the chosen mechanism values (mechanisms.CHOSEN, or --set) into cases/ itself
+        import mechanisms as mech
+        p5, v, on = _values(opts)
+        mech.apply(cases, v, on)
+        print("wrote", ", ".join("%s=%s" % (k, fmt(x)) for k, x in v.items()), "drive", on["drive"])
         return 0
     if cmd in ("score", "scan", "refit"):
         return recalibrate(binary, cases, cmd, opts)

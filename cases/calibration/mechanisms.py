@@ -15,6 +15,12 @@ import re
 # Plausible bands, each with its source (the basis texts of devices.yaml and robots.yaml say the same).
 # name: (low, high, file, what)
 BANDS = {
+    "a": (4.9, 5.5, "robots.yaml", "UR10e arm share of m_L: Khatib's link side at the Table 2 pose 4.90-5.43 kg"),
+    "m_D": (2.7, 13.6, "robots.yaml", "Khatib with the assumed rotor inertias (2.7 kg) up to the moving mass "
+            "29.1 kg - m_L at 10.2 kg"),
+    "c_T": (141.0, 260.0, "robots.yaml", "harmonic-drive joint stiffness on the tool axis (README step 3)"),
+    "c_D": (370.0, 3000.0, "materials.yaml", "SH70 under the 50 mm face: flat punch 370 N/mm, E A / t for t >= 3.6 mm"),
+    "d_D": (30.0, 400.0, "materials.yaml", "not identified by the seed's figures (README, Parameters)"),
     "front_kg": (1.0, 3.0, "devices.yaml", "front mass: PFMD housing, bumper and load cell (seed §4)"),
     "coupling_N_per_mm": (20.0, 200.0, "devices.yaml", "bolted PFMD on a carrier plate with clamped weights"),
     "coupling_damping_N_s_per_m": (5.0, 200.0, "devices.yaml", "structural loss factor 0.02-0.2 of that joint"),
@@ -56,7 +62,9 @@ def fmt(x):
 STRUCTURE_BASIS = (
     "calibrated within the plausible bands above against the seed's three targets at once (cases/calibration/"
     "README.md, Recalibration): the seed's free set-up (§4), the PFMD on a carrier with added weights on guides "
-    "held by a large industrial robot; for the fixed tests the carrier connected to the ground plate")
+    "held by a large industrial robot; for the fixed tests the carrier connected to the ground plate. Front: "
+    "the housing, bumper and load cell (band 1-3 kg); coupling 20-200 N/mm, its damping 5-200 N s/m; mount "
+    "10-40 kg on 1000-10000 N/mm, 50-2000 N s/m (the mount: the middle of its band, the figures hardly fix it)")
 
 
 def structure_block(v, free=True, mount=True):
@@ -72,7 +80,9 @@ def structure_block(v, free=True, mount=True):
                   "      mount_damping_N_s_per_m: %s" % fmt(v["mount_damping_N_s_per_m"])]
     if not lines:
         return None
-    return "    structure:\n" + "\n".join(lines) + "\n      basis: >-\n        " + STRUCTURE_BASIS + "\n"
+    import textwrap
+    basis = textwrap.fill(STRUCTURE_BASIS, 104, initial_indent=" " * 8, subsequent_indent=" " * 8)
+    return "    structure:\n" + "\n".join(lines) + "\n      basis: >-\n" + basis + "\n"
 
 
 def set_devices(text, v, free=True, mount=True, friction=True):
@@ -207,7 +217,7 @@ def write_table(path, study, study_hash, cases_hash, rows):
 
 # The chosen values (README.md, Recalibration): what `write-mechanisms` writes and `ablation` starts from.
 CHOSEN_ROBOT = [5.29, 12.93, 245.6, 913.6, 131.6]
-CHOSEN = {"front_kg": 2.0, "coupling_N_per_mm": 50.0, "coupling_damping_N_s_per_m": 20.0, "mount_kg": 20.0,
-          "mount_N_per_mm": 2000.0, "mount_damping_N_s_per_m": 200.0, "reaction_ms": 10.0, "brake_m_s2": 5.0,
-          "guide_static_N": 2.0, "guide_sliding_N": 2.0}
+CHOSEN = {"front_kg": 1.0, "coupling_N_per_mm": 180.0, "coupling_damping_N_s_per_m": 20.0, "mount_kg": 20.0,
+          "mount_N_per_mm": 2000.0, "mount_damping_N_s_per_m": 200.0, "reaction_ms": 9.0, "brake_m_s2": 17.5,
+          "guide_static_N": 2.0, "guide_sliding_N": 0.5}
 CHOSEN_ON = {"structure": True, "mount": True, "drive": "stop", "pads": "", "friction": True}

@@ -8,11 +8,13 @@
 # Payload: 10.2 kg, the test plan's 102 % (seed Table 3), the payload the seed's UR10e experiments used.
 # Device: KOLROBOT, whose carrier masses (6, 12, 17, 22 kg, devices.yaml) include the 17 kg class; the
 # study sets the free mass to the seed's 17.1 kg.
-# Drive: passive. The experiments ran with the robot's safety stop (100 N threshold, Table 3), but with
-# the model's stop drive (`drive: stop`: 10 ms reaction, 10 m/s^2 braking, then holding) this study gives
-# a fixed-PFMD permissible speed of 290 mm/s (-14.7 % against the measured 340 mm/s) and a conversion
-# 7 % above the seed's, while the passive drive meets 340 mm/s within 0.5 %: during the impact the UR10e
-# acts as a passive two-mass robot (cases/calibration/README.md, "Findings").
+# Drive: stop, as the experiments ran: the robot's force-monitoring safety stop at the UR10e's 100 N
+# threshold (seed Table 3; robots.yaml `stop_drive:`, its 9 ms reaction and 17.5 m/s^2 braking calibrated
+# within their plausible bands against this study and the test plan at once). The free PFMD is the seed's
+# set-up (§4) with structure (devices.yaml: a 1 kg front on 180 N/mm, the fixed PFMD's 20 kg mount on
+# 2000 N/mm). With them: fixed 335.5 mm/s (-1.3 %), free 564.9 (+2.2 %), converted 540.1 (-0.7 %); the
+# triangle 499.4 (-6.7 %) stays out of reach (calibration Finding 2). The seed's simplified model (`drive:
+# passive`, rigid carrier) gives 341.5 / 556.2 / 554.8 / 515.4 mm/s (cases/calibration/README.md).
 # Trace: device. The seed's numbers are measured; the study analyses the trace as the KOLROBOT records
 # it (10 kHz, 0...1000 N, no saturation below 650 mm/s here). Against the simulation's trace it moves the
 # permissible speeds by less than 0.5 %.
@@ -23,7 +25,7 @@ description: Seed §7 / Fig. 10 - UR10e 10.2 kg on the sternum (8), fixed and fr
 
 options:
   dt_s: auto
-  drive: passive            # see above
+  drive: stop               # the experiments' safety stop, see above
   onset_fraction: 0.01
   trace: device             # as the KOLROBOT records it (the seed's numbers are measured)
   output: output/seed_section7

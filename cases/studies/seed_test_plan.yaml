@@ -13,7 +13,7 @@ description: Seed test plan - three cobots, two PFMDs, three body areas, fixed a
 
 options:
   dt_s: auto                # simulation step: chosen from the stiffest mode
-  drive: passive            # no motor force after contact (the seed's simplified model)
+  drive: stop               # the experiments' safety stop: thresholds 50 / 100 N (seed Table 3, robots.yaml)
   onset_fraction: 0.01      # contact start t0: first crossing of 1 % of the peak force
   trace: simulation         # analyse the trace at the simulation step; `device`: as the PFMD records it
   output: output/seed_test_plan
@@ -44,14 +44,15 @@ published:                   # what this study reproduces: report.html, "seed vs
       mean_dx_abs_N: 12
       share_conservative_percent: 90
       note: >-
-        in the model the conversion with p is nearly exact; the seed's +13 % with only 12 N points to effects
-        of the measurement at small forces, not to the impact dynamics (calibration Finding 4)
+        met with the mechanisms of the seed's set-up (the stop drive, the free body's structure, the guides'
+        friction) calibrated within their plausible bands (calibration README, Recalibration)
     - method: converted_triangle
       mean_dx_rel_percent: 15
       mean_dx_abs_N: 13
       note: >-
-        more conservative than p, as the seed says (the triangle underestimates p, p_app / p about 0.78), but
-        from a nearly exact p it stays below the seed's +15 % (calibration Findings 2, 4)
+        more conservative than p, as the seed says; its mean absolute error stays about 11 N above p's while
+        the seed's is 1 N above: the model's fixed trace rises like a sine (p_app / p about 0.8, the seed's
+        §7 implies 0.95), so p and p_app cannot both meet their absolute errors (calibration Finding 2)
 
 # Run with this study, each into its own folder under this study's output, and shown in its report: the
 # seed's Fig. 2 (a simulation) and its Section 7 example (Fig. 10), which the test plan does not contain.
