@@ -21,6 +21,14 @@ README.md, "Procedure").
                                                the search; prints every improvement and the best
   calibrate.py BIN write a m_D c_T c_D d_D     writes them into cases/ (only value lines and `basis:` texts
                                                change; UR3e, M0607 and SH10 follow by derived())
+Issue 16 (mechanisms.py; README.md, step 7 and "Mechanisms"):
+  calibrate.py BIN score [--robot a,m_D,c_T,c_D,d_D] [--set k=v,...] [--on structure,mount,stop,friction,pads=-HC]
+                                               the 13 published figures of the three seed studies at once
+  calibrate.py BIN scan --grid "k=v:v:v;k=v:v" [same options]     a coarse grid, one line per point
+  calibrate.py BIN refit --free k,k,... [--iterations N] [--step S] [--weight-fig2 W]
+                                               Nelder-Mead inside the plausible bands (mechanisms.BANDS)
+  calibrate.py BIN write-mechanisms [--set ...]  mechanisms.CHOSEN into cases/ (devices, robots, studies)
+  calibrate.py BIN ablation                    the mechanism table into mechanisms.csv with the digests
 Every command takes --cases DIR (default: the cases/ folder above this one); try, plan, onset-force and fit
 take --study-options "study.key=value;..." to change a study's option in the scratch copy, e.g.
 "seed_section7.drive=stop" or "seed_test_plan.onset_fraction=0.2".
@@ -375,54 +383,6 @@ def nelder_mead(f, x0, step, iterations):
     return pts[i], vals[i]
 
 
-# ---- the mechanism table (issue 16, item 6): each variant edits a scratch copy of cases/ ----
-
-def _edit(t, name, fn):
-    path = os.path.join(t.cases, name)
-    with open(path) as f:
-        text = f.read()
-    with open(path, "w") as f:
-        f.write(fn(text))
-
-
-def pads(suffix):
-    """Every body area's SH10/SH70 pad replaced by its progressive variant (materials.yaml)."""
-    return lambda t: _edit(t, "body_areas.yaml", lambda x: re.sub(r"pad: (SH10|SH70)\b", r"pad: \1" + suffix, x))
-
-
-# The structure's middle values of the plausible bands of devices.yaml: a 2 kg front on 50 N/mm, 20 N s/m;
-# the fixed PFMD on a 20 kg mount of 2000 N/mm, 200 N s/m.
-STRUCTURE = {"free": "      front_mass_kg: 2\n      coupling_stiffness_N_per_mm: 50\n      coupling_damping_N_s_per_m: 20\n",
-             "mount": "      mount_mass_kg: 20\n      mount_stiffness_N_per_mm: 2000\n      mount_damping_N_s_per_m: 200\n"}
-
-
-def structure(*parts):
-    block = "    structure:\n" + "".join(STRUCTURE[p] for p in parts) + "      basis: ablation (calibrate.py)\n"
-    return lambda t: _edit(t, "devices.yaml", lambda x: re.sub(r"(?m)^(    guide_friction_N: .*\n)", r"\1" + block, x))
-
-
-def stop_drive(t):
-    t.set_study_options("seed_test_plan.drive=stop")
-
-
-def together(*variants):
-    def apply(t):
-        for v in variants:
-            v(t)
-    return apply
-
-
-ABLATION = [
-    ("today's model (Kelvin-Voigt, rigid base, passive drive)", lambda t: None),
-    ("progressive pad: Hunt-Crossley SH70-HC / SH10-HC", pads("-HC")),
-    ("progressive pad: tabulated SH70-TAB / SH10-TAB", pads("-TAB")),
-    ("compliant free body: 2 kg front on 50 N/mm", structure("free")),
-    ("compliant fixed mount: 20 kg on 2000 N/mm", structure("mount")),
-    ("cobot stop drive (robots.yaml)", stop_drive),
-    ("all: Hunt-Crossley, free body and mount, stop drive", together(pads("-HC"), structure("free", "mount"), stop_drive)),
-]
-
-
 # ---- the recalibration (issue 16, item 5): robot, pad and mechanism parameters against (a)(b)(c) at once ----
 
 ROBOT_NOW = [5.29, 12.93, 245.6, 913.6, 131.6]   # a, m_D, c_T, c_D, d_D in cases/ before issue 16
@@ -636,25 +596,6 @@ def main(argv):
         return recalibrate(binary, cases, cmd, opts)
     if cmd == "ablation":
         return ablation_file(binary, cases, opts)
-    if cmd == "ablation-old":
-        # issue 16, item 6: the test plan's conversion statistics with each mechanism alone and all together
-        import json
-        rows = []
-        for name, variant in ABLATION:
-            t = Trial(cases)
-            try:
-                variant(t)
-                _, summary = run_study(binary, t.cases, os.path.join(t.cases, "studies", "seed_test_plan.yaml"),
-                                       os.path.join(t.dir, "out"))
-            finally:
-                t.close()
-            s = json.loads(summary)
-            p, a = s["momentum"], s["triangle"]
-            rows.append("| %s | %+.1f %% | %+.1f N | %.1f %% | %+.1f %% | %+.1f N | %.1f %% |" % (
-                name, 100 * p["mean_dx_rel"], p["mean_dx_abs_N"], 100 * p["share_conservative"],
-                100 * a["mean_dx_rel"], a["mean_dx_abs_N"], 100 * a["share_conservative"]))
-            print(rows[-1], flush=True)
-        return 0
     if cmd == "onset-force":
         # The seed's hypothesis (§6.1): a late t0. The study option onset_fraction sets t0 relative to the
         # peak; a measurement triggers at an absolute force. Re-analyse every fixed trace of the test plan
