@@ -9,7 +9,9 @@
 #     physics or of cases/ that moves a published comparison is seen;
 #   - the seed's claims the calibration reproduces, within the issue's tolerances (speeds 3 %, gains
 #     5 points, share conservative 10 points, mean errors 5 points), and the seed's orderings.
-# The targets the calibration does not reach (README.md, "Findings") are pinned as regressions only.
+# The targets the calibration does not reach (README.md, "Findings": Fig. 2's fixed speed and converted
+# gain, the triangle's §7 speed and mean absolute error) are pinned as regressions only; the table's 9 of 13
+# within tolerance is checked.
 # It also checks the table the program writes (summary.json "seed_comparison", report.html) against the
 # figures computed here from permissible_speeds.csv and the published ones.
 # CASES defaults to the cases/ folder beside this script. Prints "N passed, M failed"; exit status 1 on a
@@ -32,13 +34,15 @@ import csv, json, os, sys
 tmp, sweep_failed = sys.argv[1], int(sys.argv[2])
 passed = failed = 0
 
-# The reproduced values, as recorded in cases/calibration/README.md ("seed vs pfmd-explorer").
-FIG2_FIXED, FIG2_FREE7, FIG2_FREE18 = 220.81, 489.77, 358.55          # mm/s
-FIG2_CONV7, FIG2_CONV18 = 485.55, 348.41                             # mm/s
-FIG2_GAIN_FREE, FIG2_GAIN_CONV = 0.6238, 0.5779                      # seed: 0.76, 0.74
-S7_FIXED, S7_FREE, S7_CONV, S7_TRI = 341.58, 556.35, 555.03, 515.64  # seed: 340, 553, 544, 535 mm/s
-PLAN_P_REL, PLAN_P_ABS, PLAN_P_SHARE = -0.0006, 2.00, 0.431          # seed: 0.13, 12 N, 0.90
-PLAN_T_REL, PLAN_T_ABS, PLAN_T_SHARE = 0.0835, 15.11, 0.980          # seed: 0.15, 13 N, -
+# The reproduced values, as recorded in cases/calibration/README.md ("seed vs pfmd-explorer"). Issue 16
+# moved them on purpose: the mechanisms of the seed's set-up (stop drive with the Table 3 thresholds in
+# (b) and (c), the structured free body, the guides' friction) calibrated within their plausible bands.
+FIG2_FIXED, FIG2_FREE7, FIG2_FREE18 = 225.47, 531.57, 404.92          # mm/s (issue 9: 220.81, 489.77, 358.55)
+FIG2_CONV7, FIG2_CONV18 = 491.48, 353.56                             # mm/s (issue 9: 485.55, 348.41)
+FIG2_GAIN_FREE, FIG2_GAIN_CONV = 0.7959, 0.5681                      # seed: 0.76, 0.74 (issue 9: 0.6238, 0.5779)
+S7_FIXED, S7_FREE, S7_CONV, S7_TRI = 335.47, 564.92, 540.10, 499.35  # seed: 340, 553, 544, 535 mm/s
+PLAN_P_REL, PLAN_P_ABS, PLAN_P_SHARE = 0.1035, 14.87, 0.8175         # seed: 0.13, 12 N, 0.90 (issue 9: -0.0006, 2.00, 0.431)
+PLAN_T_REL, PLAN_T_ABS, PLAN_T_SHARE = 0.1692, 26.37, 0.9058         # seed: 0.15, 13 N, - (issue 9: 0.0835, 15.11, 0.980)
 
 
 def check(name, ok, detail=""):
@@ -86,7 +90,10 @@ try:
     check("fig2: 7 kg free curve below the 18 kg one", f2[(7.0, "free")] > f2[(18.0, "free")])
     check("fig2: converted 7 kg curve below the 7 kg free one", f2[(7.0, "converted")] <= f2[(7.0, "free")])
     check("fig2: conversion conservative at 18 kg (converted gain <= free gain)", g_conv <= g_free)
-    near_abs("fig2: margin free - converted gain vs the seed's 2 points", g_free - g_conv, 0.02, 0.05)
+    # the seed's margin of 2 points is missed since the structured free body lowers the free peak, which the
+    # seed's rigid-carrier model of Fig. 2 did not (README.md, Findings 1): a regression pin only
+    near_abs("fig2: margin free - converted gain (seed: 2 points)", g_free - g_conv, FIG2_GAIN_FREE - FIG2_GAIN_CONV, 0.02)
+    near_abs("fig2 gain free 18 kg vs the seed's 76 % (5 points)", g_free, 0.76, 0.05)
 
     # ---- Section 7: UR10e 10.2 kg, sternum (8), limit 280 N, m_H 17.1 kg -----------------------------
     fixed7, free7 = s7[(0.0, "fixed")], s7[(17.1, "free")]
@@ -115,11 +122,15 @@ if os.path.exists(path):
     near_abs("plan mean dx_rel with p_app", t["mean_dx_rel"], PLAN_T_REL, 0.015)
     near_abs("plan mean dx_abs with p_app [N]", t["mean_dx_abs_N"], PLAN_T_ABS, 2.0, " N")
     near_abs("plan share conservative with p_app", t["share_conservative"], PLAN_T_SHARE, 0.05)
-    # the seed's claims reproduced: p_app more conservative than p (§6.2: 15 % / 13 N vs 13 % / 12 N),
-    # and p_app's mean absolute error within 5 N of the seed's 13 N
+    # the seed's claims reproduced: p_app more conservative than p (§6.2: 15 % / 13 N vs 13 % / 12 N), and
+    # the seed's measured conversion errors within the issue's tolerances (p_app's 13 N is out of reach:
+    # README.md, Findings 2, pinned as a regression only)
     check("plan: p_app more conservative than p", t["mean_dx_rel"] > m["mean_dx_rel"] and
           t["mean_dx_abs_N"] > m["mean_dx_abs_N"])
-    near_abs("plan mean dx_abs with p_app vs the seed's 13 N (5 N)", t["mean_dx_abs_N"], 13.0, 5.0, " N")
+    near_abs("plan share conservative with p vs the seed's 90 % (10 points)", m["share_conservative"], 0.90, 0.10)
+    near_abs("plan mean dx_rel with p vs the seed's 13 % (5 points)", m["mean_dx_rel"], 0.13, 0.05)
+    near_abs("plan mean dx_abs with p vs the seed's 12 N (5 N)", m["mean_dx_abs_N"], 12.0, 5.0, " N")
+    near_abs("plan mean dx_rel with p_app vs the seed's 15 % (5 points)", t["mean_dx_rel"], 0.15, 0.05)
 else:
     check("test plan summary.json", False)
 
@@ -161,6 +172,8 @@ try:
     check("report.html: the table 'seed vs pfmd-explorer' with one row per figure",
           table.count("<tr>") == 14 and table.count(">within<") + table.count(">outside<") == 13)
     check("report.html: the §7 fixed speed as computed", ("%.1f mm/s" % fixed7) in table)
+    within = sum(r["result"] == "within" for r in s["seed_comparison"])
+    check("seed_comparison: 9 of 13 published figures within tolerance (README.md)", within == 9, str(within))
 except (KeyError, NameError, TypeError) as e:
     check("seed_comparison present and complete", False, repr(e))
 

@@ -57,8 +57,10 @@ edited() {
   check "$name: results as a fresh run's" 'cmp -s "$tmp/e_$name/results.csv" "$tmp/f_$name/results.csv"'
 }
 edited drive 's/drive: passive/drive: stop/'
-check "drive: stop gives a lower fixed speed than passive (341.6 -> 233.4 mm/s, the UR10e's cobot stop)" \
-  '[[ $(grep ",fixed," "$tmp/e_drive/permissible_speeds.csv" | cut -d, -f7 | cut -c1-5) == 233.3 ]]'
+# the calibrated stop (issue 16: 9 ms, 17.5 m/s^2 at the 100 N threshold) pushes a little before it
+# brakes, so the fixed force is higher than passive (344.0 mm/s); was 233.3 with issue 9's 10 ms, 5 m/s^2
+check "drive: stop gives a lower fixed speed than passive (344.0 -> 335.5 mm/s, the UR10e's cobot stop)" \
+  '[[ $(grep ",fixed," "$tmp/e_drive/permissible_speeds.csv" | cut -d, -f7 | cut -c1-5) == 335.4 ]]'
 edited onset 's/drive: passive/onset_fraction: 0.02/'
 edited trace 's/drive: passive/trace: device/'
 edited dt 's/drive: passive/dt_s: 0.000002/'

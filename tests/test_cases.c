@@ -321,7 +321,8 @@ static void test_seed_study(void **state) {
   assert_int_equal(cases_campaign_speed_count(&s->campaigns[1]), 13); /* 50...650 mm/s */
   assert_near(cases_campaign_speed(&s->campaigns[1], 12), 0.650, 1e-12);
   assert_near(s->options.dt, 0.0, 0.0);
-  assert_int_equal(s->options.drive, PHYS_DRIVE_PASSIVE);
+  /* the experiments ran with the robots' safety stop (seed Table 3; calibration README, issue 16) */
+  assert_int_equal(s->options.drive, PHYS_DRIVE_STOP);
   assert_string_equal(s->options.output, "output/seed_test_plan");
   /* What it reproduces (seed §6.1, §6.2) and its companions (seed Fig. 2, §7), loaded from beside it. */
   assert_int_equal(s->published.accuracy_count, 2);
