@@ -57,7 +57,7 @@ check "the study ran on the changed cases" 'run stale "$tmp/cases"'
 check "summary.json: current false and STALE in words" \
   'python3 -c "import json,sys; m=json.load(open(\"$tmp/stale/summary.json\"))[\"mechanisms\"]; sys.exit(0 if m[\"current\"] is False and \"STALE: computed from other case values\" in m[\"note\"] and m[\"rows\"] else 1)"'
 check "report.html: STALE in words above the table" \
-  'grep -q "<p class=stale><strong>STALE: computed from other case values than this run" "$tmp/stale/report.html"'
+  'grep -q "<p class=stale style=\"color:#b00000\"><strong>STALE: computed from other case values than this run" "$tmp/stale/report.html"'
 
 # a malformed table: said, not dropped
 printf '# study: seed_test_plan\nmechanism,a\n"x",1,2\n' >"$tmp/cases/calibration/mechanisms.csv"

@@ -14,7 +14,8 @@
 #
 # Drive: passive. Figure 2 comes from the seed's simulation model (Figure 1, top), which has no drive
 # controller: after contact nothing pushes (the seed's simplified model).
-# Device: KOLROBOT (0.1 kg bumper, as PRMS); trace: simulation (the model's own trace, no sampling).
+# Device: KOLROBOT (0.1 kg bumper, as PRMS) with devices.yaml's structure (the seed's set-up, §4: its front
+# and coupling, its mount); trace: simulation (the model's own trace, no sampling).
 # Reproduced figures and tolerances: cases/calibration/README.md; pinned by tests/cli_seed.sh.
 
 name: seed_fig2
@@ -48,7 +49,10 @@ published:                   # what this study reproduces: report.html, "seed vs
     - method: free
       free_mass_kg: 18
       gain_percent: 76
-      note: the gain grows with m_R*; +76 % needs about 36 kg, the plausible UR10e gives less (Finding 1)
+      note: >-
+        within tolerance with the structured free body of devices.yaml (1 kg front on 180 N/mm), which lowers
+        the free peak; the seed's rigid-carrier model of Fig. 2 had none, so this is no evidence for it
+        (calibration Finding 1)
     - method: converted
       free_mass_kg: 18
       gain_percent: 74

@@ -49,5 +49,6 @@ published:                   # what this study reproduces: report.html, "seed vs
       free_mass_kg: 17.1
       speed_mm_s: 535
       note: >-
-        the model's fixed trace rises like a half sine (p_app / p about 0.78); the seed's numbers imply 0.95,
-        a nearly linear rise no plausible pad gives (calibration Finding 2)
+        the model's fixed trace rises more like a sine than a line (p_app / p 0.86 here with the stop drive,
+        0.78 passive); the seed's numbers imply 0.95, a nearly linear rise no plausible pad or stop gives
+        (calibration Finding 2)

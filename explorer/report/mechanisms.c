@@ -56,7 +56,8 @@ void mechanisms_html(FILE *f, const cases_study *study, store *db, void (*text)(
     fputs("</p>\n", f);
   }
   if (v->status == 1) {
-    fprintf(f, "<p class=%s>", v->current ? "note" : "stale");
+    /* the stale style inline: a report without a stale table keeps its page as before */
+    fputs(v->current ? "<p class=note>" : "<p class=stale style=\"color:#b00000\">", f);
     if (!v->current) fputs("<strong>", f);
     text(f, v->note);
     fputs(v->current ? "." : ".</strong>", f);

@@ -35,7 +35,7 @@ static void head(FILE *f, const char *study) {
         "td.n{text-align:right;font-variant-numeric:tabular-nums}th{background:#eef3f8}\n"
         "img{width:100%;height:auto;border:1px solid #ddd;margin:6px 0}a.fig{display:block}\n"
         ".pair{display:flex;gap:10px;flex-wrap:wrap}.pair a.fig{width:calc(50% - 8px)}.note{color:#444;font-size:14px}\n"
-        "p.stale{color:#b00000}td.within{color:#006400}td.outside{color:#b00000;font-weight:bold}td.not{color:#666}\n"
+        "td.within{color:#006400}td.outside{color:#b00000;font-weight:bold}td.not{color:#666}\n"
         "td.extrapolated{background:#fff1c7}td.notconservative{color:#b00000;font-weight:bold;background:#fde3e3}\n"
         "table.params td{font-size:13px;padding:2px 6px}td.label{min-width:150px}td.code{font-family:monospace;font-size:12px;word-break:break-all}\n"
         "table.summary td,table.summary th{font-size:13px;padding:2px 6px}\n"
