@@ -167,10 +167,20 @@ check "provenance: another cases folder, another hash" \
   '[[ $(sql "$tmp/c_sh70_fresh/results.sqlite" "select cases_hash from runs") != "$hash" ]]'
 
 # ---- 8. Extrapolated and conservative marks ----------------------------------------------------------
+# On the seed's simplified set-up (rigid carrier and mount, 2 N friction: the cases before issue 16's
+# calibrated structure, which makes this conversion conservative), where the 17 kg conversion is not.
+cp -r "$cases" "$tmp/cases_rigid"
+python3 - "$tmp/cases_rigid/devices.yaml" <<"EOF"
+import re, sys
+t = open(sys.argv[1]).read()
+t = re.sub(r"(?m)^    structure:\n(?:      .*\n)*", "", t)
+t = re.sub(r"(?m)^    guide_static_friction_N: .*\n", "", t)
+open(sys.argv[1], "w").write(re.sub(r"(?m)^(    guide_friction_N: ).*$", r"\g<1>2", t))
+EOF
 study marks "$tmp/marks.yaml" "" "7, 17" 650 8 3.6   # UR10e 3.6 kg, sternum, 17 kg: a conversion above the free speed
 study low "$tmp/low.yaml" "" "7, 17" 200 8 3.6       # the same up to 200 mm/s: most speeds above the range
-sweep "$tmp/marks.yaml" --output "$tmp/m" >/dev/null 2>&1 || fail "marks study"
-sweep "$tmp/low.yaml" --output "$tmp/l" --threads 1 >"$tmp/low.out" 2>&1 || fail "low study"
+sweep "$tmp/marks.yaml" --output "$tmp/m" --cases "$tmp/cases_rigid" >/dev/null 2>&1 || fail "marks study"
+sweep "$tmp/low.yaml" --output "$tmp/l" --threads 1 --cases "$tmp/cases_rigid" >"$tmp/low.out" 2>&1 || fail "low study"
 "$exe" chart "$tmp/l/results.sqlite" --threads 1 >/dev/null 2>&1 || fail "low chart"
 check "permissible_speeds.csv: extrapolated and conservative columns, marked as their speeds say" 'python3 - "$tmp" <<"EOF"
 import csv, sys

@@ -228,7 +228,17 @@ static void test_devices(void **state) {
     assert_near(kol->free_masses[i], kol_masses[i], 0.0);
     assert_near(prms->free_masses[i], prms_masses[i], 0.0);
   }
-  assert_near(kol->guide_friction, 2.0, 0.0);
+  /* the seed's set-up (§4) as calibrated in issue 16 (devices.yaml): 2 N static, 0.5 N sliding friction, a 1 kg
+   * front on 180 N/mm, a 20 kg mount on 2000 N/mm, the same for both PFMDs */
+  assert_near(kol->guide_friction, 0.5, 0.0);
+  assert_near(kol->guide_static_friction, 2.0, 0.0);
+  for (int i = 0; i < 2; i++) {
+    const cases_device *dv = i ? prms : kol;
+    assert_near(dv->front_mass, 1.0, 0.0);
+    assert_near(dv->coupling_stiffness, 180e3, 1e-9);
+    assert_near(dv->mount_mass, 20.0, 0.0);
+    assert_near(dv->mount_stiffness, 2000e3, 1e-6);
+  }
   assert_near(kol->bumper_mass, 0.1, 1e-15);
   assert_string_equal(real.impactor.shape, "cylinder");
   assert_near(real.impactor.diameter, 0.050, 1e-15);
@@ -364,7 +374,9 @@ static void test_apply_combination(void **state) {
   assert_near(m.spring_stiffness, 10e3, 1e-9);                  /* abdomen: 10 N/mm */
   assert_near(m.pad_stiffness, cases_find_material(&real, "SH10")->stiffness, 0.0);
   assert_near(m.free_mass, 6.0, 0.0);
-  assert_near(m.guide_friction, 2.0, 0.0);
+  assert_near(m.guide_friction, 0.5, 0.0);        /* devices.yaml: sliding 0.5 N, static 2 N (issue 16) */
+  assert_near(m.guide_static_friction, 2.0, 0.0);
+  assert_near(m.front_mass, 1.0, 0.0);
   assert_near(m.force_threshold, 50.0, 0.0);
   phys_options o;
   phys_options_default(&o);
