@@ -57,8 +57,10 @@ edited() {
   check "$name: results as a fresh run's" 'cmp -s "$tmp/e_$name/results.csv" "$tmp/f_$name/results.csv"'
 }
 edited drive 's/drive: passive/drive: stop/'
-check "drive: stop gives a lower fixed speed than passive (341.6 -> 233.4 mm/s, the UR10e's cobot stop)" \
-  '[[ $(grep ",fixed," "$tmp/e_drive/permissible_speeds.csv" | cut -d, -f7 | cut -c1-5) == 233.3 ]]'
+# the calibrated stop (issue 16: 9 ms, 17.5 m/s^2 at the 100 N threshold) pushes a little before it
+# brakes, so the fixed force is higher than passive (344.0 mm/s); was 233.3 with issue 9's 10 ms, 5 m/s^2
+check "drive: stop gives a lower fixed speed than passive (344.0 -> 335.5 mm/s, the UR10e's cobot stop)" \
+  '[[ $(grep ",fixed," "$tmp/e_drive/permissible_speeds.csv" | cut -d, -f7 | cut -c1-5) == 335.4 ]]'
 edited onset 's/drive: passive/onset_fraction: 0.02/'
 edited trace 's/drive: passive/trace: device/'
 edited dt 's/drive: passive/dt_s: 0.000002/'
@@ -165,10 +167,20 @@ check "provenance: another cases folder, another hash" \
   '[[ $(sql "$tmp/c_sh70_fresh/results.sqlite" "select cases_hash from runs") != "$hash" ]]'
 
 # ---- 8. Extrapolated and conservative marks ----------------------------------------------------------
+# On the seed's simplified set-up (rigid carrier and mount, 2 N friction: the cases before issue 16's
+# calibrated structure, which makes this conversion conservative), where the 17 kg conversion is not.
+cp -r "$cases" "$tmp/cases_rigid"
+python3 - "$tmp/cases_rigid/devices.yaml" <<"EOF"
+import re, sys
+t = open(sys.argv[1]).read()
+t = re.sub(r"(?m)^    structure:\n(?:      .*\n)*", "", t)
+t = re.sub(r"(?m)^    guide_static_friction_N: .*\n", "", t)
+open(sys.argv[1], "w").write(re.sub(r"(?m)^(    guide_friction_N: ).*$", r"\g<1>2", t))
+EOF
 study marks "$tmp/marks.yaml" "" "7, 17" 650 8 3.6   # UR10e 3.6 kg, sternum, 17 kg: a conversion above the free speed
 study low "$tmp/low.yaml" "" "7, 17" 200 8 3.6       # the same up to 200 mm/s: most speeds above the range
-sweep "$tmp/marks.yaml" --output "$tmp/m" >/dev/null 2>&1 || fail "marks study"
-sweep "$tmp/low.yaml" --output "$tmp/l" --threads 1 >"$tmp/low.out" 2>&1 || fail "low study"
+sweep "$tmp/marks.yaml" --output "$tmp/m" --cases "$tmp/cases_rigid" >/dev/null 2>&1 || fail "marks study"
+sweep "$tmp/low.yaml" --output "$tmp/l" --threads 1 --cases "$tmp/cases_rigid" >"$tmp/low.out" 2>&1 || fail "low study"
 "$exe" chart "$tmp/l/results.sqlite" --threads 1 >/dev/null 2>&1 || fail "low chart"
 check "permissible_speeds.csv: extrapolated and conservative columns, marked as their speeds say" 'python3 - "$tmp" <<"EOF"
 import csv, sys

@@ -21,6 +21,14 @@ README.md, "Procedure").
                                                the search; prints every improvement and the best
   calibrate.py BIN write a m_D c_T c_D d_D     writes them into cases/ (only value lines and `basis:` texts
                                                change; UR3e, M0607 and SH10 follow by derived())
+Issue 16 (mechanisms.py; README.md, step 7 and "Mechanisms"):
+  calibrate.py BIN score [--robot a,m_D,c_T,c_D,d_D] [--set k=v,...] [--on structure,mount,stop,friction,pads=-HC]
+                                               the 13 published figures of the three seed studies at once
+  calibrate.py BIN scan --grid "k=v:v:v;k=v:v" [same options]     a coarse grid, one line per point
+  calibrate.py BIN refit --free k,k,... [--iterations N] [--step S] [--weight-fig2 W]
+                                               Nelder-Mead inside the plausible bands (mechanisms.BANDS)
+  calibrate.py BIN write-mechanisms [--set ...]  mechanisms.CHOSEN into cases/ (devices, robots, studies)
+  calibrate.py BIN ablation                    the mechanism table into mechanisms.csv with the digests
 Every command takes --cases DIR (default: the cases/ folder above this one); try, plan, onset-force and fit
 take --study-options "study.key=value;..." to change a study's option in the scratch copy, e.g.
 "seed_section7.drive=stop" or "seed_test_plan.onset_fraction=0.2".
@@ -36,6 +44,8 @@ import shutil
 import subprocess
 import sys
 import tempfile
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 CASES = os.path.dirname(HERE)
@@ -373,52 +383,140 @@ def nelder_mead(f, x0, step, iterations):
     return pts[i], vals[i]
 
 
-# ---- the mechanism table (issue 16, item 6): each variant edits a scratch copy of cases/ ----
+# ---- the recalibration (issue 16, item 5): robot, pad and mechanism parameters against (a)(b)(c) at once ----
 
-def _edit(t, name, fn):
-    path = os.path.join(t.cases, name)
-    with open(path) as f:
-        text = f.read()
-    with open(path, "w") as f:
-        f.write(fn(text))
+ROBOT_NOW = [5.29, 12.93, 245.6, 913.6, 131.6]   # a, m_D, c_T, c_D, d_D in cases/ before issue 16
 
 
-def pads(suffix):
-    """Every body area's SH10/SH70 pad replaced by its progressive variant (materials.yaml)."""
-    return lambda t: _edit(t, "body_areas.yaml", lambda x: re.sub(r"pad: (SH10|SH70)\b", r"pad: \1" + suffix, x))
+def _values(opts):
+    """(robot parameters p5, mechanism values, mechanisms on) from --robot, --set and --on."""
+    import mechanisms as mech
+    p5 = [float(x) for x in opts["robot"].split(",")] if "robot" in opts else list(mech.CHOSEN_ROBOT)
+    v = dict(mech.CHOSEN)
+    for item in filter(None, opts.get("set", "").split(",")):
+        k, x = item.split("=")
+        if k not in v:
+            raise SystemExit("calibrate.py: unknown mechanism parameter %s (one of %s)" % (k, ", ".join(v)))
+        v[k] = float(x)
+    on = dict(mech.CHOSEN_ON)
+    if "on" in opts:
+        on = dict(mech.NONE)
+        for item in filter(None, opts["on"].split(",")):
+            if item == "stop":
+                on["drive"] = "stop"
+            elif item.startswith("pads="):
+                on["pads"] = item[5:]
+            else:
+                on[item] = True
+    return p5, v, on
 
 
-# The structure's middle values of the plausible bands of devices.yaml: a 2 kg front on 50 N/mm, 20 N s/m;
-# the fixed PFMD on a 20 kg mount of 2000 N/mm, 200 N s/m.
-STRUCTURE = {"free": "      front_mass_kg: 2\n      coupling_stiffness_N_per_mm: 50\n      coupling_damping_N_s_per_m: 20\n",
-             "mount": "      mount_mass_kg: 20\n      mount_stiffness_N_per_mm: 2000\n      mount_damping_N_s_per_m: 200\n"}
+def score(binary, t, p5, v, on):
+    """The 13 figures with these values in the scratch copy t: (rows, test plan summary text)."""
+    import mechanisms as mech
+    t.apply(p5)
+    mech.apply(t.cases, v, on)
+    out = os.path.join(t.dir, "out")
+    fig = figures(binary, t.cases, out)
+    _, summary = run_study(binary, t.cases, os.path.join(t.cases, "studies", "seed_test_plan.yaml"), out + "_c")
+    return mech.figures13(fig, mech.plan_stats(summary)), summary
 
 
-def structure(*parts):
-    block = "    structure:\n" + "".join(STRUCTURE[p] for p in parts) + "      basis: ablation (calibrate.py)\n"
-    return lambda t: _edit(t, "devices.yaml", lambda x: re.sub(r"(?m)^(    guide_friction_N: .*\n)", r"\1" + block, x))
+ROBOT_KEYS = {"a": 0, "m_D": 1, "c_T": 2, "c_D": 3, "d_D": 4}
 
 
-def stop_drive(t):
-    t.set_study_options("seed_test_plan.drive=stop")
+def recalibrate(binary, cases, cmd, opts):
+    """score: the 13 figures; scan --grid "k=v:v:v;k=v:v"; refit --free k,k [--iterations N]."""
+    import itertools
+    import mechanisms as mech
+    p5, v, on = _values(opts)
+    wa = float(opts.get("weight-fig2", "0.1"))
+    t = Trial(cases)
+    try:
+        if cmd == "score":
+            mech.print13(score(binary, t, p5, v, on)[0])
+            return 0
+        if cmd == "scan":
+            grid = [(k, [float(x) for x in xs.split(":")]) for k, xs in
+                    (g.split("=") for g in opts["grid"].split(";"))]
+            for combo in itertools.product(*[xs for _, xs in grid]):
+                pp, vv = list(p5), dict(v)
+                for (k, _), x in zip(grid, combo):
+                    if k in ROBOT_KEYS:
+                        pp[ROBOT_KEYS[k]] = x
+                    else:
+                        vv[k] = x
+                rows, _ = score(binary, t, pp, vv, on)
+                print("%s  cost %8.2f  pass %2d  %s" % (" ".join("%s=%s" % (k, fmt(x)) for (k, _), x in zip(grid, combo)),
+                      mech.cost13(rows, wa), sum(r[5] for r in rows),
+                      " ".join("%+.3f" % r[3] for r in rows[4:])), flush=True)
+            return 0
+        free = opts["free"].split(",")
+        best = [float("inf"), None]
+
+        def bounds(k):
+            return mech.BANDS[k][:2]
+
+        def f(x):
+            pp, vv, outside = list(p5), dict(v), 0.0
+            for k, xi in zip(free, x):
+                lo, hi = bounds(k)
+                val = min(max(math.exp(xi), lo), hi)
+                outside += math.log(math.exp(xi) / val) ** 2
+                if k in ROBOT_KEYS:
+                    pp[ROBOT_KEYS[k]] = val
+                else:
+                    vv[k] = val
+            rows, _ = score(binary, t, pp, vv, on)
+            c = mech.cost13(rows, wa) + 1e3 * outside
+            if c < best[0]:
+                best[0], best[1] = c, (pp, vv, rows)
+                print("cost %.3f pass %d  %s" % (c, sum(r[5] for r in rows), " ".join(
+                    "%s=%s" % (k, fmt(pp[ROBOT_KEYS[k]] if k in ROBOT_KEYS else vv[k])) for k in free)), flush=True)
+            return c
+
+        start = [math.log(pp) for pp in ((p5[ROBOT_KEYS[k]] if k in ROBOT_KEYS else v[k]) for k in free)]
+        nelder_mead(f, start, float(opts.get("step", "0.2")), int(opts.get("iterations", "20")))
+        pp, vv, rows = best[1]
+        print("best robot:", ",".join(fmt(x) for x in pp))
+        print("best set:", ",".join("%s=%s" % (k, fmt(vv[k])) for k in free if k not in ROBOT_KEYS))
+        mech.print13(rows)
+        return 0
+    finally:
+        t.close()
 
 
-def together(*variants):
-    def apply(t):
-        for v in variants:
-            v(t)
-    return apply
-
-
-ABLATION = [
-    ("today's model (Kelvin-Voigt, rigid base, passive drive)", lambda t: None),
-    ("progressive pad: Hunt-Crossley SH70-HC / SH10-HC", pads("-HC")),
-    ("progressive pad: tabulated SH70-TAB / SH10-TAB", pads("-TAB")),
-    ("compliant free body: 2 kg front on 50 N/mm", structure("free")),
-    ("compliant fixed mount: 20 kg on 2000 N/mm", structure("mount")),
-    ("cobot stop drive (robots.yaml)", stop_drive),
-    ("all: Hunt-Crossley, free body and mount, stop drive", together(pads("-HC"), structure("free", "mount"), stop_drive)),
-]
+def ablation_file(binary, cases, opts):
+    """The mechanism table: the default study with no mechanism, each alone, all (the real cases/ as they are);
+    written to mechanisms.csv with the real run's study and cases digests."""
+    import json
+    import mechanisms as mech
+    p5, v, on = _values(opts)
+    rows = []
+    study = os.path.join(cases, "studies", "seed_test_plan.yaml")
+    for name, variant in mech.ablation_variants(on):
+        if variant == on:  # all together: the cases as they are, whose digests the file records
+            out = tempfile.mkdtemp(prefix="pfmd_calib_")
+            try:
+                _, summary = run_study(binary, cases, study, os.path.join(out, "o"))
+            finally:
+                shutil.rmtree(out, ignore_errors=True)
+            run = json.loads(summary)["run"]
+        else:
+            t = Trial(cases)
+            try:
+                t.apply(p5)
+                mech.apply(t.cases, v, variant)
+                _, summary = run_study(binary, t.cases, os.path.join(t.cases, "studies", "seed_test_plan.yaml"),
+                                       os.path.join(t.dir, "out"))
+            finally:
+                t.close()
+        rows.append(mech.table_row(name, summary))
+        print(rows[-1], flush=True)
+    path = opts.get("output", os.path.join(HERE, "mechanisms.csv"))
+    mech.write_table(path, "seed_test_plan", run["study_hash"], run["cases_hash"], rows)
+    print("wrote", path)
+    return 0
 
 
 def main(argv):
@@ -487,25 +585,17 @@ def main(argv):
             print("%s  mean dx_rel %+6.1f %%  mean dx_abs %+6.1f N  conservative %5.1f %%  (n = %d)" % (
                 label, 100 * m["mean_dx_rel"], m["mean_dx_abs_N"], 100 * m["share_conservative"], m["count"]))
         return 0
-    if cmd == "ablation":
-        # issue 16, item 6: the test plan's conversion statistics with each mechanism alone and all together
-        import json
-        rows = []
-        for name, variant in ABLATION:
-            t = Trial(cases)
-            try:
-                variant(t)
-                _, summary = run_study(binary, t.cases, os.path.join(t.cases, "studies", "seed_test_plan.yaml"),
-                                       os.path.join(t.dir, "out"))
-            finally:
-                t.close()
-            s = json.loads(summary)
-            p, a = s["momentum"], s["triangle"]
-            rows.append("| %s | %+.1f %% | %+.1f N | %.1f %% | %+.1f %% | %+.1f N | %.1f %% |" % (
-                name, 100 * p["mean_dx_rel"], p["mean_dx_abs_N"], 100 * p["share_conservative"],
-                100 * a["mean_dx_rel"], a["mean_dx_abs_N"], 100 * a["share_conservative"]))
-            print(rows[-1], flush=True)
+    if cmd == "write-mechanisms":
+        # the chosen mechanism values (mechanisms.CHOSEN, or --set) into cases/ itself
+        import mechanisms as mech
+        p5, v, on = _values(opts)
+        mech.apply(cases, v, on)
+        print("wrote", ", ".join("%s=%s" % (k, fmt(x)) for k, x in v.items()), "drive", on["drive"])
         return 0
+    if cmd in ("score", "scan", "refit"):
+        return recalibrate(binary, cases, cmd, opts)
+    if cmd == "ablation":
+        return ablation_file(binary, cases, opts)
     if cmd == "onset-force":
         # The seed's hypothesis (§6.1): a late t0. The study option onset_fraction sets t0 relative to the
         # peak; a measurement triggers at an absolute force. Re-analyse every fixed trace of the test plan

@@ -9,6 +9,7 @@
 
 #include "explorer/report/charts.h"
 #include "explorer/io/outfile.h"
+#include "explorer/report/mechanisms.h"
 #include "explorer/report/published.h"
 #include "explorer/store/method.h"
 #include "explorer/study/layout.h"
@@ -446,6 +447,7 @@ static void body(FILE *f, const sweep_plan *p, store *db, const cases_study *stu
   metadata(f, db);
   comparison(f, study, db, dir);
   summary(f, study, db, dir);
+  mechanisms_html(f, study, db, esc);
   fputs("<h2>Permissible speeds</h2>\n<p class=note>The speed at which each method's peak force reaches the body "
         "area's transient limit (2 &times; the quasi-static limit of ISO/TS 15066 Table A.2), found by root "
         "finding on simulated forces to 0.5 mm/s and never above the true crossing. &mdash;: none (hover for "
