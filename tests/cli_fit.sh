@@ -48,6 +48,11 @@ else
   fail "material file: $(cat "$tmp/err") $(cat "$tmp/fitted.yaml" 2>/dev/null)"
 fi
 expect_error "--shore-a" fit "${start[@]}" "${three[@]}" --fit pad_stiffness --material-out "$tmp/x.yaml"
+# a Hunt-Crossley name on a Kelvin-Voigt pad would silently mean c_D or d_D
+expect_error "force_at_1mm names a Hunt-Crossley pad's coefficient; this pad is Kelvin-Voigt" \
+  fit "${start[@]}" "${three[@]}" --fit force_at_1mm
+expect_error "damping_factor names a Hunt-Crossley pad's coefficient" \
+  fit "${start[@]}" "${three[@]}" --fit pad_stiffness --bound damping_factor=0:1
 
 # Time offsets: a trace shifted by 5 ms is found shifted by 5 ms.
 "$exe" synth --out "$tmp/shift.csv" --speed 350mm/s --robot-mass 6.5kg "${pfmd[@]}" --noise 0.5% --time-shift 5ms \

@@ -213,6 +213,12 @@ static int read_offset_or_noise(const units_system *sys, int noise, const char *
   return 0;
 }
 
+/* Remembers a Hunt-Crossley name (force_at_1mm, damping_factor) given for parameter i, for the check once
+ * the pad's law is known: for a Kelvin-Voigt pad it would silently mean c_D or d_D. */
+static void note_hc_name(fitcmd_args *a, const char *name, int i) {
+  if (strcmp(name, forward_param_name(i)) != 0) a->hc_name = forward_param_label(i, PHYS_PAD_HUNT_CROSSLEY);
+}
+
 /* --fit LIST */
 static int parse_fit_list(const char *text, fitcmd_args *a, char *err) {
   char buf[512];
@@ -229,6 +235,7 @@ static int parse_fit_list(const char *text, fitcmd_args *a, char *err) {
       return cli_fail(err, "--fit: unknown parameter '%s' (pad_stiffness, pad_damping, spring, bumper_mass, "
                   "pad_exponent, time_offset, baseline_offset, baseline_drift)", tok);
     a->fitted[i] = 1;
+    note_hc_name(a, tok, i);
   }
   a->any_fitted = 1;
   return 0;
@@ -372,6 +379,7 @@ static int apply_bounds(const units_system *sys, fitcmd_args *a, char *err) {
     *eq = *colon = '\0';
     int i = forward_param_index(buf);
     if (i < 0) return cli_fail(err, "--bound: unknown parameter '%s'", buf);
+    note_hc_name(a, buf, i);
     if (bound_side(sys, i, a->model.pad_law, eq + 1, &a->lower[i], err) ||
         bound_side(sys, i, a->model.pad_law, colon + 1, &a->upper[i], err))
       return 2;
@@ -390,6 +398,9 @@ static int run_fit(const units_system *sys, int argc, char **argv, fitcmd_args *
   if (!material_only && (rc = mopt_apply_pad(sys, MOPT_FIT, a->given_pad_stiffness, a->given_pad_damping, &a->model, err)))
     return rc;
   if ((rc = apply_bounds(sys, a, err))) return rc;
+  if (a->hc_name && a->model.pad_law != PHYS_PAD_HUNT_CROSSLEY)
+    return cli_fail(err, "%s names a Hunt-Crossley pad's coefficient; this pad is Kelvin-Voigt: fit pad_stiffness "
+                    "(c_D) and pad_damping (d_D), or give --pad-model hunt-crossley", a->hc_name);
   if (a->model.bumper_mass == 0) a->model.bumper_mass = 0.1;
   if (a->material_out) { /* a materials.yaml entry names its nominal hardness */
     if (isnan(a->shore_a))

@@ -52,6 +52,7 @@ typedef struct {
   int fitted[FORWARD_PARAM_COUNT];
   int fit_baseline_offset, fit_baseline_drift; /* --fit baseline_offset, baseline_drift (time traces) */
   int any_fitted;
+  const char *hc_name; /* a Hunt-Crossley name given to --fit or --bound (force_at_1mm...), or NULL */
   double lower[FORWARD_PARAM_COUNT], upper[FORWARD_PARAM_COUNT]; /* NAN: default */
   const char *bound_text[16];
   size_t bound_count;
