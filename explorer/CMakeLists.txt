@@ -48,8 +48,9 @@ pfmd_layer(pfmd_study
   study/scenario.c
   study/sweep_plan.c
   study/fit_forward.c
-  study/layout.c)
-target_link_libraries(pfmd_study PUBLIC pfmd_store pfmd_physics PRIVATE PkgConfig::YAML ${MATH_LIBRARY})
+  study/layout.c
+  study/uncertainty.c)
+target_link_libraries(pfmd_study PUBLIC pfmd_store pfmd_physics PRIVATE PkgConfig::YAML GSL::gsl ${MATH_LIBRARY})
 # The cases/ folder of the source tree is the default; PFMD_CASES or --cases choose another.
 target_compile_definitions(pfmd_study PRIVATE PFMD_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
 

@@ -15,6 +15,7 @@ packages=(
   libxml2-dev          # URDF robot descriptions
   nettle-dev           # SHA-256: identities of stored results
   libcjson-dev         # JSON output
+  libgsl-dev           # statistics: distributions, samples, percentiles (uncertainty studies)
   libudunits2-dev      # units on the command line
   libcmocka-dev        # unit tests
   python3              # test scripts check JSON output

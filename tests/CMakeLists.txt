@@ -59,6 +59,12 @@ target_link_libraries(test_cases PRIVATE pfmd_commands ${CMOCKA_LIBRARIES} ${MAT
 target_compile_definitions(test_cases PRIVATE PFMD_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
 add_test(NAME cases COMMAND test_cases)
 
+# explorer: distributions, Latin hypercube samples, percentiles, Sobol' indices (closed forms)
+add_executable(test_uncertainty test_uncertainty.c)
+target_include_directories(test_uncertainty PRIVATE ${CMOCKA_INCLUDE_DIR})
+target_link_libraries(test_uncertainty PRIVATE pfmd_study ${CMOCKA_LIBRARIES} ${MATH_LIBRARY})
+add_test(NAME uncertainty COMMAND test_uncertainty)
+
 # explorer: permissible-speed root finding
 add_executable(test_speed_search test_speed_search.c)
 target_include_directories(test_speed_search PRIVATE ${CMOCKA_INCLUDE_DIR})
