@@ -6,6 +6,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "explorer/study/model_params.h"
 #include "explorer/study/robot_payload.h"
 
 void scenario_model(const cases_combination *c, double speed, phys_drive_mode drive, phys_model *m,
@@ -24,10 +25,37 @@ void scenario_model(const cases_combination *c, double speed, phys_drive_mode dr
   cases_device_apply(c->device, m);
   m->free_mass = c->free_mass;
   if (!(c->free_mass > 0)) m->guide_friction = m->guide_static_friction = 0; /* a fixed PFMD has no guide */
+  scenario_apply_overrides(c, m);
   phys_device_default(d);
   d->sample_rate = c->device->sample_rate;
   d->range_max = c->device->range_max;
   d->noise_std = c->device->noise_std;
+}
+
+void scenario_apply_overrides(const cases_combination *c, phys_model *m) {
+  for (size_t i = 0; i < c->override_count; i++) mopt_set((mopt_id)c->overrides[i].parameter, c->overrides[i].value, m);
+  /* a static friction below the sliding one would be meaningless: it follows a varied sliding friction */
+  for (size_t i = 0; i < c->override_count; i++)
+    if (c->overrides[i].parameter == MOPT_GUIDE_FRICTION && m->guide_static_friction < m->guide_friction)
+      m->guide_static_friction = m->guide_friction;
+}
+
+void scenario_vary_text(const cases_combination *c, int for_file, char *out, size_t size) {
+  size_t n = 0;
+  out[0] = '\0';
+  for (size_t i = 0; i < c->override_count && n < size; i++) {
+    mopt_id id = (mopt_id)c->overrides[i].parameter;
+    char name[48];
+    if (for_file) {
+      mopt_column_name(id, name, sizeof name);
+      n += (size_t)snprintf(out + n, size - n, "_%s%.6g", name, c->overrides[i].value);
+    } else {
+      mopt_study_name(id, name, sizeof name);
+      const char *unit = mopt_options[id].si_unit;
+      n += (size_t)snprintf(out + n, size - n, "%s%s %.6g%s%s", i ? ", " : "", name, c->overrides[i].value,
+                            strcmp(unit, "1") ? " " : "", strcmp(unit, "1") ? unit : "");
+    }
+  }
 }
 
 void scenario_setup_of(const cases_combination *c, const cases_study_options *o, scenario_setup *s) {
@@ -38,12 +66,15 @@ void scenario_setup_of(const cases_combination *c, const cases_study_options *o,
   s->options.onset_fraction = o->onset_fraction;
   s->options.stop = o->whole_contact ? PHYS_STOP_AFTER_CONTACT : PHYS_STOP_FEATURES_CERTAIN;
   s->device_trace = o->device_trace;
+  memcpy(s->overrides, c->overrides, sizeof s->overrides);
+  s->override_count = c->override_count;
 }
 
 /* ---- the parameters and the identities ---------------------------------------------------------- */
 
-/* Appends a number parameter. */
+/* Appends a number parameter (none beyond STORE_MAX_PARAMETERS: the study loader keeps within it). */
 static void number(store_parameter *out, size_t *n, const char *name, double value) {
+  if (*n >= STORE_MAX_PARAMETERS) return;
   store_parameter *p = &out[(*n)++];
   snprintf(p->name, sizeof p->name, "%s", name);
   p->value = value;
@@ -52,6 +83,7 @@ static void number(store_parameter *out, size_t *n, const char *name, double val
 
 /* Appends a text parameter. */
 static void text(store_parameter *out, size_t *n, const char *name, const char *value) {
+  if (*n >= STORE_MAX_PARAMETERS) return;
   store_parameter *p = &out[(*n)++];
   snprintf(p->name, sizeof p->name, "%s", name);
   p->value = NAN;
@@ -150,6 +182,14 @@ size_t scenario_parameters(const scenario_setup *s, store_parameter out[STORE_MA
   number(out, &n, "device_range_max_N", s->device.range_max);
   number(out, &n, "device_noise_std_N", s->device.noise_std);
   number(out, &n, "device_noise_seed", (double)s->device.seed);
+  /* the grid point of a study's `vary:`, only when it has one (so that other identities stay), named
+   * SCENARIO_VARY_PREFIX + the column: the store's dimension the exports show */
+  for (size_t i = 0; i < s->override_count; i++) {
+    char name[STORE_PARAMETER_NAME_SIZE], column[40];
+    mopt_column_name((mopt_id)s->overrides[i].parameter, column, sizeof column);
+    snprintf(name, sizeof name, "%s%s", SCENARIO_VARY_PREFIX, column);
+    number(out, &n, name, s->overrides[i].value);
+  }
   return n;
 }
 
@@ -208,8 +248,12 @@ void scenario_speeds_key(const cases_combination *c, const char *config_key, cha
 }
 
 void scenario_label(const cases_combination *c, char label[SCENARIO_LABEL_SIZE]) {
-  snprintf(label, SCENARIO_LABEL_SIZE, "%.60s|%.6g kg|%.60s|area %d|free %.6g kg", c->robot->name, c->payload->mass,
-           c->device->name, c->body_area->id, c->free_mass);
+  int n = snprintf(label, SCENARIO_LABEL_SIZE, "%.60s|%.6g kg|%.60s|area %d|free %.6g kg", c->robot->name,
+                   c->payload->mass, c->device->name, c->body_area->id, c->free_mass);
+  if (c->override_count && n > 0 && n + 1 < SCENARIO_LABEL_SIZE) {
+    label[n] = '|';
+    scenario_vary_text(c, 0, label + n + 1, (size_t)(SCENARIO_LABEL_SIZE - n - 1));
+  }
 }
 
 void scenario_configuration(const cases_combination *c, const scenario_setup *s, const char *config_key,

@@ -41,12 +41,26 @@ typedef struct {
   phys_options options;
   phys_device device;
   int device_trace; /* 1: the trace as the device records it; 0: the trace at the simulation step */
+  cases_override overrides[CASES_MAX_VARY]; /* the combination's `vary:` point (applied to model) */
+  size_t override_count;
 } scenario_setup;
+
+/* The name of a varied parameter among a configuration's parameters is this prefix and its column
+ * ("vary:pad_stiffness_N_per_m"); only combinations of a `vary:` grid have such parameters. */
+#define SCENARIO_VARY_PREFIX "vary:"
 
 /* Fills *model and *device for `comb` at `speed` [m/s] (drive mode from `drive`): the payload's masses
  * and joint, the body area's spring and pad, the device's bumper, friction and recording. */
 void scenario_model(const cases_combination *comb, double speed, phys_drive_mode drive, phys_model *model,
                     phys_device *device);
+
+/* Sets the parameters of comb's `vary:` point in *model (a varied guide friction lifts a lower static one
+ * with it). scenario_model calls it; the plan again after it sets kinematic masses. */
+void scenario_apply_overrides(const cases_combination *comb, phys_model *model);
+
+/* Writes comb's `vary:` point into out ("" without one): for a title "pad_stiffness 9e+05 N/m, spring
+ * 25000 N/m", for a file name (for_file) "_pad_stiffness_N_per_m9e+05_spring_N_per_m25000". */
+void scenario_vary_text(const cases_combination *comb, int for_file, char *out, size_t size);
 
 /* Fills *setup for `comb` under the study's options: scenario_model at speed 0, the solver's defaults
  * with the study's step and onset, the trace to analyse. (Kinematic masses are the plan's to set.) */

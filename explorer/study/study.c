@@ -15,15 +15,17 @@
 #include "explorer/study/cases_robot.h"
 #include "explorer/study/robot_payload.h"
 #include "explorer/study/study_published.h"
+#include "explorer/study/study_vary.h"
 
 static const ydoc_key STUDY_KEYS[] = {{"name", 1},      {"description", 0}, {"options", 0}, {"campaigns", 1},
-                                      {"published", 0}, {"companions", 0},  {NULL, 0}};
+                                      {"published", 0}, {"companions", 0},  {"vary", 0},
+                                      {NULL, 0}};
 static const ydoc_key OPTION_KEYS[] = {{"dt_s", 0},   {"drive", 0},  {"onset_fraction", 0},
                                         {"trace", 0},  {"run_until", 0}, {"output", 0}, {NULL, 0}};
 static const ydoc_key CAMPAIGN_KEYS[] = {{"robot", 1},  {"payloads_kg", 1}, {"devices", 1},
                                          {"body_areas", 1}, {"speeds", 1},  {"fixed", 0},
                                          {"free", 0},   {"free_masses_kg", 0}, {"masses", 0},
-                                         {NULL, 0}};
+                                         {"vary", 0},   {NULL, 0}};
 static const ydoc_key SPEED_KEYS[] = {{"from_mm_s", 1}, {"to_mm_s", 1}, {"step_mm_s", 1}, {NULL, 0}};
 /* In the order of phys_drive_mode. */
 static const char *const DRIVE_MODES[] = {"passive", "stop", NULL};
@@ -38,6 +40,8 @@ typedef struct {
   cases_study *study;
   const cases_set *set;
   int as_companion; /* 1: it may have no companions (checked before they are read: no recursion) */
+  cases_vary vary[CASES_MAX_VARY]; /* the study's own `vary:`, for every campaign */
+  size_t vary_count;
 } study_data;
 
 static cases_status load_study(const char *path, const cases_set *set, int as_companion, cases_study *study,
@@ -219,8 +223,9 @@ static cases_status parse_runs(ydoc *c, const yaml_node_t *n, cases_campaign *cp
   return CASES_OK;
 }
 
-/* Reads one campaign, resolving everything it names in the set. */
-static cases_status parse_campaign(ydoc *c, const yaml_node_t *n, const cases_set *set, cases_campaign *cp) {
+/* Reads one campaign, resolving everything it names in the set, and its `vary:` over the study's. */
+static cases_status parse_campaign(ydoc *c, const yaml_node_t *n, const study_data *d, cases_campaign *cp) {
+  const cases_set *set = d->set;
   YDOC_TRY(ydoc_check_mapping(c, n, "a campaign", CAMPAIGN_KEYS));
   cp->loc = ydoc_loc(n);
   YDOC_TRY(resolve_robot(c, ydoc_find(c, n, "robot"), set, &cp->robot));
@@ -235,7 +240,10 @@ static cases_status parse_campaign(ydoc *c, const yaml_node_t *n, const cases_se
     if (cases_robot_arm(cp->robot, &arm, why, sizeof why) != CASES_OK)
       return ydoc_fail(c, ydoc_find(c, n, "masses"), "masses: kinematics needs %s", why);
   }
-  return parse_runs(c, n, cp);
+  YDOC_TRY(parse_runs(c, n, cp));
+  const yaml_node_t *vary = ydoc_find(c, n, "vary");
+  if (vary) YDOC_TRY(study_vary_parse(c, vary, cp->vary, &cp->vary_count));
+  return study_vary_resolve(c, n, d->vary, d->vary_count, &d->study->options, cp);
 }
 
 /* ------------------------------------------------------------------------------------------------ */
@@ -319,12 +327,14 @@ static cases_status parse_study_file(ydoc *c, void *data) {
   YDOC_TRY(default_options(c, s));
   const yaml_node_t *options = ydoc_find(c, root, "options");
   if (options) YDOC_TRY(parse_options(c, options, &s->options));
+  const yaml_node_t *vary = ydoc_find(c, root, "vary");
+  if (vary) YDOC_TRY(study_vary_parse(c, vary, d->vary, &d->vary_count));
   seq = ydoc_find(c, root, "campaigns");
   YDOC_TRY(ydoc_alloc_list(c, seq, "campaigns", sizeof *s->campaigns, &mem, &s->campaign_count));
   s->campaigns = mem;
   YDOC_TRY(ydoc_need_items(c, seq, "campaigns"));
   for (size_t i = 0; i < s->campaign_count; i++)
-    YDOC_TRY(parse_campaign(c, ydoc_list_item(c, seq, i), d->set, &s->campaigns[i]));
+    YDOC_TRY(parse_campaign(c, ydoc_list_item(c, seq, i), d, &s->campaigns[i]));
   const yaml_node_t *published = ydoc_find(c, root, "published");
   if (published) YDOC_TRY(study_published_parse(c, published, s));
   const yaml_node_t *companions = ydoc_find(c, root, "companions");
@@ -334,8 +344,9 @@ static cases_status parse_study_file(ydoc *c, void *data) {
 static cases_status load_study(const char *path, const cases_set *set, int as_companion, cases_study *study,
                                char *msg, size_t msg_size) {
   memset(study, 0, sizeof *study);
-  study_data d = {study, set, as_companion};
+  study_data d = {study, set, as_companion, {{0}}, 0};
   cases_status st = ydoc_parse_file(path, parse_study_file, &d, msg, msg_size);
+  study_vary_free(d.vary, d.vary_count);
   if (st == CASES_OK) st = case_file_set_path(&study->path, path, msg, msg_size);
   if (st != CASES_OK) cases_study_free(study);
   return st;
@@ -356,6 +367,7 @@ static void free_campaign(cases_campaign *cp) {
   free((void *)cp->devices);
   free((void *)cp->body_areas);
   free(cp->free_masses);
+  study_vary_free(cp->vary, cp->vary_count);
 }
 
 void cases_study_free(cases_study *study) {

@@ -13,6 +13,23 @@
 extern "C" {
 #endif
 
+/* Most model parameters a study varies (`vary:`); each one is a configuration parameter of the store. */
+#define CASES_MAX_VARY 6
+
+/* One model parameter a study varies (`vary:`): its values, each a dimension of the grid. */
+typedef struct {
+  int parameter;  /* mopt_id (explorer/study/model_params.h) */
+  double *values; /* [SI unit of the parameter], count of them, distinct */
+  size_t count;
+  cases_loc loc;  /* of its key */
+} cases_vary;
+
+/* A model parameter set to one value in one combination (a point of the `vary:` grid). */
+typedef struct {
+  int parameter; /* mopt_id */
+  double value;  /* [SI] */
+} cases_override;
+
 /* One campaign of a study: one robot, its payloads x devices x body areas at a range of speeds. */
 typedef struct {
   const cases_robot *robot;
@@ -31,6 +48,9 @@ typedef struct {
   int run_free;          /* 1: run each combination on the free carrier (default) */
   double *free_masses;   /* [kg] override of the devices' free masses; NULL: each device's own */
   size_t free_mass_count;
+  cases_vary vary[CASES_MAX_VARY]; /* the model parameters it varies (the study's `vary:` and its own),
+                                      in the table's order; vary_count 0: none */
+  size_t vary_count;
   cases_loc loc;
 } cases_campaign;
 
@@ -107,6 +127,8 @@ typedef struct {
   const cases_device *device;
   const cases_body_area *body_area;
   double free_mass; /* m_H [kg] of the free carrier; 0 for the fixed PFMD */
+  cases_override overrides[CASES_MAX_VARY]; /* its point of the campaign's `vary:` grid */
+  size_t override_count;                    /* 0: the case files' values as they are */
 } cases_combination;
 
 #ifdef __cplusplus

@@ -17,8 +17,12 @@ void sweep_plan_estimate_study(const cases_study *study, sweep_plan_estimate *e)
   e->disk_bytes = 600.0 * n;
 }
 
-/* 1 when a and b differ only in the free mass (same robot, payload, device, body area). */
+/* 1 when a and b differ only in the free mass (same robot, payload, device, body area, `vary:` point). */
 static int same_setup(const cases_combination *a, const cases_combination *b) {
+  if (a->override_count != b->override_count) return 0;
+  for (size_t i = 0; i < a->override_count; i++)
+    if (a->overrides[i].parameter != b->overrides[i].parameter || a->overrides[i].value != b->overrides[i].value)
+      return 0;
   return a->robot == b->robot && a->payload == b->payload && a->device == b->device &&
          a->body_area == b->body_area && a->campaign == b->campaign;
 }
@@ -64,6 +68,7 @@ static int setups(sweep_plan *p, const cases_study_options *options, char *msg, 
     if (isfinite(p->link_mass[c])) {
       p->setups[c].model.link_mass = p->link_mass[c];
       p->setups[c].model.drive_mass = p->drive_mass[c];
+      scenario_apply_overrides(&p->combs[c], &p->setups[c].model); /* a varied m_L or m_D wins */
     }
     scenario_config_key(&p->setups[c], p->config_keys[c]);
     scenario_speeds_key(&p->combs[c], p->config_keys[c], p->speeds_keys[c]);
