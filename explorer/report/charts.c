@@ -60,7 +60,7 @@ int charts_format_parse(const char *text, int *formats) {
 }
 
 /* Longest robot or device name part of a chart file name, and what a changed one keeps before its hash. */
-enum { NAME_PART = 47, NAME_KEPT = 38, SETUP_SIZE = 136 };
+enum { NAME_PART = 47, NAME_KEPT = 38, SETUP_SIZE = 136, VARY_PART = 60, VARY_KEPT = 51 };
 
 /* FNV-1a 32 of text (not a security hash): tells apart names that sanitising made equal. */
 static unsigned name_hash(const char *text) {
@@ -90,7 +90,10 @@ static void setup_name(const cases_combination *c, char *out, size_t size) {
   char robot[NAME_PART + 1], device[NAME_PART + 1];
   safe(c->robot->name, robot);
   safe(c->device->name, device);
-  snprintf(out, size, "%s_%gkg_%s_area%d", robot, c->payload->mass, device, c->body_area->id);
+  char vary[256];
+  scenario_vary_text(c, 1, vary, sizeof vary); /* a `vary:` point: "_pad_stiffness_N_per_m300000" */
+  if (strlen(vary) > VARY_PART) snprintf(vary + VARY_KEPT, sizeof vary - VARY_KEPT, "-%08x", name_hash(vary));
+  snprintf(out, size, "%s_%gkg_%s_area%d%s", robot, c->payload->mass, device, c->body_area->id, vary);
 }
 
 void charts_force_speed_name(const cases_combination *c, char name[CHARTS_NAME_SIZE]) {
@@ -211,8 +214,10 @@ static int by_name(const void *a, const void *b) {
 
 /* "UR10e 10.2 kg, PRMS?, area 8, free 15 kg": the configuration of a task, for messages. */
 static void describe(const cases_combination *c, char *out, size_t size) {
-  snprintf(out, size, "%s %g kg, %s, area %d, %s %g kg", c->robot->name, c->payload->mass, c->device->name,
-           c->body_area->id, c->free_mass > 0 ? "free" : "fixed", c->free_mass);
+  char vary[256];
+  scenario_vary_text(c, 0, vary, sizeof vary);
+  snprintf(out, size, "%s %g kg, %s, area %d, %s %g kg%s%s", c->robot->name, c->payload->mass, c->device->name,
+           c->body_area->id, c->free_mass > 0 ? "free" : "fixed", c->free_mass, vary[0] ? ", " : "", vary);
 }
 
 /* Refuses two tasks whose charts would have one file name (one set-up's chart would replace the other's).

@@ -71,10 +71,11 @@ static void speed_lines(vis_axes *ax, const charts_speeds *s, size_t fixed, size
 /* A figure titled with the set-up of cb and `what`, with one force-over-speed axes in *ax over the studied
  * speeds [0, top_speed] mm/s; NULL: no memory. */
 static vis_figure *force_speed_figure(const cases_combination *cb, const char *what, double top_speed, vis_axes **ax) {
-  char title[320];
-  snprintf(title, sizeof title, "%s %g kg, %s, %s (%d: %g N/mm, %s)%s", cb->robot->name, cb->payload->mass,
+  char title[600], vary[256];
+  scenario_vary_text(cb, 0, vary, sizeof vary); /* a `vary:` point, "pad_stiffness 9e+05 N/m" */
+  snprintf(title, sizeof title, "%s %g kg, %s, %s (%d: %g N/mm, %s)%s%s%s", cb->robot->name, cb->payload->mass,
            cb->device->name, cb->body_area->name, cb->body_area->id, cb->body_area->pfmd_spring * 1e-3,
-           cb->body_area->pfmd_pad, what);
+           cb->body_area->pfmd_pad, vary[0] ? "; " : "", vary, what);
   vis_figure *fig = vis_figure_create(CHARTS_W, CHARTS_H);
   if (!fig) return NULL;
   vis_figure_set_title(fig, title);

@@ -238,6 +238,12 @@ static void setup_title(FILE *f, const cases_combination *c) {
   fprintf(f, " (area %d: %g N/mm + ", c->body_area->id, c->body_area->pfmd_spring * 1e-3);
   esc(f, c->body_area->pfmd_pad);
   fputs(")", f);
+  char vary[256];
+  scenario_vary_text(c, 0, vary, sizeof vary); /* a `vary:` point: a dimension of the report too */
+  if (vary[0]) {
+    fputs("; ", f);
+    esc(f, vary);
+  }
 }
 
 /* One PFMD set-up: the table of permissible speeds by free mass and method, the overview, the map and the

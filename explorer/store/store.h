@@ -105,6 +105,12 @@ extern "C" {
 #define STORE_KEY_TEXT_SIZE 128
 #define STORE_LABEL_SIZE 192
 #define STORE_NAME_SIZE 64
+/* A configuration parameter whose name starts with this prefix is a dimension of a study's grid (its
+ * `vary:`, explorer/study/scenario.h): the exports show it as a column named by the rest of its name
+ * ("vary:pad_stiffness_N_per_m" -> pad_stiffness_N_per_m), right after free_mass_kg, and sort by it. */
+#define STORE_VARY_PREFIX "vary:"
+/* Most such dimensions an export shows. */
+#define STORE_MAX_VARY 8
 /* Room for a parameter's name and text value, with the NUL; most parameters of a configuration. */
 #define STORE_PARAMETER_NAME_SIZE 48
 #define STORE_PARAMETER_TEXT_SIZE 32
@@ -472,7 +478,7 @@ store_status store_reset(store *s, char *msg, size_t msg_size);
 /* Writes `path` (whole or not at all; missing parent folders are created) with one row per scenario of
  * the latest run's plan, sorted by robot, payload, device, body area, free mass, speed: the scenario's
  * columns, its impact, the fixed peak its conversion came from and the conversion (empty cells where
- * there is none). Numbers in the C locale, the shortest form that reads back to the same double. Returns
+ * there is none); after free_mass_kg, a column per STORE_VARY_PREFIX parameter of the plan. Numbers in the C locale, the shortest form that reads back to the same double. Returns
  * STORE_OK or an error. */
 store_status store_export_results_csv(store *s, const char *path, char *msg, size_t msg_size);
 
@@ -481,8 +487,9 @@ store_status store_export_results_csv(store *s, const char *path, char *msg, siz
  * run's plan, sorted by configuration and method (in store_method order); an empty cell where there is
  * no permissible speed. extrapolated: "yes" (found above the speeds studied, by simulating beyond them),
  * "no", or empty (a closed formula, or no speed); conservative (the conversion methods): "yes" when at
- * most the free PFMD's speed of the same configuration, "no" when above it, empty otherwise. Returns
- * STORE_OK or an error. */
+ * most the free PFMD's speed of the same configuration, "no" when above it, empty otherwise; after
+ * free_mass_kg, a column per STORE_VARY_PREFIX parameter of the plan, as results.csv. Returns STORE_OK or
+ * an error. */
 store_status store_export_permissible_speeds_csv(store *s, const char *path, char *msg, size_t msg_size);
 
 /* Computes the summary figures over the conversions of the latest run's plan that match `filter` (NULL:

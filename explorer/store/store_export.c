@@ -108,21 +108,99 @@ static int write_export(FILE *out, void *data, char *msg, size_t size) {
   return r.write_err ? -1 : 0;
 }
 
-/* Exports the rows of statement `id` to `path`, whole or not at all. */
-static store_status export_csv(store *s, int id, const char *path, const char *what, char *msg, size_t size) {
-  if (!s || !store_text_given(path)) return store_invalid(s, "export: no store or no path", msg, size);
-  sqlite3_stmt *st;
-  store_status status = store_statement(s, id, &st, msg, size);
-  if (status != STORE_OK) return status;
+/* Exports the rows of the prepared statement st to `path`, whole or not at all. */
+static store_status export_statement(store *s, sqlite3_stmt *st, const char *path, const char *what, char *msg,
+                                     size_t size) {
   locale_t c_locale = newlocale(LC_ALL_MASK, "C", (locale_t)0);
   if (c_locale == (locale_t)0)
     return err_set(msg, size, STORE_ERR_NOMEM, "cannot write %s: no C locale: %s", path, strerror(errno));
   export_job job = {s, st, c_locale, what, STORE_OK};
   int rc = outfile_write(path, write_export, &job, msg, size);
   freelocale(c_locale);
-  store_release_statement(st);
   if (rc == 0) return STORE_OK;
   return job.status != STORE_OK ? job.status : STORE_ERR_IO;
+}
+
+/* The grid dimensions (STORE_VARY_PREFIX parameters) of the latest run's plan, in their position's order,
+ * into names[] (without the prefix); returns how many, or -1 with msg on a failed query. */
+static int plan_dimensions(store *s, char names[STORE_MAX_VARY][STORE_PARAMETER_NAME_SIZE], char *msg, size_t size) {
+  static const char *sql =
+      "SELECT substr(name, length('" STORE_VARY_PREFIX "') + 1) FROM configuration_parameters "
+      "WHERE substr(name, 1, length('" STORE_VARY_PREFIX "')) = '" STORE_VARY_PREFIX "' AND configuration_id IN "
+      "(SELECT s.configuration_id FROM run_scenarios r JOIN scenarios s ON s.id = r.scenario_id "
+      "WHERE r.run_id = (SELECT max(id) FROM runs)) GROUP BY name ORDER BY min(position), name";
+  sqlite3_stmt *st;
+  int rc = sqlite3_prepare_v2(s->db, sql, -1, &st, NULL), n = 0;
+  while (rc == SQLITE_OK && (rc = sqlite3_step(st)) == SQLITE_ROW && n < STORE_MAX_VARY) {
+    const unsigned char *name = sqlite3_column_text(st, 0);
+    if (name && strspn((const char *)name, "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_^()") ==
+                    strlen((const char *)name)) /* our own column names only: they enter SQL text */
+      snprintf(names[n++], STORE_PARAMETER_NAME_SIZE, "%s", name);
+  }
+  sqlite3_finalize(st);
+  if (rc == SQLITE_DONE || rc == SQLITE_ROW) return n;
+  store_sql_fail(s, rc, "read the plan's dimensions", msg, size);
+  return -1;
+}
+
+/* Appends text to the SQL being built in buf (size bytes at *n); 0, or -1 when it does not fit. */
+static int append(char *buf, size_t size, size_t *n, const char *text, size_t len) {
+  if (*n + len + 1 > size) return -1;
+  memcpy(buf + *n, text, len);
+  *n += len;
+  buf[*n] = '\0';
+  return 0;
+}
+
+/* The SQL of statement `id` with a column per dimension after free_mass_kg and the same order after it
+ * in ORDER BY, into buf; 0, or -1 when it does not fit. */
+static int sql_with_dimensions(int id, char names[][STORE_PARAMETER_NAME_SIZE], int count, char *buf, size_t size) {
+  static const char *column_at = "g.free_mass_kg AS free_mass_kg, ", *order_at = "ORDER BY g.robot, g.payload_kg, "
+                                                                                   "g.device, g.body_area, g.free_mass_kg, ";
+  const char *sql = store_statement_sql(id), *col = strstr(sql, column_at), *ord = strstr(sql, order_at);
+  if (!col || !ord) return -1;
+  char piece[256];
+  size_t n = 0;
+  int bad = append(buf, size, &n, sql, (size_t)(col - sql) + strlen(column_at));
+  for (int i = 0; i < count && !bad; i++) {
+    int len = snprintf(piece, sizeof piece, "(SELECT q.value FROM configuration_parameters q WHERE q.configuration_id "
+                       "= g.id AND q.name = '" STORE_VARY_PREFIX "%s') AS \"%s\", ", names[i], names[i]);
+    bad = append(buf, size, &n, piece, (size_t)len);
+  }
+  const char *after = col + strlen(column_at);
+  bad = bad || append(buf, size, &n, after, (size_t)(ord - after) + strlen(order_at));
+  for (int i = 0; i < count && !bad; i++) {
+    int len = snprintf(piece, sizeof piece, "\"%s\", ", names[i]);
+    bad = append(buf, size, &n, piece, (size_t)len);
+  }
+  const char *rest = ord + strlen(order_at);
+  return bad || append(buf, size, &n, rest, strlen(rest)) ? -1 : 0;
+}
+
+/* Exports the rows of statement `id` to `path`, whole or not at all; with the plan's grid dimensions as
+ * columns when it has any. */
+static store_status export_csv(store *s, int id, const char *path, const char *what, char *msg, size_t size) {
+  if (!s || !store_text_given(path)) return store_invalid(s, "export: no store or no path", msg, size);
+  char names[STORE_MAX_VARY][STORE_PARAMETER_NAME_SIZE];
+  int count = plan_dimensions(s, names, msg, size);
+  if (count < 0) return STORE_ERR_SQL;
+  sqlite3_stmt *st;
+  store_status status;
+  if (count == 0) {
+    status = store_statement(s, id, &st, msg, size);
+    if (status != STORE_OK) return status;
+    status = export_statement(s, st, path, what, msg, size);
+    store_release_statement(st);
+    return status;
+  }
+  char sql[8192];
+  if (sql_with_dimensions(id, names, count, sql, sizeof sql) != 0)
+    return store_invalid(s, "export: the dimensions do not fit the query", msg, size);
+  int rc = sqlite3_prepare_v2(s->db, sql, -1, &st, NULL);
+  if (rc != SQLITE_OK) return store_sql_fail(s, rc, what, msg, size);
+  status = export_statement(s, st, path, what, msg, size);
+  sqlite3_finalize(st);
+  return status;
 }
 
 store_status store_export_results_csv(store *s, const char *path, char *msg, size_t size) {

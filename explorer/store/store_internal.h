@@ -88,6 +88,9 @@ store_status store_no_memory(const store *s, const char *what, char *msg, size_t
 
 /* ---- statements ---- */
 
+/* The SQL text of statement `id`. */
+const char *store_statement_sql(int id);
+
 /* Sets *out to the prepared statement `id`, preparing it on first use. */
 store_status store_statement(store *s, int id, sqlite3_stmt **out, char *msg, size_t size);
 

@@ -245,6 +245,8 @@ store_status store_register_functions(store *s, char *msg, size_t size) {
 /* ---- statements, binding and columns ---------------------------------------------------------- */
 
 /* Sets *out to the prepared statement `id`, preparing it on first use. */
+const char *store_statement_sql(int id) { return STATEMENT_SQL[id]; }
+
 store_status store_statement(store *s, int id, sqlite3_stmt **out, char *msg, size_t size) {
   if (!s->stmt[id]) {
     int rc = sqlite3_prepare_v3(s->db, STATEMENT_SQL[id], -1, SQLITE_PREPARE_PERSISTENT, &s->stmt[id], NULL);

@@ -48,7 +48,12 @@ void scenario_vary_text(const cases_combination *c, int for_file, char *out, siz
     char name[48];
     if (for_file) {
       mopt_column_name(id, name, sizeof name);
-      n += (size_t)snprintf(out + n, size - n, "_%s%.6g", name, c->overrides[i].value);
+      char value[32], *w = value;
+      snprintf(value, sizeof value, "%.6g", c->overrides[i].value);
+      for (const char *r = value; *r; r++)
+        if (*r != '+') *w++ = *r; /* "3e+06" -> "3e06": file-name safe */
+      *w = '\0';
+      n += (size_t)snprintf(out + n, size - n, "_%s%s", name, value);
     } else {
       mopt_study_name(id, name, sizeof name);
       const char *unit = mopt_options[id].si_unit;
@@ -183,11 +188,11 @@ size_t scenario_parameters(const scenario_setup *s, store_parameter out[STORE_MA
   number(out, &n, "device_noise_std_N", s->device.noise_std);
   number(out, &n, "device_noise_seed", (double)s->device.seed);
   /* the grid point of a study's `vary:`, only when it has one (so that other identities stay), named
-   * SCENARIO_VARY_PREFIX + the column: the store's dimension the exports show */
+   * STORE_VARY_PREFIX + the column: the store's dimension the exports show */
   for (size_t i = 0; i < s->override_count; i++) {
     char name[STORE_PARAMETER_NAME_SIZE], column[40];
     mopt_column_name((mopt_id)s->overrides[i].parameter, column, sizeof column);
-    snprintf(name, sizeof name, "%s%s", SCENARIO_VARY_PREFIX, column);
+    snprintf(name, sizeof name, "%s%s", STORE_VARY_PREFIX, column);
     number(out, &n, name, s->overrides[i].value);
   }
   return n;

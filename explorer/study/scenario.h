@@ -45,9 +45,8 @@ typedef struct {
   size_t override_count;
 } scenario_setup;
 
-/* The name of a varied parameter among a configuration's parameters is this prefix and its column
+/* A varied parameter is named among a configuration's parameters with STORE_VARY_PREFIX and its column
  * ("vary:pad_stiffness_N_per_m"); only combinations of a `vary:` grid have such parameters. */
-#define SCENARIO_VARY_PREFIX "vary:"
 
 /* Fills *model and *device for `comb` at `speed` [m/s] (drive mode from `drive`): the payload's masses
  * and joint, the body area's spring and pad, the device's bumper, friction and recording. */
