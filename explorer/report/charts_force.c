@@ -75,7 +75,7 @@ static vis_figure *force_speed_figure(const cases_combination *cb, const char *w
   scenario_vary_text(cb, 0, vary, sizeof vary); /* a `vary:` point, "pad_stiffness 9e+05 N/m" */
   snprintf(title, sizeof title, "%s %g kg, %s, %s (%d: %g N/mm, %s)%s%s%s", cb->robot->name, cb->payload->mass,
            cb->device->name, cb->body_area->name, cb->body_area->id, cb->body_area->pfmd_spring * 1e-3,
-           cb->body_area->pfmd_pad, vary[0] ? "; " : "", vary, what);
+           scenario_pad(cb) ? scenario_pad(cb)->name : cb->body_area->pfmd_pad, vary[0] ? "; " : "", vary, what);
   vis_figure *fig = vis_figure_create(CHARTS_W, CHARTS_H);
   if (!fig) return NULL;
   vis_figure_set_title(fig, title);

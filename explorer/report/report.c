@@ -236,7 +236,7 @@ static void setup_title(FILE *f, const cases_combination *c) {
   fputs(", ", f);
   esc(f, c->body_area->name);
   fprintf(f, " (area %d: %g N/mm + ", c->body_area->id, c->body_area->pfmd_spring * 1e-3);
-  esc(f, c->body_area->pfmd_pad);
+  esc(f, scenario_pad(c) ? scenario_pad(c)->name : c->body_area->pfmd_pad);
   fputs(")", f);
   char vary[256];
   scenario_vary_text(c, 0, vary, sizeof vary); /* a `vary:` point: a dimension of the report too */

@@ -131,7 +131,8 @@ static int plan_dimensions(store *s, char names[STORE_MAX_VARY][STORE_PARAMETER_
       "WHERE r.run_id = (SELECT max(id) FROM runs)) GROUP BY name ORDER BY min(position), name";
   sqlite3_stmt *st;
   int rc = sqlite3_prepare_v2(s->db, sql, -1, &st, NULL), n = 0;
-  while (rc == SQLITE_OK && (rc = sqlite3_step(st)) == SQLITE_ROW && n < STORE_MAX_VARY) {
+  while (rc == SQLITE_OK || rc == SQLITE_ROW) {
+    if ((rc = sqlite3_step(st)) != SQLITE_ROW || n == STORE_MAX_VARY) break;
     const unsigned char *name = sqlite3_column_text(st, 0);
     if (name && strspn((const char *)name, "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_^()") ==
                     strlen((const char *)name)) /* our own column names only: they enter SQL text */

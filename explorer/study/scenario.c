@@ -21,7 +21,8 @@ void scenario_model(const cases_combination *c, double speed, phys_drive_mode dr
   /* a passive model keeps the physics' stop defaults, so that its identity stays what it was */
   if (drive == PHYS_DRIVE_STOP) cases_robot_apply_stop(c->robot, m);
   m->spring_stiffness = c->body_area->pfmd_spring;
-  if (c->body_area->pfmd_material) cases_material_apply(c->body_area->pfmd_material, m);
+  const cases_material *pad = scenario_pad(c);
+  if (pad) cases_material_apply(pad, m);
   cases_device_apply(c->device, m);
   m->free_mass = c->free_mass;
   if (!(c->free_mass > 0)) m->guide_friction = m->guide_static_friction = 0; /* a fixed PFMD has no guide */
@@ -30,6 +31,10 @@ void scenario_model(const cases_combination *c, double speed, phys_drive_mode dr
   d->sample_rate = c->device->sample_rate;
   d->range_max = c->device->range_max;
   d->noise_std = c->device->noise_std;
+}
+
+const cases_material *scenario_pad(const cases_combination *c) {
+  return c->campaign && c->campaign->pad ? c->campaign->pad : c->body_area->pfmd_material;
 }
 
 void scenario_apply_overrides(const cases_combination *c, phys_model *m) {

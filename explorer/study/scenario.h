@@ -53,6 +53,9 @@ typedef struct {
 void scenario_model(const cases_combination *comb, double speed, phys_drive_mode drive, phys_model *model,
                     phys_device *device);
 
+/* The pad material of comb: its campaign's `pad:`, else its body area's (NULL: none linked). */
+const cases_material *scenario_pad(const cases_combination *comb);
+
 /* Sets the parameters of comb's `vary:` point in *model (a varied guide friction lifts a lower static one
  * with it). scenario_model calls it; the plan again after it sets kinematic masses. */
 void scenario_apply_overrides(const cases_combination *comb, phys_model *model);

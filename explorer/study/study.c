@@ -19,13 +19,13 @@
 
 static const ydoc_key STUDY_KEYS[] = {{"name", 1},      {"description", 0}, {"options", 0}, {"campaigns", 1},
                                       {"published", 0}, {"companions", 0},  {"vary", 0},
-                                      {NULL, 0}};
+                                      {"materials", 0}, {"robots", 0},      {NULL, 0}};
 static const ydoc_key OPTION_KEYS[] = {{"dt_s", 0},   {"drive", 0},  {"onset_fraction", 0},
                                         {"trace", 0},  {"run_until", 0}, {"output", 0}, {NULL, 0}};
 static const ydoc_key CAMPAIGN_KEYS[] = {{"robot", 1},  {"payloads_kg", 1}, {"devices", 1},
                                          {"body_areas", 1}, {"speeds", 1},  {"fixed", 0},
                                          {"free", 0},   {"free_masses_kg", 0}, {"masses", 0},
-                                         {"vary", 0},   {NULL, 0}};
+                                         {"vary", 0},   {"pad", 0},    {NULL, 0}};
 static const ydoc_key SPEED_KEYS[] = {{"from_mm_s", 1}, {"to_mm_s", 1}, {"step_mm_s", 1}, {NULL, 0}};
 /* In the order of phys_drive_mode. */
 static const char *const DRIVE_MODES[] = {"passive", "stop", NULL};
@@ -86,11 +86,15 @@ static cases_status default_options(ydoc *c, cases_study *s) {
 /* ------------------------------------------------------------------------------------------------ */
 /* Campaigns                                                                                        */
 
-/* Resolves a campaign's robot name (or alias) in the set, suggesting the nearest on a miss. */
-static cases_status resolve_robot(ydoc *c, const yaml_node_t *n, const cases_set *set, const cases_robot **out) {
+/* Resolves a campaign's robot name (or alias) in the study's own robots files, then the set, suggesting the
+ * nearest on a miss. */
+static cases_status resolve_robot(ydoc *c, const yaml_node_t *n, const study_data *d, const cases_robot **out) {
+  const cases_set *set = d->set;
   char *name = NULL, hint[96];
   YDOC_TRY(ydoc_text(c, n, "robot", &name));
-  *out = cases_find_robot(set, name);
+  *out = NULL;
+  for (size_t i = 0; !*out && i < d->study->extra_count; i++) *out = cases_find_robot(&d->study->extras[i], name);
+  if (!*out) *out = cases_find_robot(set, name);
   cases_status st = CASES_OK;
   if (!*out) {
     ydoc_suggester s;
@@ -223,12 +227,31 @@ static cases_status parse_runs(ydoc *c, const yaml_node_t *n, cases_campaign *cp
   return CASES_OK;
 }
 
+/* Resolves a campaign's `pad:` material in the study's own materials files, then the set. */
+static cases_status resolve_pad(ydoc *c, const yaml_node_t *n, const study_data *d, cases_campaign *cp) {
+  char *name = NULL, hint[96];
+  YDOC_TRY(ydoc_text(c, n, "pad", &name));
+  for (size_t i = 0; !cp->pad && i < d->study->extra_count; i++) cp->pad = cases_find_material(&d->study->extras[i], name);
+  if (!cp->pad) cp->pad = cases_find_material(d->set, name);
+  cases_status st = CASES_OK;
+  if (!cp->pad) {
+    ydoc_suggester s;
+    ydoc_suggest_init(&s, name);
+    for (size_t i = 0; i < d->set->material_count; i++) ydoc_suggest_try(&s, d->set->materials[i].name);
+    st = ydoc_fail(c, n, "unknown pad material '%s' (neither in the study's materials: files nor in %s)%s", name,
+                   d->set->materials_path ? d->set->materials_path : "materials.yaml",
+                   ydoc_suggestion(&s, hint, sizeof hint));
+  }
+  free(name);
+  return st;
+}
+
 /* Reads one campaign, resolving everything it names in the set, and its `vary:` over the study's. */
 static cases_status parse_campaign(ydoc *c, const yaml_node_t *n, const study_data *d, cases_campaign *cp) {
   const cases_set *set = d->set;
   YDOC_TRY(ydoc_check_mapping(c, n, "a campaign", CAMPAIGN_KEYS));
   cp->loc = ydoc_loc(n);
-  YDOC_TRY(resolve_robot(c, ydoc_find(c, n, "robot"), set, &cp->robot));
+  YDOC_TRY(resolve_robot(c, ydoc_find(c, n, "robot"), d, &cp->robot));
   YDOC_TRY(resolve_payloads(c, ydoc_find(c, n, "payloads_kg"), cp));
   YDOC_TRY(resolve_devices(c, ydoc_find(c, n, "devices"), set, cp));
   YDOC_TRY(resolve_body_areas(c, ydoc_find(c, n, "body_areas"), set, cp));
@@ -241,6 +264,8 @@ static cases_status parse_campaign(ydoc *c, const yaml_node_t *n, const study_da
       return ydoc_fail(c, ydoc_find(c, n, "masses"), "masses: kinematics needs %s", why);
   }
   YDOC_TRY(parse_runs(c, n, cp));
+  const yaml_node_t *pad = ydoc_find(c, n, "pad");
+  if (pad) YDOC_TRY(resolve_pad(c, pad, d, cp));
   const yaml_node_t *vary = ydoc_find(c, n, "vary");
   if (vary) YDOC_TRY(study_vary_parse(c, vary, cp->vary, &cp->vary_count));
   return study_vary_resolve(c, n, d->vary, d->vary_count, &d->study->options, cp);
@@ -300,6 +325,51 @@ static cases_status parse_companions(ydoc *c, const yaml_node_t *seq, study_data
 }
 
 /* ------------------------------------------------------------------------------------------------ */
+/* The study's own case files                                                                       */
+
+/* Loads one file of `key` (materials or robots), relative to the study, into the set *out. */
+static cases_status load_extra(ydoc *c, const yaml_node_t *n, const char *key, cases_set *out) {
+  char *name = NULL, why[640];
+  YDOC_TRY(ydoc_text(c, n, key, &name));
+  const char *slash = strrchr(c->path, '/');
+  int dir_len = name[0] == '/' || !slash ? 0 : (int)(slash - c->path + 1);
+  size_t size = (size_t)dir_len + strlen(name) + 1;
+  char *path = malloc(size);
+  cases_status st = CASES_ERR_NOMEM;
+  if (path) {
+    snprintf(path, size, "%.*s%s", dir_len, c->path, name);
+    st = key[0] == 'm' ? cases_load_materials(path, out, why, sizeof why) : cases_load_robots(path, out, why, sizeof why);
+    if (st != CASES_OK) st = ydoc_fail(c, n, "%s: %s", key, why);
+  }
+  free(path);
+  free(name);
+  return st == CASES_ERR_NOMEM ? ydoc_no_memory(c) : st;
+}
+
+/* Reads `materials:` and `robots:` (each a file or a list of them) into s->extras, one set per file. */
+static cases_status load_extras(ydoc *c, const yaml_node_t *root, cases_study *s) {
+  static const char *const keys[] = {"materials", "robots"};
+  const yaml_node_t *nodes[2] = {ydoc_find(c, root, "materials"), ydoc_find(c, root, "robots")};
+  size_t total = 0;
+  for (int k = 0; k < 2; k++)
+    total += !nodes[k] ? 0 : nodes[k]->type == YAML_SEQUENCE_NODE ? ydoc_list_length(nodes[k]) : 1;
+  if (total == 0) return CASES_OK;
+  s->extras = calloc(total, sizeof *s->extras);
+  if (!s->extras) return ydoc_no_memory(c);
+  for (int k = 0; k < 2; k++) {
+    if (!nodes[k]) continue;
+    int list = nodes[k]->type == YAML_SEQUENCE_NODE;
+    size_t n = list ? ydoc_list_length(nodes[k]) : 1;
+    for (size_t i = 0; i < n; i++) {
+      const yaml_node_t *item = list ? ydoc_list_item(c, nodes[k], i) : nodes[k];
+      s->extra_count++;
+      YDOC_TRY(load_extra(c, item, keys[k], &s->extras[s->extra_count - 1]));
+    }
+  }
+  return CASES_OK;
+}
+
+/* ------------------------------------------------------------------------------------------------ */
 /* The study file                                                                                   */
 
 /* Checks that a study's name is a plain name: it names the study's output folder, and a companion's
@@ -327,6 +397,7 @@ static cases_status parse_study_file(ydoc *c, void *data) {
   YDOC_TRY(default_options(c, s));
   const yaml_node_t *options = ydoc_find(c, root, "options");
   if (options) YDOC_TRY(parse_options(c, options, &s->options));
+  YDOC_TRY(load_extras(c, root, s));
   const yaml_node_t *vary = ydoc_find(c, root, "vary");
   if (vary) YDOC_TRY(study_vary_parse(c, vary, d->vary, &d->vary_count));
   seq = ydoc_find(c, root, "campaigns");
@@ -381,5 +452,10 @@ void cases_study_free(cases_study *study) {
   study_published_free(&study->published);
   for (size_t i = 0; study->companions && i < study->companion_count; i++) cases_study_free(&study->companions[i]);
   free(study->companions);
+  for (size_t i = 0; study->extras && i < study->extra_count; i++) {
+    cases_free_materials(&study->extras[i]);
+    cases_free_robots(&study->extras[i]);
+  }
+  free(study->extras);
   memset(study, 0, sizeof *study);
 }

@@ -48,6 +48,7 @@ typedef struct {
   int run_free;          /* 1: run each combination on the free carrier (default) */
   double *free_masses;   /* [kg] override of the devices' free masses; NULL: each device's own */
   size_t free_mass_count;
+  const cases_material *pad; /* `pad:` the material of every body area's PFMD pad here; NULL: each area's */
   cases_vary vary[CASES_MAX_VARY]; /* the model parameters it varies (the study's `vary:` and its own),
                                       in the table's order; vary_count 0: none */
   size_t vary_count;
@@ -117,6 +118,9 @@ typedef struct cases_study {
                                      report shows (`companions:`, files beside the study or in
                                      cases/studies); none of their own */
   size_t companion_count;
+  cases_set *extras;     /* the study's own case files (`materials:`, `robots:`, relative to it), one set
+                            each, searched before the cases/ set; its campaigns may point into them */
+  size_t extra_count;
 } cases_study;
 
 /* One scenario family of an expanded study (it runs at every speed of its campaign). */

@@ -114,7 +114,7 @@ static const char *misfit(int id, const cases_campaign *cp, const cases_study_op
       return snprintf(why, size, "device %s has no %s in devices.yaml", dev->name, coupling ? "front" : "mount"), why;
   }
   for (size_t a = 0; a < cp->body_area_count; a++) {
-    const cases_material *m = cp->body_areas[a]->pfmd_material;
+    const cases_material *m = cp->pad ? cp->pad : cp->body_areas[a]->pfmd_material;
     if (!m) continue;
     int pad = id == MOPT_PAD_STIFFNESS || id == MOPT_PAD_DAMPING;
     if ((pad && m->pad_law != PHYS_PAD_KELVIN_VOIGT) ||

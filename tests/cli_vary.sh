@@ -1,0 +1,116 @@
+#!/usr/bin/env bash
+# tests/cli_vary.sh PFMD_EXPLORER CASES_DIR: any model parameter as a grid dimension (issue 17, item 2).
+# A study's `vary:` (top level and per campaign) puts each varied parameter into results.csv and
+# permissible_speeds.csv as a column with its SI unit, changes the physics the expected way (a stiffer pad:
+# a higher fixed peak, a lower permissible speed; another bumper mass, another peak), names the charts; a
+# study's own materials file is used by `pad:`; a value that makes no sense is an error naming file and key.
+set -u
+exe=${1:?usage: cli_vary.sh PATH/TO/pfmd-explorer CASES_DIR}
+cases=${2:?usage: cli_vary.sh PATH/TO/pfmd-explorer CASES_DIR}
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+source "$(dirname "$0")/lib.sh"
+export PFMD_CASES=$cases
+
+mkdir -p "$tmp/studies/pads"
+# a material file as `fit --material-out` writes one, beside the study (relative path)
+cat >"$tmp/studies/pads/fitted.yaml" <<'YAML'
+materials:
+  - name: SH70-fitted
+    shore_A: 70
+    shore_tolerance_A: 5
+    pad_law: kelvin-voigt
+    stiffness_N_per_mm: 1234
+    damping_N_s_per_m: 150
+    illustrative: false
+YAML
+cat >"$tmp/studies/vary.yaml" <<'YAML'
+name: vary_test
+materials: [pads/fitted.yaml]
+vary:
+  pad_stiffness: [300 N/mm, 3000]     # a bare number is in N/mm, the option's unit
+campaigns:
+  - robot: UR10e
+    payloads_kg: [10.2]
+    devices: [KOLROBOT]
+    body_areas: [8]
+    free_masses_kg: [12]
+    speeds: {from_mm_s: 100, to_mm_s: 600, step_mm_s: 100}
+  - robot: UR10e
+    payloads_kg: [10.2]
+    devices: [KOLROBOT]
+    body_areas: [25]
+    pad: SH70-fitted
+    fixed: true
+    free: false
+    vary:
+      bumper_mass: [0.5 kg, 2 kg]     # the campaign's own: replaces nothing, adds a dimension
+    speeds: {from_mm_s: 100, to_mm_s: 600, step_mm_s: 100}
+YAML
+"$exe" sweep "$tmp/studies/vary.yaml" --quiet --output "$tmp/out" >"$tmp/sweep.out" 2>&1
+check "a study with vary: runs" "[[ $? -eq 0 ]]" "$(cat "$tmp/sweep.out")"
+check "results.csv has the varied columns after free_mass_kg" \
+  "head -1 '$tmp/out/results.csv' | grep -q '^robot,payload_kg,device,body_area,free_mass_kg,pad_stiffness_N_per_m,bumper_mass_kg,speed_mm_s,'"
+check "permissible_speeds.csv too" \
+  "head -1 '$tmp/out/permissible_speeds.csv' | grep -q '^robot,payload_kg,device,body_area,free_mass_kg,pad_stiffness_N_per_m,bumper_mass_kg,method,'"
+python3 - "$tmp/out" >"$tmp/check.out" 2>&1 <<'PY'
+import csv, json, sys
+out = sys.argv[1]
+speeds = list(csv.DictReader(open(out + "/permissible_speeds.csv")))
+results = list(csv.DictReader(open(out + "/results.csv")))
+def speed(area, method, k, mass="0", bumper=""):
+    rows = [r for r in speeds if r["body_area"] == area and r["method"] == method and r["free_mass_kg"] == mass
+            and r["pad_stiffness_N_per_m"] == k and r["bumper_mass_kg"] == bumper]
+    assert len(rows) == 1, (area, method, k, rows)
+    return float(rows[0]["permissible_speed_mm_s"])
+def peak(area, speed_mm_s, k, bumper=""):
+    rows = [r for r in results if r["body_area"] == area and r["free_mass_kg"] == "0" and abs(float(r["speed_mm_s"]) - float(speed_mm_s)) < 1e-6
+            and r["pad_stiffness_N_per_m"] == k and r["bumper_mass_kg"] == bumper]
+    assert len(rows) == 1, rows
+    return float(rows[0]["peak_force_N"])
+# the stiffer pad: higher fixed peak at every speed, lower fixed permissible speed
+for v in ("100", "300", "600"):
+    assert peak("8", v, "3000000") > peak("8", v, "300000"), v
+assert speed("8", "fixed", "3000000") < speed("8", "fixed", "300000")
+# each varied point has its free counterpart converted from its own fixed one
+assert speed("8", "converted", "3000000", "12") != speed("8", "converted", "300000", "12")
+# a grid point's columns are empty where a campaign does not vary the parameter
+assert all(r["bumper_mass_kg"] == "" for r in speeds if r["body_area"] == "8")
+# the campaign's own bumper_mass under the study's pad_stiffness: another bumper, another peak
+for k in ("300000", "3000000"):
+    assert abs(peak("25", "300", k, "2") / peak("25", "300", k, "0.5") - 1) > 1e-3, k
+# the study's own material (d_D 150 N s/m) is what area 25 ran with, in the store's parameters too
+conf = [c for c in json.load(open(out + "/summary.json"))["configurations"] if c["body_area"] == 25]
+assert len(conf) == 4 and all(c["parameters"]["pad_damping_N_s_per_m"] == 150 for c in conf), conf
+assert sorted(c["parameters"]["vary:bumper_mass_kg"] for c in conf) == [0.5, 0.5, 2, 2]
+assert all(c["parameters"]["pad_damping_N_s_per_m"] == 132 for c in json.load(open(out + "/summary.json"))["configurations"]
+           if c["body_area"] == 8), "area 8 keeps SH70"
+print("ok")
+PY
+check "the varied values change the physics as expected and the study's material is used" \
+  "grep -qx ok '$tmp/check.out' || { cat '$tmp/check.out'; false; }"
+check "the charts are named by the grid point" \
+  "ls '$tmp/out/charts' | grep -q '^force_speed_UR10e_10.2kg_KOLROBOT_area8_pad_stiffness_N_per_m3e06_free12kg.png$'"
+check "report.html names the grid point in the set-up" "grep -q 'pad_stiffness 3e+06 N/m' '$tmp/out/report.html'"
+# the same study again: every result comes from the store (the identities are stable)
+"$exe" sweep "$tmp/studies/vary.yaml" --quiet --output "$tmp/out" >"$tmp/again.out" 2>&1
+check "a rerun takes every scenario from the store" "grep -q '(0 simulated now' '$tmp/again.out'" "$(cat "$tmp/again.out")"
+
+# values that make no sense: clear errors with the file, line and key, status 2
+bad() { # $1: what, $2: vary line, $3: extra campaign lines, $4: expected text
+  printf 'name: bad\nvary:\n  %s\ncampaigns:\n  - robot: UR10e\n    payloads_kg: [10.2]\n    devices: [KOLROBOT]\n    body_areas: [8]\n    speeds: {from_mm_s: 100, to_mm_s: 200, step_mm_s: 100}\n%s' \
+    "$2" "$3" >"$tmp/bad.yaml"
+  "$exe" sweep "$tmp/bad.yaml" --quiet --output "$tmp/bad" >"$tmp/bad.out" 2>&1
+  local rc=$?
+  printf '%s\n' "$4" >"$tmp/want"
+  check "$1: status 2 and the message" "[[ $rc -eq 2 ]] && grep -qF -f '$tmp/want' '$tmp/bad.out' && grep -qF 'bad.yaml:3:' '$tmp/bad.out'"
+}
+bad "guide friction on a fixed PFMD only" "guide_friction: [0 N, 5 N]" "    free: false
+" "vary: guide_friction makes no sense here: the campaign runs only a fixed PFMD"
+bad "pad_exponent on a Kelvin-Voigt pad" "pad_exponent: [1.5]" "" "pad_exponent makes no sense here: body area 8's pad SH70 is Kelvin-Voigt"
+bad "a value of the wrong kind" "pad_stiffness: [3 kg]" "" "vary: pad_stiffness: expected a stiffness"
+bad "a misspelt name" "pad_stifness: [900]" "" "did you mean 'pad_stiffness'"
+bad "a negative value" "spring: [-25]" "" "vary: spring: must be greater than zero"
+bad "a value listed twice" "spring: [25, 25 N/mm]" "" "is listed twice"
+bad "the stop's parameters with a passive drive" "reaction_time: [10 ms]" "" "the study's drive is passive"
+finish
