@@ -51,7 +51,8 @@ pfmd_layer(pfmd_study
   study/layout.c
   study/uncertainty.c
   study/model_params.c
-  study/study_vary.c)
+  study/study_vary.c
+  study/study_uncertainty.c)
 target_link_libraries(pfmd_study PUBLIC pfmd_store pfmd_physics pfmd_cli PRIVATE PkgConfig::YAML GSL::gsl ${MATH_LIBRARY})
 # The cases/ folder of the source tree is the default; PFMD_CASES or --cases choose another.
 target_compile_definitions(pfmd_study PRIVATE PFMD_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")

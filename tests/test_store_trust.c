@@ -248,7 +248,7 @@ static void test_speeds_identity(void **state) {
   cases_payload payload = {.mass = 10.2};
   cases_device device = {.name = "KOLROBOT"};
   cases_campaign campaign = {.speed_from = 0.05, .speed_to = 0.9, .speed_step = 0.05};
-  cases_combination c = {&campaign, &robot, &payload, &device, &area, 17.1, {{0}}, 0};
+  cases_combination c = {&campaign, &robot, &payload, &device, &area, 17.1, {{0}}, 0, 0};
   char base[SCENARIO_KEY_SIZE], key[SCENARIO_KEY_SIZE];
   scenario_speeds_key(&c, "configuration", base);
   scenario_speeds_key(&c, "other configuration", key);

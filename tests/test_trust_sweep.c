@@ -32,7 +32,7 @@ static void make_setup(setup *s, const char *robot, double payload, const char *
   s->payload.mass = payload;
   s->device.name = (char *)device;
   s->area.id = area;
-  s->comb = (cases_combination){NULL, &s->robot, &s->payload, &s->device, &s->area, free_mass, {{0}}, 0};
+  s->comb = (cases_combination){NULL, &s->robot, &s->payload, &s->device, &s->area, free_mass, {{0}}, 0, 0};
 }
 
 static void force_speed_name(const char *robot, const char *device, char name[CHARTS_NAME_SIZE]) {

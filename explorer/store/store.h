@@ -109,12 +109,16 @@ extern "C" {
  * `vary:`, explorer/study/scenario.h): the exports show it as a column named by the rest of its name
  * ("vary:pad_stiffness_N_per_m" -> pad_stiffness_N_per_m), right after free_mass_kg, and sort by it. */
 #define STORE_VARY_PREFIX "vary:"
-/* Most such dimensions an export shows. */
-#define STORE_MAX_VARY 8
+/* A configuration parameter whose name starts with this prefix belongs to a Monte Carlo sample
+ * ("sample:index", "sample:guide_friction_N"): the exports show it as "sample_" and the rest, after the
+ * grid's dimensions. */
+#define STORE_SAMPLE_PREFIX "sample:"
+/* Most such dimensions and sample columns an export shows. */
+#define STORE_MAX_VARY 16
 /* Room for a parameter's name and text value, with the NUL; most parameters of a configuration. */
 #define STORE_PARAMETER_NAME_SIZE 48
 #define STORE_PARAMETER_TEXT_SIZE 32
-#define STORE_MAX_PARAMETERS 48
+#define STORE_MAX_PARAMETERS 64
 
 /* Outcome of a store call; 0 is success. */
 typedef enum {

@@ -121,27 +121,35 @@ static store_status export_statement(store *s, sqlite3_stmt *st, const char *pat
   return job.status != STORE_OK ? job.status : STORE_ERR_IO;
 }
 
-/* The grid dimensions (STORE_VARY_PREFIX parameters) of the latest run's plan, in their position's order,
- * into names[] (without the prefix); returns how many, or -1 with msg on a failed query. */
+/* The grid dimensions (STORE_VARY_PREFIX parameters) and sample columns (STORE_SAMPLE_PREFIX) of the latest
+ * run's plan, in their position's order, into names[] (whole parameter names); returns how many, or -1 with
+ * msg on a failed query. */
 static int plan_dimensions(store *s, char names[STORE_MAX_VARY][STORE_PARAMETER_NAME_SIZE], char *msg, size_t size) {
   static const char *sql =
-      "SELECT substr(name, length('" STORE_VARY_PREFIX "') + 1) FROM configuration_parameters "
-      "WHERE substr(name, 1, length('" STORE_VARY_PREFIX "')) = '" STORE_VARY_PREFIX "' AND configuration_id IN "
-      "(SELECT s.configuration_id FROM run_scenarios r JOIN scenarios s ON s.id = r.scenario_id "
+      "SELECT name FROM configuration_parameters WHERE (substr(name, 1, length('" STORE_VARY_PREFIX "')) = '"
+      STORE_VARY_PREFIX "' OR substr(name, 1, length('" STORE_SAMPLE_PREFIX "')) = '" STORE_SAMPLE_PREFIX "') AND "
+      "configuration_id IN (SELECT s.configuration_id FROM run_scenarios r JOIN scenarios s ON s.id = r.scenario_id "
       "WHERE r.run_id = (SELECT max(id) FROM runs)) GROUP BY name ORDER BY min(position), name";
   sqlite3_stmt *st;
   int rc = sqlite3_prepare_v2(s->db, sql, -1, &st, NULL), n = 0;
   while (rc == SQLITE_OK || rc == SQLITE_ROW) {
     if ((rc = sqlite3_step(st)) != SQLITE_ROW || n == STORE_MAX_VARY) break;
     const unsigned char *name = sqlite3_column_text(st, 0);
-    if (name && strspn((const char *)name, "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_^()") ==
-                    strlen((const char *)name)) /* our own column names only: they enter SQL text */
+    if (name && strspn((const char *)name, "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_^():") ==
+                    strlen((const char *)name)) /* our own names only: they enter SQL text */
       snprintf(names[n++], STORE_PARAMETER_NAME_SIZE, "%s", name);
   }
   sqlite3_finalize(st);
   if (rc == SQLITE_DONE || rc == SQLITE_ROW) return n;
   store_sql_fail(s, rc, "read the plan's dimensions", msg, size);
   return -1;
+}
+
+/* The column of parameter `name`: a dimension without its prefix, a sample's as "sample_" and the rest. */
+static void column_of(const char *name, char *out, size_t size) {
+  size_t vary = strlen(STORE_VARY_PREFIX), sample = strlen(STORE_SAMPLE_PREFIX);
+  if (strncmp(name, STORE_VARY_PREFIX, vary) == 0) snprintf(out, size, "%s", name + vary);
+  else snprintf(out, size, "sample_%s", name + sample);
 }
 
 /* Appends text to the SQL being built in buf (size bytes at *n); 0, or -1 when it does not fit. */
@@ -160,18 +168,20 @@ static int sql_with_dimensions(int id, char names[][STORE_PARAMETER_NAME_SIZE], 
                                                                                    "g.device, g.body_area, g.free_mass_kg, ";
   const char *sql = store_statement_sql(id), *col = strstr(sql, column_at), *ord = strstr(sql, order_at);
   if (!col || !ord) return -1;
-  char piece[256];
+  char piece[320], column[STORE_PARAMETER_NAME_SIZE + 8];
   size_t n = 0;
   int bad = append(buf, size, &n, sql, (size_t)(col - sql) + strlen(column_at));
   for (int i = 0; i < count && !bad; i++) {
+    column_of(names[i], column, sizeof column);
     int len = snprintf(piece, sizeof piece, "(SELECT q.value FROM configuration_parameters q WHERE q.configuration_id "
-                       "= g.id AND q.name = '" STORE_VARY_PREFIX "%s') AS \"%s\", ", names[i], names[i]);
+                       "= g.id AND q.name = '%s') AS \"%s\", ", names[i], column);
     bad = append(buf, size, &n, piece, (size_t)len);
   }
   const char *after = col + strlen(column_at);
   bad = bad || append(buf, size, &n, after, (size_t)(ord - after) + strlen(order_at));
   for (int i = 0; i < count && !bad; i++) {
-    int len = snprintf(piece, sizeof piece, "\"%s\", ", names[i]);
+    column_of(names[i], column, sizeof column);
+    int len = snprintf(piece, sizeof piece, "\"%s\", ", column);
     bad = append(buf, size, &n, piece, (size_t)len);
   }
   const char *rest = ord + strlen(order_at);

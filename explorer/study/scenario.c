@@ -8,6 +8,7 @@
 
 #include "explorer/study/model_params.h"
 #include "explorer/study/robot_payload.h"
+#include "explorer/study/study_uncertainty.h"
 
 void scenario_model(const cases_combination *c, double speed, phys_drive_mode drive, phys_model *m,
                     phys_device *d) {
@@ -25,7 +26,6 @@ void scenario_model(const cases_combination *c, double speed, phys_drive_mode dr
   if (pad) cases_material_apply(pad, m);
   cases_device_apply(c->device, m);
   m->free_mass = c->free_mass;
-  if (!(c->free_mass > 0)) m->guide_friction = m->guide_static_friction = 0; /* a fixed PFMD has no guide */
   scenario_apply_overrides(c, m);
   phys_device_default(d);
   d->sample_rate = c->device->sample_rate;
@@ -40,9 +40,9 @@ const cases_material *scenario_pad(const cases_combination *c) {
 void scenario_apply_overrides(const cases_combination *c, phys_model *m) {
   for (size_t i = 0; i < c->override_count; i++) mopt_set((mopt_id)c->overrides[i].parameter, c->overrides[i].value, m);
   /* a static friction below the sliding one would be meaningless: it follows a varied sliding friction */
-  for (size_t i = 0; i < c->override_count; i++)
-    if (c->overrides[i].parameter == MOPT_GUIDE_FRICTION && m->guide_static_friction < m->guide_friction)
-      m->guide_static_friction = m->guide_friction;
+  study_uncertainty_apply(c, m); /* a sample around the grid point's values */
+  if (m->guide_static_friction < m->guide_friction) m->guide_static_friction = m->guide_friction;
+  if (!(c->free_mass > 0)) m->guide_friction = m->guide_static_friction = 0; /* a fixed PFMD has no guide */
 }
 
 void scenario_vary_text(const cases_combination *c, int for_file, char *out, size_t size) {
@@ -78,6 +78,8 @@ void scenario_setup_of(const cases_combination *c, const cases_study_options *o,
   s->device_trace = o->device_trace;
   memcpy(s->overrides, c->overrides, sizeof s->overrides);
   s->override_count = c->override_count;
+  s->uncertainty = c->sample ? c->campaign->uncertainty : NULL;
+  s->sample = c->sample;
 }
 
 /* ---- the parameters and the identities ---------------------------------------------------------- */
@@ -200,6 +202,15 @@ size_t scenario_parameters(const scenario_setup *s, store_parameter out[STORE_MA
     snprintf(name, sizeof name, "%s%s", STORE_VARY_PREFIX, column);
     number(out, &n, name, s->overrides[i].value);
   }
+  /* a Monte Carlo sample: its row of the design and the values drawn (two samples may draw equal ones) */
+  if (s->sample) number(out, &n, STORE_SAMPLE_PREFIX "index", (double)(s->sample - 1));
+  for (size_t i = 0; s->uncertainty && i < s->uncertainty->count; i++) {
+    char name[STORE_PARAMETER_NAME_SIZE], column[40];
+    mopt_id id = (mopt_id)s->uncertainty->parameters[i].parameter;
+    mopt_column_name(id, column, sizeof column);
+    snprintf(name, sizeof name, "%s%s", STORE_SAMPLE_PREFIX, column);
+    number(out, &n, name, mopt_get(id, &s->model));
+  }
   return n;
 }
 
@@ -263,7 +274,10 @@ void scenario_label(const cases_combination *c, char label[SCENARIO_LABEL_SIZE])
   if (c->override_count && n > 0 && n + 1 < SCENARIO_LABEL_SIZE) {
     label[n] = '|';
     scenario_vary_text(c, 0, label + n + 1, (size_t)(SCENARIO_LABEL_SIZE - n - 1));
+    n += (int)strlen(label + n);
   }
+  if (c->sample && n > 0 && n < SCENARIO_LABEL_SIZE)
+    snprintf(label + n, (size_t)(SCENARIO_LABEL_SIZE - n), "|sample %zu", c->sample - 1);
 }
 
 void scenario_configuration(const cases_combination *c, const scenario_setup *s, const char *config_key,

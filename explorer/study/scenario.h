@@ -43,6 +43,8 @@ typedef struct {
   int device_trace; /* 1: the trace as the device records it; 0: the trace at the simulation step */
   cases_override overrides[CASES_MAX_VARY]; /* the combination's `vary:` point (applied to model) */
   size_t override_count;
+  const cases_uncertainty *uncertainty; /* a Monte Carlo sample's design (NULL: not a sample) */
+  size_t sample;                        /* 0: not a sample; k + 1: row k */
 } scenario_setup;
 
 /* A varied parameter is named among a configuration's parameters with STORE_VARY_PREFIX and its column

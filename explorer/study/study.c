@@ -15,11 +15,13 @@
 #include "explorer/study/cases_robot.h"
 #include "explorer/study/robot_payload.h"
 #include "explorer/study/study_published.h"
+#include "explorer/study/study_uncertainty.h"
 #include "explorer/study/study_vary.h"
 
 static const ydoc_key STUDY_KEYS[] = {{"name", 1},      {"description", 0}, {"options", 0}, {"campaigns", 1},
                                       {"published", 0}, {"companions", 0},  {"vary", 0},
-                                      {"materials", 0}, {"robots", 0},      {NULL, 0}};
+                                      {"materials", 0}, {"robots", 0},      {"uncertainty", 0},
+                                      {NULL, 0}};
 static const ydoc_key OPTION_KEYS[] = {{"dt_s", 0},   {"drive", 0},  {"onset_fraction", 0},
                                         {"trace", 0},  {"run_until", 0}, {"output", 0}, {NULL, 0}};
 static const ydoc_key CAMPAIGN_KEYS[] = {{"robot", 1},  {"payloads_kg", 1}, {"devices", 1},
@@ -268,7 +270,9 @@ static cases_status parse_campaign(ydoc *c, const yaml_node_t *n, const study_da
   if (pad) YDOC_TRY(resolve_pad(c, pad, d, cp));
   const yaml_node_t *vary = ydoc_find(c, n, "vary");
   if (vary) YDOC_TRY(study_vary_parse(c, vary, cp->vary, &cp->vary_count));
-  return study_vary_resolve(c, n, d->vary, d->vary_count, &d->study->options, cp);
+  YDOC_TRY(study_vary_resolve(c, n, d->vary, d->vary_count, &d->study->options, cp));
+  cp->uncertainty = d->study->uncertainty;
+  return study_uncertainty_check(c, cp->uncertainty, &d->study->options, cp);
 }
 
 /* ------------------------------------------------------------------------------------------------ */
@@ -400,6 +404,8 @@ static cases_status parse_study_file(ydoc *c, void *data) {
   YDOC_TRY(load_extras(c, root, s));
   const yaml_node_t *vary = ydoc_find(c, root, "vary");
   if (vary) YDOC_TRY(study_vary_parse(c, vary, d->vary, &d->vary_count));
+  const yaml_node_t *uncertainty = ydoc_find(c, root, "uncertainty");
+  if (uncertainty) YDOC_TRY(study_uncertainty_parse(c, uncertainty, &s->uncertainty));
   seq = ydoc_find(c, root, "campaigns");
   YDOC_TRY(ydoc_alloc_list(c, seq, "campaigns", sizeof *s->campaigns, &mem, &s->campaign_count));
   s->campaigns = mem;
@@ -457,5 +463,6 @@ void cases_study_free(cases_study *study) {
     cases_free_robots(&study->extras[i]);
   }
   free(study->extras);
+  study_uncertainty_free(study->uncertainty);
   memset(study, 0, sizeof *study);
 }

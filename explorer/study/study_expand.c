@@ -6,6 +6,7 @@
 #include <stdint.h>
 #include <stdlib.h>
 
+#include "explorer/study/study_uncertainty.h"
 #include "explorer/study/study_vary.h"
 
 size_t cases_campaign_speed_count(const cases_campaign *cp) {
@@ -33,7 +34,7 @@ size_t cases_study_count(const cases_study *study, size_t *fixed, size_t *free_c
   size_t n_fixed = 0, n_free = 0;
   for (size_t k = 0; k < study->campaign_count; k++) {
     const cases_campaign *cp = &study->campaigns[k];
-    size_t per_device = cp->payload_count * cp->body_area_count * study_vary_points(cp);
+    size_t per_device = cp->payload_count * cp->body_area_count * study_vary_points(cp) * study_uncertainty_rows(cp);
     for (size_t d = 0; d < cp->device_count; d++) {
       size_t masses = 0;
       cases_campaign_free_masses(cp, cp->devices[d], &masses);
@@ -55,6 +56,7 @@ static double own_scenarios(const cases_study *study) {
       size_t masses = 0;
       cases_campaign_free_masses(cp, cp->devices[d], &masses);
       n += (double)cp->payload_count * (double)cp->body_area_count * (double)study_vary_points(cp) *
+           (double)study_uncertainty_rows(cp) *
            (double)((cp->run_fixed ? 1 : 0) + masses) *
            (double)cases_campaign_speed_count(cp);
     }
@@ -69,14 +71,15 @@ size_t cases_study_scenario_count(const cases_study *study) {
 }
 
 /* Appends the fixed and free combinations of one payload x device x body area at out[*n], at each point of
- * the campaign's `vary:` grid. */
+ * the campaign's `vary:` grid and each sample of the study's `uncertainty:`. */
 static void expand_one(const cases_campaign *cp, const cases_payload *p, const cases_device *dev,
                        const cases_body_area *area, cases_combination *out, size_t *n) {
-  size_t masses = 0, points = study_vary_points(cp);
+  size_t masses = 0, points = study_vary_points(cp) * study_uncertainty_rows(cp);
   const double *mass = cases_campaign_free_masses(cp, dev, &masses);
-  for (size_t k = 0; k < points; k++) {
-    cases_combination base = {cp, cp->robot, p, dev, area, 0.0, {{0}}, 0};
-    study_vary_point(cp, k, &base);
+  for (size_t k = 0; k < points; k++) { /* the grid point, then the sample (each a set-up of its own) */
+    cases_combination base = {cp, cp->robot, p, dev, area, 0.0, {{0}}, 0, 0};
+    study_vary_point(cp, k / study_uncertainty_rows(cp), &base);
+    base.sample = cp->uncertainty ? k % study_uncertainty_rows(cp) + 1 : 0;
     if (cp->run_fixed) out[(*n)++] = base;
     for (size_t m = 0; m < masses; m++) {
       out[*n] = base;

@@ -30,6 +30,32 @@ typedef struct {
   double value;  /* [SI] */
 } cases_override;
 
+/* Most uncertain parameters of a study's `uncertainty:` block. */
+#define CASES_MAX_UNCERTAIN 8
+
+/* One uncertain model parameter: its distribution, absolute or relative to the scenario's own value. */
+typedef struct {
+  int parameter; /* mopt_id */
+  int kind;      /* unc_kind (explorer/study/uncertainty.h): uniform, normal, lognormal */
+  int relative;  /* 1: b is a fraction of the scenario's value (its `vary:` point's or the case files'),
+                    a unused; 0: a, b absolute [SI] as unc_distribution */
+  double a, b;
+  cases_loc loc;
+} cases_uncertain;
+
+/* A study's `uncertainty:` block: Monte Carlo over tolerances. Sample k (< samples) is row k of the Latin
+ * hypercube A; with sobol the design adds B (rows samples .. 2 samples - 1) and the AB_i of Saltelli
+ * (rows (2 + i) samples + j), for Sobol' indices. */
+typedef struct cases_uncertainty {
+  size_t samples;        /* n; 0: the study has no uncertainty block */
+  unsigned long seed;
+  int sobol;             /* 1: run the Saltelli design too (n (d + 2) samples in all) */
+  cases_uncertain parameters[CASES_MAX_UNCERTAIN];
+  size_t count;          /* d */
+  double *u;             /* design rows x d, values in (0, 1): the quantiles of each sample */
+  size_t rows;           /* n, or n (d + 2) with sobol */
+} cases_uncertainty;
+
 /* One campaign of a study: one robot, its payloads x devices x body areas at a range of speeds. */
 typedef struct {
   const cases_robot *robot;
@@ -49,6 +75,7 @@ typedef struct {
   double *free_masses;   /* [kg] override of the devices' free masses; NULL: each device's own */
   size_t free_mass_count;
   const cases_material *pad; /* `pad:` the material of every body area's PFMD pad here; NULL: each area's */
+  const cases_uncertainty *uncertainty; /* the study's; NULL: none */
   cases_vary vary[CASES_MAX_VARY]; /* the model parameters it varies (the study's `vary:` and its own),
                                       in the table's order; vary_count 0: none */
   size_t vary_count;
@@ -118,6 +145,7 @@ typedef struct cases_study {
                                      report shows (`companions:`, files beside the study or in
                                      cases/studies); none of their own */
   size_t companion_count;
+  cases_uncertainty *uncertainty; /* `uncertainty:` (malloc'd, so campaigns may point at it); NULL: none */
   cases_set *extras;     /* the study's own case files (`materials:`, `robots:`, relative to it), one set
                             each, searched before the cases/ set; its campaigns may point into them */
   size_t extra_count;
@@ -133,6 +161,7 @@ typedef struct {
   double free_mass; /* m_H [kg] of the free carrier; 0 for the fixed PFMD */
   cases_override overrides[CASES_MAX_VARY]; /* its point of the campaign's `vary:` grid */
   size_t override_count;                    /* 0: the case files' values as they are */
+  size_t sample;    /* 0: not a sample; k + 1: row k of its campaign's uncertainty design */
 } cases_combination;
 
 #ifdef __cplusplus

@@ -93,8 +93,8 @@ void study_vary_free(cases_vary *vary, size_t count) {
 
 /* ---- what a parameter needs --------------------------------------------------------------------- */
 
-/* Why parameter id makes no sense for the campaign's combinations (NULL: it does), into why. */
-static const char *misfit(int id, const cases_campaign *cp, const cases_study_options *o, char *why, size_t size) {
+
+const char *study_vary_misfit(int id, const cases_campaign *cp, const cases_study_options *o, char *why, size_t size) {
   int stop = id == MOPT_CONTROLLER_CYCLE || id == MOPT_DRIVE_FORCE_LIMIT || id == MOPT_REACTION_TIME ||
              id == MOPT_BRAKE_DECELERATION || id == MOPT_FORCE_THRESHOLD;
   if (stop && o->drive != PHYS_DRIVE_STOP)
@@ -154,7 +154,7 @@ cases_status study_vary_resolve(ydoc *c, const yaml_node_t *node, const cases_va
     else st = copy_vary(c, pick, &cp->vary[n]);
     if (st == CASES_OK) cp->vary_count = ++n;
     char why[256], name[48];
-    const char *bad = st == CASES_OK ? misfit(id, cp, options, why, sizeof why) : NULL;
+    const char *bad = st == CASES_OK ? study_vary_misfit(id, cp, options, why, sizeof why) : NULL;
     mopt_study_name((mopt_id)id, name, sizeof name);
     if (bad) st = ydoc_fail_at(c->msg, c->msg_size, c->path, pick->loc, "vary: %s makes no sense here: %s", name, bad);
   }

@@ -22,6 +22,11 @@ cases_status study_vary_parse(ydoc *c, const yaml_node_t *map, cases_vary *vary,
 cases_status study_vary_resolve(ydoc *c, const yaml_node_t *node, const cases_vary *study, size_t study_count,
                                 const cases_study_options *options, cases_campaign *cp);
 
+/* Why model parameter id (mopt_id) makes no sense for campaign cp's combinations under `options`, into
+ * why (size bytes), returned; NULL when it does. */
+const char *study_vary_misfit(int id, const cases_campaign *cp, const cases_study_options *options, char *why,
+                              size_t size);
+
 /* Frees the values of vary[0..count). */
 void study_vary_free(cases_vary *vary, size_t count);
 
