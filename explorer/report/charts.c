@@ -182,10 +182,12 @@ static int draw_task(const sweep_plan *p, const charts_speeds *speeds, const cha
 }
 
 /* The charts of a plan: per free combination its force-speed chart, per fixed one its map (when it has
- * one) and its overview (when it has a free mass), and the histograms. tasks: NULL to count only. */
+ * one) and its overview (when it has a free mass), and the histograms; none per Monte Carlo sample. tasks:
+ * NULL to count only. */
 static size_t list_chart_tasks(const sweep_plan *p, chart_task *tasks) {
   size_t n = 0;
   for (size_t c = 0; c < p->comb_count; c++) {
+    if (p->combs[c].sample) continue; /* a Monte Carlo sample: uncertainty.csv and the report's table say it */
     int fixed = p->combs[c].free_mass == 0;
     if (!fixed || charts_has_map(p, c)) {
       if (tasks) tasks[n] = (chart_task){c, fixed ? 1 : 0};

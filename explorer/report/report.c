@@ -10,6 +10,7 @@
 #include "explorer/report/charts.h"
 #include "explorer/io/outfile.h"
 #include "explorer/report/published.h"
+#include "explorer/report/uncertainty_report.h"
 #include "explorer/store/method.h"
 #include "explorer/study/layout.h"
 
@@ -291,7 +292,7 @@ static void speeds_summary(FILE *f, const sweep_plan *p, store *db) {
   for (int m = 0; m < STORE_METHOD_COUNT; m++) fprintf(f, "<th>%s</th>", store_method_info_of((store_method)m)->html_title);
   fputs("</tr>\n", f);
   for (size_t fixed = 0; fixed < p->comb_count; fixed++) {
-    if (p->combs[fixed].free_mass != 0) continue;
+    if (p->combs[fixed].free_mass != 0 || p->combs[fixed].sample) continue; /* samples: the uncertainty table */
     size_t rows = charts_free_mass_count(p, fixed), row = 0;
     for (size_t k = 0; k < p->comb_count; k++) {
       if (p->fixed_comb[k] != fixed || p->combs[k].free_mass == 0) continue;
@@ -443,6 +444,20 @@ static void parameters(FILE *f, store *db) {
   free(list);
 }
 
+/* An uncertainty study's table (uncertainty_report.h); nothing for another study. */
+static void uncertainty(FILE *f, const sweep_plan *p, store *db) {
+  uncrep_table t;
+  char msg[512];
+  if (uncrep_compute(p, db, &t, msg, sizeof msg) != 0) {
+    fputs("<p>The samples could not be summed up: ", f);
+    esc(f, msg);
+    fputs("</p>\n", f);
+    return;
+  }
+  uncrep_html(f, p, &t, esc);
+  uncrep_free(&t);
+}
+
 static void body(FILE *f, const sweep_plan *p, store *db, const cases_study *study, const char *dir) {
   fputs("<h1>pfmd-explorer report: ", f);
   esc(f, study->name);
@@ -463,15 +478,16 @@ static void body(FILE *f, const sweep_plan *p, store *db, const cases_study *stu
         "set-up: the fixed PFMD with every free mass (as seed Fig. 2), then one chart per free mass with both "
         "conversions (as seed Figs. 4 and 10).</p>\n",
         f);
+  uncertainty(f, p, db);
   for (size_t c = 0; c < p->comb_count; c++)
-    if (p->combs[c].free_mass == 0) setup_section(f, p, db, c, dir, "charts");
+    if (p->combs[c].free_mass == 0 && !p->combs[c].sample) setup_section(f, p, db, c, dir, "charts");
   for (size_t i = 0; i < study->companion_count; i++) companion_section(f, &study->companions[i], dir);
   fputs("<h2>Sensitivity of the conversion</h2>\n<p class=note>As seed Fig. 5 (the factor c and its derivatives "
         "over m<sub>H</sub> and m<sub>R</sub>*, one curve per value of the other mass) and Fig. 6 (the derivatives "
         "of m<sub>R</sub>* over v, one curve per p).</p>\n", f);
   figure(f, dir, "charts", "sensitivity_factor.png", "sensitivity of c", NULL);
   figure(f, dir, "charts", "sensitivity_apparent_mass.png", "sensitivity of m_R*", NULL);
-  parameters(f, db);
+  if (!study->uncertainty) parameters(f, db); /* one configuration per sample: results.sqlite has them */
   fputs(
         "<h2>Conventions</h2>\n<ul class=note><li>m<sub>R</sub>* = p / v (seed Eq. 2.2); the seed's Eq. 7.1 prints "
         "v / p, a typo.</li><li>The robots' two-mass parameters and the pad parameters of cases/ are not "

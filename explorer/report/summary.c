@@ -1,6 +1,8 @@
 /* explorer/report/summary.c: exports, the summary figures (seed §6.1) and the comparison with the published ones. */
 #include "explorer/report/summary.h"
 
+#include "explorer/report/uncertainty_report.h"
+
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -175,8 +177,8 @@ static void computed_payloads_json(const cases_study *study, cJSON *root) {
   }
 }
 
-static int write_summary(store *db, const cases_study *study, const char *dir, const char *path, char *msg,
-                         size_t size) {
+static int write_summary(store *db, const cases_study *study, const sweep_plan *plan, const char *dir,
+                         const char *path, char *msg, size_t size) {
   store_summary s;
   if (store_summary_compute(db, NULL, &s, msg, size) != STORE_OK) return -1;
   cJSON *root = cJSON_CreateObject(), *run = run_json(db, msg, size);
@@ -189,8 +191,21 @@ static int write_summary(store *db, const cases_study *study, const char *dir, c
                           "dx_rel = F_conv / F_free - 1, dx_abs = F_conv - F_free (seed Eqs. 6.6, 6.7), against "
                           "the free PFMD simulated; conservative: dx_abs >= 0");
   computed_payloads_json(study, root);
-  if (speed_flags_json(db, root, msg, size) != 0 || configurations_json(db, root, msg, size) != 0 ||
-      comparisons_json(db, study, dir, root, msg, size) != 0) {
+  uncrep_table t = {0};
+  int failed = speed_flags_json(db, root, msg, size) != 0;
+  if (!failed && study->uncertainty) /* one configuration per sample: too many to list, results.sqlite has them */
+    cJSON_AddStringToObject(root, "configurations_note", "an uncertainty study's configurations (one per sample) "
+                            "are in results.sqlite (tables configurations, configuration_parameters)");
+  else if (!failed)
+    failed = configurations_json(db, root, msg, size) != 0;
+  failed = failed || comparisons_json(db, study, dir, root, msg, size) != 0;
+  if (!failed && plan && study->uncertainty) {
+    failed = uncrep_compute(plan, db, &t, msg, size) != 0 || uncrep_write_csv(plan, &t, dir, msg, size) != 0;
+    cJSON *u = failed ? NULL : uncrep_json(study, &t);
+    if (u) cJSON_AddItemToObject(root, "uncertainty", u);
+    uncrep_free(&t);
+  }
+  if (failed) {
     cJSON_Delete(root);
     return -1;
   }
@@ -208,10 +223,11 @@ int summary_write_results(store *db, const char *dir, char *msg, size_t size) {
   return store_export_results_csv(db, path, msg, size) == STORE_OK ? 0 : -1;
 }
 
-int summary_write(store *db, const cases_study *study, const char *dir, char *msg, size_t size) {
+int summary_write(store *db, const cases_study *study, const sweep_plan *plan, const char *dir, char *msg,
+                  size_t size) {
   char path[2048];
   layout_path(dir, LAYOUT_SPEEDS_CSV, path, sizeof path);
   if (store_export_permissible_speeds_csv(db, path, msg, size) != STORE_OK) return -1;
   layout_path(dir, LAYOUT_SUMMARY, path, sizeof path);
-  return write_summary(db, study, dir, path, msg, size);
+  return write_summary(db, study, plan, dir, path, msg, size);
 }

@@ -5,6 +5,8 @@
  *   DIR/permissible_speeds.csv  one row per configuration and method
  *   DIR/summary.json            the study's figures
  *   DIR/report.html             the report; its images come from DIR/charts/
+ *   DIR/uncertainty.csv         an uncertainty study's percentiles and P(conservative) per set-up and method
+ *   DIR/sobol.csv               its Sobol' indices (with `sobol: true`)
  *   DIR/results.lock            held (flock) by the sweep writing into DIR, with its process ID
  *   DIR/charts/NAME.png         the charts
  *   DIR/COMPANION/...           each companion study, with the same layout
@@ -25,7 +27,9 @@ typedef enum {
   LAYOUT_SPEEDS_CSV,   /* permissible_speeds.csv */
   LAYOUT_SUMMARY,      /* summary.json */
   LAYOUT_REPORT,       /* report.html */
-  LAYOUT_LOCK          /* results.lock */
+  LAYOUT_LOCK,         /* results.lock */
+  LAYOUT_UNCERTAINTY_CSV, /* uncertainty.csv */
+  LAYOUT_SOBOL_CSV     /* sobol.csv */
 } layout_file;
 
 /* The name of `file` inside its folder ("results.sqlite"); never NULL. */

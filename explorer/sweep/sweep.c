@@ -522,7 +522,7 @@ static void run_phases(sweep_ctx *x, const char *dir, sweep_report *rep) {
   }
   x->finished = 1;
   x->phase = SWEEP_PHASE_EXPORTS;
-  if (summary_write(x->db, x->study, dir, msg, sizeof msg) != 0) sweep_set_error(x, "%s", msg);
+  if (summary_write(x->db, x->study, &x->plan, dir, msg, sizeof msg) != 0) sweep_set_error(x, "%s", msg);
   if (sweep_stop_requested(x)) return;
   x->phase = SWEEP_PHASE_CHARTS;
   /* an earlier run's report (of other numbers, maybe) would sit beside charts half redrawn after a stop */

@@ -1,0 +1,154 @@
+#!/usr/bin/env bash
+# tests/cli_uncertainty.sh PFMD_EXPLORER CASES_DIR: Monte Carlo over tolerances (issue 17, item 3). A study's
+# `uncertainty:` writes uncertainty.csv with ordered percentiles and P(conservative) in [0, 1]; with every
+# tolerance zero-width the samples are the deterministic scenario (P 0 or 1 as its conservative flag, the
+# percentiles its speed); the same seed gives byte-identical files with 1 and 2 threads and after a kill -9
+# and a resume; another seed other samples; bad blocks are errors naming file and key.
+set -u
+exe=${1:?usage: cli_uncertainty.sh PATH/TO/pfmd-explorer CASES_DIR}
+cases=${2:?usage: cli_uncertainty.sh PATH/TO/pfmd-explorer CASES_DIR}
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+source "$(dirname "$0")/lib.sh"
+export PFMD_CASES=$cases
+
+campaign='campaigns:
+  - robot: UR10e
+    payloads_kg: [10.2]
+    devices: [KOLROBOT]
+    body_areas: [8, 25]
+    free_masses_kg: [6, 17]
+    speeds: {from_mm_s: 100, to_mm_s: 600, step_mm_s: 100}'
+cat >"$tmp/mc.yaml" <<YAML
+name: mc
+uncertainty:
+  samples: 24
+  seed: 7
+  parameters:
+    guide_friction: {uniform: [0 N, 5 N]}
+    pad_stiffness: {normal_relative: 0.1}
+    joint_stiffness: {uniform_relative: 0.3}
+    drive_mass: {lognormal_relative: 0.2}
+$campaign
+YAML
+"$exe" sweep "$tmp/mc.yaml" --threads 2 --quiet --output "$tmp/a" >"$tmp/a.out" 2>&1
+check "an uncertainty study runs" "[[ $? -eq 0 ]]"
+python3 - "$tmp/a" >"$tmp/check.out" 2>&1 <<'PY'
+import csv, json, sys
+out = sys.argv[1]
+rows = list(csv.DictReader(open(out + "/uncertainty.csv")))
+head = open(out + "/uncertainty.csv").readline().strip()
+assert head == ("robot,payload_kg,device,body_area,free_mass_kg,method,samples,speed_p05_mm_s,speed_p50_mm_s,"
+                "speed_p95_mm_s,p_conservative"), head
+assert len(rows) == 2 * (1 + 2 * 4), len(rows)  # per area: fixed, and 4 methods per free mass
+for r in rows:
+    assert int(r["samples"]) == 24, r
+    p05, p50, p95 = (float(r[k]) for k in ("speed_p05_mm_s", "speed_p50_mm_s", "speed_p95_mm_s"))
+    assert p05 <= p50 <= p95, r
+    if r["method"] in ("converted", "converted_triangle"):
+        assert 0 <= float(r["p_conservative"]) <= 1, r
+    else:
+        assert r["p_conservative"] == "", r
+# the spread is real: the fixed PFMD's speed varies with c_D, m_D, c_T
+fixed = [r for r in rows if r["method"] == "fixed"]
+assert all(float(r["speed_p95_mm_s"]) > float(r["speed_p05_mm_s"]) for r in fixed), fixed
+# P(conservative) per set-up from permissible_speeds.csv's own flags, sample by sample
+speeds = list(csv.DictReader(open(out + "/permissible_speeds.csv")))
+for r in rows:
+    if r["method"] not in ("converted", "converted_triangle"):
+        continue
+    flags = [s["conservative"] for s in speeds if s["method"] == r["method"] and s["body_area"] == r["body_area"]
+             and s["free_mass_kg"] == r["free_mass_kg"]]
+    assert len(flags) == 24 and abs(flags.count("yes") / 24 - float(r["p_conservative"])) < 1e-12, (r, flags)
+u = json.load(open(out + "/summary.json"))["uncertainty"]
+assert u["samples"] == 24 and u["seed"] == 7 and set(u["p_conservative"]) == {"converted", "converted_triangle"}
+assert all(0 <= v <= 1 for v in u["p_conservative"].values()), u
+# every sample's drawn values are columns of permissible_speeds.csv; friction 0-5 N on the free PFMD only
+free = [float(s["sample_guide_friction_N"]) for s in speeds if s["free_mass_kg"] != "0"]
+assert 0 <= min(free) and max(free) <= 5 and max(free) - min(free) > 4, (min(free), max(free))
+assert all(float(s["sample_guide_friction_N"]) == 0 for s in speeds if s["free_mass_kg"] == "0")
+print("ok")
+PY
+check "percentiles ordered, P(conservative) in [0, 1] and as the samples' flags, summary.json" \
+  "grep -qx ok '$tmp/check.out' || { cat '$tmp/check.out'; false; }"
+check "report.html has the uncertainty table" "grep -q '<h2>Uncertainty: 24 samples</h2>' '$tmp/a/report.html'"
+
+# the same seed: byte-identical files with 1 thread, and after a kill -9 and a resume
+"$exe" sweep "$tmp/mc.yaml" --threads 1 --quiet --no-charts --output "$tmp/b" >/dev/null 2>&1
+for f in uncertainty.csv permissible_speeds.csv results.csv; do
+  check "$f: 1 and 2 threads give the same bytes" "cmp -s '$tmp/a/$f' '$tmp/b/$f'"
+done
+"$exe" sweep "$tmp/mc.yaml" --threads 1 --quiet --no-charts --output "$tmp/c" >/dev/null 2>&1 &
+pid=$!
+if wait_stored "$tmp/c" 200 $pid; then
+  kill -9 $pid
+  wait $pid 2>/dev/null
+  n=$(stored "$tmp/c")
+  check "killed part-way ($n of 1248 stored)" "[[ $n -ge 200 && $n -lt 1248 ]]"
+  "$exe" sweep "$tmp/mc.yaml" --threads 2 --quiet --no-charts --output "$tmp/c" >"$tmp/c.out" 2>&1
+  check "the resume reuses the stored samples" "grep -q 'from the store' '$tmp/c.out'"
+  for f in uncertainty.csv permissible_speeds.csv results.csv; do
+    check "$f: the same bytes after a kill and a resume" "cmp -s '$tmp/a/$f' '$tmp/c/$f'"
+  done
+else
+  fail "the sweep ended before it could be killed"
+fi
+sed 's/seed: 7/seed: 8/' "$tmp/mc.yaml" >"$tmp/mc8.yaml"
+"$exe" sweep "$tmp/mc8.yaml" --quiet --no-charts --output "$tmp/d" >/dev/null 2>&1
+check "another seed draws other samples" "! cmp -s '$tmp/a/uncertainty.csv' '$tmp/d/uncertainty.csv'"
+
+# zero-width tolerances: every sample is the deterministic scenario at guide friction 3 N
+cat >"$tmp/zero.yaml" <<YAML
+name: zero
+uncertainty:
+  samples: 5
+  parameters:
+    guide_friction: {uniform: [3 N, 3 N]}
+    pad_stiffness: {normal_relative: 0}
+    joint_stiffness: {uniform_relative: 0}
+$campaign
+YAML
+cat >"$tmp/det.yaml" <<YAML
+name: det
+vary:
+  guide_friction: [3 N]
+$campaign
+YAML
+"$exe" sweep "$tmp/zero.yaml" --quiet --no-charts --output "$tmp/z" >/dev/null 2>&1
+"$exe" sweep "$tmp/det.yaml" --quiet --no-charts --output "$tmp/det" >/dev/null 2>&1
+python3 - "$tmp/z" "$tmp/det" >"$tmp/zero.out" 2>&1 <<'PY'
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1] + "/uncertainty.csv")))
+det = list(csv.DictReader(open(sys.argv[2] + "/permissible_speeds.csv")))
+seen = set()
+for r in rows:
+    d = [s for s in det if s["method"] == r["method"] and s["body_area"] == r["body_area"]
+         and s["free_mass_kg"] == r["free_mass_kg"]]
+    assert len(d) == 1, (r, d)
+    v = float(d[0]["permissible_speed_mm_s"])
+    for k in ("speed_p05_mm_s", "speed_p50_mm_s", "speed_p95_mm_s"):
+        assert abs(float(r[k]) - v) <= 1e-9 * v, (r, v)
+    if r["method"] in ("converted", "converted_triangle"):
+        want = 1.0 if d[0]["conservative"] == "yes" else 0.0
+        assert float(r["p_conservative"]) == want, (r, d[0])
+        seen.add(want)
+print("ok", sorted(seen))
+PY
+check "zero-width tolerances give the deterministic speeds and P(conservative) 0 or 1" \
+  "grep -q '^ok' '$tmp/zero.out' || { cat '$tmp/zero.out'; false; }"
+
+# bad blocks: status 2, the file and the key
+bad() { # $1: what, $2: the block's parameters line, $3: expected text
+  printf 'name: bad\nuncertainty:\n  samples: 4\n  parameters:\n    %s\n%s\n' "$2" "$campaign" >"$tmp/bad.yaml"
+  "$exe" sweep "$tmp/bad.yaml" --quiet --output "$tmp/bad" >"$tmp/bad.out" 2>&1
+  local rc=$?
+  printf '%s\n' "$3" >"$tmp/want"
+  check "$1: status 2 and the message" "[[ $rc -eq 2 ]] && grep -qF -f '$tmp/want' '$tmp/bad.out' && grep -qF 'bad.yaml:5:' '$tmp/bad.out' || { cat '$tmp/bad.out'; false; }"
+}
+bad "an unknown distribution" "pad_stiffness: {gauss: 0.1}" "give one distribution"
+bad "a relative spread too wide" "pad_stiffness: {uniform_relative: 1.5}" "uniform_relative"
+bad "lo above hi" "guide_friction: {uniform: [5 N, 1 N]}" "uniform needs lo <= hi"
+bad "a normal reaching zero" "spring: {normal: [25 N/mm, 10 N/mm]}" "must stay positive"
+bad "a value of the wrong kind" "guide_friction: {uniform: [0 N, 5 kg]}" "guide_friction: expected a force"
+bad "pad_exponent on a Kelvin-Voigt pad" "pad_exponent: {normal_relative: 0.1}" "pad_exponent makes no sense"
+finish
