@@ -3,7 +3,7 @@
 # of 300 scenarios gives byte-identical exports to one process; a job killed mid-run resumes under mpirun
 # and without it; SIGTERM and SIGINT stop the job as they stop one process; a rank that cannot load the
 # study fails the job with its message; a rank killed ends the job, no hang; --shard K/N folders merged
-# equal a single run.
+# equal a single run; an uncertainty study's samples are dealt out as scenarios too.
 set -u
 exe="$1"
 tmp=$(mktemp -d)
@@ -168,5 +168,20 @@ check "merge of one shard and a whole run of the same study: equal too" 'same_ex
 check "an interrupted folder: status 2, says to finish it" '[[ $? -eq 2 ]] && grep -q "interrupted, not finished" "$tmp/err"'
 "$exe" sweep "$tmp/study.yaml" --shard 4/3 --output "$tmp/x" >/dev/null 2>"$tmp/err"
 check "--shard 4/3: status 2" '[[ $? -eq 2 ]] && grep -q -- "--shard" "$tmp/err"'
+
+# ---- 6. Monte Carlo samples are scenarios: rank 0's queue deals them out like any (issue 17) ----------------
+cat >"$tmp/mc.yaml" <<EOF
+name: mpi_mc
+uncertainty: {samples: 6, seed: 3, parameters: {guide_friction: {uniform: [0 N, 5 N]}, pad_stiffness: {normal_relative: 0.1}}}
+campaigns:
+  - {robot: UR10e, payloads_kg: [10.2], devices: [KOLROBOT], body_areas: [8],
+     speeds: {from_mm_s: 100, to_mm_s: 600, step_mm_s: 100}, free_masses_kg: [6, 17.1]}
+EOF
+"$exe" sweep "$tmp/mc.yaml" --output "$tmp/mc1" --threads 2 --quiet --no-charts >/dev/null 2>&1 || fail "mc: one process"
+mpi -np 3 "$exe" sweep "$tmp/mc.yaml" --output "$tmp/mc3" --threads 1 --quiet --no-charts >"$tmp/mc3.out" 2>&1
+check "mpirun -np 3: an uncertainty study's samples give byte-identical uncertainty.csv and exports" \
+  'cmp -s "$tmp/mc1/uncertainty.csv" "$tmp/mc3/uncertainty.csv" && cmp -s "$tmp/mc1/results.csv" "$tmp/mc3/results.csv" &&
+   cmp -s "$tmp/mc1/permissible_speeds.csv" "$tmp/mc3/permissible_speeds.csv"'
+check "mpirun -np 3: every sample simulated by the ranks" 'grep -q "108 scenarios (108 simulated now" "$tmp/mc3.out"'
 
 finish
