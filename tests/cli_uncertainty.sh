@@ -3,7 +3,8 @@
 # `uncertainty:` writes uncertainty.csv with ordered percentiles and P(conservative) in [0, 1]; with every
 # tolerance zero-width the samples are the deterministic scenario (P 0 or 1 as its conservative flag, the
 # percentiles its speed); the same seed gives byte-identical files with 1 and 2 threads and after a kill -9
-# and a resume; another seed other samples; bad blocks are errors naming file and key.
+# and a resume; another seed other samples; bad blocks are errors naming file and key; with `sobol: true`
+# sobol.csv, summary.json's sobol and a chart per set-up (item 4), a zero-width tolerance's indices 0.
 set -u
 exe=${1:?usage: cli_uncertainty.sh PATH/TO/pfmd-explorer CASES_DIR}
 cases=${2:?usage: cli_uncertainty.sh PATH/TO/pfmd-explorer CASES_DIR}
@@ -151,4 +152,47 @@ bad "lo above hi" "guide_friction: {uniform: [5 N, 1 N]}" "uniform needs lo <= h
 bad "a normal reaching zero" "spring: {normal: [25 N/mm, 10 N/mm]}" "must stay positive"
 bad "a value of the wrong kind" "guide_friction: {uniform: [0 N, 5 kg]}" "guide_friction: expected a force"
 bad "pad_exponent on a Kelvin-Voigt pad" "pad_exponent: {normal_relative: 0.1}" "pad_exponent makes no sense"
+# Sobol' indices (item 4): the Saltelli design's extra samples; a zero-width parameter explains nothing
+cat >"$tmp/sobol.yaml" <<YAML
+name: sobol
+uncertainty:
+  samples: 12
+  seed: 2
+  sobol: true
+  parameters:
+    joint_stiffness: {uniform_relative: 0.3}
+    guide_friction: {uniform: [0 N, 5 N]}
+    spring: {uniform_relative: 0}
+$campaign
+YAML
+"$exe" sweep "$tmp/sobol.yaml" --quiet --output "$tmp/s" >"$tmp/s.out" 2>&1
+check "a Sobol' study runs: 12 x (3 + 2) samples per set-up, 2160 scenarios" "grep -q '^2160 scenarios' '$tmp/s.out' || { cat '$tmp/s.out'; false; }"
+python3 - "$tmp/s" >"$tmp/sobol.out" 2>&1 <<'PY'
+import csv, json, sys
+out = sys.argv[1]
+rows = list(csv.DictReader(open(out + "/sobol.csv")))
+assert open(out + "/sobol.csv").readline().strip() == ("robot,payload_kg,device,body_area,free_mass_kg,method,output,"
+                                                       "rows_used,variance,parameter,first_order,total")
+assert len(rows) == 2 * 2 * 2 * 3, len(rows)  # areas x free masses x conversions x parameters
+for r in rows:
+    assert int(r["rows_used"]) == 12 and float(r["variance"]) > 0, r
+    if r["parameter"] == "spring_N_per_m":  # zero width: f(AB_i) = f(A) exactly
+        assert float(r["first_order"]) == 0 and float(r["total"]) == 0, r
+    else:
+        assert -0.5 < float(r["first_order"]) < 1.5 and float(r["total"]) >= 0, r
+# the two real tolerances share the variance: their totals are not both negligible
+for area in ("8", "25"):
+    tot = sum(float(r["total"]) for r in rows if r["body_area"] == area and r["parameter"] != "spring_N_per_m"
+              and r["method"] == "converted" and r["free_mass_kg"] == "17")
+    assert tot > 0.5, (area, tot)
+s = json.load(open(out + "/summary.json"))["sobol"]
+assert s["design_rows"] == 60 and len(s["indices"]) == 8, s
+assert json.load(open(out + "/summary.json"))["uncertainty"]["samples"] == 12
+print("ok")
+PY
+check "sobol.csv and summary.json: indices in range, zero for a zero-width tolerance" \
+  "grep -qx ok '$tmp/sobol.out' || { cat '$tmp/sobol.out'; false; }"
+check "a Sobol' chart per set-up, shown in report.html" \
+  "[[ -s '$tmp/s/charts/sobol_UR10e_10.2kg_KOLROBOT_area8.png' && -s '$tmp/s/charts/sobol_UR10e_10.2kg_KOLROBOT_area25.png' ]] &&
+   grep -q 'sobol_UR10e_10.2kg_KOLROBOT_area25' '$tmp/s/report.html'"
 finish

@@ -114,6 +114,12 @@ void charts_map_name(const cases_combination *c, char name[CHARTS_NAME_SIZE]) {
   snprintf(name, CHARTS_NAME_SIZE, "conservativeness_%s.png", setup);
 }
 
+void charts_sobol_name(const cases_combination *c, char name[CHARTS_NAME_SIZE]) {
+  char setup[SETUP_SIZE];
+  setup_name(c, setup, sizeof setup);
+  snprintf(name, CHARTS_NAME_SIZE, "sobol_%s.png", setup);
+}
+
 vis_axes *charts_axes(vis_figure *fig, int row, int col, const char *title, const char *x, const char *y) {
   vis_axes_options o;
   vis_axes_options_default(&o);

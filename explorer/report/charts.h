@@ -38,6 +38,9 @@ size_t charts_free_mass_count(const sweep_plan *plan, size_t fixed);
 /* File name (in charts/) of the conservativeness map of the set-up of fixed combination c. */
 void charts_map_name(const cases_combination *c, char name[CHARTS_NAME_SIZE]);
 
+/* File name (in charts/) of the Sobol' indices of the set-up of combination c (explorer/report/charts_sobol.c). */
+void charts_sobol_name(const cases_combination *c, char name[CHARTS_NAME_SIZE]);
+
 /* Chart formats, a bit set: the PNG raster (OpenCV), the SVG drawn from the same display list. */
 enum { CHARTS_PNG = 1, CHARTS_SVG = 2 };
 
@@ -64,6 +67,12 @@ size_t charts_sweep_count(const sweep_plan *plan);
  * NULL). Returns 0 (all drawn, or fewer when *options->stop was set), or -1 with one line in msg. */
 int charts_write_sweep(const sweep_plan *plan, store *db, const char *dir, const charts_sweep_options *options,
                        size_t *written, char *msg, size_t msg_size);
+
+/* Draws the bar chart of the Sobol' indices (explorer/report/sobol_report.h) of every set-up of an uncertainty
+ * study with a Saltelli design into dir/charts/ (nothing for another study); *written (may be NULL) gets
+ * their number. Returns 0, or -1 with msg. */
+int charts_write_sobol(const sweep_plan *plan, store *db, const char *dir, int formats, size_t *written, char *msg,
+                       size_t msg_size);
 
 /* Draws the sensitivity of the conversion (seed Figs. 5 and 6) as curves into dir/sensitivity_factor.png
  * and dir/sensitivity_apparent_mass.png (and/or .svg, as formats says) over m_H in [m_h_min, m_h_max] and

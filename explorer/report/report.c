@@ -10,6 +10,7 @@
 #include "explorer/report/charts.h"
 #include "explorer/io/outfile.h"
 #include "explorer/report/published.h"
+#include "explorer/report/sobol_report.h"
 #include "explorer/report/uncertainty_report.h"
 #include "explorer/store/method.h"
 #include "explorer/study/layout.h"
@@ -445,7 +446,7 @@ static void parameters(FILE *f, store *db) {
 }
 
 /* An uncertainty study's table (uncertainty_report.h); nothing for another study. */
-static void uncertainty(FILE *f, const sweep_plan *p, store *db) {
+static void uncertainty(FILE *f, const sweep_plan *p, store *db, const char *dir) {
   uncrep_table t;
   char msg[512];
   if (uncrep_compute(p, db, &t, msg, sizeof msg) != 0) {
@@ -456,6 +457,21 @@ static void uncertainty(FILE *f, const sweep_plan *p, store *db) {
   }
   uncrep_html(f, p, &t, esc);
   uncrep_free(&t);
+  sobrep_table s;
+  if (sobrep_compute(p, db, &s, msg, sizeof msg) != 0 || s.count == 0) return;
+  fputs("<h3>What drives the conversion's error: Sobol' indices</h3>\n<p class=note>Per set-up, the share of the "
+        "variance of v<sub>conv</sub> / v<sub>free</sub> - 1 over the samples that each uncertain parameter "
+        "explains alone (first order S, the dot) and with its interactions (total ST, the bar), per free mass "
+        "(sobol.csv, summary.json &ldquo;sobol&rdquo;). Estimates from a finite design: small negative values "
+        "and S above ST are sampling noise.</p>\n", f);
+  for (size_t k = 0; k < s.count; k++) {
+    const cases_combination *c = &p->combs[s.rows[k].comb];
+    char name[CHARTS_NAME_SIZE], previous[CHARTS_NAME_SIZE] = "";
+    if (k) charts_sobol_name(&p->combs[s.rows[k - 1].comb], previous);
+    charts_sobol_name(c, name);
+    if (strcmp(name, previous) != 0) figure(f, dir, "charts", name, "Sobol' indices", NULL);
+  }
+  sobrep_free(&s);
 }
 
 static void body(FILE *f, const sweep_plan *p, store *db, const cases_study *study, const char *dir) {
@@ -478,7 +494,7 @@ static void body(FILE *f, const sweep_plan *p, store *db, const cases_study *stu
         "set-up: the fixed PFMD with every free mass (as seed Fig. 2), then one chart per free mass with both "
         "conversions (as seed Figs. 4 and 10).</p>\n",
         f);
-  uncertainty(f, p, db);
+  uncertainty(f, p, db, dir);
   for (size_t c = 0; c < p->comb_count; c++)
     if (p->combs[c].free_mass == 0 && !p->combs[c].sample) setup_section(f, p, db, c, dir, "charts");
   for (size_t i = 0; i < study->companion_count; i++) companion_section(f, &study->companions[i], dir);

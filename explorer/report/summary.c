@@ -1,6 +1,7 @@
 /* explorer/report/summary.c: exports, the summary figures (seed §6.1) and the comparison with the published ones. */
 #include "explorer/report/summary.h"
 
+#include "explorer/report/sobol_report.h"
 #include "explorer/report/uncertainty_report.h"
 
 #include <math.h>
@@ -204,6 +205,11 @@ static int write_summary(store *db, const cases_study *study, const sweep_plan *
     cJSON *u = failed ? NULL : uncrep_json(study, &t);
     if (u) cJSON_AddItemToObject(root, "uncertainty", u);
     uncrep_free(&t);
+    sobrep_table sob = {0};
+    failed = failed || sobrep_compute(plan, db, &sob, msg, size) != 0 || sobrep_write_csv(plan, &sob, dir, msg, size) != 0;
+    cJSON *j = failed ? NULL : sobrep_json(plan, &sob);
+    if (j) cJSON_AddItemToObject(root, "sobol", j);
+    sobrep_free(&sob);
   }
   if (failed) {
     cJSON_Delete(root);

@@ -60,13 +60,17 @@ static int group_row(const sweep_plan *p, store *db, const size_t *index, size_t
   return 0;
 }
 
+void uncrep_group_index(const sweep_plan *p, size_t first, size_t rows, size_t *index) {
+  for (size_t j = 0; j < rows; j++) index[j] = SWEEP_NONE;
+  for (size_t c = first; c < p->comb_count; c++) /* the samples follow sample 1 in the plan */
+    if (p->combs[c].sample >= 1 && p->combs[c].sample <= rows && uncrep_same_group(&p->combs[first], &p->combs[c]))
+      index[p->combs[c].sample - 1] = c;
+}
+
 /* Appends the rows of the group whose sample-1 combination is `first`. */
 static int add_group(const sweep_plan *p, store *db, size_t first, size_t n, size_t *index, double *speeds,
                      uncrep_table *t, char *msg, size_t size) {
-  for (size_t j = 0; j < n; j++) index[j] = SWEEP_NONE;
-  for (size_t c = first; c < p->comb_count; c++) /* the samples follow sample 1 in the plan */
-    if (p->combs[c].sample >= 1 && p->combs[c].sample <= n && uncrep_same_group(&p->combs[first], &p->combs[c]))
-      index[p->combs[c].sample - 1] = c;
+  uncrep_group_index(p, first, n, index);
   store_method methods[4];
   size_t count = group_methods(&p->combs[first], methods);
   for (size_t k = 0; k < count; k++) {
@@ -109,8 +113,7 @@ void uncrep_free(uncrep_table *t) {
 
 /* ---- uncertainty.csv ---------------------------------------------------------------------------- */
 
-/* The varied parameters of the plan (table order, each once) into ids; returns how many. */
-static size_t plan_varied(const sweep_plan *p, int ids[MOPT_COUNT]) {
+size_t uncrep_plan_varied(const sweep_plan *p, int *ids) {
   int seen[MOPT_COUNT] = {0};
   for (size_t c = 0; c < p->comb_count; c++)
     for (size_t i = 0; i < p->combs[c].override_count; i++) seen[p->combs[c].overrides[i].parameter] = 1;
@@ -120,8 +123,7 @@ static size_t plan_varied(const sweep_plan *p, int ids[MOPT_COUNT]) {
   return n;
 }
 
-/* A number cell: the shortest %g that reads back the same, empty for NAN. */
-static void cell(FILE *f, double x) {
+void uncrep_cell(FILE *f, double x) {
   char buf[40];
   if (!isfinite(x)) return;
   for (int digits = 15; digits <= 17; digits++) {
@@ -129,6 +131,31 @@ static void cell(FILE *f, double x) {
     if (strtod(buf, NULL) == x) break;
   }
   fputs(buf, f);
+}
+
+void uncrep_setup_header(FILE *f, const sweep_plan *p) {
+  int ids[MOPT_COUNT];
+  size_t varied = uncrep_plan_varied(p, ids);
+  fputs("robot,payload_kg,device,body_area,free_mass_kg", f);
+  for (size_t i = 0; i < varied; i++) {
+    char column[48];
+    mopt_column_name((mopt_id)ids[i], column, sizeof column);
+    fprintf(f, ",%s", column);
+  }
+}
+
+void uncrep_setup_cells(FILE *f, const sweep_plan *p, const cases_combination *c) {
+  int ids[MOPT_COUNT];
+  size_t varied = uncrep_plan_varied(p, ids);
+  fprintf(f, "%s,", c->robot->name);
+  uncrep_cell(f, c->payload->mass);
+  fprintf(f, ",%s,%d,", c->device->name, c->body_area->id);
+  uncrep_cell(f, c->free_mass);
+  for (size_t i = 0; i < varied; i++) {
+    fputc(',', f);
+    for (size_t o = 0; o < c->override_count; o++)
+      if (c->overrides[o].parameter == ids[i]) uncrep_cell(f, c->overrides[o].value);
+  }
 }
 
 typedef struct {
@@ -139,30 +166,14 @@ typedef struct {
 static int write_csv(FILE *f, void *data, char *msg, size_t size) {
   (void)msg, (void)size;
   const csv_job *job = data;
-  int ids[MOPT_COUNT];
-  size_t varied = plan_varied(job->plan, ids);
-  fputs("robot,payload_kg,device,body_area,free_mass_kg", f);
-  for (size_t i = 0; i < varied; i++) {
-    char column[48];
-    mopt_column_name((mopt_id)ids[i], column, sizeof column);
-    fprintf(f, ",%s", column);
-  }
+  uncrep_setup_header(f, job->plan);
   fputs(",method,samples,speed_p05_mm_s,speed_p50_mm_s,speed_p95_mm_s,p_conservative\n", f);
   for (size_t k = 0; k < job->table->count; k++) {
     const uncrep_row *r = &job->table->rows[k];
-    const cases_combination *c = &job->plan->combs[r->comb];
-    fprintf(f, "%s,", c->robot->name);
-    cell(f, c->payload->mass);
-    fprintf(f, ",%s,%d,", c->device->name, c->body_area->id);
-    cell(f, c->free_mass);
-    for (size_t i = 0; i < varied; i++) {
-      fputc(',', f);
-      for (size_t o = 0; o < c->override_count; o++)
-        if (c->overrides[o].parameter == ids[i]) cell(f, c->overrides[o].value);
-    }
+    uncrep_setup_cells(f, job->plan, &job->plan->combs[r->comb]);
     fprintf(f, ",%s,%zu,", store_method_name(r->method), r->samples);
-    cell(f, r->p05), fputc(',', f), cell(f, r->p50), fputc(',', f), cell(f, r->p95), fputc(',', f);
-    if (store_method_info_of(r->method)->conversion && r->compared) cell(f, (double)r->conservative / (double)r->compared);
+    uncrep_cell(f, r->p05), fputc(',', f), uncrep_cell(f, r->p50), fputc(',', f), uncrep_cell(f, r->p95), fputc(',', f);
+    if (store_method_info_of(r->method)->conversion && r->compared) uncrep_cell(f, (double)r->conservative / (double)r->compared);
     fputc('\n', f);
   }
   return ferror(f) ? -1 : 0;
@@ -178,8 +189,7 @@ int uncrep_write_csv(const sweep_plan *p, const uncrep_table *t, const char *dir
 
 /* ---- summary.json and report.html --------------------------------------------------------------- */
 
-/* "uniform [0, 5] N", "normal_relative 0.1" of parameter p, into out. */
-static void describe(const cases_uncertain *p, char *out, size_t size) {
+void uncrep_describe(const cases_uncertain *p, char *out, size_t size) {
   static const char *const ABSOLUTE[] = {"uniform", "normal", "lognormal"};
   static const char *const RELATIVE[] = {"uniform_relative", "normal_relative", "lognormal_relative"};
   if (p->relative) snprintf(out, size, "%s %g", RELATIVE[p->kind], p->b);
@@ -196,7 +206,7 @@ cJSON *uncrep_json(const cases_study *study, const uncrep_table *t) {
   for (size_t i = 0; i < u->count; i++) {
     char name[48], text[128];
     mopt_column_name((mopt_id)u->parameters[i].parameter, name, sizeof name);
-    describe(&u->parameters[i], text, sizeof text);
+    uncrep_describe(&u->parameters[i], text, sizeof text);
     cJSON_AddStringToObject(params, name, text);
   }
   cJSON *p = cJSON_AddObjectToObject(o, "p_conservative");
@@ -227,7 +237,7 @@ void uncrep_html(FILE *f, const sweep_plan *p, const uncrep_table *t, void (*esc
   for (size_t i = 0; i < u->count; i++) {
     char name[48], text[128];
     mopt_study_name((mopt_id)u->parameters[i].parameter, name, sizeof name);
-    describe(&u->parameters[i], text, sizeof text);
+    uncrep_describe(&u->parameters[i], text, sizeof text);
     fprintf(f, "%s%s ", i ? "; " : "", name);
     esc(f, text);
   }

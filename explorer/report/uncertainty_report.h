@@ -58,4 +58,23 @@ void uncrep_html(FILE *f, const sweep_plan *plan, const uncrep_table *t, void (*
 /* 1 when combination c's group and d's are the same (they differ at most in the sample). */
 int uncrep_same_group(const cases_combination *c, const cases_combination *d);
 
+/* The combinations of the group of `first` (its sample 1) for samples 1..rows into index[0..rows)
+ * (SWEEP_NONE where the plan has none, e.g. in another shard). */
+void uncrep_group_index(const sweep_plan *plan, size_t first, size_t rows, size_t *index);
+
+/* The parameters (mopt_id, table order, each once) some combination of the plan varies, into ids (room for
+ * MOPT_COUNT); returns how many. */
+size_t uncrep_plan_varied(const sweep_plan *plan, int *ids);
+
+/* The CSV columns of a group: "robot,payload_kg,device,body_area,free_mass_kg" and the plan's varied
+ * parameters; and the cells of combination c's group under them. */
+void uncrep_setup_header(FILE *f, const sweep_plan *plan);
+void uncrep_setup_cells(FILE *f, const sweep_plan *plan, const cases_combination *c);
+
+/* A CSV number: the shortest %g that reads back to the same double; nothing for a non-finite one. */
+void uncrep_cell(FILE *f, double x);
+
+/* "uniform [0, 5] N", "normal_relative 0.1": parameter p's distribution, into out. */
+void uncrep_describe(const cases_uncertain *p, char *out, size_t size);
+
 #endif

@@ -553,6 +553,9 @@ static int draw(sweep_ctx *x, const char *dir, sweep_report *rep) {
     rc = charts_write_sensitivity(charts, m_h, m_r, v, p, co.formats, msg, sizeof msg);
     if (rc == 0) rep->charts += 2;
     progress_step(&x->bar, 2);
+    size_t sobol = 0; /* an uncertainty study's Saltelli design: a chart per set-up */
+    if (rc == 0) rc = charts_write_sobol(&x->plan, x->db, dir, co.formats, &sobol, msg, sizeof msg);
+    rep->charts += sobol;
   }
   progress_end(&x->bar);
   if (rc == 0 && !sweep_stop_requested(x)) {
