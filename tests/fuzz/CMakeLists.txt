@@ -31,8 +31,13 @@ add_library(pfmd_fuzz_code STATIC
   ${PROJECT_SOURCE_DIR}/explorer/study/study.c
   ${PROJECT_SOURCE_DIR}/explorer/study/study_published.c
   ${PROJECT_SOURCE_DIR}/explorer/study/study_expand.c
+  ${PROJECT_SOURCE_DIR}/explorer/study/study_vary.c
+  ${PROJECT_SOURCE_DIR}/explorer/study/study_uncertainty.c
+  ${PROJECT_SOURCE_DIR}/explorer/study/model_params.c
+  ${PROJECT_SOURCE_DIR}/explorer/study/uncertainty.c
   ${PROJECT_SOURCE_DIR}/explorer/study/cases.c
   ${PROJECT_SOURCE_DIR}/explorer/cli/units.c
+  ${PROJECT_SOURCE_DIR}/explorer/cli/cli.c
   ${PROJECT_SOURCE_DIR}/explorer/store/method.c
   ${PROJECT_SOURCE_DIR}/physics/trace.c
   ${PROJECT_SOURCE_DIR}/physics/model.c
@@ -41,7 +46,7 @@ target_include_directories(pfmd_fuzz_code PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT
 target_compile_options(pfmd_fuzz_code PRIVATE -fsanitize=fuzzer-no-link ${PFMD_FUZZ_SANITIZERS})
 target_compile_definitions(pfmd_fuzz_code PRIVATE PFMD_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
 # pfmd_physics (not instrumented) supplies the Bullet adapter robot_mass.c calls.
-target_link_libraries(pfmd_fuzz_code PUBLIC pfmd_udunits PkgConfig::YAML LibXml2::LibXml2 pfmd_physics ${MATH_LIBRARY})
+target_link_libraries(pfmd_fuzz_code PUBLIC pfmd_udunits PkgConfig::YAML LibXml2::LibXml2 GSL::gsl pfmd_physics ${MATH_LIBRARY})
 
 foreach(harness fuzz_trace_read fuzz_cases fuzz_units fuzz_urdf)
   add_executable(${harness} ${harness}.c)
