@@ -195,4 +195,21 @@ check "sobol.csv and summary.json: indices in range, zero for a zero-width toler
 check "a Sobol' chart per set-up, shown in report.html" \
   "[[ -s '$tmp/s/charts/sobol_UR10e_10.2kg_KOLROBOT_area8.png' && -s '$tmp/s/charts/sobol_UR10e_10.2kg_KOLROBOT_area25.png' ]] &&
    grep -q 'sobol_UR10e_10.2kg_KOLROBOT_area25' '$tmp/s/report.html'"
+# a relative tolerance around kinematic masses (`masses: kinematics`) is drawn once, around them
+kin='campaigns:
+  - {robot: UR10e, payloads_kg: [5], devices: [KOLROBOT], body_areas: [8], masses: kinematics, free: false,
+     speeds: {from_mm_s: 100, to_mm_s: 300, step_mm_s: 100}}'
+printf 'name: kin\nuncertainty:\n  samples: 3\n  parameters:\n    drive_mass: {uniform_relative: 0.2}\n    pad_stiffness: {uniform_relative: 0.5}\n%s\n' "$kin" >"$tmp/kin.yaml"
+printf 'name: kin0\n%s\n' "$kin" >"$tmp/kin0.yaml"
+"$exe" sweep "$tmp/kin.yaml" --quiet --no-charts --output "$tmp/kin" >/dev/null 2>&1
+"$exe" sweep "$tmp/kin0.yaml" --quiet --no-charts --output "$tmp/kin0" >/dev/null 2>&1
+check "each sample drawn once, around the kinematic m_D and the pad's c_D" "python3 - '$tmp' <<'PY'
+import csv, json, sys
+nominal = json.load(open(sys.argv[1] + '/kin0/summary.json'))['configurations'][0]['parameters']
+rows = list(csv.DictReader(open(sys.argv[1] + '/kin/permissible_speeds.csv')))
+for column, name, f in (('sample_drive_mass_kg', 'drive_mass_kg', 0.2), ('sample_pad_stiffness_N_per_m', 'pad_stiffness_N_per_m', 0.5)):
+    r = sorted(float(x[column]) / nominal[name] - 1 for x in rows)
+    # Latin hypercube: one sample in each third of the band [-f, f]
+    assert len(r) == 3 and all(-f + 2 * f * k / 3 <= r[k] < -f + 2 * f * (k + 1) / 3 for k in range(3)), (column, r)
+PY"
 finish

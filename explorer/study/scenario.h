@@ -58,8 +58,9 @@ void scenario_model(const cases_combination *comb, double speed, phys_drive_mode
 /* The pad material of comb: its campaign's `pad:`, else its body area's (NULL: none linked). */
 const cases_material *scenario_pad(const cases_combination *comb);
 
-/* Sets the parameters of comb's `vary:` point in *model (a varied guide friction lifts a lower static one
- * with it). scenario_model calls it; the plan again after it sets kinematic masses. */
+/* Sets the parameters of comb's `vary:` point and draws its sample (if any) in *model; a static guide friction
+ * below the sliding one follows it, and a fixed PFMD has none. scenario_model calls it, once per model: a
+ * sample is drawn relative to the model's values. */
 void scenario_apply_overrides(const cases_combination *comb, phys_model *model);
 
 /* Writes comb's `vary:` point into out ("" without one): for a title "pad_stiffness 9e+05 N/m, spring

@@ -64,12 +64,17 @@ static int setups(sweep_plan *p, const cases_study_options *options, char *msg, 
     if (p->combs[c].campaign->kinematic_masses &&
         scenario_kinematic_masses(&p->combs[c], &p->link_mass[c], &p->drive_mass[c], msg, size) != 0)
       return -1;
-    scenario_setup_of(&p->combs[c], options, &p->setups[c]);
+    /* the kinematic masses take the payload table's place before the model is built, so that a `vary:`
+     * point and a sample (relative to the model's values) apply to them once */
+    cases_combination comb = p->combs[c];
+    cases_payload kinematic;
     if (isfinite(p->link_mass[c])) {
-      p->setups[c].model.link_mass = p->link_mass[c];
-      p->setups[c].model.drive_mass = p->drive_mass[c];
-      scenario_apply_overrides(&p->combs[c], &p->setups[c].model); /* a varied m_L or m_D wins */
+      kinematic = *comb.payload;
+      kinematic.link_mass = p->link_mass[c];
+      kinematic.drive_mass = p->drive_mass[c];
+      comb.payload = &kinematic;
     }
+    scenario_setup_of(&comb, options, &p->setups[c]);
     scenario_config_key(&p->setups[c], p->config_keys[c]);
     scenario_speeds_key(&p->combs[c], p->config_keys[c], p->speeds_keys[c]);
   }
