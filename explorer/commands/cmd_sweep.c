@@ -85,7 +85,8 @@ static void print_help(void) {
          "permissible-speed searches out to the others and alone writes the store, the exports and the\n"
          "report; results are the same for any number of ranks and threads (--threads is per rank).\n\n"
          "Writes DIR/results.sqlite (every scenario, impact, conversion and speed; read it with\n"
-         "'sqlite3'), results.csv, permissible_speeds.csv, summary.json, charts/ and report.html. A rerun\n"
+         "'sqlite3'), results.csv, permissible_speeds.csv, summary.json, charts/ and report.html; a study\n"
+         "with `uncertainty:` also uncertainty.csv (and sobol.csv with `sobol: true`; README). A rerun\n"
          "reuses exactly the stored results whose parameters (study options and case-file values, resolved)\n"
          "are unchanged and simulates the rest; the exports and the report hold the current study only. One\n"
          "sweep per output folder: a second one stops at once (results.lock names the process). Ctrl-C\n"
@@ -269,6 +270,7 @@ static void print_summary(const cases_study *study, const sweep_report *r) {
   if (db) print_comparison(study, db, r->output_dir);
   store_close(db, NULL, 0);
   printf("results in %s/: results.sqlite, results.csv, permissible_speeds.csv, summary.json", r->output_dir);
+  if (study->uncertainty) printf(", uncertainty.csv%s", study->uncertainty->sobol ? ", sobol.csv" : "");
   if (r->charts) printf(", report.html and %zu charts in charts/", r->charts);
   for (size_t i = 0; i < study->companion_count; i++)
     printf("%s %s/", i ? "," : "; companion studies in", study->companions[i].name);

@@ -93,7 +93,6 @@ void study_vary_free(cases_vary *vary, size_t count) {
 
 /* ---- what a parameter needs --------------------------------------------------------------------- */
 
-
 const char *study_vary_misfit(int id, const cases_campaign *cp, const cases_study_options *o, char *why, size_t size) {
   int stop = id == MOPT_CONTROLLER_CYCLE || id == MOPT_DRIVE_FORCE_LIMIT || id == MOPT_REACTION_TIME ||
              id == MOPT_BRAKE_DECELERATION || id == MOPT_FORCE_THRESHOLD;
