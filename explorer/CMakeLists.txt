@@ -49,13 +49,18 @@ pfmd_layer(pfmd_study
   study/sweep_plan.c
   study/fit_forward.c
   study/layout.c
-  study/mechanism_table.c)
-target_link_libraries(pfmd_study PUBLIC pfmd_store pfmd_physics PRIVATE PkgConfig::YAML ${MATH_LIBRARY})
+  study/mechanism_table.c
+  study/uncertainty.c
+  study/model_params.c
+  study/study_vary.c
+  study/study_uncertainty.c)
+target_link_libraries(pfmd_study PUBLIC pfmd_store pfmd_physics pfmd_cli PRIVATE PkgConfig::YAML GSL::gsl ${MATH_LIBRARY})
 # The cases/ folder of the source tree is the default; PFMD_CASES or --cases choose another.
 target_compile_definitions(pfmd_study PRIVATE PFMD_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
 
 # charts of a sweep, report.html, exports and summary.json, the comparison with published figures
-pfmd_layer(pfmd_report report/charts.c report/charts_force.c report/charts_errors.c report/charts_formula.c report/report.c report/published.c report/summary.c report/mechanisms.c)
+pfmd_layer(pfmd_report report/charts.c report/charts_force.c report/charts_errors.c report/charts_formula.c report/report.c report/published.c report/summary.c report/mechanisms.c
+  report/uncertainty_report.c report/sobol_report.c report/charts_sobol.c)
 target_link_libraries(pfmd_report PUBLIC pfmd_study pfmd_vision PRIVATE OpenMP::OpenMP_C ${MATH_LIBRARY})
 
 # the sweep engine: grid of impacts on all cores, speed search, companions, and the ranks of an MPI job

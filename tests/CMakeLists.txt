@@ -59,6 +59,12 @@ target_link_libraries(test_cases PRIVATE pfmd_commands ${CMOCKA_LIBRARIES} ${MAT
 target_compile_definitions(test_cases PRIVATE PFMD_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
 add_test(NAME cases COMMAND test_cases)
 
+# explorer: distributions, Latin hypercube samples, percentiles, Sobol' indices (closed forms)
+add_executable(test_uncertainty test_uncertainty.c)
+target_include_directories(test_uncertainty PRIVATE ${CMOCKA_INCLUDE_DIR})
+target_link_libraries(test_uncertainty PRIVATE pfmd_study ${CMOCKA_LIBRARIES} ${MATH_LIBRARY})
+add_test(NAME uncertainty COMMAND test_uncertainty)
+
 # explorer: permissible-speed root finding
 add_executable(test_speed_search test_speed_search.c)
 target_include_directories(test_speed_search PRIVATE ${CMOCKA_INCLUDE_DIR})
@@ -71,6 +77,8 @@ add_test(NAME speed_search COMMAND test_speed_search)
 add_test(NAME cli_charts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_charts.sh $<TARGET_FILE:pfmd-explorer> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_charts PROPERTIES TIMEOUT 900)
 add_test(NAME cli_payload COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_payload.sh $<TARGET_FILE:pfmd-explorer> ${PROJECT_SOURCE_DIR}/cases)
+add_test(NAME cli_vary COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_vary.sh $<TARGET_FILE:pfmd-explorer> ${PROJECT_SOURCE_DIR}/cases)
+add_test(NAME cli_uncertainty COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_uncertainty.sh $<TARGET_FILE:pfmd-explorer> ${PROJECT_SOURCE_DIR}/cases)
 add_test(NAME cli_sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_sweep.sh $<TARGET_FILE:pfmd-explorer>)
 set_tests_properties(cli_sweep PROPERTIES TIMEOUT 600)
 

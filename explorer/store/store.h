@@ -105,10 +105,20 @@ extern "C" {
 #define STORE_KEY_TEXT_SIZE 128
 #define STORE_LABEL_SIZE 192
 #define STORE_NAME_SIZE 64
+/* A configuration parameter whose name starts with this prefix is a dimension of a study's grid (its
+ * `vary:`, explorer/study/scenario.h): the exports show it as a column named by the rest of its name
+ * ("vary:pad_stiffness_N_per_m" -> pad_stiffness_N_per_m), right after free_mass_kg, and sort by it. */
+#define STORE_VARY_PREFIX "vary:"
+/* A configuration parameter whose name starts with this prefix belongs to a Monte Carlo sample
+ * ("sample:index", "sample:guide_friction_N"): the exports show it as "sample_" and the rest, after the
+ * grid's dimensions. */
+#define STORE_SAMPLE_PREFIX "sample:"
+/* Most such dimensions and sample columns an export shows. */
+#define STORE_MAX_VARY 16
 /* Room for a parameter's name and text value, with the NUL; most parameters of a configuration. */
 #define STORE_PARAMETER_NAME_SIZE 48
 #define STORE_PARAMETER_TEXT_SIZE 32
-#define STORE_MAX_PARAMETERS 48
+#define STORE_MAX_PARAMETERS 64
 
 /* Outcome of a store call; 0 is success. */
 typedef enum {
@@ -472,7 +482,7 @@ store_status store_reset(store *s, char *msg, size_t msg_size);
 /* Writes `path` (whole or not at all; missing parent folders are created) with one row per scenario of
  * the latest run's plan, sorted by robot, payload, device, body area, free mass, speed: the scenario's
  * columns, its impact, the fixed peak its conversion came from and the conversion (empty cells where
- * there is none). Numbers in the C locale, the shortest form that reads back to the same double. Returns
+ * there is none); after free_mass_kg, a column per STORE_VARY_PREFIX parameter of the plan. Numbers in the C locale, the shortest form that reads back to the same double. Returns
  * STORE_OK or an error. */
 store_status store_export_results_csv(store *s, const char *path, char *msg, size_t msg_size);
 
@@ -481,8 +491,9 @@ store_status store_export_results_csv(store *s, const char *path, char *msg, siz
  * run's plan, sorted by configuration and method (in store_method order); an empty cell where there is
  * no permissible speed. extrapolated: "yes" (found above the speeds studied, by simulating beyond them),
  * "no", or empty (a closed formula, or no speed); conservative (the conversion methods): "yes" when at
- * most the free PFMD's speed of the same configuration, "no" when above it, empty otherwise. Returns
- * STORE_OK or an error. */
+ * most the free PFMD's speed of the same configuration, "no" when above it, empty otherwise; after
+ * free_mass_kg, a column per STORE_VARY_PREFIX parameter of the plan, as results.csv. Returns STORE_OK or
+ * an error. */
 store_status store_export_permissible_speeds_csv(store *s, const char *path, char *msg, size_t msg_size);
 
 /* Computes the summary figures over the conversions of the latest run's plan that match `filter` (NULL:

@@ -17,8 +17,12 @@ void sweep_plan_estimate_study(const cases_study *study, sweep_plan_estimate *e)
   e->disk_bytes = 600.0 * n;
 }
 
-/* 1 when a and b differ only in the free mass (same robot, payload, device, body area). */
+/* 1 when a and b differ only in the free mass (same robot, payload, device, body area, `vary:` point). */
 static int same_setup(const cases_combination *a, const cases_combination *b) {
+  if (a->override_count != b->override_count) return 0;
+  for (size_t i = 0; i < a->override_count; i++)
+    if (a->overrides[i].parameter != b->overrides[i].parameter || a->overrides[i].value != b->overrides[i].value)
+      return 0;
   return a->robot == b->robot && a->payload == b->payload && a->device == b->device &&
          a->body_area == b->body_area && a->campaign == b->campaign;
 }
@@ -60,11 +64,17 @@ static int setups(sweep_plan *p, const cases_study_options *options, char *msg, 
     if (p->combs[c].campaign->kinematic_masses &&
         scenario_kinematic_masses(&p->combs[c], &p->link_mass[c], &p->drive_mass[c], msg, size) != 0)
       return -1;
-    scenario_setup_of(&p->combs[c], options, &p->setups[c]);
+    /* the kinematic masses take the payload table's place before the model is built, so that a `vary:`
+     * point and a sample (relative to the model's values) apply to them once */
+    cases_combination comb = p->combs[c];
+    cases_payload kinematic;
     if (isfinite(p->link_mass[c])) {
-      p->setups[c].model.link_mass = p->link_mass[c];
-      p->setups[c].model.drive_mass = p->drive_mass[c];
+      kinematic = *comb.payload;
+      kinematic.link_mass = p->link_mass[c];
+      kinematic.drive_mass = p->drive_mass[c];
+      comb.payload = &kinematic;
     }
+    scenario_setup_of(&comb, options, &p->setups[c]);
     scenario_config_key(&p->setups[c], p->config_keys[c]);
     scenario_speeds_key(&p->combs[c], p->config_keys[c], p->speeds_keys[c]);
   }

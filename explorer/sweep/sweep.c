@@ -522,7 +522,7 @@ static void run_phases(sweep_ctx *x, const char *dir, sweep_report *rep) {
   }
   x->finished = 1;
   x->phase = SWEEP_PHASE_EXPORTS;
-  if (summary_write(x->db, x->study, dir, msg, sizeof msg) != 0) sweep_set_error(x, "%s", msg);
+  if (summary_write(x->db, x->study, &x->plan, dir, msg, sizeof msg) != 0) sweep_set_error(x, "%s", msg);
   if (sweep_stop_requested(x)) return;
   x->phase = SWEEP_PHASE_CHARTS;
   /* an earlier run's report (of other numbers, maybe) would sit beside charts half redrawn after a stop */
@@ -553,6 +553,9 @@ static int draw(sweep_ctx *x, const char *dir, sweep_report *rep) {
     rc = charts_write_sensitivity(charts, m_h, m_r, v, p, co.formats, msg, sizeof msg);
     if (rc == 0) rep->charts += 2;
     progress_step(&x->bar, 2);
+    size_t sobol = 0; /* an uncertainty study's Saltelli design: a chart per set-up */
+    if (rc == 0) rc = charts_write_sobol(&x->plan, x->db, dir, co.formats, &sobol, msg, sizeof msg);
+    rep->charts += sobol;
   }
   progress_end(&x->bar);
   if (rc == 0 && !sweep_stop_requested(x)) {
