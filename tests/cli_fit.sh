@@ -47,6 +47,23 @@ if "$exe" fit "${start[@]}" "${three[@]}" --fit pad_stiffness,pad_damping --mate
 else
   fail "material file: $(cat "$tmp/err") $(cat "$tmp/fitted.yaml" 2>/dev/null)"
 fi
+# ... and a study runs on it as a case file of its own (README's worked example): its fixed permissible speed
+# is the fitted pad's, not the stock SH70's
+for pad in SH70-fitted SH70; do
+  cat >"$tmp/study_$pad.yaml" <<YAML
+name: pad_$pad
+materials: [fitted.yaml]
+campaigns:
+  - {robot: UR10e, payloads_kg: [10.2], devices: [KOLROBOT], body_areas: [8], pad: $pad, free: false,
+     speeds: {from_mm_s: 100, to_mm_s: 600, step_mm_s: 100}}
+YAML
+  "$exe" sweep "$tmp/study_$pad.yaml" --output "$tmp/sweep_$pad" --no-charts --quiet >/dev/null 2>"$tmp/err" ||
+    fail "a study on the fitted material: $(cat "$tmp/err")"
+done
+fixed_speed() { grep ',fixed,' "$tmp/sweep_$1/permissible_speeds.csv" | cut -d, -f7; }
+check "a study with materials: [fitted.yaml] and pad: SH70-fitted uses the fitted pad ($(fixed_speed SH70-fitted) \
+vs SH70's $(fixed_speed SH70) mm/s)" \
+  "python3 -c 'import sys; a, b = float(\"$(fixed_speed SH70-fitted)\"), float(\"$(fixed_speed SH70)\"); sys.exit(abs(a - b) < 1)'"
 expect_error "--shore-a" fit "${start[@]}" "${three[@]}" --fit pad_stiffness --material-out "$tmp/x.yaml"
 # a Hunt-Crossley name on a Kelvin-Voigt pad would silently mean c_D or d_D
 expect_error "force_at_1mm names a Hunt-Crossley pad's coefficient; this pad is Kelvin-Voigt" \
