@@ -3,7 +3,7 @@
 # of 300 scenarios gives byte-identical exports to one process; a job killed mid-run resumes under mpirun
 # and without it; SIGTERM and SIGINT stop the job as they stop one process; a rank that cannot load the
 # study fails the job with its message; a rank killed ends the job, no hang; --shard K/N folders merged
-# equal a single run; an uncertainty study's samples are dealt out as scenarios too.
+# equal a single run; an uncertainty study's samples are dealt out as scenarios too, and split by shards.
 set -u
 exe="$1"
 tmp=$(mktemp -d)
@@ -183,5 +183,12 @@ check "mpirun -np 3: an uncertainty study's samples give byte-identical uncertai
   'cmp -s "$tmp/mc1/uncertainty.csv" "$tmp/mc3/uncertainty.csv" && cmp -s "$tmp/mc1/results.csv" "$tmp/mc3/results.csv" &&
    cmp -s "$tmp/mc1/permissible_speeds.csv" "$tmp/mc3/permissible_speeds.csv"'
 check "mpirun -np 3: every sample simulated by the ranks" 'grep -q "108 scenarios (108 simulated now" "$tmp/mc3.out"'
+for k in 1 2; do
+  "$exe" sweep "$tmp/mc.yaml" --shard $k/2 --output "$tmp/mcs$k" --threads 1 --quiet --no-charts >/dev/null 2>&1 ||
+    fail "mc: shard $k/2"
+done
+"$exe" merge "$tmp/mcm" "$tmp/mcs1" "$tmp/mcs2" --quiet --no-charts >/dev/null 2>&1 || fail "mc: merge"
+check "an uncertainty study in 2 shards merged: the same uncertainty.csv and exports as one process" \
+  'cmp -s "$tmp/mc1/uncertainty.csv" "$tmp/mcm/uncertainty.csv" && cmp -s "$tmp/mc1/results.csv" "$tmp/mcm/results.csv"'
 
 finish
