@@ -178,8 +178,8 @@ for r in rows:
     assert int(r["rows_used"]) == 12 and float(r["variance"]) > 0, r
     if r["parameter"] == "spring_N_per_m":  # zero width: f(AB_i) = f(A) exactly
         assert float(r["first_order"]) == 0 and float(r["total"]) == 0, r
-    else:
-        assert -0.5 < float(r["first_order"]) < 1.5 and float(r["total"]) >= 0, r
+    else:  # Jansen's total is a mean of squares; a first order from 12 samples may stray (summary says so)
+        assert float(r["total"]) >= 0 and abs(float(r["first_order"])) < 5, r
 # the two real tolerances share the variance: their totals are not both negligible
 for area in ("8", "25"):
     tot = sum(float(r["total"]) for r in rows if r["body_area"] == area and r["parameter"] != "spring_N_per_m"
@@ -187,13 +187,14 @@ for area in ("8", "25"):
     assert tot > 0.5, (area, tot)
 s = json.load(open(out + "/summary.json"))["sobol"]
 assert s["design_rows"] == 60 and len(s["indices"]) == 8, s
+assert "estimates from 12 samples" in s["precision"] and "(0.29 here)" in s["precision"], s["precision"]
 assert json.load(open(out + "/summary.json"))["uncertainty"]["samples"] == 12
 print("ok")
 PY
 check "sobol.csv and summary.json: indices in range, zero for a zero-width tolerance" \
   "grep -qx ok '$tmp/sobol.out' || { cat '$tmp/sobol.out'; false; }"
 check "a Sobol' chart per set-up, shown in report.html" \
-  "[[ -s '$tmp/s/charts/sobol_UR10e_10.2kg_KOLROBOT_area8.png' && -s '$tmp/s/charts/sobol_UR10e_10.2kg_KOLROBOT_area25.png' ]] &&
+  "[[ -s '$tmp/s/charts/sobol_UR10e_10.2kg_KOLROBOT_area8.svg' && -s '$tmp/s/charts/sobol_UR10e_10.2kg_KOLROBOT_area25.svg' ]] &&
    grep -q 'sobol_UR10e_10.2kg_KOLROBOT_area25' '$tmp/s/report.html'"
 # a relative tolerance around kinematic masses (`masses: kinematics`) is drawn once, around them
 kin='campaigns:

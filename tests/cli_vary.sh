@@ -90,7 +90,7 @@ PY
 check "the varied values change the physics as expected and the study's material is used" \
   "grep -qx ok '$tmp/check.out' || { cat '$tmp/check.out'; false; }"
 check "the charts are named by the grid point" \
-  "ls '$tmp/out/charts' | grep -q '^force_speed_UR10e_10.2kg_KOLROBOT_area8_pad_stiffness_N_per_m3e06_free12kg.png$'"
+  "ls '$tmp/out/charts' | grep -q '^force_speed_UR10e_10.2kg_KOLROBOT_area8_pad_stiffness_N_per_m3e06_free12kg.svg$'"
 check "report.html names the grid point in the set-up" "grep -q 'pad_stiffness 3e+06 N/m' '$tmp/out/report.html'"
 # the same study again: every result comes from the store (the identities are stable)
 "$exe" sweep "$tmp/studies/vary.yaml" --quiet --output "$tmp/out" >"$tmp/again.out" 2>&1

@@ -124,6 +124,14 @@ cJSON *sobrep_json(const sweep_plan *p, const sobrep_table *t) {
   cJSON_AddStringToObject(o, "design", "Saltelli: A and B Latin hypercubes and each AB_i; first order Saltelli "
                                        "2010, total Jansen 1999");
   cJSON_AddNumberToObject(o, "design_rows", (double)t->design->rows);
+  /* the estimators' sampling error falls as 1/sqrt(samples): with tens of samples an index may be off by a
+   * few tenths (a first order below 0, above 1 or above its total); say so rather than let it pass as exact */
+  char note[320];
+  snprintf(note, sizeof note, "estimates from %zu samples: their sampling error is of order 1/sqrt(samples) "
+           "(%.2f here) of the variance; a first order below 0, above 1 or above its total is that error, not a "
+           "property of the model; use several hundred samples for indices to two decimals",
+           t->design->samples, 1.0 / sqrt((double)t->design->samples));
+  cJSON_AddStringToObject(o, "precision", note);
   for (size_t k = 0; k < t->count; k++) {
     const sobrep_row *r = &t->rows[k];
     const cases_combination *c = &p->combs[r->comb];
