@@ -39,8 +39,9 @@ import csv, json, sys
 out = sys.argv[1]
 rows = list(csv.DictReader(open(out + "/uncertainty.csv")))
 head = open(out + "/uncertainty.csv").readline().strip()
-assert head == ("robot,payload_kg,device,body_area,free_mass_kg,method,samples,speed_p05_mm_s,speed_p50_mm_s,"
-                "speed_p95_mm_s,p_conservative"), head
+assert head == ("robot,payload_kg,device,body_area,free_mass_kg,method,samples,samples_without_speed,"
+                "samples_extrapolated,speed_p05_mm_s,speed_p50_mm_s,speed_p95_mm_s,p_conservative,"
+                "p_conservative_samples"), head
 assert len(rows) == 2 * (1 + 2 * 4), len(rows)  # per area: fixed, and 4 methods per free mass
 for r in rows:
     assert int(r["samples"]) == 24, r
@@ -61,6 +62,20 @@ for r in rows:
     flags = [s["conservative"] for s in speeds if s["method"] == r["method"] and s["body_area"] == r["body_area"]
              and s["free_mass_kg"] == r["free_mass_kg"]]
     assert len(flags) == 24 and abs(flags.count("yes") / 24 - float(r["p_conservative"])) < 1e-12, (r, flags)
+    assert r["p_conservative_samples"] == "24", r
+# the percentiles recomputed from the samples' own speeds (GSL's linear interpolation between order
+# statistics), and the counts of what they leave out or extrapolate
+def quantile(v, f):
+    v = sorted(v); d = (len(v) - 1) * f; i = int(d)
+    return v[i] if i + 1 == len(v) else (1 - (d - i)) * v[i] + (d - i) * v[i + 1]
+for r in rows:
+    group = [s for s in speeds if s["method"] == r["method"] and s["body_area"] == r["body_area"]
+             and s["free_mass_kg"] == r["free_mass_kg"]]
+    have = [float(s["permissible_speed_mm_s"]) for s in group if s["permissible_speed_mm_s"] != ""]
+    assert int(r["samples"]) == len(have) and int(r["samples_without_speed"]) == 24 - len(have), r
+    assert int(r["samples_extrapolated"]) == sum(s["extrapolated"] == "yes" for s in group), r
+    for key, f in (("speed_p05_mm_s", 0.05), ("speed_p50_mm_s", 0.5), ("speed_p95_mm_s", 0.95)):
+        assert abs(float(r[key]) - quantile(have, f)) < 1e-9 * quantile(have, f), (key, r)
 u = json.load(open(out + "/summary.json"))["uncertainty"]
 assert u["samples"] == 24 and u["seed"] == 7 and set(u["p_conservative"]) == {"converted", "converted_triangle"}
 assert all(0 <= v <= 1 for v in u["p_conservative"].values()), u

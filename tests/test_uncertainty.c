@@ -133,7 +133,8 @@ static void sobol_ishigami(void **state) {
   }
 }
 
-/* A constant output has no variance to share: indices 0; rows with a failed (NaN) output are left out. */
+/* A constant output has no variance to share: indices undefined (NAN), not 0, which would read "does not
+ * matter"; rows with a failed (NaN) output are left out. */
 static void sobol_degenerate(void **state) {
   (void)state;
   double fa[4] = {2, 2, NAN, 2}, fb[4] = {2, 2, 2, 2}, fab[8] = {2, 2, 2, 2, 2, 2, 2, 2}, first[2], total[2];
@@ -141,7 +142,7 @@ static void sobol_degenerate(void **state) {
   char msg[128];
   assert_int_equal(unc_sobol(fa, fb, fab, 4, 2, first, total, &info, msg, sizeof msg), 0);
   assert_int_equal(info.used, 3);
-  assert_true(info.variance == 0 && first[0] == 0 && total[1] == 0);
+  assert_true(info.variance == 0 && isnan(first[0]) && isnan(total[1]));
   double one[1] = {NAN};
   assert_int_equal(unc_sobol(one, one, one, 1, 1, first, total, &info, msg, sizeof msg), -1);
 }

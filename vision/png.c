@@ -64,18 +64,25 @@ vis_status vis_png_encode(const unsigned char *pixels, int w, int h, int channel
     png_destroy_write_struct(&png, NULL);
     return VIS_ERR_NOMEM;
   }
-  /* volatile: read after a longjmp from libpng */
-  png_buf b = {0};
-  png_buf *volatile result = &b;
-  if (setjmp(png_jmpbuf(png))) {
+  /* on the heap: an automatic object changed between setjmp and a longjmp from libpng is indeterminate
+   * after it (C11 7.13.2.1); the pointer itself is set before setjmp and never changed */
+  png_buf *b = calloc(1, sizeof *b);
+  if (!b) {
     png_destroy_write_struct(&png, &info);
-    free(result->data);
-    return result->failed ? VIS_ERR_NOMEM : VIS_ERR_BACKEND;
+    return VIS_ERR_NOMEM;
   }
-  png_set_write_fn(png, result, write_bytes, flush_nothing);
+  if (setjmp(png_jmpbuf(png))) {
+    vis_status st = b->failed ? VIS_ERR_NOMEM : VIS_ERR_BACKEND;
+    png_destroy_write_struct(&png, &info);
+    free(b->data);
+    free(b);
+    return st;
+  }
+  png_set_write_fn(png, b, write_bytes, flush_nothing);
   encode(png, info, pixels, w, h, channels);
   png_destroy_write_struct(&png, &info);
-  *out = b.data;
-  *out_size = b.len;
+  *out = b->data;
+  *out_size = b->len;
+  free(b);
   return VIS_OK;
 }

@@ -14,8 +14,10 @@
 #   is symmetric, and 0.24 is the mean of the two half-widths (-24 % .. +24 %: a little wider below, a
 #   little narrower above than Gent's). The same relative band is applied to SH10 on body area 10 (its
 #   +-7 Shore A give -45 % / +52 % by Gent: this study understates that pad's spread).
-# - guide friction of the free carrier 0 to 5 N (calibration Findings 4: 0 N gives 79 % conservative
-#   conversions, 5 N 25 %; the devices' 2 N lies inside); a fixed PFMD has no guide.
+# - sliding guide friction of the free carrier 0 to 5 N (calibration Findings 4: friction decides much of
+#   the share conservative; the devices' calibrated 0.5 N lies inside); the static friction stays the
+#   devices' 2 N, raised to the sliding one where a sample draws more (a guide breaks away at least at its
+#   sliding friction: explorer/study/scenario.c); a fixed PFMD has no guide.
 # - c_T, the joint stiffness, +-30 % (not identified: cases/robots.yaml);
 # - m_D, the reflected drive mass, +-20 % (not identified: cases/robots.yaml).
 #
@@ -27,7 +29,7 @@ description: Seed test plan with tolerances - SH70 +-5 Shore A (Gent), guide fri
 
 options:
   dt_s: auto
-  drive: passive
+  drive: stop        # as seed_test_plan.yaml: the experiments' safety stop, thresholds 50 / 100 N
   onset_fraction: 0.01
   trace: simulation
   output: output/test_plan_tolerances

@@ -6,18 +6,20 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "base/error.h"
 #include "explorer/report/charts_draw.h"
 #include "explorer/report/sobol_report.h"
+#include "explorer/report/uncertainty_report.h"
 #include "explorer/study/layout.h"
 #include "explorer/study/model_params.h"
 
 /* The bars of one conversion's rows (rows[k], k < n: one free mass each) in panel col. */
 static void panel(vis_figure *fig, int col, const sweep_plan *p, const sobrep_table *t, const sobrep_row *const *rows,
-                  size_t n, const char *title) {
+                  size_t n, const double range[2], const char *title) {
   vis_axes *ax = charts_axes(fig, 0, col, title, "uncertain parameter (named above its bars)", "Sobol' index [-]");
   size_t d = t->design->count;
   vis_axes_set_range(ax, VIS_AXIS_X, -0.6, (double)d - 0.4);
-  vis_axes_set_range(ax, VIS_AXIS_Y, 0, 1.2);
+  vis_axes_set_range(ax, VIS_AXIS_Y, range[0], range[1]);
   vis_axes_set_legend(ax, VIS_LEGEND_BELOW);
   double width = 0.8 / (double)(n ? n : 1);
   for (size_t k = 0; k < n; k++) {
@@ -28,7 +30,7 @@ static void panel(vis_figure *fig, int col, const sweep_plan *p, const sobrep_ta
     vis_style dot = vis_style_markers(VIS_OKABE_BLACK, VIS_MARKER_CIRCLE, NULL);
     for (size_t i = 0; i < d; i++) {
       double x0 = (double)i - 0.4 + width * (double)k, x[2] = {x0 + 0.05 * width, x0 + 0.95 * width};
-      double total = fmax(0, rows[k]->total[i]), first = fmax(0, rows[k]->first[i]);
+      double total = rows[k]->total[i], first = rows[k]->first[i]; /* as sobol.csv has them, noise and all */
       double y[2] = {total, total}, xm = x0 + 0.5 * width;
       if (isfinite(rows[k]->total[i])) vis_fill(ax, x, y, 2, 0, &bar);
       if (isfinite(rows[k]->first[i])) vis_plot(ax, &xm, &first, 1, &dot);
@@ -38,7 +40,7 @@ static void panel(vis_figure *fig, int col, const sweep_plan *p, const sobrep_ta
   for (size_t i = 0; i < d; i++) {
     char name[48];
     mopt_study_name((mopt_id)t->design->parameters[i].parameter, name, sizeof name);
-    vis_text(ax, (double)i, 1.12, name, VIS_ANCHOR_CENTER, VIS_OKABE_BLACK);
+    vis_text(ax, (double)i, range[1] - 0.08, name, VIS_ANCHOR_CENTER, VIS_OKABE_BLACK);
   }
   char note[160];
   snprintf(note, sizeof note, "%zu x (%zu + 2) samples; S above ST: sampling noise", t->design->samples, d);
@@ -53,12 +55,19 @@ static int draw_setup(const sweep_plan *p, const sobrep_table *t, size_t first_r
   const cases_combination *setup = &p->combs[t->rows[first_row].comb];
   for (size_t k = first_row; k < t->count; k++) {
     const cases_combination *c = &p->combs[t->rows[k].comb];
-    if (c->payload != setup->payload || c->device != setup->device || c->body_area != setup->body_area ||
-        c->campaign != setup->campaign || memcmp(c->overrides, setup->overrides, sizeof c->overrides) != 0)
-      break;
+    if (!uncrep_same_setup(c, setup)) break;
     int m = t->rows[k].method == STORE_METHOD_CONVERTED ? 0 : 1;
-    if (n[m] < 64) by_method[m][n[m]++] = &t->rows[k];
+    if (n[m] == 64) return err_set(msg, size, -1, "a Sobol' chart of more than 64 free masses: too many bars");
+    by_method[m][n[m]++] = &t->rows[k];
   }
+  double range[2] = {0, 1.2}; /* one scale for both panels, wide enough for every estimate (none clipped) */
+  for (int m = 0; m < 2; m++)
+    for (size_t k = 0; k < n[m]; k++)
+      for (size_t i = 0; i < t->design->count; i++) {
+        const double v[2] = {by_method[m][k]->first[i], by_method[m][k]->total[i]};
+        for (int j = 0; j < 2; j++)
+          if (isfinite(v[j])) range[0] = fmin(range[0], v[j] - 0.05), range[1] = fmax(range[1], v[j] + 0.2);
+      }
   char title[600], vary[256], name[CHARTS_NAME_SIZE], path[2400];
   scenario_vary_text(setup, 0, vary, sizeof vary);
   snprintf(title, sizeof title, "%s %g kg, %s, %s (area %d)%s%s: what drives the conversion's error", setup->robot->name,
@@ -68,8 +77,8 @@ static int draw_setup(const sweep_plan *p, const sobrep_table *t, size_t first_r
   if (!fig) return charts_out_of_memory(msg, size);
   vis_figure_set_title(fig, title);
   vis_figure_set_grid(fig, 1, 2);
-  panel(fig, 0, p, t, by_method[0], n[0], "converted with p (Eq. 2.1)");
-  panel(fig, 1, p, t, by_method[1], n[1], "converted with the triangle p_{app}");
+  panel(fig, 0, p, t, by_method[0], n[0], range, "converted with p (Eq. 2.1)");
+  panel(fig, 1, p, t, by_method[1], n[1], range, "converted with the triangle p_{app}");
   charts_sobol_name(setup, name);
   layout_chart_path(dir, name, path, sizeof path);
   return charts_save(fig, path, formats, msg, size);
@@ -83,9 +92,7 @@ int charts_write_sobol(const sweep_plan *p, store *db, const char *dir, int form
   int rc = 0;
   for (size_t k = 0; rc == 0 && k < t.count; k++) {
     const cases_combination *c = &p->combs[t.rows[k].comb], *prev = k ? &p->combs[t.rows[k - 1].comb] : NULL;
-    int same = prev && prev->payload == c->payload && prev->device == c->device && prev->body_area == c->body_area &&
-               prev->campaign == c->campaign && memcmp(prev->overrides, c->overrides, sizeof c->overrides) == 0;
-    if (same) continue; /* one chart per set-up, from its first row */
+    if (prev && uncrep_same_setup(prev, c)) continue; /* one chart per set-up, from its first row */
     rc = draw_setup(p, &t, k, dir, formats, msg, size);
     if (rc == 0 && written) (*written)++;
   }

@@ -467,10 +467,10 @@ static void uncertainty(FILE *f, const sweep_plan *p, store *db, const char *dir
         "and S above ST are sampling noise.</p>\n", f);
   for (size_t k = 0; k < s.count; k++) {
     const cases_combination *c = &p->combs[s.rows[k].comb];
-    char name[CHARTS_NAME_SIZE], previous[CHARTS_NAME_SIZE] = "";
-    if (k) charts_sobol_name(&p->combs[s.rows[k - 1].comb], previous);
+    char name[CHARTS_NAME_SIZE];
+    if (k && uncrep_same_setup(&p->combs[s.rows[k - 1].comb], c)) continue; /* one chart per set-up */
     charts_sobol_name(c, name);
-    if (strcmp(name, previous) != 0) figure(f, dir, "charts", name, "Sobol' indices", NULL);
+    figure(f, dir, "charts", name, "Sobol' indices", NULL);
   }
   sobrep_free(&s);
 }

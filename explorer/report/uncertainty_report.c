@@ -14,14 +14,18 @@
 #include "explorer/study/model_params.h"
 #include "explorer/study/uncertainty.h"
 
-int uncrep_same_group(const cases_combination *c, const cases_combination *d) {
+int uncrep_same_setup(const cases_combination *c, const cases_combination *d) {
   if (c->campaign != d->campaign || c->payload != d->payload || c->device != d->device ||
-      c->body_area != d->body_area || c->free_mass != d->free_mass || c->override_count != d->override_count)
+      c->body_area != d->body_area || c->override_count != d->override_count)
     return 0;
   for (size_t i = 0; i < c->override_count; i++)
     if (c->overrides[i].parameter != d->overrides[i].parameter || c->overrides[i].value != d->overrides[i].value)
       return 0;
   return 1;
+}
+
+int uncrep_same_group(const cases_combination *c, const cases_combination *d) {
+  return c->free_mass == d->free_mass && uncrep_same_setup(c, d);
 }
 
 /* The methods of a group: the fixed PFMD's, or the free one's four. */
@@ -47,8 +51,12 @@ static int group_row(const sweep_plan *p, store *db, const size_t *index, size_t
     speeds[j] = NAN;
     if (index[j] == SWEEP_NONE) continue;
     if (store_get_speed_result(db, p->speeds_keys[index[j]], m, &r, &found, msg, size) != STORE_OK) return -1;
-    if (!found) continue;
+    if (!found || !isfinite(r.speed_mm_s)) {
+      row->no_speed++;
+      continue;
+    }
     speeds[j] = r.speed_mm_s;
+    row->extrapolated += r.extrapolated == 1;
     if (r.conservative >= 0) {
       row->compared++;
       row->conservative += r.conservative == 1;
@@ -80,6 +88,7 @@ static int add_group(const sweep_plan *p, store *db, size_t first, size_t n, siz
     t->count++;
     int conversion = methods[k] == STORE_METHOD_CONVERTED ? 0 : methods[k] == STORE_METHOD_CONVERTED_TRIANGLE ? 1 : -1;
     if (conversion >= 0) t->compared[conversion] += row->compared, t->conservative[conversion] += row->conservative;
+    t->no_speed += row->no_speed, t->extrapolated += row->extrapolated;
   }
   return 0;
 }
@@ -167,13 +176,17 @@ static int write_csv(FILE *f, void *data, char *msg, size_t size) {
   (void)msg, (void)size;
   const csv_job *job = data;
   uncrep_setup_header(f, job->plan);
-  fputs(",method,samples,speed_p05_mm_s,speed_p50_mm_s,speed_p95_mm_s,p_conservative\n", f);
+  fputs(",method,samples,samples_without_speed,samples_extrapolated,speed_p05_mm_s,speed_p50_mm_s,speed_p95_mm_s,"
+        "p_conservative,p_conservative_samples\n", f);
   for (size_t k = 0; k < job->table->count; k++) {
     const uncrep_row *r = &job->table->rows[k];
+    int conversion = store_method_info_of(r->method)->conversion;
     uncrep_setup_cells(f, job->plan, &job->plan->combs[r->comb]);
-    fprintf(f, ",%s,%zu,", store_method_name(r->method), r->samples);
+    fprintf(f, ",%s,%zu,%zu,%zu,", store_method_name(r->method), r->samples, r->no_speed, r->extrapolated);
     uncrep_cell(f, r->p05), fputc(',', f), uncrep_cell(f, r->p50), fputc(',', f), uncrep_cell(f, r->p95), fputc(',', f);
-    if (store_method_info_of(r->method)->conversion && r->compared) uncrep_cell(f, (double)r->conservative / (double)r->compared);
+    if (conversion && r->compared) uncrep_cell(f, (double)r->conservative / (double)r->compared);
+    if (conversion) fprintf(f, ",%zu", r->compared);
+    else fputc(',', f);
     fputc('\n', f);
   }
   return ferror(f) ? -1 : 0;
@@ -213,11 +226,25 @@ cJSON *uncrep_json(const cases_study *study, const uncrep_table *t) {
   static const char *const NAMES[2] = {"converted", "converted_triangle"};
   for (int k = 0; k < 2; k++)
     json_number(p, NAMES[k], t->compared[k] ? (double)t->conservative[k] / (double)t->compared[k] : NAN);
+  cJSON_AddNumberToObject(o, "samples_without_speed", (double)t->no_speed);
+  cJSON_AddNumberToObject(o, "samples_extrapolated", (double)t->extrapolated);
+  char words[400];
+  if (uncrep_caveat(t, words, sizeof words)) cJSON_AddStringToObject(o, "warning", words);
   cJSON_AddStringToObject(o, "definitions", "p_conservative: the share of samples (every set-up and free mass) whose "
                                             "converted permissible speed is at most the same sample's free one; "
                                             "uncertainty.csv has it per set-up with the speeds' 5th, 50th and 95th "
                                             "percentiles");
   return o;
+}
+
+size_t uncrep_caveat(const uncrep_table *t, char *out, size_t size) {
+  out[0] = '\0';
+  if (t->no_speed == 0 && t->extrapolated == 0) return 0;
+  return (size_t)snprintf(out, size, "%zu sample speeds are missing from the percentiles (no permissible speed: above "
+                          "the search's limit, a failed search or a refused model), so a percentile there describes "
+                          "the remaining samples only; %zu lie above the speeds studied (extrapolated). uncertainty.csv "
+                          "counts both per row (samples_without_speed, samples_extrapolated).",
+                          t->no_speed, t->extrapolated);
 }
 
 /* A speed cell of the table. */
@@ -241,7 +268,14 @@ void uncrep_html(FILE *f, const sweep_plan *p, const uncrep_table *t, void (*esc
     fprintf(f, "%s%s ", i ? "; " : "", name);
     esc(f, text);
   }
-  fputs(".</p>\n<table><tr><th>set-up</th><th>m<sub>H</sub> [kg]</th><th>method</th><th>samples</th>"
+  fputs(".</p>\n", f);
+  char words[400];
+  if (uncrep_caveat(t, words, sizeof words)) {
+    fputs("<p><strong>Warning:</strong> ", f);
+    esc(f, words);
+    fputs("</p>\n", f);
+  }
+  fputs("<table><tr><th>set-up</th><th>m<sub>H</sub> [kg]</th><th>method</th><th>samples</th>"
         "<th>p05 [mm/s]</th><th>p50 [mm/s]</th><th>p95 [mm/s]</th><th>P(conservative)</th></tr>\n", f);
   for (size_t k = 0; k < t->count; k++) {
     const uncrep_row *r = &t->rows[k];
@@ -252,8 +286,10 @@ void uncrep_html(FILE *f, const sweep_plan *p, const uncrep_table *t, void (*esc
              c->body_area->id, vary[0] ? ", " : "", vary);
     fputs("<tr><td>", f);
     esc(f, setup);
-    fprintf(f, "</td><td class=n>%g</td><td>%s</td><td class=n>%zu</td>", c->free_mass,
+    fprintf(f, "</td><td class=n>%g</td><td>%s</td><td class=n>%zu", c->free_mass,
             store_method_info_of(r->method)->html_title, r->samples);
+    if (r->no_speed || r->extrapolated) fprintf(f, " (%zu without a speed, %zu extrapolated)", r->no_speed, r->extrapolated);
+    fputs("</td>", f);
     speed(f, r->p05), speed(f, r->p50), speed(f, r->p95);
     if (store_method_info_of(r->method)->conversion && r->compared)
       fprintf(f, "<td class=n>%.0f %%</td></tr>\n", 100.0 * (double)r->conservative / (double)r->compared);

@@ -22,7 +22,10 @@
 typedef struct {
   size_t comb;           /* the group's combination of sample 1 (its set-up and free mass) */
   store_method method;
-  size_t samples;        /* samples with a permissible speed */
+  size_t samples;        /* samples with a permissible speed: the percentiles are of these */
+  size_t no_speed;       /* samples without one (above the search's limit, a failed search, a model
+                            refused): left out of the percentiles, so said beside them */
+  size_t extrapolated;   /* of `samples`, those found above the speeds studied */
   double p05, p50, p95;  /* [mm/s]; NAN without any */
   size_t compared;       /* conversions: samples with both speeds known */
   size_t conservative;   /* of them, conservative */
@@ -34,6 +37,7 @@ typedef struct {
   uncrep_row *rows;
   size_t count;
   size_t compared[2], conservative[2]; /* over the study: converted, converted_triangle */
+  size_t no_speed, extrapolated;       /* over every row */
 } uncrep_table;
 
 /* Computes *t from the plan's samples and their speeds in db (t->samples 0 without samples). Returns 0,
@@ -55,8 +59,15 @@ cJSON *uncrep_json(const cases_study *study, const uncrep_table *t);
 /* report.html's section: the distributions and a table per group and method. */
 void uncrep_html(FILE *f, const sweep_plan *plan, const uncrep_table *t, void (*esc)(FILE *, const char *));
 
+/* Words for what the percentiles leave out (samples without a speed) or extrapolate, into out; returns their
+ * length, 0 (out "") when every sample has a speed within the speeds studied. */
+size_t uncrep_caveat(const uncrep_table *t, char *out, size_t size);
+
 /* 1 when combination c's group and d's are the same (they differ at most in the sample). */
 int uncrep_same_group(const cases_combination *c, const cases_combination *d);
+/* 1 when c and d are of the same set-up (campaign, payload, device, body area, vary: point): they differ at
+ * most in the sample and the free mass. Compared field by field, never bytewise (structs have padding). */
+int uncrep_same_setup(const cases_combination *c, const cases_combination *d);
 
 /* The combinations of the group of `first` (its sample 1) for samples 1..rows into index[0..rows)
  * (SWEEP_NONE where the plan has none, e.g. in another shard). */

@@ -113,8 +113,9 @@ extern "C" {
  * ("sample:index", "sample:guide_friction_N"): the exports show it as "sample_" and the rest, after the
  * grid's dimensions. */
 #define STORE_SAMPLE_PREFIX "sample:"
-/* Most such dimensions and sample columns an export shows. */
-#define STORE_MAX_VARY 16
+/* Most such dimensions and sample columns an export shows (every vary: name of any campaign, the sampled
+ * parameters and the sample index); a plan with more is an error, never cut. */
+#define STORE_MAX_VARY 40
 /* Room for a parameter's name and text value, with the NUL; most parameters of a configuration. */
 #define STORE_PARAMETER_NAME_SIZE 48
 #define STORE_PARAMETER_TEXT_SIZE 32

@@ -133,7 +133,12 @@ static int plan_dimensions(store *s, char names[STORE_MAX_VARY][STORE_PARAMETER_
   sqlite3_stmt *st;
   int rc = sqlite3_prepare_v2(s->db, sql, -1, &st, NULL), n = 0;
   while (rc == SQLITE_OK || rc == SQLITE_ROW) {
-    if ((rc = sqlite3_step(st)) != SQLITE_ROW || n == STORE_MAX_VARY) break;
+    if ((rc = sqlite3_step(st)) != SQLITE_ROW) break;
+    if (n == STORE_MAX_VARY) { /* never cut columns: rows would become indistinguishable */
+      sqlite3_finalize(st);
+      return err_set(msg, size, -1, "the plan has more than %d varied and sampled parameters: too many columns "
+                     "for results.csv", STORE_MAX_VARY);
+    }
     const unsigned char *name = sqlite3_column_text(st, 0);
     if (name && strspn((const char *)name, "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_^():") ==
                     strlen((const char *)name)) /* our own names only: they enter SQL text */

@@ -113,8 +113,8 @@ int unc_sobol(const double *fa, const double *fb, const double *fab, size_t n, s
       s += fb[j] * (ab - fa[j]);           /* Saltelli 2010 */
       t += (fa[j] - ab) * (fa[j] - ab);    /* Jansen 1999 */
     }
-    first[i] = var > 0 ? s / used / var : 0;
-    total[i] = var > 0 ? t / (2.0 * used) / var : 0;
+    first[i] = var > 0 ? s / used / var : NAN; /* no variance to share: undefined, not "does not matter" */
+    total[i] = var > 0 ? t / (2.0 * used) / var : NAN;
   }
   if (info) *info = (unc_sobol_info){used, mean, var};
   return 0;

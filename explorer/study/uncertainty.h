@@ -63,7 +63,7 @@ void unc_saltelli_row(const double *a, const double *b, size_t d, size_t i, doub
 typedef struct {
   size_t used;     /* rows of the design whose outputs are all finite (the estimators use those only) */
   double mean;     /* of y over A and B */
-  double variance; /* of y over A and B; 0: the output does not vary, and the indices are 0           */
+  double variance; /* of y over A and B; 0: the output does not vary, and the indices are NAN         */
 } unc_sobol_info;
 
 /* First-order and total indices (first[i], total[i], i < d) from the outputs fa[j] = f(A_j),
