@@ -238,13 +238,19 @@ cJSON *uncrep_json(const cases_study *study, const uncrep_table *t) {
 }
 
 size_t uncrep_caveat(const uncrep_table *t, char *out, size_t size) {
+  size_t n = 0;
   out[0] = '\0';
-  if (t->no_speed == 0 && t->extrapolated == 0) return 0;
-  return (size_t)snprintf(out, size, "%zu sample speeds are missing from the percentiles (no permissible speed: above "
+  if (t->no_speed)
+    n += (size_t)snprintf(out, size, "%zu sample speeds are missing from the percentiles (no permissible speed: above "
                           "the search's limit, a failed search or a refused model), so a percentile there describes "
-                          "the remaining samples only; %zu lie above the speeds studied (extrapolated). uncertainty.csv "
-                          "counts both per row (samples_without_speed, samples_extrapolated).",
-                          t->no_speed, t->extrapolated);
+                          "the remaining samples only. ", t->no_speed);
+  if (t->extrapolated && n < size)
+    n += (size_t)snprintf(out + n, size - n, "%zu sample speeds lie above the speeds studied (found by simulating "
+                          "beyond them: extrapolated). ", t->extrapolated);
+  if (n && n < size)
+    n += (size_t)snprintf(out + n, size - n, "uncertainty.csv counts both per row (samples_without_speed, "
+                          "samples_extrapolated).");
+  return n;
 }
 
 /* A speed cell of the table. */
