@@ -514,7 +514,7 @@ def ablation_file(binary, cases, opts):
         rows.append(mech.table_row(name, summary))
         print(rows[-1], flush=True)
     path = opts.get("output", os.path.join(HERE, "mechanisms.csv"))
-    mech.write_table(path, "seed_test_plan", run["study_hash"], run["cases_hash"], rows)
+    mech.write_table(path, "seed_test_plan", run["study_hash"], run["cases_hash"], run["physics_version"], rows)
     print("wrote", path)
     return 0
 

@@ -205,13 +205,15 @@ def table_row(name, summary_text):
         100 * a["mean_dx_rel"], a["mean_dx_abs_N"], 100 * a["share_conservative"])
 
 
-def write_table(path, study, study_hash, cases_hash, rows):
-    """mechanisms.csv: '#' comment lines (what, study, its digests), the header, one row per variant."""
+def write_table(path, study, study_hash, cases_hash, physics_version, rows):
+    """mechanisms.csv: '#' comment lines (what, study, its digests, the model's version), the header, one row
+    per variant."""
     text = ("# cases/calibration/mechanisms.csv: the default study's conversion errors with each mechanism alone\n"
             "# and all together (issue 16); written by `calibrate.py BIN ablation`, read by report.html and\n"
-            "# summary.json, which call it stale when this run's study or case files hash otherwise.\n"
-            "# study: %s\n# study_hash: %s\n# cases_hash: %s\n%s\n%s\n" % (study, study_hash, cases_hash, HEADER,
-                                                                       "\n".join(rows)))
+            "# summary.json, which call it stale when this run's study or case files hash otherwise or its model's\n"
+            "# physics version differs.\n"
+            "# study: %s\n# study_hash: %s\n# cases_hash: %s\n# physics_version: %s\n%s\n%s\n"
+            % (study, study_hash, cases_hash, physics_version, HEADER, "\n".join(rows)))
     _write(path, text)
 
 

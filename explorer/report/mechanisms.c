@@ -27,15 +27,18 @@ static void load(mech_view *v, const cases_study *study, store *db) {
   }
   v->status = mechanism_table_read(v->path, &v->table, v->why, sizeof v->why);
   if (v->status == 1 && strcmp(v->table.study, study->name) != 0) v->status = 0;
-  v->current = v->status == 1 && mechanism_table_current(&v->table, run->study_hash, run->cases_hash);
+  v->current = v->status == 1 &&
+               mechanism_table_current(&v->table, run->study_hash, run->cases_hash, run->physics_version);
   if (v->status == 1 && v->current)
     snprintf(v->note, sizeof v->note, "current: computed by cases/calibration/calibrate.py ablation from this "
              "run's study file and case files (%s); the last row is this run's model", v->path);
   else if (v->status == 1)
-    snprintf(v->note, sizeof v->note, "STALE: computed from other case values than this run's (the table's "
-             "study hash %s and cases hash %s, this run's %s and %s); the numbers describe those cases, not "
-             "this run's; rerun `python3 cases/calibration/calibrate.py BIN ablation` to update %s",
-             v->table.study_hash, v->table.cases_hash, run->study_hash, run->cases_hash, v->path);
+    snprintf(v->note, sizeof v->note, "STALE: computed from other case values or another model than this run's "
+             "(the table's study hash %s, cases hash %s, physics version %s; this run's %s, %s, %d); the numbers "
+             "describe those, not this run; rerun `python3 cases/calibration/calibrate.py BIN ablation` to "
+             "update %s", v->table.study_hash, v->table.cases_hash,
+             v->table.physics_version[0] ? v->table.physics_version : "not recorded", run->study_hash,
+             run->cases_hash, run->physics_version, v->path);
   free(run);
 }
 

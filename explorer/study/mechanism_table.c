@@ -55,6 +55,7 @@ int mechanism_table_read(const char *path, mechanism_table *t, char *msg, size_t
       comment_value(line, "study", t->study, sizeof t->study);
       comment_value(line, "study_hash", t->study_hash, sizeof t->study_hash);
       comment_value(line, "cases_hash", t->cases_hash, sizeof t->cases_hash);
+      comment_value(line, "physics_version", t->physics_version, sizeof t->physics_version);
     } else if (line[strspn(line, " \r\n")] == '\0') continue;
     else if (!header) header = strncmp(line, "mechanism,", 10) == 0 ? 1 : err_set(msg, size, -1,
                                                                               "%s:%d: expected the header line "
@@ -73,7 +74,10 @@ int mechanism_table_read(const char *path, mechanism_table *t, char *msg, size_t
   return rc;
 }
 
-bool mechanism_table_current(const mechanism_table *t, const char *study_hash, const char *cases_hash) {
+bool mechanism_table_current(const mechanism_table *t, const char *study_hash, const char *cases_hash,
+                             int physics_version) {
+  char version[24];
+  snprintf(version, sizeof version, "%d", physics_version);
   return t->study_hash[0] && t->cases_hash[0] && study_hash && cases_hash && strcmp(t->study_hash, study_hash) == 0 &&
-         strcmp(t->cases_hash, cases_hash) == 0;
+         strcmp(t->cases_hash, cases_hash) == 0 && strcmp(t->physics_version, version) == 0;
 }

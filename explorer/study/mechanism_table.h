@@ -29,6 +29,7 @@ typedef struct {
   char study[MECHANISM_TEXT_SIZE];       /* the study it was computed for */
   char study_hash[MECHANISM_TEXT_SIZE];  /* "sha256:HEX" of that study file */
   char cases_hash[MECHANISM_TEXT_SIZE];  /* "sha256:HEX" of the case files (explorer/sweep's cases hash) */
+  char physics_version[MECHANISM_TEXT_SIZE]; /* the model's version it was computed with; "" when not given */
   mechanism_row rows[MECHANISM_ROWS_MAX];
   size_t count;
 } mechanism_table;
@@ -40,7 +41,9 @@ int mechanism_table_path(const char *cases_dir, char *out, size_t out_size);
  * is malformed or unreadable (one line "PATH:LINE: ..." in msg). */
 int mechanism_table_read(const char *path, mechanism_table *t, char *msg, size_t msg_size);
 
-/* Whether t was computed from this study file and these case files (both hashes equal and non-empty). */
-bool mechanism_table_current(const mechanism_table *t, const char *study_hash, const char *cases_hash);
+/* true when t was computed from the same study file, case files and physics version (SCENARIO_PHYSICS_VERSION)
+ * as a run with these hashes and version; a table without a physics version is never current. */
+bool mechanism_table_current(const mechanism_table *t, const char *study_hash, const char *cases_hash,
+                             int physics_version);
 
 #endif
