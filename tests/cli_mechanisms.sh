@@ -55,9 +55,16 @@ mkdir -p "$tmp/cases" && cp -r "$cases"/. "$tmp/cases/"
 sed -i '0,/bumper_mass_kg: 0.1/s//bumper_mass_kg: 0.12/' "$tmp/cases/devices.yaml"
 check "the study ran on the changed cases" 'run stale "$tmp/cases"'
 check "summary.json: current false and STALE in words" \
-  'python3 -c "import json,sys; m=json.load(open(\"$tmp/stale/summary.json\"))[\"mechanisms\"]; sys.exit(0 if m[\"current\"] is False and \"STALE: computed from other case values\" in m[\"note\"] and m[\"rows\"] else 1)"'
+  'python3 -c "import json,sys; m=json.load(open(\"$tmp/stale/summary.json\"))[\"mechanisms\"]; sys.exit(0 if m[\"current\"] is False and \"STALE: computed from other case values or another model\" in m[\"note\"] and m[\"rows\"] else 1)"'
 check "report.html: STALE in words above the table" \
-  'grep -q "<p class=stale style=\"color:#b00000\"><strong>STALE: computed from other case values than this run" "$tmp/stale/report.html"'
+  'grep -q "<p class=stale style=\"color:#b00000\"><strong>STALE: computed from other case values or another model than this run" "$tmp/stale/report.html"'
+
+# the same cases, but a table from another version of the model's physics: stale too, naming it
+cp -r "$cases"/. "$tmp/cases/"
+sed -i 's/^# physics_version: .*/# physics_version: 0/' "$tmp/cases/calibration/mechanisms.csv"
+check "the study ran with a table of another physics version" 'run physics "$tmp/cases"'
+check "summary.json: another physics version is STALE, named" \
+  'python3 -c "import json,sys; m=json.load(open(\"$tmp/physics/summary.json\"))[\"mechanisms\"]; sys.exit(0 if m[\"current\"] is False and \"physics version 0\" in m[\"note\"] else 1)"'
 
 # a malformed table: said, not dropped
 printf '# study: seed_test_plan\nmechanism,a\n"x",1,2\n' >"$tmp/cases/calibration/mechanisms.csv"
