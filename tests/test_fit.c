@@ -126,7 +126,7 @@ static void fit_add_compression(fit_case *c, forward_element element, const doub
 /* Solves as `fit` does: the fixed step chosen again at the solution. */
 static void fit_run(fit_case *c) {
   char msg[256] = "";
-  fit_status st = fitcmd_solve(c->forward, c->problem, 1, &c->result, NULL, msg, sizeof msg);
+  fit_status st = fitcmd_solve(c->forward, c->problem, 1, &c->result, NULL, NULL, msg, sizeof msg);
   if (st != FIT_OK) fail_msg("fit_solve: %s", msg);
   assert_true(c->result.stop != FIT_STOP_FAILURE);
 }

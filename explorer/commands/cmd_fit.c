@@ -411,7 +411,8 @@ static int run_fit(const units_system *sys, int argc, char **argv, fitcmd_args *
   }
   if ((rc = fitcmd_build(a, run, err))) return rc;
   char why[CLI_ERR_SIZE - 64] = "";
-  fit_status st = fitcmd_solve(run->forward, run->problem, !(a->dt > 0), &run->result, &run->solves, why, sizeof why);
+  fit_status st = fitcmd_solve(run->forward, run->problem, !(a->dt > 0), &run->result, &run->solves,
+                                &run->step_settled, why, sizeof why);
   run->dt = forward_step(run->forward);
   if (st != FIT_OK) return err_set(err, CLI_ERR_SIZE, st == FIT_ERR_INVALID || st == FIT_ERR_MODEL ? 2 : 1, "%s", why);
   if (run->result.stop == FIT_STOP_FAILURE) return err_set(err, CLI_ERR_SIZE, 1, "Ceres failed: %s", run->result.stop_message);

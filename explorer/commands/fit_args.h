@@ -75,6 +75,7 @@ typedef struct {
   fit_result result;
   double dt;                              /* [s] the forward model's fixed step (at the end: the solution's) */
   int solves;                             /* fit_solve runs: 1, or more when the step was chosen again */
+  int step_settled;                       /* 0: the step chosen at the last solution still differed */
   double params[FORWARD_PARAM_COUNT];     /* start values */
 } fitcmd_run;
 

@@ -287,10 +287,10 @@ static void merge_passes(const fit_result *before, fit_result *r) {
   r->seconds += before->seconds;
 }
 
-fit_status fitcmd_solve(forward_model *f, fit_problem *p, int restep, fit_result *r, int *solves, char *msg,
-                  size_t size) {
+fit_status fitcmd_solve(forward_model *f, fit_problem *p, int restep, fit_result *r, int *solves, int *settled,
+                        char *msg, size_t size) {
   fit_result first = {0};
-  int n = 0;
+  int n = 0, same = 1;
   fit_status st = FIT_OK;
   for (;;) {
     st = fit_solve(p, r, msg, size);
@@ -298,7 +298,8 @@ fit_status fitcmd_solve(forward_model *f, fit_problem *p, int restep, fit_result
     if (st != FIT_OK) break;
     if (n > 1) merge_passes(&first, r);
     double dt = forward_choose_step(f, r->values);
-    if (!restep || dt == forward_step(f) || n == FITCMD_MAX_SOLVES || r->stop == FIT_STOP_FAILURE) break;
+    same = !restep || dt == forward_step(f);
+    if (same || n == FITCMD_MAX_SOLVES || r->stop == FIT_STOP_FAILURE) break;
     forward_set_step(f, dt);
     fit_result_free(&first);
     first = *r; /* moved: r is filled afresh by the next solve */
@@ -306,5 +307,6 @@ fit_status fitcmd_solve(forward_model *f, fit_problem *p, int restep, fit_result
   }
   fit_result_free(&first);
   if (solves) *solves = n;
+  if (settled) *settled = same;
   return st;
 }

@@ -22,9 +22,10 @@ int fitcmd_build(fitcmd_args *a, fitcmd_run *run, char *err);
  * moves the estimates (a stiff pad's chatter) and their covariance. The result is the last solve's
  * (its standard errors from the Jacobian at the solution, at that step), with the first solve's start
  * values and initial cost and the iterations, model calls and seconds of all; the number of solves into
- * *solves (may be NULL). Returns fit_solve's status and message. */
+ * *solves and into *settled 1 when the step chosen at the last solution is the one it was found with, 0 when
+ * FITCMD_MAX_SOLVES ran out first (both may be NULL). Returns fit_solve's status and message. */
 fit_status fitcmd_solve(forward_model *model, fit_problem *p, int restep, fit_result *result, int *solves,
-                  char *msg, size_t msg_size);
+                        int *settled, char *msg, size_t msg_size);
 
 
 #endif

@@ -63,6 +63,10 @@ size_t fitcmd_warnings(const fitcmd_args *a, const fitcmd_run *run, char lines[]
     }
   if (r->stop == FIT_STOP_MAX_ITERATIONS && count < max)
     snprintf(lines[count++], FITCMD_WARNING_SIZE, "the iteration limit was reached: the estimates may not have converged");
+  if (!(a->dt > 0) && !run->step_settled && count < max)
+    snprintf(lines[count++], FITCMD_WARNING_SIZE, "the simulation step chosen at the solution still differed after %d "
+             "solves (%g s last): the estimates may still depend on the step; fix it with --dt and compare", run->solves,
+             run->dt);
   for (size_t v = 0; v < r->count && count < max; v++)
     if (r->estimates[v].at_bound)
       snprintf(lines[count++], FITCMD_WARNING_SIZE, "%s ended at its %s bound: its standard error does not account for the bound",
@@ -206,7 +210,8 @@ void fitcmd_print_table(const fitcmd_args *a, const fitcmd_run *run, char warn[]
   printf("Forward model: %ld simulations (%ld evaluations), fixed step %.4g s%s%s; %.3g s\n",
          forward_simulations(run->forward), r->model_calls, run->dt,
          a->extrapolate ? ", Richardson-extrapolated from dt and dt/2" : "",
-         a->dt > 0 ? " (given)" : run->solves > 1 ? " (chosen again at the solution, which was solved again there)"
+         a->dt > 0 ? " (given)" : !run->step_settled ? " (chosen again at each solution; it had not settled: see the warnings)"
+         : run->solves > 1 ? " (chosen again at the solution, which was solved again there)"
                                                  : " (chosen at the start and confirmed at the solution)",
          r->seconds);
   for (size_t i = 0; i < nwarn; i++) printf("warning: %s\n", warn[i]);
@@ -305,6 +310,7 @@ int fitcmd_print_json(const fitcmd_args *a, const fitcmd_run *run, char warn[][F
   json_number(root, "seconds", r->seconds);
   json_number(root, "dt_s", run->dt);
   cJSON_AddNumberToObject(root, "solves", run->solves);
+  cJSON_AddBoolToObject(root, "step_settled", run->step_settled);
   cJSON_AddBoolToObject(root, "extrapolated", a->extrapolate);
   cJSON_AddBoolToObject(root, "identifiable", !r->rank_deficient && !r->correlated);
   json_number(root, "reciprocal_condition", r->reciprocal_condition);

@@ -98,7 +98,7 @@ static void fit_once(const phys_model *truth, const phys_model *start, int npara
     if (fit_add_trace(p, &ft, msg, sizeof msg) != FIT_OK) die("trace", msg);
   }
   fit_result r = {0};
-  if (fitcmd_solve(fw, p, 1, &r, &out->solves, msg, sizeof msg) != FIT_OK) die("solve", msg); /* as `fit` solves */
+  if (fitcmd_solve(fw, p, 1, &r, &out->solves, NULL, msg, sizeof msg) != FIT_OK) die("solve", msg); /* as `fit` solves */
   out->seconds = now() - t0;
   out->iterations = r.iterations;
   out->evaluations = r.model_calls;
