@@ -60,8 +60,10 @@ static cases_status read_distribution(ydoc *c, const units_system *sys, const ya
   p->relative = k >= 2;
   p->loc = ydoc_loc(n);
   if (!p->relative) return read_pair(c, sys, v, name, id, p);
-  /* a relative spread keeps a positive parameter positive: |f| < 1 uniform, 3 sd below the nominal normal */
-  static const ydoc_range UNIFORM_F = {0, 1, 0}, NORMAL_F = {0, 1.0 / 3.0, 0}, LOGNORMAL_F = {0, 10, 0};
+  /* a relative spread keeps a positive parameter positive: |f| < 1 uniform, zero 4 sd below the nominal normal
+   * as for an absolute normal (a draw below zero has a probability of 3e-5; such a sample's model is refused
+   * and the percentiles say a sample is missing) */
+  static const ydoc_range UNIFORM_F = {0, 1, 0}, NORMAL_F = {0, 0.25, 0}, LOGNORMAL_F = {0, 10, 0};
   const ydoc_range *r = k == 2 ? &UNIFORM_F : k == 3 ? &NORMAL_F : &LOGNORMAL_F;
   p->a = 0;
   return ydoc_number(c, v, KINDS[k], r, &p->b);
