@@ -3,7 +3,8 @@
 # A study's `vary:` (top level and per campaign) puts each varied parameter into results.csv and
 # permissible_speeds.csv as a column with its SI unit, changes the physics the expected way (a stiffer pad:
 # a higher fixed peak, a lower permissible speed; another bumper mass, another peak), names the charts; a
-# study's own materials file is used by `pad:`; a value that makes no sense is an error naming file and key.
+# study's own materials file is used by `pad:` and its own robots file by `robot:`; a value that makes no
+# sense is an error naming file and key.
 set -u
 exe=${1:?usage: cli_vary.sh PATH/TO/pfmd-explorer CASES_DIR}
 cases=${2:?usage: cli_vary.sh PATH/TO/pfmd-explorer CASES_DIR}
@@ -113,4 +114,38 @@ bad "a misspelt name" "pad_stifness: [900]" "" "did you mean 'pad_stiffness'"
 bad "a negative value" "spring: [-25]" "" "vary: spring: must be greater than zero"
 bad "a value listed twice" "spring: [25, 25 N/mm]" "" "is listed twice"
 bad "the stop's parameters with a passive drive" "reaction_time: [10 ms]" "" "the study's drive is passive"
+
+# a study's own robots file (`robots:`, relative to the study): a robot of its own beside the case files'
+# ones - here the UR10e with a stiffer joint under another name
+awk '/^  - name: UR10e$/{on=1} /^  - name: M0607/{on=0} on' "$cases/robots.yaml" |
+  sed 's/name: UR10e$/name: UR10e-stiff/; /aliases:/d; s/joint_stiffness_N_per_mm: 246 /joint_stiffness_N_per_mm: 600 /' \
+  >"$tmp/ur10e.yaml"
+mkdir -p "$tmp/studies/robots"
+{ echo "robots:"; cat "$tmp/ur10e.yaml"; } >"$tmp/studies/robots/stiff.yaml"
+campaign() { # $1: robot
+  printf '  - robot: %s\n    payloads_kg: [10.2]\n    devices: [KOLROBOT]\n    body_areas: [8]\n    free_masses_kg: [17.1]\n    speeds: {from_mm_s: 100, to_mm_s: 600, step_mm_s: 100}\n' "$1"
+}
+{ printf 'name: robots_test\nrobots: robots/stiff.yaml\ncampaigns:\n'; campaign UR10e-stiff; campaign UR10e; } \
+  >"$tmp/studies/robots.yaml"
+"$exe" sweep "$tmp/studies/robots.yaml" --quiet --no-charts --output "$tmp/robots" >"$tmp/robots.out" 2>&1
+check "a study with its own robots file runs" "[[ $? -eq 0 ]]" "$(cat "$tmp/robots.out")"
+python3 - "$tmp/robots" >"$tmp/robots.check" 2>&1 <<'PY'
+import csv, json, sys
+out = sys.argv[1]
+conf = {(c["robot"], c["free_mass_kg"]): c["parameters"] for c in json.load(open(out + "/summary.json"))["configurations"]}
+assert conf[("UR10e-stiff", 0)]["joint_stiffness_N_per_m"] == 600000, conf
+assert conf[("UR10e", 0)]["joint_stiffness_N_per_m"] == 246000, conf
+assert conf[("UR10e-stiff", 0)]["link_mass_kg"] == conf[("UR10e", 0)]["link_mass_kg"]
+speed = {(r["robot"], r["method"]): float(r["permissible_speed_mm_s"])
+         for r in csv.DictReader(open(out + "/permissible_speeds.csv"))}
+# the stiffer joint couples the drive mass harder: a higher fixed peak, a lower permissible speed
+assert speed[("UR10e-stiff", "fixed")] < speed[("UR10e", "fixed")], speed
+print("ok")
+PY
+check "the study's robot is the one that ran (c_T 600 N/mm), the case files' UR10e beside it" \
+  "grep -qx ok '$tmp/robots.check' || { cat '$tmp/robots.check'; false; }"
+{ printf 'name: r\nrobots: robots/missing.yaml\ncampaigns:\n'; campaign UR10e; } >"$tmp/studies/missing.yaml"
+"$exe" sweep "$tmp/studies/missing.yaml" --quiet --output "$tmp/missing" >"$tmp/missing.out" 2>&1
+check "a robots file that does not exist: status 2 naming it" \
+  "[[ $? -eq 2 ]] && grep -q 'robots/missing.yaml' '$tmp/missing.out'" "$(cat "$tmp/missing.out")"
 finish
