@@ -148,4 +148,9 @@ check "the study's robot is the one that ran (c_T 600 N/mm), the case files' UR1
 "$exe" sweep "$tmp/studies/missing.yaml" --quiet --output "$tmp/missing" >"$tmp/missing.out" 2>&1
 check "a robots file that does not exist: status 2 naming it" \
   "[[ $? -eq 2 ]] && grep -q 'robots/missing.yaml' '$tmp/missing.out'" "$(cat "$tmp/missing.out")"
+sed 's/robots: robots\/missing.yaml/robots: robots\/stiff.yaml/; s/robot: UR10e$/robot: UR10e-stif/' \
+  "$tmp/studies/missing.yaml" >"$tmp/studies/misspelt.yaml"
+"$exe" sweep "$tmp/studies/misspelt.yaml" --quiet --output "$tmp/misspelt" >"$tmp/misspelt.out" 2>&1
+check "a misspelt robot of the study's own file: the suggestion names it" \
+  "[[ $? -eq 2 ]] && grep -qF \"did you mean 'UR10e-stiff'\" '$tmp/misspelt.out'" "$(cat "$tmp/misspelt.out")"
 finish

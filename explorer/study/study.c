@@ -101,6 +101,8 @@ static cases_status resolve_robot(ydoc *c, const yaml_node_t *n, const study_dat
   if (!*out) {
     ydoc_suggester s;
     ydoc_suggest_init(&s, name);
+    for (size_t e = 0; e < d->study->extra_count; e++)
+      for (size_t i = 0; i < d->study->extras[e].robot_count; i++) ydoc_suggest_try(&s, d->study->extras[e].robots[i].name);
     for (size_t i = 0; i < set->robot_count; i++) ydoc_suggest_try(&s, set->robots[i].name);
     st = ydoc_fail(c, n, "unknown robot '%s'%s", name, ydoc_suggestion(&s, hint, sizeof hint));
   }
@@ -239,6 +241,9 @@ static cases_status resolve_pad(ydoc *c, const yaml_node_t *n, const study_data 
   if (!cp->pad) {
     ydoc_suggester s;
     ydoc_suggest_init(&s, name);
+    for (size_t e = 0; e < d->study->extra_count; e++)
+      for (size_t i = 0; i < d->study->extras[e].material_count; i++)
+        ydoc_suggest_try(&s, d->study->extras[e].materials[i].name);
     for (size_t i = 0; i < d->set->material_count; i++) ydoc_suggest_try(&s, d->set->materials[i].name);
     st = ydoc_fail(c, n, "unknown pad material '%s' (neither in the study's materials: files nor in %s)%s", name,
                    d->set->materials_path ? d->set->materials_path : "materials.yaml",
