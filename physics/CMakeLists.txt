@@ -5,6 +5,7 @@ add_library(pfmd_physics STATIC
   device.c
   simulate.c
   conversion.c
+  linearity.c
   robot_mass.c
   world_bullet.cpp)   # the only C++ file of physics/: the Bullet adapter
 target_include_directories(pfmd_physics PUBLIC ${PROJECT_SOURCE_DIR})

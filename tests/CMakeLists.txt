@@ -70,6 +70,11 @@ add_executable(test_speed_search test_speed_search.c)
 target_include_directories(test_speed_search PRIVATE ${CMOCKA_INCLUDE_DIR})
 target_link_libraries(test_speed_search PRIVATE pfmd_commands ${CMOCKA_LIBRARIES} ${MATH_LIBRARY})
 add_test(NAME speed_search COMMAND test_speed_search)
+# the permissible speed of a model linear in v from one point (physics/linearity.h), against root finding
+add_executable(test_linear_speed test_linear_speed.c)
+target_include_directories(test_linear_speed PRIVATE ${CMOCKA_INCLUDE_DIR})
+target_link_libraries(test_linear_speed PRIVATE pfmd_test_reference pfmd_commands ${CMOCKA_LIBRARIES} ${MATH_LIBRARY})
+add_test(NAME linear_speed COMMAND test_linear_speed)
 
 # explorer: the sweep end to end — counts, determinism, kill -9 and Ctrl-C resume, malformed studies
 # charts and report: PNG and valid SVG of every chart, what they say, --chart-format, report.html in headless

@@ -1,10 +1,11 @@
-/* explorer/sweep/speed_search.c: bracketing (Illinois regula falsi) for the permissible speed. */
+/* explorer/sweep/speed_search.c: bracketing (Illinois regula falsi) for the permissible speed, and the
+ * proportional shortcut of a model linear in the speed. */
 #include "explorer/sweep/speed_search.h"
 
 #include <math.h>
 
 void speed_search_options_default(speed_search_options *o) {
-  *o = (speed_search_options){.tolerance = 0.5e-3, .max_speed = 5.0, .max_evaluations = 40};
+  *o = (speed_search_options){.tolerance = 0.5e-3, .max_speed = 5.0, .max_evaluations = 40, .linear = 0};
 }
 
 typedef struct {
@@ -51,11 +52,39 @@ static speed_search_status bracket(search_state *s, const double *vs, const doub
   }
 }
 
+/* The linear shortcut: the crossing from the known point whose force is nearest the limit, or from one
+ * evaluation at 0.1 m/s without any. Returns -1 (root finding decides) when the known points disagree on
+ * force / speed, else the outcome with *v set. */
+static int proportional(search_state *s, const double *vs, const double *fs, size_t n, const speed_search_options *o,
+                        double *v) {
+  double v0 = NAN, f0 = NAN, slope_lo = INFINITY, slope_hi = -INFINITY;
+  for (size_t i = 0; i < n; i++) {
+    if (!(vs[i] > 0 && fs[i] > 0)) continue;
+    double slope = fs[i] / vs[i];
+    slope_lo = fmin(slope_lo, slope), slope_hi = fmax(slope_hi, slope);
+    if (isnan(f0) || fabs(fs[i] - s->limit) < fabs(f0 - s->limit)) v0 = vs[i], f0 = fs[i];
+  }
+  if (slope_hi - slope_lo > SPEED_LINEAR_AGREEMENT * slope_hi) return -1;
+  if (isnan(f0)) {
+    v0 = 0.1;
+    f0 = excess(s, v0) + s->limit;
+    if (!(f0 > 0)) return SPEED_FAILED;
+  }
+  *v = v0 * (s->limit / f0) * (1 - SPEED_LINEAR_MARGIN);
+  return *v > o->max_speed ? SPEED_ABOVE_MAX : SPEED_FOUND;
+}
+
 speed_search_status speed_search(speed_force_fn force, void *context, double limit, const double *vs,
                                  const double *fs, size_t n, const speed_search_options *o, double *speed,
                                  int *evaluations) {
   search_state s = {force, context, limit, 0, o->max_evaluations};
-  double b[2], e[2];
+  double b[2], e[2], found;
+  int linear = o->linear ? proportional(&s, vs, fs, n, o, &found) : -1;
+  if (linear >= 0) {
+    if (evaluations) *evaluations = s.evaluations;
+    *speed = linear == SPEED_FOUND ? found : NAN;
+    return (speed_search_status)linear;
+  }
   speed_search_status st = bracket(&s, vs, fs, n, o, b, e);
   int side = 0; /* Illinois: halve the stale end's excess when the same end moves twice */
   while (st == SPEED_FOUND && b[1] - b[0] > o->tolerance) {

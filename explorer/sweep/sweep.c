@@ -24,6 +24,7 @@
 #include "explorer/report/summary.h"
 #include "explorer/study/sweep_plan.h"
 #include "physics/conversion.h"
+#include "physics/linearity.h"
 #include "physics/simulate.h"
 
 #define ERR SWEEP_ERR
@@ -261,6 +262,14 @@ static double iso_speed(const cases_combination *c, double limit) {
   return phys_iso_speed_for_force(limit, c->body_area->region->spring_stiffness, c->free_mass, m_r);
 }
 
+/* 1 when combination c's runs scale exactly with the speed (physics/linearity.h): one simulated point gives
+ * its permissible speed. */
+static int linear_in_speed(const sweep_ctx *x, size_t c) {
+  const scenario_setup *s = &x->plan.setups[c];
+  const phys_device *analysed = x->study->options.device_trace ? &s->device : NULL;
+  return phys_model_is_linear_in_speed(&s->model, &s->options, analysed, NULL);
+}
+
 static void solve_task(speed_eval *e, speed_task *t) {
   const sweep_plan *p = &e->x->plan;
   const cases_combination *c = &p->combs[t->comb];
@@ -288,6 +297,7 @@ static void solve_task(speed_eval *e, speed_task *t) {
   e->human_mass = c->free_mass;
   speed_search_options o;
   speed_search_options_default(&o);
+  o.linear = linear_in_speed(e->x, grid_comb);
   double v;
   speed_search_status st = speed_search(eval_force, e, limit, vs, fs, m, &o, &v, NULL);
   if (st == SPEED_FOUND) t->speed = v;
