@@ -83,6 +83,7 @@ add_test(NAME cli_charts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_charts.sh 
 set_tests_properties(cli_charts PROPERTIES TIMEOUT 900)
 add_test(NAME cli_payload COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_payload.sh $<TARGET_FILE:pfmd-explorer> ${PROJECT_SOURCE_DIR}/cases)
 add_test(NAME cli_vary COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_vary.sh $<TARGET_FILE:pfmd-explorer> ${PROJECT_SOURCE_DIR}/cases)
+add_test(NAME cli_linear_speed COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_linear_speed.sh $<TARGET_FILE:pfmd-explorer> ${PROJECT_SOURCE_DIR}/cases)
 add_test(NAME cli_uncertainty COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_uncertainty.sh $<TARGET_FILE:pfmd-explorer> ${PROJECT_SOURCE_DIR}/cases)
 add_test(NAME cli_sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_sweep.sh $<TARGET_FILE:pfmd-explorer>)
 set_tests_properties(cli_sweep PROPERTIES TIMEOUT 600)
