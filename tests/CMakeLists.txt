@@ -70,6 +70,11 @@ add_executable(test_speed_search test_speed_search.c)
 target_include_directories(test_speed_search PRIVATE ${CMOCKA_INCLUDE_DIR})
 target_link_libraries(test_speed_search PRIVATE pfmd_commands ${CMOCKA_LIBRARIES} ${MATH_LIBRARY})
 add_test(NAME speed_search COMMAND test_speed_search)
+# the permissible speed of a model linear in v from one point (physics/linearity.h), against root finding
+add_executable(test_linear_speed test_linear_speed.c)
+target_include_directories(test_linear_speed PRIVATE ${CMOCKA_INCLUDE_DIR})
+target_link_libraries(test_linear_speed PRIVATE pfmd_test_reference pfmd_commands ${CMOCKA_LIBRARIES} ${MATH_LIBRARY})
+add_test(NAME linear_speed COMMAND test_linear_speed)
 
 # explorer: the sweep end to end — counts, determinism, kill -9 and Ctrl-C resume, malformed studies
 # charts and report: PNG and valid SVG of every chart, what they say, --chart-format, report.html in headless
@@ -78,6 +83,7 @@ add_test(NAME cli_charts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_charts.sh 
 set_tests_properties(cli_charts PROPERTIES TIMEOUT 900)
 add_test(NAME cli_payload COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_payload.sh $<TARGET_FILE:pfmd-explorer> ${PROJECT_SOURCE_DIR}/cases)
 add_test(NAME cli_vary COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_vary.sh $<TARGET_FILE:pfmd-explorer> ${PROJECT_SOURCE_DIR}/cases)
+add_test(NAME cli_linear_speed COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_linear_speed.sh $<TARGET_FILE:pfmd-explorer> ${PROJECT_SOURCE_DIR}/cases)
 add_test(NAME cli_uncertainty COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_uncertainty.sh $<TARGET_FILE:pfmd-explorer> ${PROJECT_SOURCE_DIR}/cases)
 add_test(NAME cli_sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_sweep.sh $<TARGET_FILE:pfmd-explorer>)
 set_tests_properties(cli_sweep PROPERTIES TIMEOUT 600)
