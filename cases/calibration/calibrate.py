@@ -24,9 +24,13 @@ README.md, "Procedure").
 Issue 16 (mechanisms.py; README.md, step 7 and "Mechanisms"):
   calibrate.py BIN score [--robot a,m_D,c_T,c_D,d_D] [--set k=v,...] [--on structure,mount,stop,friction,pads=-HC]
                                                the 13 published figures of the three seed studies at once
+  calibrate.py BIN ratios [same options]        score, and p_app / p of the test plan's fixed traces per robot
+                                               and body area with their share of the p_app - p gap (Findings 2)
   calibrate.py BIN scan --grid "k=v:v:v;k=v:v" [same options]     a coarse grid, one line per point
-  calibrate.py BIN refit --free k,k,... [--iterations N] [--step S] [--weight-fig2 W]
-                                               Nelder-Mead inside the plausible bands (mechanisms.BANDS)
+  calibrate.py BIN refit --free k,k,... [--iterations N] [--step S] [--weight-fig2 W] [--weights 8=3,13=3]
+                                               Nelder-Mead inside the plausible bands (mechanisms.BANDS);
+                                               --weights: the cost's weight of figures by their row number
+score, ratios, scan and refit take --study-options too (applied after the mechanisms).
   calibrate.py BIN write-mechanisms [--set ...]  mechanisms.CHOSEN into cases/ (devices, robots, studies)
   calibrate.py BIN ablation                    the mechanism table into mechanisms.csv with the digests
 Every command takes --cases DIR (default: the cases/ folder above this one); try, plan, onset-force and fit
@@ -411,15 +415,33 @@ def _values(opts):
     return p5, v, on
 
 
-def score(binary, t, p5, v, on):
-    """The 13 figures with these values in the scratch copy t: (rows, test plan summary text)."""
+def score(binary, t, p5, v, on, study_options=""):
+    """The 13 figures with these values in the scratch copy t: (rows, test plan summary text, the line of
+    p_app / p of the fixed traces, the test plan's results.csv rows)."""
     import mechanisms as mech
     t.apply(p5)
     mech.apply(t.cases, v, on)
+    t.set_study_options(study_options)
     out = os.path.join(t.dir, "out")
     fig = figures(binary, t.cases, out)
     _, summary = run_study(binary, t.cases, os.path.join(t.cases, "studies", "seed_test_plan.yaml"), out + "_c")
-    return mech.figures13(fig, mech.plan_stats(summary)), summary
+    with open(os.path.join(out, "s7", "results.csv")) as f:
+        s7_rows = list(csv.DictReader(f))
+    with open(os.path.join(out + "_c", "results.csv")) as f:
+        plan_rows = list(csv.DictReader(f))
+    return (mech.figures13(fig, mech.plan_stats(summary)), summary,
+            mech.ratio_line(s7_rows, fig["s7_fixed_mm_s"], plan_rows), plan_rows)
+
+
+def print_ratios(plan_rows):
+    """The test plan's p_app / p per robot and body area, with its share of the gap (Findings 2)."""
+    import mechanisms as mech
+    g = mech.ratio_groups(plan_rows)
+    total = g[("all", "")][0] * g[("all", "")][2]
+    for key in sorted(g):
+        n, q, gap, dabs, peak = g[key]
+        print("%-6s area %-3s n %4d  p_app/p %.3f  gap %+6.2f N (%5.1f %% of the total)  dx_abs(p) %+6.2f N  "
+              "fixed peak %4.0f N" % (key[0], key[1], n, q, gap, 100 * n * gap / total, dabs, peak))
 
 
 ROBOT_KEYS = {"a": 0, "m_D": 1, "c_T": 2, "c_D": 3, "d_D": 4}
@@ -431,10 +453,16 @@ def recalibrate(binary, cases, cmd, opts):
     import mechanisms as mech
     p5, v, on = _values(opts)
     wa = float(opts.get("weight-fig2", "0.1"))
+    weights = {int(k): float(w) for k, w in (x.split("=") for x in filter(None, opts.get("weights", "").split(",")))}
+    so = opts.get("study-options", "")
     t = Trial(cases)
     try:
-        if cmd == "score":
-            mech.print13(score(binary, t, p5, v, on)[0])
+        if cmd in ("score", "ratios"):
+            rows, _, line, plan_rows = score(binary, t, p5, v, on, so)
+            mech.print13(rows)
+            print(line)
+            if cmd == "ratios":
+                print_ratios(plan_rows)
             return 0
         if cmd == "scan":
             grid = [(k, [float(x) for x in xs.split(":")]) for k, xs in
@@ -446,13 +474,14 @@ def recalibrate(binary, cases, cmd, opts):
                         pp[ROBOT_KEYS[k]] = x
                     else:
                         vv[k] = x
-                rows, _ = score(binary, t, pp, vv, on)
+                rows, _, line, _ = score(binary, t, pp, vv, on, so)
                 print("%s  cost %8.2f  pass %2d  %s" % (" ".join("%s=%s" % (k, fmt(x)) for (k, _), x in zip(grid, combo)),
-                      mech.cost13(rows, wa), sum(r[5] for r in rows),
+                      mech.cost13(rows, wa, weights), sum(r[5] for r in rows),
                       " ".join("%+.3f" % r[3] for r in rows[4:])), flush=True)
+                print("    " + line, flush=True)
             return 0
         free = opts["free"].split(",")
-        best = [float("inf"), None]
+        best, evals = [float("inf"), None], [0]
 
         def bounds(k):
             return mech.BANDS[k][:2]
@@ -467,20 +496,24 @@ def recalibrate(binary, cases, cmd, opts):
                     pp[ROBOT_KEYS[k]] = val
                 else:
                     vv[k] = val
-            rows, _ = score(binary, t, pp, vv, on)
-            c = mech.cost13(rows, wa) + 1e3 * outside
+            rows, _, line, _ = score(binary, t, pp, vv, on, so)
+            c = mech.cost13(rows, wa, weights) + 1e3 * outside
+            evals[0] += 1
             if c < best[0]:
-                best[0], best[1] = c, (pp, vv, rows)
-                print("cost %.3f pass %d  %s" % (c, sum(r[5] for r in rows), " ".join(
-                    "%s=%s" % (k, fmt(pp[ROBOT_KEYS[k]] if k in ROBOT_KEYS else vv[k])) for k in free)), flush=True)
+                best[0], best[1] = c, (pp, vv, rows, line)
+                print("eval %d cost %.3f pass %d  %s  |%s" % (evals[0], c, sum(r[5] for r in rows), " ".join(
+                    "%s=%s" % (k, fmt(pp[ROBOT_KEYS[k]] if k in ROBOT_KEYS else vv[k])) for k in free),
+                    " ".join("%+.3f" % r[3] for r in rows[4:])), flush=True)
             return c
 
         start = [math.log(pp) for pp in ((p5[ROBOT_KEYS[k]] if k in ROBOT_KEYS else v[k]) for k in free)]
         nelder_mead(f, start, float(opts.get("step", "0.2")), int(opts.get("iterations", "20")))
-        pp, vv, rows = best[1]
+        pp, vv, rows, line = best[1]
+        print("evaluations:", evals[0])
         print("best robot:", ",".join(fmt(x) for x in pp))
         print("best set:", ",".join("%s=%s" % (k, fmt(vv[k])) for k in free if k not in ROBOT_KEYS))
         mech.print13(rows)
+        print(line)
         return 0
     finally:
         t.close()
@@ -592,7 +625,7 @@ def main(argv):
         mech.apply(cases, v, on)
         print("wrote", ", ".join("%s=%s" % (k, fmt(x)) for k, x in v.items()), "drive", on["drive"])
         return 0
-    if cmd in ("score", "scan", "refit"):
+    if cmd in ("score", "ratios", "scan", "refit"):
         return recalibrate(binary, cases, cmd, opts)
     if cmd == "ablation":
         return ablation_file(binary, cases, opts)

@@ -153,21 +153,59 @@ def figures13(fig, plan):
     return [r + (math.isfinite(r[3]) and abs(r[3]) <= r[4],) for r in rows]
 
 
-def cost13(rows, weight_a=0.1):
+def cost13(rows, weight_a=0.1, weights=None):
     """Sum of (deviation / tolerance)^2, Fig. 2's three numbers weighted by weight_a (Findings 1: out of
-    reach of a plausible robot; full weight would pull every other parameter to the edge of its band)."""
+    reach of a plausible robot; full weight would pull every other parameter to the edge of its band);
+    weights {row number from 1: w} (as print13 numbers them) override, e.g. to weigh the failing ones."""
     c = 0.0
-    for label, _, _, d, tol, _ in rows:
+    for i, (label, _, _, d, tol, _) in enumerate(rows):
         w = weight_a if label.startswith("(a) Fig. 2 f") or label.startswith("(a) Fig. 2 c") else 1.0
+        w = (weights or {}).get(i + 1, w)
         c += w * (d / tol) ** 2 if math.isfinite(d) else 1e6
     return c
 
 
 def print13(rows):
-    for label, seed, model, d, tol, ok in rows:
-        print("%-36s seed %8.3f  model %8.3f  dev %+8.3f  tol %6.3f  %s" % (label, seed, model, d, tol,
-                                                                            "pass" if ok else "FAIL"))
+    for i, (label, seed, model, d, tol, ok) in enumerate(rows):
+        print("%2d %-36s seed %8.3f  model %8.3f  dev %+8.3f  tol %6.3f  %s" % (
+            i + 1, label, seed, model, d, tol, "pass" if ok else "FAIL"))
     print("within tolerance: %d of %d" % (sum(r[5] for r in rows), len(rows)), flush=True)
+
+
+# ---- the shape of the fixed traces: p_app / p (Findings 2) ----
+
+def fixed_ratios(results_rows):
+    """{(robot, payload, device, area, speed): p_app / p} of the fixed traces of a study's results.csv rows."""
+    return {(r["robot"], r["payload_kg"], r["device"], r["body_area"], float(r["speed_mm_s"])):
+            float(r["momentum_triangle_Ns"]) / float(r["momentum_Ns"])
+            for r in results_rows if float(r["free_mass_kg"]) == 0 and r["momentum_Ns"]}
+
+
+def ratio_groups(results_rows):
+    """Per (robot, body area) of the conversions: (count, mean p_app / p of their fixed traces, mean gap
+    dx_abs(p_app) - dx_abs(p) [N], mean dx_abs(p) [N], mean fixed peak [N]); key ("all", "") for all of them.
+    The gap depends on the fixed traces only (the same free force is subtracted from both conversions)."""
+    ratio = fixed_ratios(results_rows)
+    groups = {}
+    for r in results_rows:
+        if float(r["free_mass_kg"]) == 0 or not r["dx_abs_N"] or not r["dx_abs_triangle_N"]:
+            continue
+        q = ratio[(r["robot"], r["payload_kg"], r["device"], r["body_area"], float(r["speed_mm_s"]))]
+        item = (q, float(r["dx_abs_triangle_N"]) - float(r["dx_abs_N"]), float(r["dx_abs_N"]),
+                float(r["fixed_peak_force_N"]))
+        for key in ((r["robot"], r["body_area"]), ("all", "")):
+            groups.setdefault(key, []).append(item)
+    return {k: (len(v),) + tuple(sum(x[j] for x in v) / len(v) for j in range(4)) for k, v in groups.items()}
+
+
+def ratio_line(s7_rows, s7_fixed_mm_s, plan_rows):
+    """One line: p_app / p of Section 7's fixed trace nearest its permissible speed, and of the test plan."""
+    s7 = fixed_ratios(s7_rows)
+    near = min(s7, key=lambda k: abs(k[4] - s7_fixed_mm_s)) if s7 else None
+    g = ratio_groups(plan_rows).get(("all", ""))
+    return "p_app/p of the fixed traces: (b) %s; (c) mean %s, gap dx_abs(p_app) - dx_abs(p) %s" % (
+        "%.3f at %g mm/s" % (s7[near], near[4]) if near else "-", "%.3f" % g[1] if g else "-",
+        "%+.1f N" % g[2] if g else "-")
 
 
 def clamp_band(name, x):
