@@ -417,11 +417,16 @@ def _values(opts):
 
 def score(binary, t, p5, v, on, study_options=""):
     """The 13 figures with these values in the scratch copy t: (rows, test plan summary text, the line of
-    p_app / p of the fixed traces, the test plan's results.csv rows)."""
+    p_app / p of the fixed traces, the test plan's and Section 7's results.csv rows)."""
     import mechanisms as mech
     t.apply(p5)
     mech.apply(t.cases, v, on)
     t.set_study_options(study_options)
+    if on["pads"]:  # other studies vary a Kelvin-Voigt pad's stiffness, which the loader refuses for these pads
+        studies = os.path.join(t.cases, "studies")
+        for name in os.listdir(studies):
+            if name not in ("seed_fig2.yaml", "seed_section7.yaml", "seed_test_plan.yaml"):
+                os.remove(os.path.join(studies, name))
     out = os.path.join(t.dir, "out")
     fig = figures(binary, t.cases, out)
     _, summary = run_study(binary, t.cases, os.path.join(t.cases, "studies", "seed_test_plan.yaml"), out + "_c")
@@ -430,12 +435,19 @@ def score(binary, t, p5, v, on, study_options=""):
     with open(os.path.join(out + "_c", "results.csv")) as f:
         plan_rows = list(csv.DictReader(f))
     return (mech.figures13(fig, mech.plan_stats(summary)), summary,
-            mech.ratio_line(s7_rows, fig["s7_fixed_mm_s"], plan_rows), plan_rows)
+            mech.ratio_line(s7_rows, fig["s7_fixed_mm_s"], plan_rows), plan_rows, s7_rows)
 
 
-def print_ratios(plan_rows):
-    """The test plan's p_app / p per robot and body area, with its share of the gap (Findings 2)."""
+def print_ratios(plan_rows, s7_rows):
+    """The test plan's p_app / p per robot and body area, with its share of the gap, and the p_app / p that
+    Section 7's fixed traces near the seed's triangle speed would need (Findings 2)."""
     import mechanisms as mech
+    for r in s7_rows:
+        v = float(r["speed_mm_s"])
+        if float(r["free_mass_kg"]) == 0 and 450 <= v <= 600:
+            f, p, pa = float(r["peak_force_N"]), float(r["momentum_Ns"]), float(r["momentum_triangle_Ns"])
+            print("(b) fixed trace at %g mm/s: peak %.0f N, p_app/p %.3f; for the triangle's permissible speed to be "
+                  "%g mm/s p_app/p would have to be %.3f" % (v, f, pa / p, v, mech.needed_ratio(f, p, v / 1000)))
     g = mech.ratio_groups(plan_rows)
     total = g[("all", "")][0] * g[("all", "")][2]
     for key in sorted(g):
@@ -458,11 +470,11 @@ def recalibrate(binary, cases, cmd, opts):
     t = Trial(cases)
     try:
         if cmd in ("score", "ratios"):
-            rows, _, line, plan_rows = score(binary, t, p5, v, on, so)
+            rows, _, line, plan_rows, s7_rows = score(binary, t, p5, v, on, so)
             mech.print13(rows)
             print(line)
             if cmd == "ratios":
-                print_ratios(plan_rows)
+                print_ratios(plan_rows, s7_rows)
             return 0
         if cmd == "scan":
             grid = [(k, [float(x) for x in xs.split(":")]) for k, xs in
@@ -474,7 +486,7 @@ def recalibrate(binary, cases, cmd, opts):
                         pp[ROBOT_KEYS[k]] = x
                     else:
                         vv[k] = x
-                rows, _, line, _ = score(binary, t, pp, vv, on, so)
+                rows, _, line, _, _ = score(binary, t, pp, vv, on, so)
                 print("%s  cost %8.2f  pass %2d  %s" % (" ".join("%s=%s" % (k, fmt(x)) for (k, _), x in zip(grid, combo)),
                       mech.cost13(rows, wa, weights), sum(r[5] for r in rows),
                       " ".join("%+.3f" % r[3] for r in rows[4:])), flush=True)
@@ -496,7 +508,7 @@ def recalibrate(binary, cases, cmd, opts):
                     pp[ROBOT_KEYS[k]] = val
                 else:
                     vv[k] = val
-            rows, _, line, _ = score(binary, t, pp, vv, on, so)
+            rows, _, line, _, _ = score(binary, t, pp, vv, on, so)
             c = mech.cost13(rows, wa, weights) + 1e3 * outside
             evals[0] += 1
             if c < best[0]:

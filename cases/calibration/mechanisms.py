@@ -208,6 +208,12 @@ def ratio_line(s7_rows, s7_fixed_mm_s, plan_rows):
         "%+.1f N" % g[2] if g else "-")
 
 
+def needed_ratio(peak_N, p_Ns, speed_m_s, m_H=17.1, limit_N=280.0):
+    """The p_app / p at which the triangle's converted force of this fixed trace (peak, p at speed) equals the
+    limit: m_R* = p_app / v with peak sqrt(m_H / (m_H + m_R*)) = limit (seed Eqs. 6.8, 7.1, 7.2; Section 7)."""
+    return ((peak_N / limit_N) ** 2 - 1) * m_H * speed_m_s / p_Ns
+
+
 def clamp_band(name, x):
     lo, hi = BANDS[name][0], BANDS[name][1]
     return min(max(x, lo), hi)
