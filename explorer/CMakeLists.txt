@@ -60,7 +60,8 @@ target_compile_definitions(pfmd_study PRIVATE PFMD_CASES_DIR="${PROJECT_SOURCE_D
 
 # charts of a sweep, report.html, exports and summary.json, the comparison with published figures
 pfmd_layer(pfmd_report report/charts.c report/charts_force.c report/charts_errors.c report/charts_formula.c report/report.c report/published.c report/summary.c report/mechanisms.c
-  report/uncertainty_report.c report/sobol_report.c report/charts_sobol.c)
+  report/uncertainty_report.c report/sobol_report.c report/charts_sobol.c report/pcons_map.c
+  report/study_tables.c)
 target_link_libraries(pfmd_report PUBLIC pfmd_study pfmd_vision PRIVATE OpenMP::OpenMP_C ${MATH_LIBRARY})
 
 # the sweep engine: grid of impacts on all cores, speed search, companions, and the ranks of an MPI job

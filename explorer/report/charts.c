@@ -123,6 +123,12 @@ void charts_map_name(const cases_combination *c, char name[CHARTS_NAME_SIZE]) {
   snprintf(name, CHARTS_NAME_SIZE, "conservativeness_%s.png", setup);
 }
 
+void charts_p_map_name(const cases_combination *c, char name[CHARTS_NAME_SIZE]) {
+  char setup[SETUP_SIZE];
+  setup_name(c, setup, sizeof setup);
+  snprintf(name, CHARTS_NAME_SIZE, "p_conservative_%s.png", setup);
+}
+
 void charts_sobol_name(const cases_combination *c, char name[CHARTS_NAME_SIZE]) {
   char setup[SETUP_SIZE];
   setup_name(c, setup, sizeof setup);
@@ -174,7 +180,7 @@ static void read_speeds(const sweep_plan *p, store *db, charts_speeds *out) {
 
 typedef struct {
   size_t comb;
-  int kind; /* 0 force-speed, 1 map, 2 histograms, 3 overview of a set-up */
+  int kind; /* 0 force-speed, 1 map, 2 histograms, 3 overview of a set-up, 4 P(conservative) map */
 } chart_task;
 
 /* The file name of task t into name. */
@@ -182,27 +188,37 @@ static void task_name(const sweep_plan *p, const chart_task *t, char name[CHARTS
   if (t->kind == 0) charts_force_speed_name(&p->combs[t->comb], name);
   else if (t->kind == 1) charts_map_name(&p->combs[t->comb], name);
   else if (t->kind == 3) charts_overview_name(&p->combs[t->comb], name);
+  else if (t->kind == 4) charts_p_map_name(&p->combs[t->comb], name);
   else snprintf(name, CHARTS_NAME_SIZE, "error_histograms.png");
 }
 
 static int draw_task(const sweep_plan *p, const charts_speeds *speeds, const char *dir, const chart_task *t,
-                     int formats, char *msg, size_t size) {
+                     const charts_sweep_options *o, char *msg, size_t size) {
+  int formats = o->formats;
   char name[CHARTS_NAME_SIZE], path[1400];
   task_name(p, t, name);
   layout_chart_path(dir, name, path, sizeof path);
   if (t->kind == 0) return charts_draw_force_speed(p, speeds, t->comb, path, formats, msg, size);
   if (t->kind == 1) return charts_draw_map(p, t->comb, path, formats, msg, size);
   if (t->kind == 3) return charts_draw_overview(p, speeds, t->comb, path, formats, msg, size);
+  if (t->kind == 4) return charts_draw_p_map(p, pcmap_find(o->p_map, t->comb), path, formats, msg, size);
   return charts_draw_histograms(p, path, formats, msg, size);
 }
 
 /* The charts of a plan: per free combination its force-speed chart, per fixed one its map (when it has
- * one) and its overview (when it has a free mass), and the histograms; none per Monte Carlo sample. tasks:
- * NULL to count only. */
-static size_t list_chart_tasks(const sweep_plan *p, chart_task *tasks) {
+ * one) and its overview (when it has a free mass), and the histograms; of Monte Carlo samples only sample
+ * 1's map, with the set-up's P(conservative) map beside it (when the options have the maps). tasks: NULL to
+ * count only. */
+static size_t list_chart_tasks(const sweep_plan *p, const charts_sweep_options *o, chart_task *tasks) {
   size_t n = 0;
   for (size_t c = 0; c < p->comb_count; c++) {
-    if (p->combs[c].sample) continue; /* a Monte Carlo sample: uncertainty.csv and the report's table say it */
+    if (p->combs[c].sample) { /* uncertainty.csv, p_conservative_map.csv and the report's tables say the rest */
+      if (p->combs[c].sample != 1 || p->combs[c].free_mass != 0 || !charts_has_p_map(p, pcmap_find(o->p_map, c)))
+        continue;
+      if (tasks) tasks[n] = (chart_task){c, 1}, tasks[n + 1] = (chart_task){c, 4};
+      n += 2;
+      continue;
+    }
     int fixed = p->combs[c].free_mass == 0;
     if (!fixed || charts_has_map(p, c)) {
       if (tasks) tasks[n] = (chart_task){c, fixed ? 1 : 0};
@@ -217,7 +233,7 @@ static size_t list_chart_tasks(const sweep_plan *p, chart_task *tasks) {
   return n + 1;
 }
 
-size_t charts_sweep_count(const sweep_plan *p) { return list_chart_tasks(p, NULL); }
+size_t charts_sweep_count(const sweep_plan *p, const charts_sweep_options *o) { return list_chart_tasks(p, o, NULL); }
 
 /* A chart file name and the task it belongs to, to find two tasks with one name. */
 typedef struct {
@@ -232,7 +248,7 @@ static int by_name(const void *a, const void *b) {
 /* "UR10e 10.2 kg, PRMS?, area 8, free 15 kg": the configuration of a task, for messages. */
 static void describe(const cases_combination *c, char *out, size_t size) {
   char vary[256];
-  scenario_vary_text(c, 0, vary, sizeof vary);
+  scenario_vary_title(c, vary, sizeof vary);
   snprintf(out, size, "%s %g kg, %s, area %d, %s %g kg%s%s", c->robot->name, c->payload->mass, c->device->name,
            c->body_area->id, c->free_mass > 0 ? "free" : "fixed", c->free_mass, vary[0] ? ", " : "", vary);
 }
@@ -262,7 +278,7 @@ static int check_names(const sweep_plan *p, const chart_task *tasks, size_t n, c
 
 void charts_sweep_options_default(charts_sweep_options *o) {
   *o = (charts_sweep_options){.threads = 1, .formats = CHARTS_SVG, .stop = NULL, .on_chart = NULL,
-                              .context = NULL};
+                              .context = NULL, .p_map = NULL};
 }
 
 /* Draws tasks[0..n) on o->threads threads, each started only while no stop is asked; counts the charts
@@ -273,7 +289,7 @@ static int draw_tasks(const sweep_plan *p, const charts_speeds *speeds, const ch
 #pragma omp parallel for schedule(dynamic, 1) num_threads(o->threads > 0 ? o->threads : 1)
   for (long k = 0; k < (long)n; k++) {
     char why[512] = "";
-    int rc = failed || (o->stop && *o->stop) ? 1 : draw_task(p, speeds, dir, &tasks[k], o->formats, why, sizeof why);
+    int rc = failed || (o->stop && *o->stop) ? 1 : draw_task(p, speeds, dir, &tasks[k], o, why, sizeof why);
 #pragma omp critical(charts)
     {
       if (rc < 0 && !failed) failed = 1, err_set(msg, size, -1, "%s", why);
@@ -293,7 +309,7 @@ int charts_write_sweep(const sweep_plan *p, store *db, const char *dir, const ch
   if (!speeds || !tasks) {
     charts_out_of_memory(msg, size);
   } else {
-    size_t n = list_chart_tasks(p, tasks);
+    size_t n = list_chart_tasks(p, o, tasks);
     rc = check_names(p, tasks, n, msg, size);
     if (rc == 0) read_speeds(p, db, speeds);
     if (rc == 0) rc = draw_tasks(p, speeds, dir, tasks, n, o, &count, msg, size);

@@ -3,7 +3,9 @@
  * A sweep writes into DIR/charts/: one force–speed chart per free configuration (seed Figs. 4, 10), one
  * overview per PFMD set-up with every free mass (Fig. 2), the error histograms of the study (Figs. 7, 9),
  * one conservativeness map per set-up with two or more free masses (Δx_rel over speed x free mass, from
- * the simulations), and the sensitivity curves of the formula (Figs. 5, 6). Each chart is drawn once and
+ * the simulations), and the sensitivity curves of the formula (Figs. 5, 6). Of an uncertainty study's
+ * samples only sample 1 gets a conservativeness map, beside the set-up's map of P(conservative) over all
+ * samples (pcons_map.h), and the Sobol' bar charts. Each chart is drawn once and
  * written as PNG and/or SVG (same name, ".svg"), as the formats say. Files are written whole or not at all.
  */
 #ifndef EXPLORER_CHARTS_H
@@ -12,6 +14,8 @@
 #include <signal.h>
 #include <stddef.h>
 
+#include "explorer/report/pcons_map.h"
+#include "explorer/report/sobol_report.h"
 #include "explorer/store/store.h"
 #include "explorer/study/sweep_plan.h"
 #include "physics/trace.h"
@@ -38,6 +42,14 @@ size_t charts_free_mass_count(const sweep_plan *plan, size_t fixed);
 /* File name (in charts/) of the conservativeness map of the set-up of fixed combination c. */
 void charts_map_name(const cases_combination *c, char name[CHARTS_NAME_SIZE]);
 
+/* File name (in charts/) of the P(conservative) map of the set-up of fixed combination c, an uncertainty
+ * study's (explorer/report/pcons_map.h). */
+void charts_p_map_name(const cases_combination *c, char name[CHARTS_NAME_SIZE]);
+
+/* 1 when set-up s (may be NULL) gets a P(conservative) map: as a conservativeness map, two free masses or
+ * more and 2 to 256 speeds. */
+int charts_has_p_map(const sweep_plan *plan, const pcmap_setup *s);
+
 /* File name (in charts/) of the Sobol' indices of the set-up of combination c (explorer/report/charts_sobol.c). */
 void charts_sobol_name(const cases_combination *c, char name[CHARTS_NAME_SIZE]);
 
@@ -54,14 +66,15 @@ typedef struct {
   volatile sig_atomic_t *stop;  /* when set (e.g. by SIGINT), no further chart is started; may be NULL */
   void (*on_chart)(void *context); /* called after each chart, one call at a time; may be NULL */
   void *context;                /* passed to on_chart */
+  const pcmap_table *p_map;     /* an uncertainty study's P(conservative) maps, drawn per set-up; may be NULL */
 } charts_sweep_options;
 
 /* Fills *options: one thread, SVG only (a PNG raster on request: README, "Charts"), no stop flag, no
- * callback. */
+ * callback, no P(conservative) maps. */
 void charts_sweep_options_default(charts_sweep_options *options);
 
-/* Number of charts charts_write_sweep draws for `plan`. */
-size_t charts_sweep_count(const sweep_plan *plan);
+/* Number of charts charts_write_sweep draws for `plan` with `options`. */
+size_t charts_sweep_count(const sweep_plan *plan, const charts_sweep_options *options);
 
 /* Draws every chart of a sweep into dir/charts/ (the permissible speeds read from db). Refuses, before
  * drawing anything, a plan in which two charts would get the same file name. Sets *written (may be
@@ -69,11 +82,11 @@ size_t charts_sweep_count(const sweep_plan *plan);
 int charts_write_sweep(const sweep_plan *plan, store *db, const char *dir, const charts_sweep_options *options,
                        size_t *written, char *msg, size_t msg_size);
 
-/* Draws the bar chart of the Sobol' indices (explorer/report/sobol_report.h) of every set-up of an uncertainty
- * study with a Saltelli design into dir/charts/ (nothing for another study); *written (may be NULL) gets
+/* Draws the bar chart of the Sobol' indices t (explorer/report/sobol_report.h; NULL or no rows: nothing) of
+ * every set-up of an uncertainty study with a Saltelli design into dir/charts/; *written (may be NULL) gets
  * their number. Returns 0, or -1 with msg. */
-int charts_write_sobol(const sweep_plan *plan, store *db, const char *dir, int formats, size_t *written, char *msg,
-                       size_t msg_size);
+int charts_write_sobol(const sweep_plan *plan, const sobrep_table *t, const char *dir, int formats, size_t *written,
+                       char *msg, size_t msg_size);
 
 /* Draws the sensitivity of the conversion (seed Figs. 5 and 6) as curves into dir/sensitivity_factor.png
  * and dir/sensitivity_apparent_mass.png (and/or .svg, as formats says) over m_H in [m_h_min, m_h_max] and

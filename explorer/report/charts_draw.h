@@ -10,6 +10,7 @@
 #include <stddef.h>
 
 #include "explorer/report/charts.h"
+#include "explorer/report/pcons_map.h"
 #include "explorer/store/method.h"
 #include "vision/chart.h"
 
@@ -55,5 +56,9 @@ size_t charts_error_edges(const double *a, const double *b, size_t n, double *ed
 /* 1 when fixed combination f has a conservativeness map: two free masses or more, 2 to 256 speeds. */
 int charts_has_map(const sweep_plan *p, size_t f);
 int charts_draw_map(const sweep_plan *p, size_t f, const char *path, int formats, char *msg, size_t size);
+/* The P(conservative) map of set-up s (pcons_map.h); 1 (nothing drawn) when s is NULL or has fewer than two
+ * free masses or speeds. */
+int charts_draw_p_map(const sweep_plan *p, const pcmap_setup *s, const char *path, int formats, char *msg,
+                      size_t size);
 
 #endif

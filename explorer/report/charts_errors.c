@@ -131,36 +131,42 @@ int charts_draw_histograms(const sweep_plan *p, const char *path, int formats, c
 
 /* ---- conservativeness map per set-up: dx_rel over speed x free mass, from the simulations ---- */
 
-/* One panel: a flat cell per sample coloured on the shared scale [-span, span], a dot on every sample. */
-static void map_axes(vis_figure *fig, int col, const char *title, const double *x, size_t nx, const double *y,
-                     size_t ny, const double *z, double span) {
+/* One panel: a flat cell per grid point coloured as o says, a dot on every point when dots names them. */
+static vis_axes *map_axes(vis_figure *fig, int col, const char *title, const double *x, size_t nx, const double *y,
+                          size_t ny, const double *z, const vis_heatmap_options *o, const char *dots_label) {
   vis_axes *ax = charts_axes(fig, 0, col, title, "impact speed v [mm/s]", "free mass m_{H} [kg]");
   vis_axes_set_legend(ax, VIS_LEGEND_BELOW);
-  vis_heatmap_options o;
-  vis_heatmap_options_default(&o);
-  o.colormap = VIS_COLORMAP_DIVERGING;
-  o.center = 0;
-  o.z_min = -span;
-  o.z_max = span;
-  o.smooth = 0; /* no interpolation between the few free masses */
-  o.colorbar = 1;
-  o.colorbar_label = "\xce\x94x_{rel} [%]  (> 0 conservative)";
-  vis_heatmap(ax, x, nx, y, ny, z, &o);
-  double *sx = malloc(nx * ny * sizeof *sx), *sy = malloc(nx * ny * sizeof *sy);
+  vis_heatmap(ax, x, nx, y, ny, z, o);
+  double *sx = dots_label ? malloc(nx * ny * sizeof *sx) : NULL, *sy = dots_label ? malloc(nx * ny * sizeof *sy) : NULL;
   if (sx && sy) {
     for (size_t j = 0; j < ny; j++)
       for (size_t i = 0; i < nx; i++) sx[j * nx + i] = x[i], sy[j * nx + i] = y[j];
-    vis_style dots = vis_style_markers(VIS_OKABE_BLACK, VIS_MARKER_CIRCLE, "simulated sample (one cell each)");
+    vis_style dots = vis_style_markers(VIS_OKABE_BLACK, VIS_MARKER_CIRCLE, dots_label);
     dots.marker_size = 6;
     vis_plot(ax, sx, sy, nx * ny, &dots);
   }
   free(sx);
   free(sy);
+  return ax;
+}
+
+/* The Δx_rel scale: diverging about 0 over [-span, span], no interpolation between the few free masses. */
+static void dx_rel_scale(vis_heatmap_options *o, double span) {
+  vis_heatmap_options_default(o);
+  o->colormap = VIS_COLORMAP_DIVERGING;
+  o->center = 0;
+  o->z_min = -span;
+  o->z_max = span;
+  o->smooth = 0;
+  o->colorbar = 1;
+  o->colorbar_label = "\xce\x94x_{rel} [%]  (> 0 conservative)";
 }
 
 int charts_has_map(const sweep_plan *p, size_t f) {
   return charts_free_mass_count(p, f) >= 2 && p->point_count[f] >= 2 && p->point_count[f] <= 256;
 }
+
+int charts_has_p_map(const sweep_plan *p, const pcmap_setup *s) { return s && charts_has_map(p, s->fixed); }
 
 /* The largest |z| of both grids (at least 1, so that an exact conversion still has a scale). */
 static double shared_span(const double *a, const double *b, size_t n) {
@@ -170,6 +176,14 @@ static double shared_span(const double *a, const double *b, size_t n) {
     if (isfinite(b[k])) span = fmax(span, fabs(b[k]));
   }
   return span;
+}
+
+/* "UR10e 10.2 kg, KOLROBOT, sternum (area 8)", and a `vary:` point, of set-up c into out. */
+static void map_setup(const cases_combination *c, char *out, size_t size) {
+  char vary[256];
+  scenario_vary_title(c, vary, sizeof vary);
+  snprintf(out, size, "%s %g kg, %s, %s (area %d)%s%s", c->robot->name, c->payload->mass, c->device->name,
+           c->body_area->name, c->body_area->id, vary[0] ? "; " : "", vary);
 }
 
 int charts_draw_map(const sweep_plan *p, size_t f, const char *path, int formats, char *msg, size_t size) {
@@ -189,17 +203,20 @@ int charts_draw_map(const sweep_plan *p, size_t f, const char *path, int formats
     }
   }
   const cases_combination *c = &p->combs[f];
-  char title[256];
-  snprintf(title, sizeof title, "Where the conversion is conservative: %s %g kg, %s, %s (area %d)", c->robot->name,
-           c->payload->mass, c->device->name, c->body_area->name, c->body_area->id);
+  char title[512], setup[400], sample[96] = "";
+  map_setup(c, setup, sizeof setup);
+  if (c->sample) /* an uncertainty study's: one draw of its tolerances (the nominal values are not run) */
+    snprintf(sample, sizeof sample, "; sample %zu of %zu", c->sample, c->campaign->uncertainty->samples);
+  snprintf(title, sizeof title, "Where the conversion is conservative: %s%s", setup, sample);
   vis_figure *fig = vis_figure_create(CHARTS_W, CHARTS_H * 3 / 4);
   int rc = -1;
   if (fig) {
-    double span = shared_span(zp, zt, nx * nf);
+    vis_heatmap_options o;
+    dx_rel_scale(&o, shared_span(zp, zt, nx * nf));
     vis_figure_set_title(fig, title);
     vis_figure_set_grid(fig, 1, 2);
-    map_axes(fig, 0, "with p", x, nx, y, nf, zp, span);
-    map_axes(fig, 1, "with p_{app}", x, nx, y, nf, zt, span);
+    map_axes(fig, 0, "with p", x, nx, y, nf, zp, &o, "simulated sample (one cell each)");
+    map_axes(fig, 1, "with p_{app}", x, nx, y, nf, zt, &o, "simulated sample (one cell each)");
     rc = charts_save(fig, path, formats, msg, size);
   } else {
     charts_out_of_memory(msg, size);
@@ -207,4 +224,56 @@ int charts_draw_map(const sweep_plan *p, size_t f, const char *path, int formats
   free(zp);
   free(zt);
   return rc;
+}
+
+/* ---- P(conservative) map per set-up of an uncertainty study: the share of samples, cell by cell ---- */
+
+/* The share of every cell written on it in per cent, dark on the light end of the scale, white on the dark;
+ * when the cells are wide enough for it. */
+static void share_labels(vis_axes *ax, const pcmap_setup *s, const double *y, const double *z) {
+  if (s->speeds > 16) return;
+  for (size_t j = 0; j < s->masses; j++)
+    for (size_t i = 0; i < s->speeds; i++) {
+      double v = z[j * s->speeds + i];
+      char text[16];
+      snprintf(text, sizeof text, isfinite(v) ? "%.0f" : "none", 100 * v);
+      vis_color ink = isfinite(v) && v > 0.55 ? VIS_OKABE_BLACK : isfinite(v) ? VIS_COLOR_WHITE : VIS_OKABE_BLACK;
+      vis_text(ax, s->speed_mm_s[i], y[j], text, VIS_ANCHOR_CENTER, ink);
+    }
+}
+
+int charts_draw_p_map(const sweep_plan *p, const pcmap_setup *s, const char *path, int formats, char *msg,
+                      size_t size) {
+  if (!charts_has_p_map(p, s)) return 1; /* not a map */
+  size_t cells = s->masses * s->speeds, missing = 0, n = p->combs[s->fixed].campaign->uncertainty->samples;
+  double y[PCMAP_MAX_MASSES], *z[2] = {malloc(cells * sizeof(double)), malloc(cells * sizeof(double))};
+  vis_figure *fig = z[0] && z[1] ? vis_figure_create(CHARTS_W, CHARTS_H * 3 / 4) : NULL;
+  if (!fig) return free(z[0]), free(z[1]), charts_out_of_memory(msg, size);
+  for (size_t j = 0; j < s->masses; j++) {
+    y[j] = p->combs[s->free_comb[j]].free_mass;
+    for (size_t i = 0; i < s->speeds; i++)
+      for (int m = 0; m < 2; m++) {
+        z[m][j * s->speeds + i] = pcmap_share(s, m, j, i);
+        missing += !isfinite(z[m][j * s->speeds + i]);
+      }
+  }
+  char title[512], setup[400], bar[96];
+  map_setup(&p->combs[s->fixed], setup, sizeof setup);
+  snprintf(title, sizeof title, "How often the conversion is conservative over %zu samples: %s", n, setup);
+  snprintf(bar, sizeof bar, "P(conservative) [-] (share of samples, n = %zu)", n);
+  vis_heatmap_options o;
+  vis_heatmap_options_default(&o); /* sequential, fixed 0..1: a share, comparable between set-ups */
+  o.z_min = 0, o.z_max = 1, o.smooth = 0, o.colorbar = 1, o.colorbar_label = bar;
+  vis_figure_set_title(fig, title);
+  vis_figure_set_grid(fig, 1, 2);
+  static const char *const PANELS[2] = {"with p: cell = % of samples with F_{conv} \xe2\x89\xa5 F_{free}",
+                                        "with p_{app}: cell = % of samples with F_{conv} \xe2\x89\xa5 F_{free}"};
+  for (int m = 0; m < 2; m++) {
+    vis_axes *ax = map_axes(fig, m, PANELS[m], s->speed_mm_s, s->speeds, y, s->masses, z[m], &o, NULL);
+    if (ax) share_labels(ax, s, y, z[m]);
+    if (ax && missing) vis_note(ax, "grey, \"none\": no sample's conversion known there");
+  }
+  free(z[0]);
+  free(z[1]);
+  return charts_save(fig, path, formats, msg, size);
 }

@@ -72,7 +72,7 @@ static void speed_lines(vis_axes *ax, const charts_speeds *s, size_t fixed, size
  * speeds [0, top_speed] mm/s; NULL: no memory. */
 static vis_figure *force_speed_figure(const cases_combination *cb, const char *what, double top_speed, vis_axes **ax) {
   char title[600], vary[256];
-  scenario_vary_text(cb, 0, vary, sizeof vary); /* a `vary:` point, "pad_stiffness 9e+05 N/m" */
+  scenario_vary_title(cb, vary, sizeof vary); /* a `vary:` point, "pad_stiffness 900 N/mm" */
   snprintf(title, sizeof title, "%s %g kg, %s, %s (%d: %g N/mm, %s)%s%s%s", cb->robot->name, cb->payload->mass,
            cb->device->name, cb->body_area->name, cb->body_area->id, cb->body_area->pfmd_spring * 1e-3,
            scenario_pad(cb) ? scenario_pad(cb)->name : cb->body_area->pfmd_pad, vary[0] ? "; " : "", vary, what);

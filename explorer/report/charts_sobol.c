@@ -69,7 +69,7 @@ static int draw_setup(const sweep_plan *p, const sobrep_table *t, size_t first_r
           if (isfinite(v[j])) range[0] = fmin(range[0], v[j] - 0.05), range[1] = fmax(range[1], v[j] + 0.2);
       }
   char title[600], vary[256], name[CHARTS_NAME_SIZE], path[2400];
-  scenario_vary_text(setup, 0, vary, sizeof vary);
+  scenario_vary_title(setup, vary, sizeof vary);
   snprintf(title, sizeof title, "%s %g kg, %s, %s (area %d)%s%s: what drives the conversion's error", setup->robot->name,
            setup->payload->mass, setup->device->name, setup->body_area->name, setup->body_area->id,
            vary[0] ? "; " : "", vary);
@@ -84,18 +84,15 @@ static int draw_setup(const sweep_plan *p, const sobrep_table *t, size_t first_r
   return charts_save(fig, path, formats, msg, size);
 }
 
-int charts_write_sobol(const sweep_plan *p, store *db, const char *dir, int formats, size_t *written, char *msg,
-                       size_t size) {
-  sobrep_table t;
+int charts_write_sobol(const sweep_plan *p, const sobrep_table *t, const char *dir, int formats, size_t *written,
+                       char *msg, size_t size) {
   if (written) *written = 0;
-  if (sobrep_compute(p, db, &t, msg, size) != 0) return -1;
   int rc = 0;
-  for (size_t k = 0; rc == 0 && k < t.count; k++) {
-    const cases_combination *c = &p->combs[t.rows[k].comb], *prev = k ? &p->combs[t.rows[k - 1].comb] : NULL;
+  for (size_t k = 0; rc == 0 && t && k < t->count; k++) {
+    const cases_combination *c = &p->combs[t->rows[k].comb], *prev = k ? &p->combs[t->rows[k - 1].comb] : NULL;
     if (prev && uncrep_same_setup(prev, c)) continue; /* one chart per set-up, from its first row */
-    rc = draw_setup(p, &t, k, dir, formats, msg, size);
+    rc = draw_setup(p, t, k, dir, formats, msg, size);
     if (rc == 0 && written) (*written)++;
   }
-  sobrep_free(&t);
   return rc;
 }

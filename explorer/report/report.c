@@ -11,8 +11,7 @@
 #include "explorer/io/outfile.h"
 #include "explorer/report/mechanisms.h"
 #include "explorer/report/published.h"
-#include "explorer/report/sobol_report.h"
-#include "explorer/report/uncertainty_report.h"
+#include "explorer/report/study_tables.h"
 #include "explorer/store/method.h"
 #include "explorer/study/layout.h"
 
@@ -242,7 +241,7 @@ static void setup_title(FILE *f, const cases_combination *c) {
   esc(f, scenario_pad(c) ? scenario_pad(c)->name : c->body_area->pfmd_pad);
   fputs(")", f);
   char vary[256];
-  scenario_vary_text(c, 0, vary, sizeof vary); /* a `vary:` point: a dimension of the report too */
+  scenario_vary_title(c, vary, sizeof vary); /* a `vary:` point: a dimension of the report too */
   if (vary[0]) {
     fputs("; ", f);
     esc(f, vary);
@@ -446,36 +445,57 @@ static void parameters(FILE *f, store *db) {
   free(list);
 }
 
-/* An uncertainty study's table (uncertainty_report.h); nothing for another study. */
-static void uncertainty(FILE *f, const sweep_plan *p, store *db, const char *dir) {
-  uncrep_table t;
-  char msg[512];
-  if (uncrep_compute(p, db, &t, msg, sizeof msg) != 0) {
-    fputs("<p>The samples could not be summed up: ", f);
-    esc(f, msg);
-    fputs("</p>\n", f);
-    return;
+/* Per set-up of an uncertainty study: sample 1's Δx_rel map beside the map of P(conservative) over the
+ * samples, where a set-up has both (two free masses or more). */
+static void p_maps(FILE *f, const sweep_plan *p, const pcmap_table *t, const char *dir) {
+  int first = 1;
+  for (size_t k = 0; k < t->count; k++) {
+    const pcmap_setup *s = &t->setups[k];
+    if (!charts_has_p_map(p, s)) continue;
+    if (first)
+      fprintf(f, "<h3>Where the conversion is conservative, over the samples</h3>\n<p class=note>Per set-up, left: "
+              "&Delta;x<sub>rel</sub> = F<sub>conv</sub>/F<sub>free</sub> &minus; 1 over impact speed and free mass "
+              "of sample 1 only (one draw of the tolerances; the nominal values themselves are not simulated in "
+              "an uncertainty study). Right: P(conservative) at each speed and free mass, the share of the %zu "
+              "samples whose conversion there is conservative (F<sub>conv</sub> &ge; F<sub>free</sub>, as "
+              "&Delta;x &ge; 0 above), of those where it is known; a grey cell marked &ldquo;none&rdquo; has no "
+              "sample known, not 0. The numbers: p_conservative_map.csv.</p>\n", t->samples);
+    first = 0;
+    char name[CHARTS_NAME_SIZE];
+    fputs("<p><strong>", f);
+    setup_title(f, &p->combs[s->fixed]);
+    fputs("</strong></p>\n<div class=pair>\n", f);
+    charts_map_name(&p->combs[s->fixed], name);
+    figure(f, dir, "charts", name, "conservativeness map of sample 1", NULL);
+    charts_p_map_name(&p->combs[s->fixed], name);
+    figure(f, dir, "charts", name, "P(conservative) over the samples", NULL);
+    fputs("</div>\n", f);
   }
-  uncrep_html(f, p, &t, esc);
-  uncrep_free(&t);
-  sobrep_table s;
-  if (sobrep_compute(p, db, &s, msg, sizeof msg) != 0 || s.count == 0) return;
+}
+
+/* An uncertainty study's tables (study_tables.h); nothing for another study. */
+static void uncertainty(FILE *f, const sweep_plan *p, const stables *t, const char *dir) {
+  if (!t) return;
+  uncrep_html(f, p, &t->uncertainty, esc);
+  p_maps(f, p, &t->p_map, dir);
+  const sobrep_table *s = &t->sobol;
+  if (s->count == 0) return;
   fputs("<h3>What drives the conversion's error: Sobol' indices</h3>\n<p class=note>Per set-up, the share of the "
         "variance of v<sub>conv</sub> / v<sub>free</sub> - 1 over the samples that each uncertain parameter "
         "explains alone (first order S, the dot) and with its interactions (total ST, the bar), per free mass "
         "(sobol.csv, summary.json &ldquo;sobol&rdquo;). Estimates from a finite design: small negative values "
         "and S above ST are sampling noise.</p>\n", f);
-  for (size_t k = 0; k < s.count; k++) {
-    const cases_combination *c = &p->combs[s.rows[k].comb];
+  for (size_t k = 0; k < s->count; k++) {
+    const cases_combination *c = &p->combs[s->rows[k].comb];
     char name[CHARTS_NAME_SIZE];
-    if (k && uncrep_same_setup(&p->combs[s.rows[k - 1].comb], c)) continue; /* one chart per set-up */
+    if (k && uncrep_same_setup(&p->combs[s->rows[k - 1].comb], c)) continue; /* one chart per set-up */
     charts_sobol_name(c, name);
     figure(f, dir, "charts", name, "Sobol' indices", NULL);
   }
-  sobrep_free(&s);
 }
 
-static void body(FILE *f, const sweep_plan *p, store *db, const cases_study *study, const char *dir) {
+static void body(FILE *f, const sweep_plan *p, store *db, const cases_study *study, const stables *tables,
+                 const char *dir) {
   fputs("<h1>pfmd-explorer report: ", f);
   esc(f, study->name);
   fputs("</h1>\n", f);
@@ -496,7 +516,7 @@ static void body(FILE *f, const sweep_plan *p, store *db, const cases_study *stu
         "set-up: the fixed PFMD with every free mass (as seed Fig. 2), then one chart per free mass with both "
         "conversions (as seed Figs. 4 and 10).</p>\n",
         f);
-  uncertainty(f, p, db, dir);
+  uncertainty(f, p, tables, dir);
   for (size_t c = 0; c < p->comb_count; c++)
     if (p->combs[c].free_mass == 0 && !p->combs[c].sample) setup_section(f, p, db, c, dir, "charts");
   for (size_t i = 0; i < study->companion_count; i++) companion_section(f, &study->companions[i], dir);
@@ -520,6 +540,7 @@ typedef struct {
   const sweep_plan *plan;
   store *db;
   const cases_study *study;
+  const stables *tables;
   const char *dir;
 } report_input;
 
@@ -528,13 +549,14 @@ static int write_page(FILE *f, void *data, char *msg, size_t size) {
   (void)msg, (void)size;
   const report_input *in = data;
   head(f, in->study->name);
-  body(f, in->plan, in->db, in->study, in->dir);
+  body(f, in->plan, in->db, in->study, in->tables, in->dir);
   return 0;
 }
 
-int report_write(const sweep_plan *p, store *db, const cases_study *study, const char *dir, char *msg, size_t size) {
+int report_write(const sweep_plan *p, store *db, const cases_study *study, const stables *tables, const char *dir,
+                 char *msg, size_t size) {
   char path[1200];
   layout_path(dir, LAYOUT_REPORT, path, sizeof path);
-  report_input in = {p, db, study, dir};
+  report_input in = {p, db, study, tables, dir};
   return outfile_write(path, write_page, &in, msg, size);
 }

@@ -1,8 +1,7 @@
 /* explorer/report/summary.c: exports, the summary figures (seed §6.1) and the comparison with the published ones. */
 #include "explorer/report/summary.h"
 
-#include "explorer/report/sobol_report.h"
-#include "explorer/report/uncertainty_report.h"
+#include "explorer/report/study_tables.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -179,24 +178,21 @@ static void computed_payloads_json(const cases_study *study, cJSON *root) {
   }
 }
 
-/* An uncertainty study's uncertainty.csv and sobol.csv, and their figures in root. Returns 0, or -1 with msg. */
-static int uncertainty_json(const sweep_plan *plan, const cases_study *study, store *db, const char *dir,
+/* An uncertainty study's uncertainty.csv, sobol.csv and p_conservative_map.csv from its tables, and their
+ * figures in root. Returns 0, or -1 with msg. */
+static int uncertainty_json(const sweep_plan *plan, const cases_study *study, const stables *t, const char *dir,
                             cJSON *root, char *msg, size_t size) {
-  uncrep_table t = {0};
-  int failed = uncrep_compute(plan, db, &t, msg, size) != 0 || uncrep_write_csv(plan, &t, dir, msg, size) != 0;
-  cJSON *u = failed ? NULL : uncrep_json(study, &t);
+  if (uncrep_write_csv(plan, &t->uncertainty, dir, msg, size) != 0 || sobrep_write_csv(plan, &t->sobol, dir, msg, size) != 0 ||
+      pcmap_write_csv(plan, &t->p_map, dir, msg, size) != 0)
+    return -1;
+  cJSON *u = uncrep_json(study, &t->uncertainty), *j = sobrep_json(plan, &t->sobol);
   if (u) cJSON_AddItemToObject(root, "uncertainty", u);
-  uncrep_free(&t);
-  sobrep_table sob = {0};
-  failed = failed || sobrep_compute(plan, db, &sob, msg, size) != 0 || sobrep_write_csv(plan, &sob, dir, msg, size) != 0;
-  cJSON *j = failed ? NULL : sobrep_json(plan, &sob);
   if (j) cJSON_AddItemToObject(root, "sobol", j);
-  sobrep_free(&sob);
-  return failed ? -1 : 0;
+  return 0;
 }
 
-static int write_summary(store *db, const cases_study *study, const sweep_plan *plan, const char *dir,
-                         const char *path, char *msg, size_t size) {
+static int write_summary(store *db, const cases_study *study, const sweep_plan *plan, const stables *tables,
+                         const char *dir, const char *path, char *msg, size_t size) {
   store_summary s;
   if (store_summary_compute(db, NULL, &s, msg, size) != STORE_OK) return -1;
   cJSON *root = cJSON_CreateObject(), *run = run_json(db, msg, size);
@@ -217,7 +213,8 @@ static int write_summary(store *db, const cases_study *study, const sweep_plan *
     failed = configurations_json(db, root, msg, size) != 0;
   failed = failed || comparisons_json(db, study, dir, root, msg, size) != 0;
   failed = failed || (mechanisms_json(root, study, db) != 0 && err_set(msg, size, -1, "out of memory writing %s", path));
-  if (!failed && plan && study->uncertainty) failed = uncertainty_json(plan, study, db, dir, root, msg, size) != 0;
+  if (!failed && plan && tables && study->uncertainty)
+    failed = uncertainty_json(plan, study, tables, dir, root, msg, size) != 0;
   if (failed) {
     cJSON_Delete(root);
     return -1;
@@ -236,11 +233,11 @@ int summary_write_results(store *db, const char *dir, char *msg, size_t size) {
   return store_export_results_csv(db, path, msg, size) == STORE_OK ? 0 : -1;
 }
 
-int summary_write(store *db, const cases_study *study, const sweep_plan *plan, const char *dir, char *msg,
-                  size_t size) {
+int summary_write(store *db, const cases_study *study, const sweep_plan *plan, const stables *tables, const char *dir,
+                  char *msg, size_t size) {
   char path[2048];
   layout_path(dir, LAYOUT_SPEEDS_CSV, path, sizeof path);
   if (store_export_permissible_speeds_csv(db, path, msg, size) != STORE_OK) return -1;
   layout_path(dir, LAYOUT_SUMMARY, path, sizeof path);
-  return write_summary(db, study, plan, dir, path, msg, size);
+  return write_summary(db, study, plan, tables, dir, path, msg, size);
 }

@@ -287,7 +287,7 @@ void uncrep_html(FILE *f, const sweep_plan *p, const uncrep_table *t, void (*esc
     const uncrep_row *r = &t->rows[k];
     const cases_combination *c = &p->combs[r->comb];
     char setup[400], vary[256];
-    scenario_vary_text(c, 0, vary, sizeof vary);
+    scenario_vary_title(c, vary, sizeof vary);
     snprintf(setup, sizeof setup, "%s %g kg, %s, area %d%s%s", c->robot->name, c->payload->mass, c->device->name,
              c->body_area->id, vary[0] ? ", " : "", vary);
     fputs("<tr><td>", f);

@@ -311,6 +311,11 @@ typedef struct {
   double share_conservative; /* fraction of the count with dx_abs >= 0 [-]; NAN when count is 0 */
 } store_error_summary;
 
+/* Whether one conversion's error (dx_rel, dx_abs_N of store_conversion_row, with p or with p_app) is
+ * conservative, the one definition the store's figures use: 1 when dx_abs >= 0 (F_conv >= F_free, the
+ * safe side), 0 when below; -1 when either is not finite (the conversion is not known). */
+int store_conversion_conservative(double dx_rel, double dx_abs_N);
+
 /* Summary figures over the stored conversions of the latest run's plan. Sums run in scenario-key order,
  * so the figures do not depend on the order the points were stored in. */
 typedef struct {

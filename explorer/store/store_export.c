@@ -235,6 +235,11 @@ typedef struct {
   double sum_rel, sum_abs;
 } error_sums;
 
+int store_conversion_conservative(double dx_rel, double dx_abs_N) {
+  if (!isfinite(dx_rel) || !isfinite(dx_abs_N)) return -1;
+  return dx_abs_N >= 0;
+}
+
 static void add_errors(error_sums *e, sqlite3_stmt *st, int rel_column, int abs_column) {
   if (sqlite3_column_type(st, rel_column) == SQLITE_NULL || sqlite3_column_type(st, abs_column) == SQLITE_NULL)
     return;
@@ -242,7 +247,7 @@ static void add_errors(error_sums *e, sqlite3_stmt *st, int rel_column, int abs_
   e->count++;
   e->sum_rel += rel;
   e->sum_abs += abs;
-  if (abs >= 0) e->conservative++;
+  if (store_conversion_conservative(rel, abs) == 1) e->conservative++;
 }
 
 static store_error_summary finish_errors(const error_sums *e) {

@@ -5,7 +5,7 @@
 
 static const char *const FILE_NAMES[] = {"results.sqlite", "results.csv", "permissible_speeds.csv", "summary.json",
                                          "report.html", "results.lock", "uncertainty.csv",
-                                         "sobol.csv"};
+                                         "sobol.csv", "p_conservative_map.csv"};
 
 /* Writes "a/b" into out; 0, or -1 when it does not fit. */
 static int join(const char *a, const char *b, char *out, size_t size) {

@@ -7,6 +7,7 @@
  *   DIR/report.html             the report; its images come from DIR/charts/
  *   DIR/uncertainty.csv         an uncertainty study's percentiles and P(conservative) per set-up and method
  *   DIR/sobol.csv               its Sobol' indices (with `sobol: true`)
+ *   DIR/p_conservative_map.csv  its P(conservative) per set-up, free mass, speed and conversion
  *   DIR/results.lock            held (flock) by the sweep writing into DIR, with its process ID
  *   DIR/charts/NAME.png         the charts
  *   DIR/COMPANION/...           each companion study, with the same layout
@@ -29,7 +30,8 @@ typedef enum {
   LAYOUT_REPORT,       /* report.html */
   LAYOUT_LOCK,         /* results.lock */
   LAYOUT_UNCERTAINTY_CSV, /* uncertainty.csv */
-  LAYOUT_SOBOL_CSV     /* sobol.csv */
+  LAYOUT_SOBOL_CSV,    /* sobol.csv */
+  LAYOUT_P_CONSERVATIVE_CSV /* p_conservative_map.csv */
 } layout_file;
 
 /* The name of `file` inside its folder ("results.sqlite"); never NULL. */

@@ -68,6 +68,24 @@ void scenario_vary_text(const cases_combination *c, int for_file, char *out, siz
   }
 }
 
+void scenario_vary_title(const cases_combination *c, char *out, size_t size) {
+  size_t n = 0;
+  out[0] = '\0';
+  for (size_t i = 0; i < c->override_count && n < size; i++) {
+    mopt_id id = (mopt_id)c->overrides[i].parameter;
+    double per_si = 1;
+    const char *unit = mopt_options[id].si_unit;
+    for (size_t k = 0; k < c->campaign->vary_count; k++)
+      if (c->campaign->vary[k].parameter == (int)id && c->campaign->vary[k].shown_per_si != 1)
+        per_si = c->campaign->vary[k].shown_per_si, unit = mopt_options[id].bare_unit;
+    char name[48];
+    mopt_study_name(id, name, sizeof name);
+    int dimensionless = strcmp(unit, "1") == 0;
+    n += (size_t)snprintf(out + n, size - n, "%s%s %.6g%s%s", i ? ", " : "", name, c->overrides[i].value * per_si,
+                          dimensionless ? "" : " ", dimensionless ? "" : unit);
+  }
+}
+
 void scenario_setup_of(const cases_combination *c, const cases_study_options *o, scenario_setup *s) {
   memset(s, 0, sizeof *s);
   scenario_model(c, 0.0, o->drive, &s->model, &s->device);

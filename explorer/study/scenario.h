@@ -67,6 +67,10 @@ void scenario_apply_overrides(const cases_combination *comb, phys_model *model);
  * 25000 N/m", for a file name (for_file) "_pad_stiffness_N_per_m9e+05_spring_N_per_m25000". */
 void scenario_vary_text(const cases_combination *comb, int for_file, char *out, size_t size);
 
+/* The `vary:` point of combination comb for a title, each value in its option's unit as a study gives it
+ * ("pad_stiffness 3000 N/mm, guide_friction 2 N"), into out; "" without one. */
+void scenario_vary_title(const cases_combination *comb, char *out, size_t size);
+
 /* Fills *setup for `comb` under the study's options: scenario_model at speed 0, the solver's defaults
  * with the study's step and onset, the trace to analyse. (Kinematic masses are the plan's to set.) */
 void scenario_setup_of(const cases_combination *comb, const cases_study_options *options, scenario_setup *setup);

@@ -22,6 +22,7 @@ typedef struct {
   double *values; /* [SI unit of the parameter], count of them, distinct */
   size_t count;
   cases_loc loc;  /* of its key */
+  double shown_per_si; /* a value in the option's bare unit, as a study gives it: value x this ("N/mm" per "N/m") */
 } cases_vary;
 
 /* A model parameter set to one value in one combination (a point of the `vary:` grid). */

@@ -50,6 +50,8 @@ static cases_status read_values(ydoc *c, const units_system *sys, const yaml_nod
   if (count == 0) return ydoc_fail(c, n, "vary: %s: give at least one value", name);
   v->parameter = id;
   v->loc = ydoc_loc(n);
+  if (units_convert(sys, 1.0, mopt_options[id].si_unit, mopt_options[id].bare_unit, &v->shown_per_si, NULL, 0) != UNITS_OK)
+    v->shown_per_si = 1; /* shown in SI, as stored */
   v->values = calloc(count, sizeof *v->values);
   if (!v->values) return ydoc_no_memory(c);
   v->count = count;

@@ -485,7 +485,7 @@ static int open_store(sweep_ctx *x, const char *dir, int64_t *run_id) {
   return 0;
 }
 
-static int draw(sweep_ctx *x, const char *dir, sweep_report *rep);
+static int draw(sweep_ctx *x, const char *dir, const stables *tables, sweep_report *rep);
 
 /* Grid, conversions, speeds, exports and charts; stops early on an error or a stop request, leaving
  * x->phase at the phase it stopped in (SWEEP_PHASE_DONE when all ran). */
@@ -522,12 +522,20 @@ static void run_phases(sweep_ctx *x, const char *dir, sweep_report *rep) {
   }
   x->finished = 1;
   x->phase = SWEEP_PHASE_EXPORTS;
-  if (summary_write(x->db, x->study, &x->plan, dir, msg, sizeof msg) != 0) sweep_set_error(x, "%s", msg);
-  if (sweep_stop_requested(x)) return;
-  x->phase = SWEEP_PHASE_CHARTS;
-  /* an earlier run's report (of other numbers, maybe) would sit beside charts half redrawn after a stop */
-  if (!x->opt->no_charts && layout_path(dir, LAYOUT_REPORT, msg, sizeof msg) == 0) remove(msg);
-  if (x->opt->no_charts || draw(x, dir, rep)) x->phase = SWEEP_PHASE_DONE;
+  /* an uncertainty study's tables, summed up from the store once for the exports, the charts and the report */
+  stables tables;
+  if (stables_compute(&x->plan, x->db, &tables, msg, sizeof msg) != 0) {
+    sweep_set_error(x, "%s", msg);
+    return;
+  }
+  if (summary_write(x->db, x->study, &x->plan, &tables, dir, msg, sizeof msg) != 0) sweep_set_error(x, "%s", msg);
+  if (!sweep_stop_requested(x)) {
+    x->phase = SWEEP_PHASE_CHARTS;
+    /* an earlier run's report (of other numbers, maybe) would sit beside charts half redrawn after a stop */
+    if (!x->opt->no_charts && layout_path(dir, LAYOUT_REPORT, msg, sizeof msg) == 0) remove(msg);
+    if (x->opt->no_charts || draw(x, dir, &tables, rep)) x->phase = SWEEP_PHASE_DONE;
+  }
+  stables_free(&tables);
 }
 
 /* Steps the charts' progress: charts_sweep_options.on_chart. */
@@ -535,7 +543,7 @@ static void chart_drawn(void *context) { progress_step(&((sweep_ctx *)context)->
 
 /* The charts (charts/) and report.html of the finished sweep, each chart started only while no stop is
  * asked. Returns 1 when all are written, 0 when a stop request or an error cut it short. */
-static int draw(sweep_ctx *x, const char *dir, sweep_report *rep) {
+static int draw(sweep_ctx *x, const char *dir, const stables *tables, sweep_report *rep) {
   static const double m_h[2] = {1, 80}, m_r[2] = {1, 60}, v[2] = {0.05, 0.65}, p[2] = {0.5, 20};
   char msg[ERR - 64], charts[1100];
   charts_sweep_options co;
@@ -545,7 +553,8 @@ static int draw(sweep_ctx *x, const char *dir, sweep_report *rep) {
   co.stop = x->opt->stop;
   co.on_chart = chart_drawn;
   co.context = x;
-  x->chart_total = charts_sweep_count(&x->plan) + 2; /* and the two sensitivity maps */
+  co.p_map = &tables->p_map;
+  x->chart_total = charts_sweep_count(&x->plan, &co) + 2; /* and the two sensitivity maps */
   snprintf(charts, sizeof charts, "%s/charts", dir);
   progress_start(&x->bar, x->study->name, "charts", x->chart_total, x->opt->progress);
   int rc = charts_write_sweep(&x->plan, x->db, dir, &co, &rep->charts, msg, sizeof msg), done = 0;
@@ -554,12 +563,12 @@ static int draw(sweep_ctx *x, const char *dir, sweep_report *rep) {
     if (rc == 0) rep->charts += 2;
     progress_step(&x->bar, 2);
     size_t sobol = 0; /* an uncertainty study's Saltelli design: a chart per set-up */
-    if (rc == 0) rc = charts_write_sobol(&x->plan, x->db, dir, co.formats, &sobol, msg, sizeof msg);
+    if (rc == 0) rc = charts_write_sobol(&x->plan, &tables->sobol, dir, co.formats, &sobol, msg, sizeof msg);
     rep->charts += sobol;
   }
   progress_end(&x->bar);
   if (rc == 0 && !sweep_stop_requested(x)) {
-    rc = report_write(&x->plan, x->db, x->study, dir, msg, sizeof msg);
+    rc = report_write(&x->plan, x->db, x->study, tables, dir, msg, sizeof msg);
     done = rc == 0;
   }
   if (rc != 0) sweep_set_error(x, "%s", msg);
@@ -731,7 +740,9 @@ static int redraw_one(const cases_study *study, const char *dir, int threads, in
   } else {
     resume(&x, todo);
     remove_leftovers(dir);
-    if (!x.failed) draw(&x, dir, &rep);
+    stables tables;
+    if (!x.failed && stables_compute(&x.plan, x.db, &tables, why, sizeof why) != 0) sweep_set_error(&x, "%s", why);
+    else if (!x.failed) draw(&x, dir, &tables, &rep), stables_free(&tables);
   }
   free(todo);
   store_close(x.db, NULL, 0);
