@@ -64,6 +64,11 @@ add_executable(test_uncertainty test_uncertainty.c)
 target_include_directories(test_uncertainty PRIVATE ${CMOCKA_INCLUDE_DIR})
 target_link_libraries(test_uncertainty PRIVATE pfmd_study ${CMOCKA_LIBRARIES} ${MATH_LIBRARY})
 add_test(NAME uncertainty COMMAND test_uncertainty)
+# report: an uncertainty study's P(conservative) map against a hand count on a plan built by hand
+add_executable(test_pcons_map test_pcons_map.c)
+target_include_directories(test_pcons_map PRIVATE ${CMOCKA_INCLUDE_DIR})
+target_link_libraries(test_pcons_map PRIVATE pfmd_report ${CMOCKA_LIBRARIES} ${MATH_LIBRARY})
+add_test(NAME pcons_map COMMAND test_pcons_map)
 
 # explorer: permissible-speed root finding
 add_executable(test_speed_search test_speed_search.c)

@@ -305,6 +305,26 @@ vis_status vis_axes_set_range(vis_axes *ax, vis_axis axis, double min, double ma
   return vis_succeed(ax->fig);
 }
 
+vis_status vis_axes_set_ticks(vis_axes *ax, vis_axis axis, const double *values, const char *const *labels, size_t n) {
+  if (!ax) return VIS_ERR_INVALID;
+  if (axis != VIS_AXIS_X && axis != VIS_AXIS_Y) return vis_fail(ax->fig, VIS_ERR_INVALID, "ticks: unknown axis");
+  if (n > VIS_TICKS_MAX || (n && (!values || !labels)))
+    return vis_fail(ax->fig, VIS_ERR_INVALID, "ticks: give 0 to %d values, each with a label", VIS_TICKS_MAX);
+  for (size_t k = 0; k < n; k++)
+    if (!isfinite(values[k]) || !labels[k] || (k && !(values[k] > values[k - 1])))
+      return vis_fail(ax->fig, VIS_ERR_INVALID, "ticks: values must be finite and increasing, each with a label");
+  vis_ticks *t = n ? calloc(1, sizeof *t) : NULL;
+  if (n && !t) return vis_fail(ax->fig, VIS_ERR_NOMEM, "out of memory");
+  for (size_t k = 0; k < n; k++) {
+    t->value[k] = values[k];
+    snprintf(t->label[k], sizeof t->label[k], "%s", labels[k]);
+  }
+  if (t) t->count = (int)n;
+  free(ax->given_ticks[axis]);
+  ax->given_ticks[axis] = t;
+  return vis_succeed(ax->fig);
+}
+
 vis_status vis_axes_set_legend(vis_axes *ax, vis_legend_position position) {
   if (!ax) return VIS_ERR_INVALID;
   if ((int)position < 0 || position > VIS_LEGEND_BELOW)

@@ -118,6 +118,11 @@ vis_status vis_axes_set_scale(vis_axes *ax, vis_axis axis, vis_scale scale);
  * VIS_ERR_LOG_DOMAIN when a given end is not positive on a log axis. */
 vis_status vis_axes_set_range(vis_axes *ax, vis_axis axis, double min, double max);
 vis_status vis_axes_set_legend(vis_axes *ax, vis_legend_position position);
+/* Replaces the automatic ticks of an axis by n (at most 64) given ones: at values[k] (finite, increasing),
+ * labelled labels[k] (markup, cut to 39 bytes; copied) - e.g. the names of categories drawn at 0, 1, 2, ...
+ * Ticks outside the axis' range are not drawn; labels are drawn as given, so keep them short enough not to
+ * touch. n 0 restores the automatic ticks. VIS_ERR_INVALID for bad values or a missing label. */
+vis_status vis_axes_set_ticks(vis_axes *ax, vis_axis axis, const double *values, const char *const *labels, size_t n);
 
 /* ---- series (each returns VIS_OK, VIS_ERR_INVALID, VIS_ERR_NO_DATA or VIS_ERR_NOMEM) ---- */
 

@@ -300,9 +300,27 @@ static int tick_texts(vis_ctx *c, const vis_ticks *t, vis_text_line **out) {
   return t->count;
 }
 
+/* The given ticks (vis_axes_set_ticks) that lie within [lo, hi], and their labels. */
+static void given_ticks(vis_ctx *c, const vis_ticks *given, double lo, double hi, vis_ticks *ticks,
+                        vis_text_line **labels) {
+  memset(ticks, 0, sizeof *ticks);
+  for (int k = 0; k < given->count; k++)
+    if (given->value[k] >= lo && given->value[k] <= hi) {
+      ticks->value[ticks->count] = given->value[k];
+      memcpy(ticks->label[ticks->count], given->label[k], sizeof ticks->label[0]);
+      ticks->count++;
+    }
+  tick_texts(c, ticks, labels);
+}
+
+/* The ticks of an axis: the given ones, else the most round-number ticks whose labels do not touch. */
 static vis_status choose_ticks(vis_ctx *c, vis_scale sc, double lo, double hi, double p0, double p1, int vertical,
-                               vis_ticks *ticks, vis_text_line **labels) {
+                               const vis_ticks *given, vis_ticks *ticks, vis_text_line **labels) {
   const vis_theme *th = c->th;
+  if (given) {
+    given_ticks(c, given, lo, hi, ticks, labels);
+    return VIS_OK;
+  }
   double length = fabs(p1 - p0);
   double per = vertical ? th->tick_size * 3.0 : th->tick_size * 4.5;
   int most = (int)vis_clamp(floor(length / per) + 1, 2, vertical ? 12 : 16);
@@ -429,7 +447,7 @@ static vis_status layout_right(vis_ctx *c, vis_layout *L, vis_box p, double *rig
   *right = 0.6 * th->tick_size;
   L->heat = L->has_data ? colorbar_series(L->ax) : NULL;
   if (L->heat) {
-    vis_status st = choose_ticks(c, VIS_SCALE_LINEAR, L->heat->z_lo, L->heat->z_hi, p.b, p.t, 1, &L->bar_ticks,
+    vis_status st = choose_ticks(c, VIS_SCALE_LINEAR, L->heat->z_lo, L->heat->z_hi, p.b, p.t, 1, NULL, &L->bar_ticks,
                                  L->bar_tick_text);
     if (st != VIS_OK) return st;
     L->bar_tick_width = 0.0;
@@ -452,7 +470,8 @@ static vis_status layout_columns(vis_ctx *c, vis_layout *L, vis_box *p, double r
   const vis_axes *ax = L->ax;
   double gap = 0.6 * th->label_size;
   double tick_gap = th->tick_length + 0.35 * th->tick_size;
-  vis_status st = choose_ticks(c, ax->scale[1], L->lo[1], L->hi[1], p->b, p->t, 1, &L->ticks[1], L->tick_text[1]);
+  vis_status st = choose_ticks(c, ax->scale[1], L->lo[1], L->hi[1], p->b, p->t, 1, ax->given_ticks[1], &L->ticks[1],
+                               L->tick_text[1]);
   if (st != VIS_OK) return st;
   double yw = 0.0;
   for (int k = 0; k < L->ticks[1].count; k++) yw = fmax(yw, L->tick_text[1][k]->width);
@@ -464,7 +483,8 @@ static vis_status layout_columns(vis_ctx *c, vis_layout *L, vis_box *p, double r
     p->r = mid + 20.0;
   }
   for (int pass = 0; pass < 2; pass++) {
-    st = choose_ticks(c, ax->scale[0], L->lo[0], L->hi[0], p->l, p->r, 0, &L->ticks[0], L->tick_text[0]);
+    st = choose_ticks(c, ax->scale[0], L->lo[0], L->hi[0], p->l, p->r, 0, ax->given_ticks[0], &L->ticks[0],
+                      L->tick_text[0]);
     if (st != VIS_OK) return st;
     if (pass == 1 || L->heat || (L->legend == VIS_LEGEND_OUTSIDE_RIGHT && L->legend_count)) break;
     vis_transform tf;

@@ -86,5 +86,7 @@ void vis_axes_free(vis_axes *ax) {
   free(ax->title);
   free(ax->label[0]);
   free(ax->label[1]);
+  free(ax->given_ticks[0]);
+  free(ax->given_ticks[1]);
   free(ax);
 }

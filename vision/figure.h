@@ -9,6 +9,7 @@
 #include <stddef.h>
 
 #include "vision/contour.h"
+#include "vision/ticks.h"
 #include "vision/types.h"
 
 typedef enum {
@@ -61,6 +62,7 @@ struct vis_axes {
   vis_legend_position legend;
   int grid;
   int reference_lines_in_range;
+  vis_ticks *given_ticks[2];         /* NULL: automatic; else these ticks and labels (vis_axes_set_ticks) */
   vis_series *series;
   size_t series_count, series_capacity;
 };

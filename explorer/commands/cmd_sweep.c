@@ -87,13 +87,13 @@ static void print_help(void) {
          "report; results are the same for any number of ranks and threads (--threads is per rank).\n\n"
          "Writes DIR/results.sqlite (every scenario, impact, conversion and speed; read it with\n"
          "'sqlite3'), results.csv, permissible_speeds.csv, summary.json, charts/ and report.html; a study\n"
-         "with `uncertainty:` also uncertainty.csv (and sobol.csv with `sobol: true`; README). A rerun\n"
-         "reuses exactly the stored results whose parameters (study options and case-file values, resolved)\n"
-         "are unchanged and simulates the rest; the exports and the report hold the current study only. One\n"
-         "sweep per output folder: a second one stops at once (results.lock names the process). Ctrl-C\n"
-         "(SIGINT) or SIGTERM stops any phase within a second after storing what has finished, says what is\n"
-         "stored and records the run as interrupted; run the same command again to continue (a second\n"
-         "signal ends it at once). Exit status: 0 done, 130 stopped by SIGINT, 143 by SIGTERM, 1 runtime\n"
+         "with `uncertainty:` also uncertainty.csv and p_conservative_map.csv (and sobol.csv with `sobol:\n"
+         "true`; README). A rerun reuses exactly the stored results whose parameters (study options and\n"
+         "case-file values, resolved) are unchanged and simulates the rest; the exports and the report hold\n"
+         "the current study only. One sweep per output folder: a second one stops at once (results.lock\n"
+         "names the process). Ctrl-C (SIGINT) or SIGTERM stops any phase within a second after storing what\n"
+         "has finished, says what is stored and records the run as interrupted; run the same command again\n"
+         "to continue (a second signal ends it at once). Exit status: 0 done, 130 stopped by SIGINT, 143 by SIGTERM, 1 runtime\n"
          "failure (also: the folder in use, a damaged store), 2 bad input.\n",
          PROGRESS_LINE_INTERVAL, SWEEP_PLAN_DEFAULT_MAX_SCENARIOS);
 }
@@ -271,7 +271,8 @@ static void print_summary(const cases_study *study, const sweep_report *r) {
   if (db) print_comparison(study, db, r->output_dir);
   store_close(db, NULL, 0);
   printf("results in %s/: results.sqlite, results.csv, permissible_speeds.csv, summary.json", r->output_dir);
-  if (study->uncertainty) printf(", uncertainty.csv%s", study->uncertainty->sobol ? ", sobol.csv" : "");
+  if (study->uncertainty)
+    printf(", uncertainty.csv%s, p_conservative_map.csv", study->uncertainty->sobol ? ", sobol.csv" : "");
   if (r->charts) printf(", report.html and %zu charts in charts/", r->charts);
   for (size_t i = 0; i < study->companion_count; i++)
     printf("%s %s/", i ? "," : "; companion studies in", study->companions[i].name);

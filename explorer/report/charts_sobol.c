@@ -16,9 +16,17 @@
 /* The bars of one conversion's rows (rows[k], k < n: one free mass each) in panel col. */
 static void panel(vis_figure *fig, int col, const sweep_plan *p, const sobrep_table *t, const sobrep_row *const *rows,
                   size_t n, const double range[2], const char *title) {
-  vis_axes *ax = charts_axes(fig, 0, col, title, "uncertain parameter (named above its bars)", "Sobol' index [-]");
+  vis_axes *ax = charts_axes(fig, 0, col, title, "uncertain parameter", "Sobol' index [-]");
   size_t d = t->design->count;
   vis_axes_set_range(ax, VIS_AXIS_X, -0.6, (double)d - 0.4);
+  char names[CASES_MAX_UNCERTAIN][48];
+  const char *labels[CASES_MAX_UNCERTAIN];
+  double at[CASES_MAX_UNCERTAIN];
+  for (size_t i = 0; i < d; i++) { /* the categories: one tick per parameter, under its group of bars */
+    mopt_study_name((mopt_id)t->design->parameters[i].parameter, names[i], sizeof names[i]);
+    labels[i] = names[i], at[i] = (double)i;
+  }
+  vis_axes_set_ticks(ax, VIS_AXIS_X, at, labels, d);
   vis_axes_set_range(ax, VIS_AXIS_Y, range[0], range[1]);
   vis_axes_set_legend(ax, VIS_LEGEND_BELOW);
   double width = 0.8 / (double)(n ? n : 1);
@@ -36,11 +44,6 @@ static void panel(vis_figure *fig, int col, const sweep_plan *p, const sobrep_ta
       if (isfinite(rows[k]->first[i])) vis_plot(ax, &xm, &first, 1, &dot);
       bar.label = NULL; /* one legend entry per free mass */
     }
-  }
-  for (size_t i = 0; i < d; i++) {
-    char name[48];
-    mopt_study_name((mopt_id)t->design->parameters[i].parameter, name, sizeof name);
-    vis_text(ax, (double)i, range[1] - 0.08, name, VIS_ANCHOR_CENTER, VIS_OKABE_BLACK);
   }
   char note[160];
   snprintf(note, sizeof note, "%zu x (%zu + 2) samples; S above ST: sampling noise", t->design->samples, d);
@@ -60,13 +63,13 @@ static int draw_setup(const sweep_plan *p, const sobrep_table *t, size_t first_r
     if (n[m] == 64) return err_set(msg, size, -1, "a Sobol' chart of more than 64 free masses: too many bars");
     by_method[m][n[m]++] = &t->rows[k];
   }
-  double range[2] = {0, 1.2}; /* one scale for both panels, wide enough for every estimate (none clipped) */
+  double range[2] = {0, 1.05}; /* one scale for both panels, wide enough for every estimate (none clipped) */
   for (int m = 0; m < 2; m++)
     for (size_t k = 0; k < n[m]; k++)
       for (size_t i = 0; i < t->design->count; i++) {
         const double v[2] = {by_method[m][k]->first[i], by_method[m][k]->total[i]};
         for (int j = 0; j < 2; j++)
-          if (isfinite(v[j])) range[0] = fmin(range[0], v[j] - 0.05), range[1] = fmax(range[1], v[j] + 0.2);
+          if (isfinite(v[j])) range[0] = fmin(range[0], v[j] - 0.05), range[1] = fmax(range[1], v[j] + 0.1);
       }
   char title[600], vary[256], name[CHARTS_NAME_SIZE], path[2400];
   scenario_vary_title(setup, vary, sizeof vary);

@@ -94,10 +94,64 @@ static void test_svg_line_width_as_raster(void **state) {
   vis_figure_free(fig);
 }
 
+/* The x of the <text> whose run is exactly `label` (its baseline-left), or NAN when the SVG has none. */
+static double label_x(const char *svg, const char *label) {
+  char run[96];
+  snprintf(run, sizeof run, ">%s</tspan>", label);
+  const char *at = strstr(svg, run), *t = NULL;
+  for (const char *p = svg; at && (p = strstr(p, "<text transform=\"translate(")) && p < at; p++) t = p;
+  return t ? strtod(t + strlen("<text transform=\"translate("), NULL) : NAN;
+}
+
+/* Given ticks (vis_axes_set_ticks): category names under their bars instead of numbers, one outside the
+ * range left out, bad ones refused, and n 0 bringing the automatic ticks back. */
+static void test_given_ticks(void **state) {
+  (void)state;
+  vis_figure *fig = vis_figure_create(900, 500);
+  vis_axes_options o;
+  vis_axes_options_default(&o);
+  o.x_min = -0.6, o.x_max = 2.4;
+  vis_axes *ax = vis_axes_create(fig, &o);
+  double x[] = {-0.3, 0.3, 0.7, 1.3, 1.7, 2.3}, y[] = {20, 20, 80, 80, 10, 10}; /* y ticks 20, 40 ...: no "0.5" of their own */
+  assert_int_equal(vis_plot(ax, x, y, 6, NULL), VIS_OK);
+  const double at[] = {0, 1, 2, 5};
+  const char *names[] = {"pad_stiffness", "guide_friction", "joint_stiffness", "outside"};
+  double bad[] = {0, 0};
+  assert_int_equal(vis_axes_set_ticks(ax, VIS_AXIS_X, bad, names, 2), VIS_ERR_INVALID); /* not increasing */
+  const char *missing[] = {"a", NULL};
+  assert_int_equal(vis_axes_set_ticks(ax, VIS_AXIS_X, at, missing, 2), VIS_ERR_INVALID);
+  assert_int_equal(vis_axes_set_ticks(ax, (vis_axis)2, at, names, 2), VIS_ERR_INVALID);
+  assert_int_equal(vis_axes_set_ticks(ax, VIS_AXIS_X, at, names, 4), VIS_OK);
+  unsigned char *svg = NULL;
+  size_t n = 0;
+  char msg[256];
+  assert_int_equal(vis_figure_svg(fig, &svg, &n, msg, sizeof msg), VIS_OK);
+  const char *text = (const char *)svg;
+  double left[3];
+  for (int k = 0; k < 3; k++) {
+    double px, py;
+    left[k] = label_x(text, names[k]);
+    assert_int_equal(vis_axes_data_to_pixel(ax, at[k], 50, &px, &py), VIS_OK);
+    /* centred under its tick: starts left of it by about half its width (13-15 characters) */
+    assert_true(left[k] < px && px - left[k] > 30 && px - left[k] < 120);
+  }
+  assert_true(left[0] < left[1] && left[1] < left[2]);
+  assert_null(strstr(text, ">outside</tspan>"));   /* outside the range: not drawn */
+  assert_null(strstr(text, ">0.5</tspan>"));       /* no automatic number beside the names */
+  vis_free(svg);
+  assert_int_equal(vis_axes_set_ticks(ax, VIS_AXIS_X, NULL, NULL, 0), VIS_OK); /* automatic again */
+  assert_int_equal(vis_figure_svg(fig, &svg, &n, msg, sizeof msg), VIS_OK);
+  assert_null(strstr((const char *)svg, ">guide_friction</tspan>"));
+  assert_non_null(strstr((const char *)svg, ">0.5</tspan>"));
+  vis_free(svg);
+  vis_figure_free(fig);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_svg_from_the_display_list),
       cmocka_unit_test(test_svg_line_width_as_raster),
+      cmocka_unit_test(test_given_ticks),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
