@@ -4,7 +4,10 @@
 # tolerance zero-width the samples are the deterministic scenario (P 0 or 1 as its conservative flag, the
 # percentiles its speed); the same seed gives byte-identical files with 1 and 2 threads and after a kill -9
 # and a resume; another seed other samples; bad blocks are errors naming file and key; with `sobol: true`
-# sobol.csv, summary.json's sobol and a chart per set-up (item 4), a zero-width tolerance's indices 0.
+# sobol.csv, summary.json's sobol and a chart per set-up (item 4), a zero-width tolerance's indices 0;
+# p_conservative_map.csv (P(conservative) per set-up, free mass and speed) as a hand count of results.csv's
+# conversions of samples 1..n, the deterministic dx_abs >= 0 with zero-width tolerances, its chart beside
+# sample 1's Δx_rel map in report.html.
 set -u
 exe=${1:?usage: cli_uncertainty.sh PATH/TO/pfmd-explorer CASES_DIR}
 cases=${2:?usage: cli_uncertainty.sh PATH/TO/pfmd-explorer CASES_DIR}
@@ -89,6 +92,44 @@ check "percentiles ordered, P(conservative) in [0, 1] and as the samples' flags,
   "grep -qx ok '$tmp/check.out' || { cat '$tmp/check.out'; false; }"
 check "report.html has the uncertainty table" "grep -q '<h2>Uncertainty: 24 samples</h2>' '$tmp/a/report.html'"
 
+# P(conservative) over speed x free mass (p_conservative_map.csv): in [0, 1], counted as a hand count of
+# results.csv's own conversions (dx_abs >= 0) of samples 0..n-1; the listed samples_* from the file sum up
+map_check='
+import csv, sys
+def hand(out, samples):
+    res = list(csv.DictReader(open(out + "/results.csv")))
+    rows = list(csv.DictReader(open(out + "/p_conservative_map.csv")))
+    assert open(out + "/p_conservative_map.csv").readline().strip() == ("robot,payload_kg,device,body_area,"
+        "free_mass_kg,speed_mm_s,method,samples_compared,samples_conservative,p_conservative")
+    speeds = sorted({float(r["speed_mm_s"]) for r in res})
+    masses = sorted({r["free_mass_kg"] for r in res if r["free_mass_kg"] != "0"})
+    areas = sorted({r["body_area"] for r in res})
+    assert len(rows) == len(areas) * len(masses) * len(speeds) * 2, len(rows)
+    for r in rows:
+        col = "dx_abs_N" if r["method"] == "converted" else "dx_abs_triangle_N"
+        cells = [x for x in res if x["body_area"] == r["body_area"] and x["free_mass_kg"] == r["free_mass_kg"]
+                 and float(x["speed_mm_s"]) == float(r["speed_mm_s"]) and int(x["sample_index"]) < samples
+                 and x[col] != ""]
+        yes = sum(float(x[col]) >= 0 for x in cells)
+        assert int(r["samples_compared"]) == len(cells) and int(r["samples_conservative"]) == yes, (r, len(cells), yes)
+        p = float(r["p_conservative"])
+        assert 0 <= p <= 1 and abs(p - yes / len(cells)) < 1e-15, r
+    return rows
+'
+python3 - "$tmp/a" >"$tmp/map.out" 2>&1 <<PY
+$map_check
+rows = hand(sys.argv[1], 24)
+assert all(r["samples_compared"] == "24" for r in rows)
+print("ok", len(rows))
+PY
+check "p_conservative_map.csv: P(conservative) per cell in [0, 1], as a hand count from results.csv" \
+  "grep -q '^ok 48' '$tmp/map.out' || { cat '$tmp/map.out'; false; }"
+check "report.html: sample 1's Δx_rel map beside the P(conservative) map, per set-up" \
+  "for a in 8 25; do [[ -s $tmp/a/charts/p_conservative_UR10e_10.2kg_KOLROBOT_area\$a.svg && -s $tmp/a/charts/conservativeness_UR10e_10.2kg_KOLROBOT_area\$a.svg ]] &&
+     grep -A3 '<div class=pair>' $tmp/a/report.html | grep -q \"p_conservative_UR10e_10.2kg_KOLROBOT_area\$a\" || exit 1; done;
+   grep -q 'sample 1 of 24' $tmp/a/charts/conservativeness_UR10e_10.2kg_KOLROBOT_area8.svg &&
+   grep -q 'P(conservative) \[-\] (share of samples, n = 24)' $tmp/a/charts/p_conservative_UR10e_10.2kg_KOLROBOT_area8.svg"
+
 # the same seed: byte-identical files with 1 thread, and after a kill -9 and a resume
 "$exe" sweep "$tmp/mc.yaml" --threads 1 --quiet --no-charts --output "$tmp/b" >/dev/null 2>&1
 for f in uncertainty.csv permissible_speeds.csv results.csv; do
@@ -152,6 +193,23 @@ print("ok", sorted(seen))
 PY
 check "zero-width tolerances give the deterministic speeds and P(conservative) 0 or 1" \
   "grep -q '^ok' '$tmp/zero.out' || { cat '$tmp/zero.out'; false; }"
+python3 - "$tmp/z" "$tmp/det" >"$tmp/zmap.out" 2>&1 <<PY
+$map_check
+rows = hand(sys.argv[1], 5)
+det = list(csv.DictReader(open(sys.argv[2] + "/results.csv")))
+seen = set()
+for r in rows:
+    col = "dx_abs_N" if r["method"] == "converted" else "dx_abs_triangle_N"
+    d = [x for x in det if x["body_area"] == r["body_area"] and x["free_mass_kg"] == r["free_mass_kg"]
+         and float(x["speed_mm_s"]) == float(r["speed_mm_s"])]
+    assert len(d) == 1 and r["samples_compared"] == "5", (r, d)
+    want = 1.0 if float(d[0][col]) >= 0 else 0.0
+    assert float(r["p_conservative"]) == want, (r, d[0][col])
+    seen.add(want)
+print("ok", sorted(seen))
+PY
+check "zero-width tolerances: the map is the deterministic study's dx_abs >= 0, 0 or 1 at every cell" \
+  "grep -q '^ok' '$tmp/zmap.out' || { cat '$tmp/zmap.out'; false; }"
 
 # bad blocks: status 2, the file and the key
 bad() { # $1: what, $2: the block's parameters line, $3: expected text
@@ -208,6 +266,14 @@ print("ok")
 PY
 check "sobol.csv and summary.json: indices in range, zero for a zero-width tolerance" \
   "grep -qx ok '$tmp/sobol.out' || { cat '$tmp/sobol.out'; false; }"
+python3 - "$tmp/s" >"$tmp/smap.out" 2>&1 <<PY
+$map_check
+rows = hand(sys.argv[1], 12)  # the design's A rows only, not Saltelli's 48 others
+assert all(r["samples_compared"] == "12" for r in rows)
+print("ok")
+PY
+check "p_conservative_map.csv of a Sobol' design counts samples 1..n only" \
+  "grep -qx ok '$tmp/smap.out' || { cat '$tmp/smap.out'; false; }"
 check "a Sobol' chart per set-up, shown in report.html" \
   "[[ -s '$tmp/s/charts/sobol_UR10e_10.2kg_KOLROBOT_area8.svg' && -s '$tmp/s/charts/sobol_UR10e_10.2kg_KOLROBOT_area25.svg' ]] &&
    grep -q 'sobol_UR10e_10.2kg_KOLROBOT_area25' '$tmp/s/report.html'"

@@ -10,6 +10,7 @@
  * on every sample, and one symmetric colour scale shared by the p and p_app panels.
  */
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -245,7 +246,7 @@ static void share_labels(vis_axes *ax, const pcmap_setup *s, const double *y, co
 int charts_draw_p_map(const sweep_plan *p, const pcmap_setup *s, const char *path, int formats, char *msg,
                       size_t size) {
   if (!charts_has_p_map(p, s)) return 1; /* not a map */
-  size_t cells = s->masses * s->speeds, missing = 0, n = p->combs[s->fixed].campaign->uncertainty->samples;
+  size_t cells = s->masses * s->speeds, missing = 0, fewest = SIZE_MAX, n = p->combs[s->fixed].campaign->uncertainty->samples;
   double y[PCMAP_MAX_MASSES], *z[2] = {malloc(cells * sizeof(double)), malloc(cells * sizeof(double))};
   vis_figure *fig = z[0] && z[1] ? vis_figure_create(CHARTS_W, CHARTS_H * 3 / 4) : NULL;
   if (!fig) return free(z[0]), free(z[1]), charts_out_of_memory(msg, size);
@@ -255,6 +256,8 @@ int charts_draw_p_map(const sweep_plan *p, const pcmap_setup *s, const char *pat
       for (int m = 0; m < 2; m++) {
         z[m][j * s->speeds + i] = pcmap_share(s, m, j, i);
         missing += !isfinite(z[m][j * s->speeds + i]);
+        size_t known = s->compared[m][j * s->speeds + i];
+        if (known && known < fewest) fewest = known;
       }
   }
   char title[512], setup[400], bar[96];
@@ -268,10 +271,15 @@ int charts_draw_p_map(const sweep_plan *p, const pcmap_setup *s, const char *pat
   vis_figure_set_grid(fig, 1, 2);
   static const char *const PANELS[2] = {"with p: cell = % of samples with F_{conv} \xe2\x89\xa5 F_{free}",
                                         "with p_{app}: cell = % of samples with F_{conv} \xe2\x89\xa5 F_{free}"};
+  char note[200] = "";
+  if (missing) snprintf(note, sizeof note, "grey, \"none\": no sample's conversion known there");
+  if (fewest < n) /* a share of fewer samples is coarser: said, the counts are in p_conservative_map.csv */
+    snprintf(note + strlen(note), sizeof note - strlen(note), "%ssome cells rest on only %zu of the %zu samples",
+             missing ? "\n" : "", fewest, n);
   for (int m = 0; m < 2; m++) {
     vis_axes *ax = map_axes(fig, m, PANELS[m], s->speed_mm_s, s->speeds, y, s->masses, z[m], &o, NULL);
     if (ax) share_labels(ax, s, y, z[m]);
-    if (ax && missing) vis_note(ax, "grey, \"none\": no sample's conversion known there");
+    if (ax && note[0]) vis_note(ax, note);
   }
   free(z[0]);
   free(z[1]);

@@ -8,7 +8,6 @@
 #include <string.h>
 
 #include "base/error.h"
-#include "explorer/io/outfile.h"
 #include "explorer/report/charts_draw.h"
 #include "explorer/report/uncertainty_report.h"
 #include "explorer/store/method.h"
@@ -105,23 +104,17 @@ const pcmap_setup *pcmap_find(const pcmap_table *t, size_t fixed) {
   return NULL;
 }
 
-typedef struct {
-  const sweep_plan *plan;
-  const pcmap_table *table;
-} csv_job;
-
-static int write_csv(FILE *f, void *data, char *msg, size_t size) {
-  (void)msg, (void)size;
-  const csv_job *job = data;
+static int write_csv(FILE *f, const sweep_plan *p, const void *table) {
+  const pcmap_table *t = table;
   static const store_method METHODS[2] = {STORE_METHOD_CONVERTED, STORE_METHOD_CONVERTED_TRIANGLE};
-  uncrep_setup_header(f, job->plan);
+  uncrep_setup_header(f, p);
   fputs(",speed_mm_s,method,samples_compared,samples_conservative,p_conservative\n", f);
-  for (size_t k = 0; k < job->table->count; k++) {
-    const pcmap_setup *s = &job->table->setups[k];
+  for (size_t k = 0; k < t->count; k++) {
+    const pcmap_setup *s = &t->setups[k];
     for (size_t j = 0; j < s->masses; j++)
       for (size_t i = 0; i < s->speeds; i++)
         for (int m = 0; m < 2; m++) {
-          uncrep_setup_cells(f, job->plan, &job->plan->combs[s->free_comb[j]]);
+          uncrep_setup_cells(f, p, &p->combs[s->free_comb[j]]);
           fputc(',', f);
           uncrep_cell(f, s->speed_mm_s[i]);
           size_t cell = j * s->speeds + i;
@@ -130,13 +123,9 @@ static int write_csv(FILE *f, void *data, char *msg, size_t size) {
           fputc('\n', f);
         }
   }
-  return ferror(f) ? -1 : 0;
+  return 0;
 }
 
 int pcmap_write_csv(const sweep_plan *p, const pcmap_table *t, const char *dir, char *msg, size_t size) {
-  char path[2048];
-  if (t->samples == 0) return 0;
-  layout_path(dir, LAYOUT_P_CONSERVATIVE_CSV, path, sizeof path);
-  csv_job job = {p, t};
-  return outfile_write(path, write_csv, &job, msg, size);
+  return t->samples ? uncrep_write_table(p, t, LAYOUT_P_CONSERVATIVE_CSV, write_csv, dir, msg, size) : 0;
 }

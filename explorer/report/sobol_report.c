@@ -7,7 +7,6 @@
 
 #include "base/error.h"
 #include "explorer/io/json.h"
-#include "explorer/io/outfile.h"
 #include "explorer/report/uncertainty_report.h"
 #include "explorer/study/layout.h"
 #include "explorer/study/model_params.h"
@@ -80,23 +79,17 @@ void sobrep_free(sobrep_table *t) {
   memset(t, 0, sizeof *t);
 }
 
-typedef struct {
-  const sweep_plan *plan;
-  const sobrep_table *table;
-} csv_job;
-
-static int write_csv(FILE *f, void *data, char *msg, size_t size) {
-  (void)msg, (void)size;
-  const csv_job *job = data;
-  const cases_uncertainty *u = job->table->design;
-  uncrep_setup_header(f, job->plan);
+static int write_csv(FILE *f, const sweep_plan *p, const void *table) {
+  const sobrep_table *t = table;
+  const cases_uncertainty *u = t->design;
+  uncrep_setup_header(f, p);
   fputs(",method,output,rows_used,variance,parameter,first_order,total\n", f);
-  for (size_t k = 0; k < job->table->count; k++) {
-    const sobrep_row *r = &job->table->rows[k];
+  for (size_t k = 0; k < t->count; k++) {
+    const sobrep_row *r = &t->rows[k];
     for (size_t i = 0; i < u->count; i++) {
       char column[48];
       mopt_column_name((mopt_id)u->parameters[i].parameter, column, sizeof column);
-      uncrep_setup_cells(f, job->plan, &job->plan->combs[r->comb]);
+      uncrep_setup_cells(f, p, &p->combs[r->comb]);
       fprintf(f, ",%s,speed_error_rel,%zu,", store_method_name(r->method), r->used);
       uncrep_cell(f, r->variance);
       fprintf(f, ",%s,", column);
@@ -106,15 +99,11 @@ static int write_csv(FILE *f, void *data, char *msg, size_t size) {
       fputc('\n', f);
     }
   }
-  return ferror(f) ? -1 : 0;
+  return 0;
 }
 
 int sobrep_write_csv(const sweep_plan *p, const sobrep_table *t, const char *dir, char *msg, size_t size) {
-  char path[2048];
-  if (t->count == 0) return 0;
-  layout_path(dir, LAYOUT_SOBOL_CSV, path, sizeof path);
-  csv_job job = {p, t};
-  return outfile_write(path, write_csv, &job, msg, size);
+  return t->count ? uncrep_write_table(p, t, LAYOUT_SOBOL_CSV, write_csv, dir, msg, size) : 0;
 }
 
 cJSON *sobrep_json(const sweep_plan *p, const sobrep_table *t) {

@@ -169,19 +169,33 @@ void uncrep_setup_cells(FILE *f, const sweep_plan *p, const cases_combination *c
 
 typedef struct {
   const sweep_plan *plan;
-  const uncrep_table *table;
+  const void *table;
+  uncrep_csv_rows rows;
 } csv_job;
 
-static int write_csv(FILE *f, void *data, char *msg, size_t size) {
+static int write_job(FILE *f, void *data, char *msg, size_t size) {
   (void)msg, (void)size;
   const csv_job *job = data;
-  uncrep_setup_header(f, job->plan);
+  return job->rows(f, job->plan, job->table) != 0 || ferror(f) ? -1 : 0;
+}
+
+int uncrep_write_table(const sweep_plan *p, const void *table, layout_file file, uncrep_csv_rows rows, const char *dir,
+                       char *msg, size_t size) {
+  char path[2048];
+  layout_path(dir, file, path, sizeof path);
+  csv_job job = {p, table, rows};
+  return outfile_write(path, write_job, &job, msg, size);
+}
+
+static int write_csv(FILE *f, const sweep_plan *p, const void *table) {
+  const uncrep_table *t = table;
+  uncrep_setup_header(f, p);
   fputs(",method,samples,samples_without_speed,samples_extrapolated,speed_p05_mm_s,speed_p50_mm_s,speed_p95_mm_s,"
         "p_conservative,p_conservative_samples\n", f);
-  for (size_t k = 0; k < job->table->count; k++) {
-    const uncrep_row *r = &job->table->rows[k];
+  for (size_t k = 0; k < t->count; k++) {
+    const uncrep_row *r = &t->rows[k];
     int conversion = store_method_info_of(r->method)->conversion;
-    uncrep_setup_cells(f, job->plan, &job->plan->combs[r->comb]);
+    uncrep_setup_cells(f, p, &p->combs[r->comb]);
     fprintf(f, ",%s,%zu,%zu,%zu,", store_method_name(r->method), r->samples, r->no_speed, r->extrapolated);
     uncrep_cell(f, r->p05), fputc(',', f), uncrep_cell(f, r->p50), fputc(',', f), uncrep_cell(f, r->p95), fputc(',', f);
     if (conversion && r->compared) uncrep_cell(f, (double)r->conservative / (double)r->compared);
@@ -189,15 +203,11 @@ static int write_csv(FILE *f, void *data, char *msg, size_t size) {
     else fputc(',', f);
     fputc('\n', f);
   }
-  return ferror(f) ? -1 : 0;
+  return 0;
 }
 
 int uncrep_write_csv(const sweep_plan *p, const uncrep_table *t, const char *dir, char *msg, size_t size) {
-  char path[2048];
-  if (t->samples == 0) return 0;
-  layout_path(dir, LAYOUT_UNCERTAINTY_CSV, path, sizeof path);
-  csv_job job = {p, t};
-  return outfile_write(path, write_csv, &job, msg, size);
+  return t->samples ? uncrep_write_table(p, t, LAYOUT_UNCERTAINTY_CSV, write_csv, dir, msg, size) : 0;
 }
 
 /* ---- summary.json and report.html --------------------------------------------------------------- */

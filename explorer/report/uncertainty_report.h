@@ -16,6 +16,7 @@
 #include <cjson/cJSON.h>
 
 #include "explorer/store/store.h"
+#include "explorer/study/layout.h"
 #include "explorer/study/sweep_plan.h"
 
 /* One group and method. */
@@ -81,6 +82,14 @@ size_t uncrep_plan_varied(const sweep_plan *plan, int *ids);
  * parameters; and the cells of combination c's group under them. */
 void uncrep_setup_header(FILE *f, const sweep_plan *plan);
 void uncrep_setup_cells(FILE *f, const sweep_plan *plan, const cases_combination *c);
+
+/* Writes the rows of a plan's table (header included) to f; returns 0 (a write error shows in f's flag). */
+typedef int (*uncrep_csv_rows)(FILE *f, const sweep_plan *plan, const void *table);
+
+/* Writes DIR/`file` whole or not at all with rows(f, plan, table): the CSVs of the uncertainty tables.
+ * Returns 0, or -1 with msg. */
+int uncrep_write_table(const sweep_plan *plan, const void *table, layout_file file, uncrep_csv_rows rows, const char *dir,
+                       char *msg, size_t msg_size);
 
 /* A CSV number: the shortest %g that reads back to the same double; nothing for a non-finite one. */
 void uncrep_cell(FILE *f, double x);
