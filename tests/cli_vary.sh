@@ -91,7 +91,12 @@ check "the varied values change the physics as expected and the study's material
   "grep -qx ok '$tmp/check.out' || { cat '$tmp/check.out'; false; }"
 check "the charts are named by the grid point" \
   "ls '$tmp/out/charts' | grep -q '^force_speed_UR10e_10.2kg_KOLROBOT_area8_pad_stiffness_N_per_m3e06_free12kg.svg$'"
-check "report.html names the grid point in the set-up" "grep -q 'pad_stiffness 3e+06 N/m' '$tmp/out/report.html'"
+check "report.html names the grid point in each set-up's heading, in the option's unit as the study gives it" \
+  "grep -q '<h3>UR10e 10.2 kg, KOLROBOT, sternum (area 8: 25 N/mm + SH70); pad_stiffness 3000 N/mm</h3>' '$tmp/out/report.html' &&
+   grep -q 'pad_stiffness 300 N/mm, bumper_mass 0.5 kg</h3>' '$tmp/out/report.html'"
+check "a chart's title names the grid point in N/mm" \
+  "grep -q 'pad_stiffness 300 N/mm' '$tmp/out/charts/force_speed_UR10e_10.2kg_KOLROBOT_area8_pad_stiffness_N_per_m300000_free12kg.svg' &&
+   ! grep -q 'N/m<' '$tmp/out/charts/force_speed_UR10e_10.2kg_KOLROBOT_area8_pad_stiffness_N_per_m300000_free12kg.svg'"
 # the same study again: every result comes from the store (the identities are stable)
 "$exe" sweep "$tmp/studies/vary.yaml" --quiet --output "$tmp/out" >"$tmp/again.out" 2>&1
 check "a rerun takes every scenario from the store" "grep -q '(0 simulated now' '$tmp/again.out'" "$(cat "$tmp/again.out")"
