@@ -88,11 +88,23 @@ static void build(fixture *x) {
                          .point_count_total = POINTS};
 }
 
+/* A fresh plan for each test (cmocka's state). */
+static int setup(void **state) {
+  fixture *x = calloc(1, sizeof *x);
+  if (!x) return -1;
+  build(x);
+  *state = x;
+  return 0;
+}
+
+static int teardown(void **state) {
+  free(*state);
+  return 0;
+}
+
 /* Every cell's counts and share against the hand count, for both conversions (p_app = p here). */
 static void test_counts_match_hand_count(void **state) {
-  (void)state;
-  fixture *x = calloc(1, sizeof *x);
-  build(x);
+  fixture *x = *state;
   pcmap_table t;
   char msg[256] = "";
   assert_int_equal(pcmap_compute(&x->plan, &t, msg, sizeof msg), 0);
@@ -123,14 +135,11 @@ static void test_counts_match_hand_count(void **state) {
   assert_close(pcmap_share(s, 0, 0, 0), 2.0 / 3.0, 1e-15);
   assert_close(pcmap_share(s, 0, 1, 0), 1.0 / 2.0, 1e-15);
   pcmap_free(&t);
-  free(x);
 }
 
 /* p_conservative_map.csv: one row per cell and conversion, an empty share where no sample is known. */
 static void test_csv(void **state) {
-  (void)state;
-  fixture *x = calloc(1, sizeof *x);
-  build(x);
+  fixture *x = *state;
   pcmap_table t;
   char msg[256] = "", dir[] = "/tmp/test_pcons_map.XXXXXX", path[300], line[512];
   assert_non_null(mkdtemp(dir));
@@ -155,14 +164,11 @@ static void test_csv(void **state) {
   unlink(path);
   rmdir(dir);
   pcmap_free(&t);
-  free(x);
 }
 
 /* Not an uncertainty study: no set-up, no file. */
 static void test_no_samples(void **state) {
-  (void)state;
-  fixture *x = calloc(1, sizeof *x);
-  build(x);
+  fixture *x = *state;
   for (size_t c = 0; c < COMBS; c++) x->combs[c].sample = 0;
   pcmap_table t;
   char msg[256] = "";
@@ -171,14 +177,13 @@ static void test_no_samples(void **state) {
   assert_int_equal(t.count, 0);
   assert_int_equal(pcmap_write_csv(&x->plan, &t, "/nonexistent/pfmd", msg, sizeof msg), 0);
   pcmap_free(&t);
-  free(x);
 }
 
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_counts_match_hand_count),
-      cmocka_unit_test(test_csv),
-      cmocka_unit_test(test_no_samples),
+      cmocka_unit_test_setup_teardown(test_counts_match_hand_count, setup, teardown),
+      cmocka_unit_test_setup_teardown(test_csv, setup, teardown),
+      cmocka_unit_test_setup_teardown(test_no_samples, setup, teardown),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
