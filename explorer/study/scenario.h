@@ -63,8 +63,9 @@ const cases_material *scenario_pad(const cases_combination *comb);
  * sample is drawn relative to the model's values. */
 void scenario_apply_overrides(const cases_combination *comb, phys_model *model);
 
-/* Writes comb's `vary:` point into out ("" without one): for a title "pad_stiffness 9e+05 N/m, spring
- * 25000 N/m", for a file name (for_file) "_pad_stiffness_N_per_m9e+05_spring_N_per_m25000". */
+/* Writes comb's `vary:` point into out ("" without one) in SI: for a configuration's label as the store
+ * keeps it "pad_stiffness 9e+05 N/m, spring 25000 N/m", for a file name (for_file)
+ * "_pad_stiffness_N_per_m9e+05_spring_N_per_m25000". Titles use scenario_vary_title. */
 void scenario_vary_text(const cases_combination *comb, int for_file, char *out, size_t size);
 
 /* The `vary:` point of combination comb for a title, each value in its option's unit as a study gives it
