@@ -146,20 +146,9 @@ vis_axes *charts_axes(vis_figure *fig, int row, int col, const char *title, cons
   return vis_axes_create(fig, &o);
 }
 
-size_t charts_free_of(const sweep_plan *p, size_t f, size_t *out) {
-  size_t n = 0;
-  for (size_t c = 0; c < p->comb_count && n < 64; c++)
-    if (c != f && p->fixed_comb[c] == f && p->combs[c].free_mass > 0) {
-      size_t k = n++;
-      while (k > 0 && p->combs[out[k - 1]].free_mass > p->combs[c].free_mass) out[k] = out[k - 1], k--;
-      out[k] = c;
-    }
-  return n;
-}
-
 size_t charts_free_mass_count(const sweep_plan *p, size_t fixed) {
   size_t frees[64];
-  return charts_free_of(p, fixed, frees);
+  return sweep_plan_free_of(p, fixed, frees);
 }
 
 

@@ -37,8 +37,6 @@ enum { CHARTS_TRACE = 4 };
 int charts_save(vis_figure *fig, const char *path, int formats, char *msg, size_t size);
 /* New axes in cell (row, col) of fig with a title and axis labels (any may be NULL); NULL on failure. */
 vis_axes *charts_axes(vis_figure *fig, int row, int col, const char *title, const char *x, const char *y);
-/* The free combinations of fixed combination f, by increasing free mass (at most 64), into out; their number. */
-size_t charts_free_of(const sweep_plan *p, size_t f, size_t *out);
 
 /* The colour of the j-th free mass in an overview: never the fixed PFMD's nor the limit's. */
 vis_color charts_mass_color(size_t j);

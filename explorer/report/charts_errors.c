@@ -188,7 +188,7 @@ static void map_setup(const cases_combination *c, char *out, size_t size) {
 }
 
 int charts_draw_map(const sweep_plan *p, size_t f, const char *path, int formats, char *msg, size_t size) {
-  size_t frees[64], nf = charts_free_of(p, f, frees), nx = p->point_count[f];
+  size_t frees[64], nf = sweep_plan_free_of(p, f, frees), nx = p->point_count[f];
   if (!charts_has_map(p, f)) return 1; /* not a map */
   double x[256], y[64], *zp = malloc(nx * nf * sizeof *zp), *zt = malloc(nx * nf * sizeof *zt);
   if (!zp || !zt || nx > 256) return free(zp), free(zt), 1;

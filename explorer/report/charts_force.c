@@ -186,7 +186,7 @@ int charts_draw_overview(const sweep_plan *p, const charts_speeds *speeds, size_
                          char *msg, size_t size) {
   static const vis_marker markers[] = {VIS_MARKER_SQUARE, VIS_MARKER_DIAMOND, VIS_MARKER_TRIANGLE_UP,
                                        VIS_MARKER_TRIANGLE_DOWN, VIS_MARKER_CROSS, VIS_MARKER_PLUS};
-  size_t frees[64], nf = charts_free_of(p, f, frees);
+  size_t frees[64], nf = sweep_plan_free_of(p, f, frees);
   char label[96], note[1024];
   double top = 0;
   vis_axes *ax = NULL;

@@ -8,7 +8,6 @@
 #include <string.h>
 
 #include "base/error.h"
-#include "explorer/report/charts_draw.h"
 #include "explorer/report/uncertainty_report.h"
 #include "explorer/store/method.h"
 #include "explorer/study/layout.h"
@@ -39,7 +38,7 @@ static void count_mass(const sweep_plan *p, pcmap_setup *s, size_t j, const size
 static int add_setup(const sweep_plan *p, size_t f, size_t n, size_t *index, pcmap_setup *s) {
   memset(s, 0, sizeof *s);
   s->fixed = f;
-  s->masses = charts_free_of(p, f, s->free_comb);
+  s->masses = sweep_plan_free_of(p, f, s->free_comb);
   if (s->masses == 0) return 1;
   s->speeds = p->point_count[s->free_comb[0]];
   size_t cells = s->masses * s->speeds;

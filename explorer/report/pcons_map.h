@@ -14,8 +14,8 @@
 
 #include "explorer/study/sweep_plan.h"
 
-/* Most free masses of a set-up's map (as the charts: charts_free_of). */
-#define PCMAP_MAX_MASSES 64
+/* Most free masses of a set-up's map (as the charts: sweep_plan_free_of). */
+#define PCMAP_MAX_MASSES SWEEP_PLAN_MAX_FREE
 
 /* One set-up: its grid of free masses (rows) by speeds (columns) and the counts of each cell. */
 typedef struct {

@@ -200,6 +200,17 @@ int sweep_plan_conversion(const sweep_plan *p, size_t i, store_conversion_row *r
   return 0;
 }
 
+size_t sweep_plan_free_of(const sweep_plan *p, size_t f, size_t *out) {
+  size_t n = 0;
+  for (size_t c = 0; c < p->comb_count && n < SWEEP_PLAN_MAX_FREE; c++)
+    if (c != f && p->fixed_comb[c] == f && p->combs[c].free_mass > 0) {
+      size_t k = n++;
+      while (k > 0 && p->combs[out[k - 1]].free_mass > p->combs[c].free_mass) out[k] = out[k - 1], k--;
+      out[k] = c;
+    }
+  return n;
+}
+
 double sweep_plan_force(const sweep_plan *p, size_t i, store_method method) {
   const sweep_point *pt = &p->points[i];
   if (method == STORE_METHOD_FIXED || method == STORE_METHOD_FREE) return pt->done ? pt->impact.peak_force_N : NAN;

@@ -94,6 +94,13 @@ double sweep_plan_top_speed(const sweep_plan *plan, size_t c);
  * or -1 when i is not a free point or an impact is missing or not convertible. */
 int sweep_plan_conversion(const sweep_plan *plan, size_t i, store_conversion_row *row);
 
+/* Most free combinations sweep_plan_free_of lists for one fixed combination. */
+#define SWEEP_PLAN_MAX_FREE 64
+
+/* The free combinations of fixed combination f (its set-up's free masses), by increasing free mass (at most
+ * SWEEP_PLAN_MAX_FREE), into out; their number. */
+size_t sweep_plan_free_of(const sweep_plan *plan, size_t f, size_t *out);
+
 /* The peak force [N] of `method` at point i: its simulated peak (fixed, free) or its conversion (the two
  * converted methods); NAN when unknown. */
 double sweep_plan_force(const sweep_plan *plan, size_t i, store_method method);
