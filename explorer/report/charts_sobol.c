@@ -63,14 +63,16 @@ static int draw_setup(const sweep_plan *p, const sobrep_table *t, size_t first_r
     if (n[m] == 64) return err_set(msg, size, -1, "a Sobol' chart of more than 64 free masses: too many bars");
     by_method[m][n[m]++] = &t->rows[k];
   }
-  double range[2] = {0, 1.05}; /* one scale for both panels, wide enough for every estimate (none clipped) */
+  double range[2] = {0, 1}; /* one scale for both panels, wide enough for every estimate (none clipped) */
   for (int m = 0; m < 2; m++)
     for (size_t k = 0; k < n[m]; k++)
       for (size_t i = 0; i < t->design->count; i++) {
         const double v[2] = {by_method[m][k]->first[i], by_method[m][k]->total[i]};
         for (int j = 0; j < 2; j++)
-          if (isfinite(v[j])) range[0] = fmin(range[0], v[j] - 0.05), range[1] = fmax(range[1], v[j] + 0.1);
+          if (isfinite(v[j])) range[0] = fmin(range[0], v[j]), range[1] = fmax(range[1], v[j]);
       }
+  double pad = 0.06 * (range[1] - range[0]); /* a dot at either end stays inside the frame */
+  range[0] -= range[0] < 0 ? pad : 0, range[1] += pad;
   char title[600], vary[256], name[CHARTS_NAME_SIZE], path[2400];
   scenario_vary_title(setup, vary, sizeof vary);
   snprintf(title, sizeof title, "%s %g kg, %s, %s (area %d)%s%s: what drives the conversion's error", setup->robot->name,
