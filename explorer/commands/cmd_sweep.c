@@ -218,7 +218,7 @@ static void print_flags(store *db) {
   }
   if (above)
     printf("note: %zu permissible speeds lie above the speeds studied, found by simulating beyond them "
-           "(extrapolated = yes)\n", above);
+           "or in proportion where the model is linear in speed (extrapolated = yes)\n", above);
 }
 
 /* Says which payloads robots.yaml does not pin (their masses computed from the kinematics) and which exceed

@@ -225,7 +225,7 @@ static void speed_cell(FILE *f, store *db, const sweep_plan *p, size_t k, store_
   }
   int above = r.extrapolated == 1, unsafe = r.conservative == 0;
   fprintf(f, "<td class=\"n%s%s\" title=\"", above ? " extrapolated" : "", unsafe ? " notconservative" : "");
-  if (above) fprintf(f, "above the studied speeds (up to %.0f mm/s): found by simulating beyond them. ", 1e3 * sweep_plan_top_speed(p, k));
+  if (above) fprintf(f, "above the studied speeds (up to %.0f mm/s): found by simulating beyond them (in proportion where the model is linear in speed). ", 1e3 * sweep_plan_top_speed(p, k));
   if (unsafe) fputs("above the free PFMD's permissible speed: the conversion is not conservative here.", f);
   fprintf(f, "\">%.0f%s%s</td>", r.speed_mm_s, above ? "*" : "", unsafe ? "&dagger;" : "");
 }
@@ -507,9 +507,11 @@ static void body(FILE *f, const sweep_plan *p, store *db, const cases_study *stu
   mechanisms_html(f, study, db, esc);
   fputs("<h2>Permissible speeds</h2>\n<p class=note>The speed at which each method's peak force reaches the body "
         "area's transient limit (2 &times; the quasi-static limit of ISO/TS 15066 Table A.2), found by root "
-        "finding on simulated forces to 0.5 mm/s and never above the true crossing. &mdash;: none (hover for "
+        "finding on simulated forces to 0.5 mm/s and never above the true crossing (where the model is exactly "
+        "linear in the speed: passive drive, Kelvin&ndash;Voigt pads, no guide friction, in proportion from "
+        "one simulated speed). &mdash;: none (hover for "
         "why); <span class=extrapolated>*</span>: above the study's fastest speed, found by simulating beyond "
-        "it (beyond the charts' data; permissible_speeds.csv: extrapolated = yes); "
+        "it or, for a model linear in the speed, in proportion (beyond the charts' data; permissible_speeds.csv: extrapolated = yes); "
         "<span class=notconservative>&dagger;</span>: a converted speed above the free PFMD's, so the "
         "conversion is not conservative there (conservative = no). Annex A uses "
         "Table A.3's spring constant, the free mass as m<sub>H</sub> and m<sub>R</sub> = M/2 + payload. Per "

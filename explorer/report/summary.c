@@ -137,7 +137,8 @@ static int speed_flags_json(store *db, cJSON *root, char *msg, size_t size) {
       cJSON_AddNumberToObject(e, "not_conservative", (double)flags[m].not_conservative);
   }
   cJSON_AddStringToObject(root, "permissible_speeds_definitions",
-                          "extrapolated: found above the speeds studied, by simulating beyond them; not_conservative: "
+                          "extrapolated: found above the speeds studied, by simulating beyond them (in proportion where the "
+                          "model is linear in the speed); not_conservative: "
                           "a converted speed above the free PFMD's speed of the same configuration");
   return 0;
 }

@@ -66,7 +66,8 @@
  *     id INTEGER PRIMARY KEY, speeds_key TEXT (the caller's identity of the search: configuration,
  *     speeds studied, limit), configuration_id INTEGER -> configurations.id, method TEXT in ('fixed',
  *     'free', 'converted', 'converted_triangle', 'iso_annex_a'), permissible_speed_mm_s REAL (NULL: none),
- *     extrapolated INTEGER (1: above the speeds studied, found by simulating beyond them; 0: within;
+ *     extrapolated INTEGER (1: above the speeds studied, found by simulating beyond them or in
+ *     proportion (a model linear in v); 0: within;
  *     NULL: not a simulated method, or no speed), note TEXT (why none, or NULL), force_limit_N,
  *     speed_from_mm_s, speed_to_mm_s, speed_step_mm_s REAL (what the search compared with and where the
  *     study's speeds lay), run_id INTEGER -> runs.id; UNIQUE (speeds_key, method)

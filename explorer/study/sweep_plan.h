@@ -87,7 +87,7 @@ size_t sweep_plan_methods(const sweep_plan *plan, size_t c, store_method out[STO
 int sweep_plan_record(const sweep_plan *plan, store *db, char *msg, size_t msg_size);
 
 /* The last speed [m/s] studied for combination c (its campaign's fastest); a permissible speed above it
- * was found by simulating beyond the study's speeds. */
+ * was found by simulating beyond the study's speeds (or in proportion, for a model linear in v). */
 double sweep_plan_top_speed(const sweep_plan *plan, size_t c);
 
 /* The conversion of free point i from the fixed point at its speed (seed Eqs. 2.1, 6.6, 6.7). Returns 0,

@@ -328,7 +328,8 @@ static void store_speed(sweep_ctx *x, const speed_task *t) {
   const sweep_plan *p = &x->plan;
   const cases_campaign *cp = p->combs[t->comb].campaign;
   char msg[ERR - 64];
-  /* above the fastest speed studied: found by simulating beyond the study's speeds (not Annex A's formula) */
+  /* above the fastest speed studied: found by simulating beyond the study's speeds or in proportion (a model
+   * linear in v); not Annex A's formula */
   int extrapolated = t->method == STORE_METHOD_ISO_ANNEX_A ? -1 : t->speed > sweep_plan_top_speed(p, t->comb);
   store_speed_row row = {.speeds_key = p->speeds_keys[t->comb],
                          .config_key = p->config_keys[t->comb],
