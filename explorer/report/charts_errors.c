@@ -232,7 +232,7 @@ int charts_draw_map(const sweep_plan *p, size_t f, const char *path, int formats
 /* The share of every cell written on it in per cent, dark on the light end of the scale, white on the dark;
  * when the cells are wide enough for it. */
 static void share_labels(vis_axes *ax, const pcmap_setup *s, const double *y, const double *z) {
-  if (s->speeds > 16) return;
+  if (s->speeds > 10) return; /* "100" needs about 45 px: a panel holds ten of them side by side */
   for (size_t j = 0; j < s->masses; j++)
     for (size_t i = 0; i < s->speeds; i++) {
       double v = z[j * s->speeds + i];
