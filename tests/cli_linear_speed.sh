@@ -2,7 +2,8 @@
 # tests/cli_linear_speed.sh PFMD_EXPLORER CASES_DIR: a sweep whose model is linear in the speed (passive
 # drive, Kelvin-Voigt pad, frictionless guides: physics/linearity.h) finds its permissible speeds without
 # root finding - no simulation beyond the grid's - and `simulate` at the fixed and free speeds it wrote gives
-# the body area's force limit (to 1e-8, never above); with the stop drive the sweep root-finds again.
+# the body area's force limit (to 1e-8, never above); with the stop drive the sweep root-finds again, and with
+# the guides' friction only the free PFMD does (the fixed one, which has no guide, stays in proportion).
 set -u
 exe=${1:?usage: cli_linear_speed.sh PATH/TO/pfmd-explorer CASES_DIR}
 cases=${2:?usage: cli_linear_speed.sh PATH/TO/pfmd-explorer CASES_DIR}
@@ -49,5 +50,24 @@ for method in fixed free; do
     --json >"$tmp/$method.json" 2>"$tmp/$method.err"
   check "$method at its permissible speed $speed mm/s: peak = the limit $limit N to 1e-8, not above" \
     "python3 -c \"import json,sys; p=json.load(open('$tmp/$method.json'))['peak_force_N']; sys.exit(0 if abs(p / $limit - 1) < 1e-8 and p <= $limit else 1)\""
+done
+
+# mixed: the guides' own friction (the KOLROBOT's 2 N static, 0.5 N sliding) makes the free PFMD nonlinear
+# while the fixed one (no guide) stays linear: the fixed speed in proportion, the free one root-found
+study passive | sed '/^vary:/,/guide_static_friction/d' | sed 's/name: linear_passive/name: mixed/' >"$tmp/mixed.yaml"
+"$exe" sweep "$tmp/mixed.yaml" --output "$tmp/mixed" --no-charts >"$tmp/mixed.out" 2>&1
+check "the mixed sweep runs" "[[ $? -eq 0 ]]"
+read -r scenarios simulations < <(counts mixed)
+check "mixed: the free search simulates beyond the grid ($scenarios scenarios, $simulations simulations)" \
+  "[[ -n '$scenarios' && $simulations -gt $scenarios ]]"
+for method in fixed free; do
+  speed=$(python3 -c "import csv; print(next(r['permissible_speed_mm_s'] for r in csv.DictReader(open('$tmp/mixed/permissible_speeds.csv')) if r['method'] == '$method'))")
+  free=$([[ $method == free ]] && echo "--free-mass 12kg")
+  "$exe" simulate --robot UR10e --payload 10.2kg --body-area 25 --device KOLROBOT --speed "${speed}mm/s" $free \
+    --json >"$tmp/mixed_$method.json" 2>"$tmp/mixed_$method.err"
+  # fixed: exact (1e-8); free: the root finder's 0.5 mm/s below the crossing at most, never above
+  tolerance=$([[ $method == fixed ]] && echo 1e-8 || python3 -c "print(2 * 0.5 / $speed)")
+  check "mixed, $method at $speed mm/s: peak at most the limit $limit N, within $tolerance of it" \
+    "python3 -c \"import json,sys; p=json.load(open('$tmp/mixed_$method.json'))['peak_force_N']; sys.exit(0 if abs(p / $limit - 1) < $tolerance and p <= $limit else 1)\""
 done
 finish

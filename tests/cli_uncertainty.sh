@@ -100,7 +100,7 @@ def hand(out, samples):
     res = list(csv.DictReader(open(out + "/results.csv")))
     rows = list(csv.DictReader(open(out + "/p_conservative_map.csv")))
     assert open(out + "/p_conservative_map.csv").readline().strip() == ("robot,payload_kg,device,body_area,"
-        "free_mass_kg,speed_mm_s,method,samples_compared,samples_conservative,p_conservative")
+        "free_mass_kg,speed_mm_s,method,samples_compared,samples_force_conservative,p_force_conservative")
     speeds = sorted({float(r["speed_mm_s"]) for r in res})
     masses = sorted({r["free_mass_kg"] for r in res if r["free_mass_kg"] != "0"})
     areas = sorted({r["body_area"] for r in res})
@@ -111,8 +111,8 @@ def hand(out, samples):
                  and float(x["speed_mm_s"]) == float(r["speed_mm_s"]) and int(x["sample_index"]) < samples
                  and x[col] != ""]
         yes = sum(float(x[col]) >= 0 for x in cells)
-        assert int(r["samples_compared"]) == len(cells) and int(r["samples_conservative"]) == yes, (r, len(cells), yes)
-        p = float(r["p_conservative"])
+        assert int(r["samples_compared"]) == len(cells) and int(r["samples_force_conservative"]) == yes, (r, len(cells), yes)
+        p = float(r["p_force_conservative"])
         assert 0 <= p <= 1 and abs(p - yes / len(cells)) < 1e-15, r
     return rows
 '
@@ -204,7 +204,7 @@ for r in rows:
          and float(x["speed_mm_s"]) == float(r["speed_mm_s"])]
     assert len(d) == 1 and r["samples_compared"] == "5", (r, d)
     want = 1.0 if float(d[0][col]) >= 0 else 0.0
-    assert float(r["p_conservative"]) == want, (r, d[0][col])
+    assert float(r["p_force_conservative"]) == want, (r, d[0][col])
     seen.add(want)
 print("ok", sorted(seen))
 PY

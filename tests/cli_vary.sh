@@ -149,6 +149,12 @@ print("ok")
 PY
 check "the study's robot is the one that ran (c_T 600 N/mm), the case files' UR10e beside it" \
   "grep -qx ok '$tmp/robots.check' || { cat '$tmp/robots.check'; false; }"
+masses=$(python3 -c "print(', '.join(str(3 + i / 2) for i in range(65)))")
+{ printf 'name: big\ncampaigns:\n'; campaign UR10e | sed "s/free_masses_kg: \[17.1\]/free_masses_kg: [$masses]/"; } \
+  >"$tmp/studies/big.yaml"
+"$exe" sweep "$tmp/studies/big.yaml" --quiet --output "$tmp/big" >"$tmp/big.out" 2>&1
+check "65 free masses: status 2, at most 64 (the charts and maps hold that many)" \
+  "[[ $? -eq 2 ]] && grep -q 'big.yaml:7:.*at most 64 free masses (got 65)' '$tmp/big.out'" "$(cat "$tmp/big.out")"
 { printf 'name: r\nrobots: robots/missing.yaml\ncampaigns:\n'; campaign UR10e; } >"$tmp/studies/missing.yaml"
 "$exe" sweep "$tmp/studies/missing.yaml" --quiet --output "$tmp/missing" >"$tmp/missing.out" 2>&1
 check "a robots file that does not exist: status 2 naming it" \

@@ -20,16 +20,15 @@ enum { SAMPLES = 3, ROWS = SAMPLES + 1, MASSES = 2, SPEEDS = 2, PER_ROW = 1 + MA
 enum { COMBS = ROWS * PER_ROW, POINTS = COMBS * SPEEDS };
 
 static const double FREE_MASS[MASSES] = {6, 17}, SPEED[SPEEDS] = {0.2, 0.4};
-/* The fixed PFMD's impact at every speed: peak 200 N, p = p_app = 2 N s, so m_R* = p / v and the
- * conversion F_conv = 200 sqrt(m_H / (m_H + m_R*)) (seed Eqs. 2.1, 2.2). */
-static const double FIXED_PEAK = 200, FIXED_P = 2;
+/* The fixed PFMD's impact at every speed: peak 200 N, p = 2 N s and p_app = 1.5 N s, so m_R* = p / v and
+ * the conversion F_conv = 200 sqrt(m_H / (m_H + m_R*)) (seed Eqs. 2.1, 2.2); the triangle's smaller m_R*
+ * gives a larger F_conv, so the two conversions' counts differ. */
+static const double FIXED_PEAK = 200, FIXED_P = 2, FIXED_P_APP = 1.5;
 
 /* |a - b| <= tolerance (this cmocka has no assert_double_equal). */
 static void assert_close(double a, double b, double tolerance) {
   if (!(fabs(a - b) <= tolerance)) fail_msg("%.17g is not %.17g", a, b);
 }
-
-static double converted(double m_h, double v) { return FIXED_PEAK * sqrt(m_h / (m_h + FIXED_P / v)); }
 
 /* Which sample (row 0..3; row 3 the Saltelli extra) is conservative at which cell, by hand: 1 yes, 0 no,
  * -1 the free impact unknown (no conversion). Cell (mass 1, speed 1) is unknown in every sample. */
@@ -39,6 +38,15 @@ static const int CONSERVATIVE[ROWS][MASSES][SPEEDS] = {
     {{0, 0}, {1, -1}},
     {{0, 0}, {0, 0}}, /* not one of samples 1..n: would lower every share were it counted */
 };
+
+static double converted(double m_h, double v, double p) { return FIXED_PEAK * sqrt(m_h / (m_h + p / v)); }
+
+/* The free peak of sample r at cell (j, i): 5 N below the conversion with p where it is conservative there,
+ * 5 N above where not. */
+static double free_peak(size_t r, size_t j, size_t i) {
+  double conv = converted(FREE_MASS[j], SPEED[i], FIXED_P);
+  return CONSERVATIVE[r][j][i] == 1 ? conv - 5 : conv + 5;
+}
 
 typedef struct {
   cases_uncertainty design;
@@ -59,7 +67,8 @@ static void set_point(fixture *x, size_t c, size_t k, size_t fixed_point, int kn
   memset(pt, 0, sizeof *pt);
   pt->comb = c, pt->speed = SPEED[k], pt->fixed_point = fixed_point, pt->done = known;
   pt->impact.peak_force_N = peak;
-  pt->impact.momentum_Ns = pt->impact.momentum_triangle_Ns = FIXED_P;
+  pt->impact.momentum_Ns = FIXED_P;
+  pt->impact.momentum_triangle_Ns = FIXED_P_APP;
 }
 
 static void build(fixture *x) {
@@ -78,9 +87,7 @@ static void build(fixture *x) {
           set_point(x, c, k, c * SPEEDS + k, 1, FIXED_PEAK);
           continue;
         }
-        int flag = CONSERVATIVE[r][m - 1][k];
-        double conv = converted(FREE_MASS[m - 1], SPEED[k]); /* free peak just below or above it */
-        set_point(x, c, k, fixed * SPEEDS + k, flag >= 0, flag == 1 ? conv - 5 : conv + 5);
+        set_point(x, c, k, fixed * SPEEDS + k, CONSERVATIVE[r][m - 1][k] >= 0, free_peak(r, m - 1, k));
       }
     }
   x->plan = (sweep_plan){.combs = x->combs, .comb_count = COMBS, .fixed_comb = x->fixed_comb,
@@ -102,7 +109,8 @@ static int teardown(void **state) {
   return 0;
 }
 
-/* Every cell's counts and share against the hand count, for both conversions (p_app = p here). */
+/* Every cell's counts and share against the hand count, for both conversions (with p as CONSERVATIVE says;
+ * with p_app where the free peak is at most the triangle's conversion). */
 static void test_counts_match_hand_count(void **state) {
   fixture *x = *state;
   pcmap_table t;
@@ -117,10 +125,16 @@ static void test_counts_match_hand_count(void **state) {
   assert_int_equal(s->speeds, SPEEDS);
   for (size_t j = 0; j < MASSES; j++)
     for (size_t i = 0; i < SPEEDS; i++) {
-      size_t known = 0, yes = 0;
-      for (size_t r = 0; r < SAMPLES; r++) known += CONSERVATIVE[r][j][i] >= 0, yes += CONSERVATIVE[r][j][i] == 1;
+      size_t known = 0, yes_by[2] = {0, 0};
+      for (size_t r = 0; r < SAMPLES; r++) {
+        if (CONSERVATIVE[r][j][i] < 0) continue;
+        known++;
+        yes_by[0] += CONSERVATIVE[r][j][i] == 1;
+        yes_by[1] += free_peak(r, j, i) <= converted(FREE_MASS[j], SPEED[i], FIXED_P_APP);
+      }
       assert_close(s->speed_mm_s[i], 1e3 * SPEED[i], 1e-9);
       for (int m = 0; m < 2; m++) {
+        size_t yes = yes_by[m];
         assert_int_equal(s->compared[m][j * SPEEDS + i], known);
         assert_int_equal(s->conservative[m][j * SPEEDS + i], yes);
         double share = pcmap_share(s, m, j, i);
@@ -134,6 +148,8 @@ static void test_counts_match_hand_count(void **state) {
     }
   assert_close(pcmap_share(s, 0, 0, 0), 2.0 / 3.0, 1e-15);
   assert_close(pcmap_share(s, 0, 1, 0), 1.0 / 2.0, 1e-15);
+  assert_close(pcmap_share(s, 1, 0, 0), 1.0, 1e-15); /* the triangle: conservative in every sample there */
+  assert_close(pcmap_share(s, 1, 1, 0), 1.0, 1e-15);
   pcmap_free(&t);
 }
 
@@ -150,7 +166,7 @@ static void test_csv(void **state) {
   assert_non_null(f);
   assert_non_null(fgets(line, sizeof line, f));
   assert_string_equal(line, "robot,payload_kg,device,body_area,free_mass_kg,speed_mm_s,method,samples_compared,"
-                            "samples_conservative,p_conservative\n");
+                            "samples_force_conservative,p_force_conservative\n");
   int rows = 0, found = 0;
   while (fgets(line, sizeof line, f)) {
     rows++;

@@ -147,7 +147,7 @@ vis_axes *charts_axes(vis_figure *fig, int row, int col, const char *title, cons
 }
 
 size_t charts_free_mass_count(const sweep_plan *p, size_t fixed) {
-  size_t frees[64];
+  size_t frees[SWEEP_PLAN_MAX_FREE];
   return sweep_plan_free_of(p, fixed, frees);
 }
 

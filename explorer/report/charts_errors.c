@@ -188,9 +188,9 @@ static void map_setup(const cases_combination *c, char *out, size_t size) {
 }
 
 int charts_draw_map(const sweep_plan *p, size_t f, const char *path, int formats, char *msg, size_t size) {
-  size_t frees[64], nf = sweep_plan_free_of(p, f, frees), nx = p->point_count[f];
+  size_t frees[SWEEP_PLAN_MAX_FREE], nf = sweep_plan_free_of(p, f, frees), nx = p->point_count[f];
   if (!charts_has_map(p, f)) return 1; /* not a map */
-  double x[256], y[64], *zp = malloc(nx * nf * sizeof *zp), *zt = malloc(nx * nf * sizeof *zt);
+  double x[256], y[SWEEP_PLAN_MAX_FREE], *zp = malloc(nx * nf * sizeof *zp), *zt = malloc(nx * nf * sizeof *zt);
   if (!zp || !zt || nx > 256) return free(zp), free(zt), 1;
   for (size_t j = 0; j < nf; j++) {
     y[j] = p->combs[frees[j]].free_mass;
@@ -229,6 +229,14 @@ int charts_draw_map(const sweep_plan *p, size_t f, const char *path, int formats
 
 /* ---- P(conservative) map per set-up of an uncertainty study: the share of samples, cell by cell ---- */
 
+/* A share in whole per cent for a label: 100 and 0 only when every or no sample is conservative (199 of 200
+ * would round to "100" and read as "all"), anything between at 1 ... 99. */
+static int share_percent(double v) {
+  if (!isfinite(v)) return 0;
+  long pc = lround(100 * v);
+  return v >= 1 ? 100 : v <= 0 ? 0 : pc >= 100 ? 99 : pc <= 0 ? 1 : (int)pc;
+}
+
 /* The share of every cell written on it in per cent, dark on the light end of the scale, white on the dark;
  * when the cells are wide enough for it. */
 static void share_labels(vis_axes *ax, const pcmap_setup *s, const double *y, const double *z) {
@@ -237,7 +245,7 @@ static void share_labels(vis_axes *ax, const pcmap_setup *s, const double *y, co
     for (size_t i = 0; i < s->speeds; i++) {
       double v = z[j * s->speeds + i];
       char text[16];
-      snprintf(text, sizeof text, isfinite(v) ? "%.0f" : "none", 100 * v);
+      snprintf(text, sizeof text, isfinite(v) ? "%d" : "none", share_percent(v));
       vis_color ink = isfinite(v) && v > 0.55 ? VIS_OKABE_BLACK : isfinite(v) ? VIS_COLOR_WHITE : VIS_OKABE_BLACK;
       vis_text(ax, s->speed_mm_s[i], y[j], text, VIS_ANCHOR_CENTER, ink);
     }

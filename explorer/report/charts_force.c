@@ -113,8 +113,8 @@ static int limit_line(vis_axes *ax, const cases_body_area *area, double top_forc
 static void beyond_note(vis_axes *ax, const char *beyond, double top_speed) {
   if (!beyond[0]) return;
   char note[640];
-  snprintf(note, sizeof note, "* permissible speeds above the %.0f mm/s studied\n(extrapolated: simulated "
-           "there, not drawn) [mm/s]:\n%s", top_speed, beyond);
+  snprintf(note, sizeof note, "* permissible speeds above the %.0f mm/s studied\n(extrapolated: found "
+           "beyond them, not drawn) [mm/s]:\n%s", top_speed, beyond);
   vis_note(ax, note);
 }
 
@@ -172,7 +172,7 @@ static void overview_note(const charts_speeds *s, size_t f, const size_t *frees,
                              100 * (q->v[STORE_METHOD_CONVERTED] / base - 1));
   }
   if (above && used < size)
-    snprintf(out + used, size - used, "\n* above the studied %.0f mm/s (extrapolated: simulated there, not drawn)", top);
+    snprintf(out + used, size - used, "\n* above the studied %.0f mm/s (extrapolated: found beyond them, not drawn)", top);
 }
 
 vis_color charts_mass_color(size_t j) {
@@ -186,7 +186,7 @@ int charts_draw_overview(const sweep_plan *p, const charts_speeds *speeds, size_
                          char *msg, size_t size) {
   static const vis_marker markers[] = {VIS_MARKER_SQUARE, VIS_MARKER_DIAMOND, VIS_MARKER_TRIANGLE_UP,
                                        VIS_MARKER_TRIANGLE_DOWN, VIS_MARKER_CROSS, VIS_MARKER_PLUS};
-  size_t frees[64], nf = sweep_plan_free_of(p, f, frees);
+  size_t frees[SWEEP_PLAN_MAX_FREE], nf = sweep_plan_free_of(p, f, frees);
   char label[96], note[1024];
   double top = 0;
   vis_axes *ax = NULL;

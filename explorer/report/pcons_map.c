@@ -107,7 +107,7 @@ static int write_csv(FILE *f, const sweep_plan *p, const void *table) {
   const pcmap_table *t = table;
   static const store_method METHODS[2] = {STORE_METHOD_CONVERTED, STORE_METHOD_CONVERTED_TRIANGLE};
   uncrep_setup_header(f, p);
-  fputs(",speed_mm_s,method,samples_compared,samples_conservative,p_conservative\n", f);
+  fputs(",speed_mm_s,method,samples_compared,samples_force_conservative,p_force_conservative\n", f);
   for (size_t k = 0; k < t->count; k++) {
     const pcmap_setup *s = &t->setups[k];
     for (size_t j = 0; j < s->masses; j++)

@@ -49,8 +49,10 @@ double pcmap_share(const pcmap_setup *s, int conversion, size_t mass, size_t spe
 const pcmap_setup *pcmap_find(const pcmap_table *t, size_t fixed);
 
 /* Writes DIR/p_conservative_map.csv (whole or not at all; nothing without samples): the set-up's columns as
- * uncertainty.csv (free_mass_kg among them), speed_mm_s, method, samples_compared, samples_conservative,
- * p_conservative (empty when no sample is known). Returns 0, or -1 with msg. */
+ * uncertainty.csv (free_mass_kg among them), speed_mm_s, method, samples_compared, samples_force_conservative,
+ * p_force_conservative (empty when no sample is known). "force": at the cell's speed, F_conv >= F_free;
+ * uncertainty.csv's p_conservative compares the permissible speeds instead (converted <= free), so the two
+ * differ where a conversion is conservative at the limit but not at every speed. Returns 0, or -1 with msg. */
 int pcmap_write_csv(const sweep_plan *plan, const pcmap_table *t, const char *dir, char *msg, size_t msg_size);
 
 #endif

@@ -459,7 +459,9 @@ static void p_maps(FILE *f, const sweep_plan *p, const pcmap_table *t, const cha
               "an uncertainty study). Right: P(conservative) at each speed and free mass, the share of the %zu "
               "samples whose conversion there is conservative (F<sub>conv</sub> &ge; F<sub>free</sub>, as "
               "&Delta;x &ge; 0 above), of those where it is known; a grey cell marked &ldquo;none&rdquo; has no "
-              "sample known, not 0. The numbers: p_conservative_map.csv.</p>\n", t->samples);
+              "sample known, not 0. The numbers: p_conservative_map.csv. This compares forces at each speed; the "
+              "table above compares permissible speeds, so the two can differ (conservative at the force limit, "
+              "not at every speed below it).</p>\n", t->samples);
     first = 0;
     char name[CHARTS_NAME_SIZE];
     fputs("<p><strong>", f);

@@ -256,7 +256,7 @@ size_t uncrep_caveat(const uncrep_table *t, char *out, size_t size) {
                           "the remaining samples only. ", t->no_speed);
   if (t->extrapolated && n < size)
     n += (size_t)snprintf(out + n, size - n, "%zu sample speeds lie above the speeds studied (found by simulating "
-                          "beyond them: extrapolated). ", t->extrapolated);
+                          "beyond them, or in proportion for a model linear in the speed: extrapolated). ", t->extrapolated);
   if (n && n < size)
     n += (size_t)snprintf(out + n, size - n, "uncertainty.csv counts both per row (samples_without_speed, "
                           "samples_extrapolated).");

@@ -496,7 +496,8 @@ store_status store_export_results_csv(store *s, const char *path, char *msg, siz
 /* Writes `path` (whole or not at all) with the columns robot,payload_kg,device,body_area,free_mass_kg,
  * method,permissible_speed_mm_s,extrapolated,conservative, one row per permissible speed of the latest
  * run's plan, sorted by configuration and method (in store_method order); an empty cell where there is
- * no permissible speed. extrapolated: "yes" (found above the speeds studied, by simulating beyond them),
+ * no permissible speed. extrapolated: "yes" (found above the speeds studied, by simulating beyond them or
+ * in proportion for a model linear in v),
  * "no", or empty (a closed formula, or no speed); conservative (the conversion methods): "yes" when at
  * most the free PFMD's speed of the same configuration, "no" when above it, empty otherwise; after
  * free_mass_kg, a column per STORE_VARY_PREFIX parameter of the plan, as results.csv. Returns STORE_OK or

@@ -38,6 +38,9 @@ static cases_status check_device(ydoc *c, const yaml_node_t *n, const cases_devi
     return ydoc_fail(c, ydoc_find(c, n, "range_max_N"), "'range_max_N' (%g) must exceed range_min_N (%g)",
                      dev->range_max, dev->range_min);
   const yaml_node_t *masses = ydoc_find(c, n, "free_masses_kg");
+  if (dev->free_mass_count > CASES_MAX_FREE_MASSES)
+    return ydoc_fail(c, masses, "free_masses_kg: at most %d free masses (got %zu)", CASES_MAX_FREE_MASSES,
+                     dev->free_mass_count);
   for (size_t i = 0; i < dev->free_mass_count; i++)
     if (dev->free_masses[i] <= dev->bumper_mass)
       return ydoc_fail(c, ydoc_list_item(c, masses, i), "free mass %g kg must exceed the bumper mass %g kg",

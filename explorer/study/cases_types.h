@@ -14,6 +14,9 @@
 #include "physics/model.h"
 #include "physics/robot_mass.h"
 
+/* Most free masses a device or a campaign lists (each one a free combination of every fixed one). */
+#define CASES_MAX_FREE_MASSES 64
+
 #ifdef __cplusplus
 extern "C" {
 #endif

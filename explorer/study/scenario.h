@@ -94,7 +94,7 @@ void scenario_key(const char *config_key, double speed, char key[SCENARIO_KEY_SI
 
 /* Writes the identity of the permissible speeds of combination c (configuration `config_key`) into key:
  * the configuration, the body area's transient force limit, ISO/TS 15066 Annex A's K (Table A.3), the
- * robot's moving mass and payload, and the campaign's speeds. */
+ * robot's moving mass and payload, the campaign's speeds and the version of the search's method. */
 void scenario_speeds_key(const cases_combination *c, const char *config_key, char key[SCENARIO_KEY_SIZE]);
 
 /* Writes the readable label of combination c: "UR10e|10.2 kg|KOLROBOT|area 8|free 17.1 kg". */

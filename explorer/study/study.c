@@ -222,6 +222,9 @@ static cases_status parse_runs(ydoc *c, const yaml_node_t *n, cases_campaign *cp
   if (!masses) return CASES_OK;
   YDOC_TRY(ydoc_get_number_list(c, n, "free_masses_kg", &YDOC_POSITIVE, &cp->free_masses, &cp->free_mass_count));
   YDOC_TRY(ydoc_need_items(c, masses, "free_masses_kg"));
+  if (cp->free_mass_count > CASES_MAX_FREE_MASSES)
+    return ydoc_fail(c, masses, "free_masses_kg: at most %d free masses (got %zu)", CASES_MAX_FREE_MASSES,
+                     cp->free_mass_count);
   YDOC_TRY(ydoc_check_distinct(c, masses, "free_masses_kg", cp->free_masses, cp->free_mass_count));
   for (size_t d = 0; d < cp->device_count; d++)
     for (size_t i = 0; i < cp->free_mass_count; i++)

@@ -95,7 +95,7 @@ double sweep_plan_top_speed(const sweep_plan *plan, size_t c);
 int sweep_plan_conversion(const sweep_plan *plan, size_t i, store_conversion_row *row);
 
 /* Most free combinations sweep_plan_free_of lists for one fixed combination. */
-#define SWEEP_PLAN_MAX_FREE 64
+#define SWEEP_PLAN_MAX_FREE CASES_MAX_FREE_MASSES
 
 /* The free combinations of fixed combination f (its set-up's free masses), by increasing free mass (at most
  * SWEEP_PLAN_MAX_FREE), into out; their number. */
