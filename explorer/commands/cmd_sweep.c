@@ -93,8 +93,9 @@ static void print_help(void) {
          "the current study only. One sweep per output folder: a second one stops at once (results.lock\n"
          "names the process). Ctrl-C (SIGINT) or SIGTERM stops any phase within a second after storing what\n"
          "has finished, says what is stored and records the run as interrupted; run the same command again\n"
-         "to continue (a second signal ends it at once). Exit status: 0 done, 130 stopped by SIGINT, 143 by SIGTERM, 1 runtime\n"
-         "failure (also: the folder in use, a damaged store), 2 bad input.\n",
+         "to continue (a second signal ends it at once).\n"
+         "Exit status: 0 done, 130 stopped by SIGINT, 143 by SIGTERM, 1 runtime failure (also: the folder in\n"
+         "use, a damaged store), 2 bad input.\n",
          PROGRESS_LINE_INTERVAL, SWEEP_PLAN_DEFAULT_MAX_SCENARIOS);
 }
 
