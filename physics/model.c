@@ -10,6 +10,15 @@
 /* Fewest steps per period of the fastest mode an explicit step may take and still resolve it. */
 #define PHYS_MIN_STEPS_PER_PERIOD 6.0
 
+const char *phys_drive_caveat(phys_drive_mode drive) {
+  if (drive != PHYS_DRIVE_STOP) return NULL;
+  return "stop drive: the model checks the force at one fixed phase of the controller's cycle, and where the "
+         "trip moves a cycle earlier the peak force steps down by about 5 % (13-23 N at the seed's Section 7), "
+         "so the force is not monotone in the speed: a permissible speed may lie up to about 5 % above the "
+         "first speed at which the force reaches the limit, and a real test, whose phase is random, scatters "
+         "as much";
+}
+
 void phys_model_default(phys_model *m) {
   *m = (phys_model){
       .drive_mass = 0.0,

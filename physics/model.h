@@ -172,6 +172,13 @@ typedef struct {
  * chosen) with a 2 ms cycle, 10 ms reaction, 10 m/s^2 and 400 N. model must not be NULL. */
 void phys_model_default(phys_model *model);
 
+/* Words on what results of `drive` cannot be sure of, for every output that shows them; NULL when there is
+ * nothing to say (the passive drive). The stop drive checks the force at fixed times k x cycle after contact
+ * (one phase of the controller's cycle, which a real test does not fix): where the threshold crossing moves
+ * past one of them the stop trips a cycle earlier and the peak force steps down (13-23 N, about 5 %, at the
+ * seed's Section 7 between 300 and 530 mm/s), so the force is not monotone in the speed. */
+const char *phys_drive_caveat(phys_drive_mode drive);
+
 /* Fills *options with the defaults (automatic step for an accuracy of 1e-3, at most 2e-3 s; the run goes
  * on until the contact is over). */
 void phys_options_default(phys_options *options);

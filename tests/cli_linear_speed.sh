@@ -34,6 +34,12 @@ for drive in passive stop; do
   check "the $drive sweep runs" "[[ $? -eq 0 ]]"
 done
 counts() { sed -nE 's/^([0-9]+) scenarios .*, ([0-9]+) simulations in all.*/\1 \2/p' "$tmp/$1.out"; }
+# the stop drive's force is not monotone in the speed (the controller's fixed phase): every output says so
+check "stop drive: the caveat in stdout and summary.json (report.html: cli_report.sh)" \
+  "grep -q '^caveat: stop drive: .*not monotone in the speed' '$tmp/stop.out' &&
+   python3 -c \"import json,sys; sys.exit(0 if 'not monotone' in json.load(open('$tmp/stop/summary.json'))['model_caveat'] else 1)\""
+check "passive drive: no caveat" \
+  "! grep -q '^caveat:' '$tmp/passive.out' && python3 -c \"import json,sys; sys.exit('model_caveat' in json.load(open('$tmp/passive/summary.json')))\""
 read -r scenarios simulations < <(counts passive)
 check "passive: one simulation per scenario, none for the searches ($scenarios scenarios, $simulations simulations)" \
   "[[ -n '$scenarios' && '$scenarios' == '$simulations' ]]"

@@ -172,6 +172,8 @@ try:
     check("report.html: the table 'seed vs pfmd-explorer' with one row per figure",
           table.count("<tr>") == 14 and table.count(">within<") + table.count(">outside<") == 13)
     check("report.html: the §7 fixed speed as computed", ("%.1f mm/s" % fixed7) in table)
+    check("report.html and summary.json: the stop drive's caveat (the force not monotone in the speed)",
+          "<b>Model caveat</b>" in html and "not monotone" in s.get("model_caveat", ""))
     within = sum(r["result"] == "within" for r in s["seed_comparison"])
     check("seed_comparison: 9 of 13 published figures within tolerance (README.md)", within == 9, str(within))
 except (KeyError, NameError, TypeError) as e:

@@ -25,6 +25,7 @@
 #include "explorer/report/charts.h"
 #include "explorer/sweep/sweep.h"
 #include "explorer/sweep/sweep_mpi.h"
+#include "physics/model.h"
 
 #define PROG "pfmd-explorer sweep"
 #define DEFAULT_STUDY "seed_test_plan"
@@ -268,6 +269,8 @@ static void print_summary(const cases_study *study, const sweep_report *r) {
            s.triangle.count);
   }
   if (db) print_flags(db);
+  const char *caveat = phys_drive_caveat(study->options.drive);
+  if (caveat) printf("caveat: %s (summary.json: model_caveat)\n", caveat);
   print_computed_payloads(study);
   if (db) print_comparison(study, db, r->output_dir);
   store_close(db, NULL, 0);

@@ -14,6 +14,7 @@
 #include "explorer/report/study_tables.h"
 #include "explorer/store/method.h"
 #include "explorer/study/layout.h"
+#include "physics/model.h"
 
 /* Writes text with &, <, >, " escaped. */
 static void esc(FILE *f, const char *text) {
@@ -37,7 +38,7 @@ static void head(FILE *f, const char *study) {
         "img{width:100%;height:auto;border:1px solid #ddd;margin:6px 0}a.fig{display:block}\n"
         ".pair{display:flex;gap:10px;flex-wrap:wrap}.pair a.fig{width:calc(50% - 8px)}.note{color:#444;font-size:14px}\n"
         "td.within{color:#006400}td.outside{color:#b00000;font-weight:bold}td.not{color:#666}\n"
-        "td.extrapolated{background:#fff1c7}td.notconservative{color:#b00000;font-weight:bold;background:#fde3e3}\n"
+        ".caveat{background:#fde3e3;padding:4px 8px}td.extrapolated{background:#fff1c7}td.notconservative{color:#b00000;font-weight:bold;background:#fde3e3}\n"
         "table.params td{font-size:13px;padding:2px 6px}td.label{min-width:150px}td.code{font-family:monospace;font-size:12px;word-break:break-all}\n"
         "table.summary td,table.summary th{font-size:13px;padding:2px 6px}\n"
         /* print: A4, each set-up's table, overview and map at 70 % of the page width (13 cm: tick labels about 5.5 pt);
@@ -503,13 +504,20 @@ static void body(FILE *f, const sweep_plan *p, store *db, const cases_study *stu
   fputs("</h1>\n", f);
   speeds_summary(f, p, db);
   speed_flags(f, db);
+  const char *caveat = phys_drive_caveat(study->options.drive);
+  if (caveat) {
+    fputs("<p class=caveat><b>Model caveat</b> &mdash; ", f);
+    esc(f, caveat);
+    fputs(" (summary.json: model_caveat).</p>\n", f);
+  }
   metadata(f, db);
   comparison(f, study, db, dir);
   summary(f, study, db, dir);
   mechanisms_html(f, study, db, esc);
   fputs("<h2>Permissible speeds</h2>\n<p class=note>The speed at which each method's peak force reaches the body "
         "area's transient limit (2 &times; the quasi-static limit of ISO/TS 15066 Table A.2), found by root "
-        "finding on simulated forces to 0.5 mm/s and never above the true crossing (where the model is exactly "
+        "finding on simulated forces to 0.5 mm/s and never above the crossing it brackets (the first one where "
+        "the force grows with the speed; see the model caveat of a stop drive) (where the model is exactly "
         "linear in the speed: passive drive, Kelvin&ndash;Voigt pads, no guide friction, in proportion from "
         "one simulated speed). &mdash;: none (hover for "
         "why); <span class=extrapolated>*</span>: above the study's fastest speed, found by simulating beyond "

@@ -17,6 +17,7 @@
 #include "explorer/io/json.h"
 #include "explorer/store/method.h"
 #include "explorer/study/layout.h"
+#include "physics/model.h"
 
 
 static cJSON *errors_json(const store_error_summary *e) {
@@ -205,6 +206,8 @@ static int write_summary(store *db, const cases_study *study, const sweep_plan *
   cJSON_AddStringToObject(root, "definitions",
                           "dx_rel = F_conv / F_free - 1, dx_abs = F_conv - F_free (seed Eqs. 6.6, 6.7), against "
                           "the free PFMD simulated; conservative: dx_abs >= 0");
+  const char *caveat = phys_drive_caveat(study->options.drive);
+  if (caveat) cJSON_AddStringToObject(root, "model_caveat", caveat);
   computed_payloads_json(study, root);
   int failed = speed_flags_json(db, root, msg, size) != 0;
   if (!failed && study->uncertainty) /* one configuration per sample: too many to list, results.sqlite has them */
