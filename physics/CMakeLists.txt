@@ -4,6 +4,7 @@ add_library(pfmd_physics STATIC
   trace.c
   device.c
   simulate.c
+  stop_phase.c
   conversion.c
   linearity.c
   robot_mass.c

@@ -12,11 +12,10 @@
 
 const char *phys_drive_caveat(phys_drive_mode drive) {
   if (drive != PHYS_DRIVE_STOP) return NULL;
-  return "stop drive: the model checks the force at one fixed phase of the controller's cycle, and where the "
-         "trip moves a cycle earlier the peak force steps down by about 5 % (13-23 N at the seed's Section 7), "
-         "so the force is not monotone in the speed: a permissible speed may lie up to about 5 % above the "
-         "first speed at which the force reaches the limit, and a real test, whose phase is random, scatters "
-         "as much";
+  return "stop drive: the stop trips at the worst phase of the controller's cycle (one cycle after a steady "
+         "threshold crossing), which a real test does not fix: a test trips up to one cycle earlier and then "
+         "measures a lower peak force as a rule, so the model's permissible speeds lean to the safe side of a "
+         "test's";
 }
 
 void phys_model_default(phys_model *m) {

@@ -53,7 +53,8 @@ typedef enum {
 typedef enum {
   PHYS_DRIVE_PASSIVE = 0,  /* no motor force after contact (the seed's simplified model)              */
   PHYS_DRIVE_STOP = 1      /* a cobot's force-monitoring stop: the drive's speed controller holds the speed;
-                              the contact force is compared with the threshold once every controller cycle;
+                              the contact force is compared with the threshold once every controller cycle,
+                              at the worst phase of the cycle (physics/stop_phase.h: the latest trip);
                               after the reaction time the controller ramps the speed down at the braking
                               deceleration and then holds still. The motor force on the drive (m_D, which
                               moves the link only through c_T) never exceeds drive_force_limit, so the drive
@@ -72,7 +73,8 @@ typedef struct {
   double force_threshold;     /* [N] contact force that trips the stop (drive STOP)                    */
   double reaction_time;       /* [s] from trip to the start of braking                                 */
   double brake_deceleration;  /* [m/s^2] of the drive's speed ramp while braking                      */
-  double controller_cycle;    /* [s] the threshold is checked at t = k x cycle after contact; 0: continuously */
+  double controller_cycle;    /* [s] the threshold is checked once a cycle, at an unknown phase: the model
+                                 trips at the worst one (stop_phase.h); 0: continuously, no delay       */
   double drive_force_limit;   /* [N] largest motor force at the contact point (joint torque limits over their
                                  lever arms): bounds holding the speed, braking and holding at rest      */
   /* pad */
@@ -173,10 +175,8 @@ typedef struct {
 void phys_model_default(phys_model *model);
 
 /* Words on what results of `drive` cannot be sure of, for every output that shows them; NULL when there is
- * nothing to say (the passive drive). The stop drive checks the force at fixed times k x cycle after contact
- * (one phase of the controller's cycle, which a real test does not fix): where the threshold crossing moves
- * past one of them the stop trips a cycle earlier and the peak force steps down (13-23 N, about 5 %, at the
- * seed's Section 7 between 300 and 530 mm/s), so the force is not monotone in the speed. */
+ * nothing to say (the passive drive). The stop drive trips at the worst phase of the controller's cycle
+ * (physics/stop_phase.h), which a real test does not fix: a test trips up to a cycle earlier. */
 const char *phys_drive_caveat(phys_drive_mode drive);
 
 /* Fills *options with the defaults (automatic step for an accuracy of 1e-3, at most 2e-3 s; the run goes

@@ -4,6 +4,8 @@
 #include <math.h>
 #include <stdio.h>
 
+#include "physics/stop_phase.h"
+
 /* Energy bookkeeping of a run (design.md §3: kinetic + elastic + dissipated = energy put in). */
 typedef struct {
   double input;        /* [J] initial kinetic energy + work of the drive so far */
@@ -15,13 +17,13 @@ typedef struct {
   double coupling;     /* [N/m] its coupling's stiffness (0 without one) */
 } energy_book;
 
-/* Drive logic of the stop mode: trip at a controller cycle, reaction, braking ramp, hold at rest. */
+/* Drive logic of the stop mode: trip (the worst phase of the controller's cycle), reaction, braking ramp,
+ * hold at rest. */
 typedef struct {
-  double trip_time;    /* [s] NAN until the contact force reached the threshold at a controller cycle */
-  double last_time;    /* [s] and contact force [N] at the previous step, to interpolate the force at a cycle */
+  double trip_time;    /* [s] NAN until the stop tripped */
+  double last_time;    /* [s] and contact force [N] at the previous step, to interpolate the force between */
   double last_force;
-  double origin;       /* [s] contact: the controller's cycles are at origin + k x cycle */
-  long cycle;          /* the next cycle k to check */
+  stop_phase phase;    /* with a controller cycle: the phases whose checks have not yet seen the threshold */
 } stop_drive;
 
 const char *phys_warning_name(unsigned bit) {
@@ -120,27 +122,13 @@ static double stop_distance(const phys_model *m, double tb, double t) {
   return v * tb + v * braking - 0.5 * a * braking * braking;
 }
 
-/* Compares the contact force with the threshold at every controller cycle in (last step, t]: the force at
- * a cycle is interpolated between the last two steps (`force` is the one at t). Without a cycle
- * (continuous monitoring) the trip is where the interpolated force crosses the threshold. */
+/* The trip in the step (last step, t], the force linear between the two (`force` is the one at t): with a
+ * controller cycle the worst phase's (physics/stop_phase.h: when the times at or above the threshold cover
+ * the whole cycle), without one (continuous monitoring) where the force first reaches the threshold. */
 static void check_trip(const phys_model *m, stop_drive *sd, double t, double force) {
-  double cycle = m->controller_cycle, span = t - sd->last_time;
-  if (!(cycle > 0)) {
-    if (force < m->force_threshold) return;
-    double w = (force > sd->last_force) ? (m->force_threshold - sd->last_force) / (force - sd->last_force) : 1.0;
-    sd->trip_time = sd->last_time + w * span;
-    return;
-  }
-  for (;;) {
-    double at = sd->origin + (double)sd->cycle * cycle;
-    if (at > t + 1e-9 * cycle) return;
-    double w = span > 0 ? (at - sd->last_time) / span : 1.0;
-    if (sd->last_force + w * (force - sd->last_force) >= m->force_threshold) {
-      sd->trip_time = at;
-      return;
-    }
-    sd->cycle++;
-  }
+  double a, b;
+  if (!stop_phase_above(sd->last_time, sd->last_force, t, force, m->force_threshold, &a, &b)) return;
+  sd->trip_time = m->controller_cycle > 0 ? stop_phase_cover(&sd->phase, a, b) : a;
 }
 
 /* The stop drive's target velocity for the step [t, t + dt]: the speed ramp's mean over the step, so that
@@ -248,13 +236,14 @@ static phys_status run_steps(phys_world *w, const phys_model *m, const phys_opti
                              phys_result *r, char *msg, size_t size) {
   run_state rs = {
       .book = {.input = 0.5 * phys_model_robot_mass(m) * m->speed * m->speed},
-      .sd = {.trip_time = NAN, .last_time = o->approach_time, .origin = o->approach_time},
+      .sd = {.trip_time = NAN, .last_time = o->approach_time},
       .after_peak = after_peak,
       .separated_at = NAN,
       /* A light bumper can leave the pad and come back; apart for a whole bumper-on-spring period, it won't. */
       .apart_long = 2 * M_PI * sqrt(m->bumper_mass / m->spring_stiffness),
       .bounded = m->drive == PHYS_DRIVE_PASSIVE && m->gravity == 0,
   };
+  if (m->controller_cycle > 0) stop_phase_init(&rs.sd.phase, m->controller_cycle, o->approach_time);
   book_bodies(m, &rs.book);
   phys_state pre, post;
   phys_world_state(w, &pre);

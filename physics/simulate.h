@@ -35,8 +35,9 @@ typedef struct {
   double dt;                     /* [s] the step used */
   long steps;                    /* Bullet steps taken (the approach before contact takes none)          */
   double end_time;               /* [s] time of the trace's last sample                                 */
-  double trip_time;              /* [s] drive STOP: the controller cycle at which the stop tripped; NAN
-                                    when it did not (or the drive is passive)                            */
+  double trip_time;              /* [s] drive STOP: when the stop tripped (the worst phase of the
+                                    controller's cycle, stop_phase.h); NAN when it did not (or the drive
+                                    is passive)                                                           */
   unsigned warnings;             /* PHYS_WARN_* bits */
 } phys_result;
 

@@ -35,6 +35,11 @@ target_include_directories(test_physics PRIVATE ${CMOCKA_INCLUDE_DIR})
 target_link_libraries(test_physics PRIVATE pfmd_test_reference pfmd_physics ${CMOCKA_LIBRARIES} ${MATH_LIBRARY})
 add_test(NAME physics COMMAND test_physics)
 # issue 16's mechanisms: progressive and tabulated pads, a structured PFMD, the cobot's stop drive
+add_executable(test_stop_phase test_stop_phase.c)
+target_include_directories(test_stop_phase PRIVATE ${CMOCKA_INCLUDE_DIR})
+target_link_libraries(test_stop_phase PRIVATE pfmd_physics ${CMOCKA_LIBRARIES} ${MATH_LIBRARY})
+add_test(NAME stop_phase COMMAND test_stop_phase)
+
 add_executable(test_mechanisms test_mechanisms.c)
 target_include_directories(test_mechanisms PRIVATE ${CMOCKA_INCLUDE_DIR})
 target_link_libraries(test_mechanisms PRIVATE pfmd_test_reference pfmd_physics ${CMOCKA_LIBRARIES} ${MATH_LIBRARY})

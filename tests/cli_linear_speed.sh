@@ -34,10 +34,10 @@ for drive in passive stop; do
   check "the $drive sweep runs" "[[ $? -eq 0 ]]"
 done
 counts() { sed -nE 's/^([0-9]+) scenarios .*, ([0-9]+) simulations in all.*/\1 \2/p' "$tmp/$1.out"; }
-# the stop drive's force is not monotone in the speed (the controller's fixed phase): every output says so
+# the stop drive trips at the worst phase of the controller's cycle: every output says what that means
 check "stop drive: the caveat in stdout and summary.json (report.html: cli_report.sh)" \
-  "grep -q '^caveat: stop drive: .*not monotone in the speed' '$tmp/stop.out' &&
-   python3 -c \"import json,sys; sys.exit(0 if 'not monotone' in json.load(open('$tmp/stop/summary.json'))['model_caveat'] else 1)\""
+  "grep -q '^caveat: stop drive: the stop trips at the worst phase' '$tmp/stop.out' &&
+   python3 -c \"import json,sys; sys.exit(0 if 'worst phase' in json.load(open('$tmp/stop/summary.json'))['model_caveat'] else 1)\""
 check "passive drive: no caveat" \
   "! grep -q '^caveat:' '$tmp/passive.out' && python3 -c \"import json,sys; sys.exit('model_caveat' in json.load(open('$tmp/passive/summary.json')))\""
 read -r scenarios simulations < <(counts passive)

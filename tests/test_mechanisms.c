@@ -342,8 +342,9 @@ static void stop_robot(phys_model *m, double force_limit) {
   m->drive_force_limit = force_limit;
 }
 
-/* The trip is at the first controller cycle (from contact) at which the contact force has reached the
- * threshold, the force taken from the independent reference. */
+/* The trip is at the worst phase of the controller's cycle: for a force that rises steadily through the
+ * threshold, one whole cycle after the crossing, the crossing taken from the independent reference's pad
+ * force (which finds its own worst phase on 4000 phases of the cycle). */
 static void test_stop_trip_at_cycle(void **state) {
   (void)state;
   for (int variant = 0; variant < 2; variant++) {
@@ -361,21 +362,42 @@ static void test_stop_trip_at_cycle(void **state) {
     phys_trace load = {0}, pad = {0};
     ref_result rr;
     assert_int_equal(ref_rk4_simulate(&m, &ro, &load, NULL, &pad, &rr), 0);
-    double expected = NAN;
-    for (int k = 0; k < 1000 && isnan(expected); k++) {
-      double t = o.approach_time + k * m.controller_cycle;
-      if (phys_trace_at(&pad, t) >= m.force_threshold) expected = t;
-    }
+    double expected = NAN; /* the reference's crossing, interpolated between its samples, plus a cycle */
+    for (size_t i = 1; i < pad.n && isnan(expected); i++)
+      if (pad.force[i] >= m.force_threshold && pad.force[i - 1] < m.force_threshold)
+        expected = pad.time[i - 1] + (m.force_threshold - pad.force[i - 1]) / (pad.force[i] - pad.force[i - 1]) *
+                                         (pad.time[i] - pad.time[i - 1]) + m.controller_cycle;
     print_message("cycle %.0f ms, threshold %.0f N: trip at %.4f ms after contact (reference %.4f ms, its own %.4f ms)\n",
                   1e3 * m.controller_cycle, m.force_threshold, 1e3 * (r.trip_time - o.approach_time),
                   1e3 * (expected - o.approach_time), 1e3 * (rr.trip_time - o.approach_time));
-    assert_true(fabs(r.trip_time - expected) < 1e-9 && fabs(rr.trip_time - expected) < 1e-9);
-    double cycles = (r.trip_time - o.approach_time) / m.controller_cycle;
-    assert_true(fabs(cycles - round(cycles)) < 1e-6);
+    assert_true(fabs(r.trip_time - expected) < 2e-6 && fabs(rr.trip_time - expected) < 2e-6);
     phys_trace_free(&load);
     phys_trace_free(&pad);
     phys_result_free(&r);
   }
+}
+
+/* The peak force over the impact speed has no steps: with the trip at one fixed phase of the cycle it fell
+ * by several per cent wherever the crossing passed a check (the stop a cycle earlier); at the worst phase
+ * the trip moves with the crossing. 0.2 to 0.5 m/s in 2 mm/s, the stop robot on the 25 N/mm spring. */
+static void test_stop_no_sawtooth(void **state) {
+  (void)state;
+  phys_options o;
+  phys_options_default(&o);
+  double previous = 0, worst_drop = 0;
+  for (int k = 0; k <= 150; k++) {
+    phys_model m;
+    stop_robot(&m, 400);
+    m.speed = 0.2 + 2e-3 * k;
+    phys_result r = {0};
+    simulate(&m, &o, &r);
+    double peak = r.features.peak_force;
+    if (k) worst_drop = fmax(worst_drop, (previous - peak) / previous);
+    previous = peak;
+    phys_result_free(&r);
+  }
+  print_message("stop drive, 0.2-0.5 m/s: the largest fall of the peak from one speed to the next %.2e\n", worst_drop);
+  assert_true(worst_drop < 1e-3);
 }
 
 /* Braking through c_T with a torque-limited drive against the reference. A drive too weak to hold the
@@ -449,6 +471,7 @@ int main(void) {
       cmocka_unit_test(test_structured_against_reference),
       cmocka_unit_test(test_static_friction),
       cmocka_unit_test(test_stop_trip_at_cycle),
+      cmocka_unit_test(test_stop_no_sawtooth),
       cmocka_unit_test(test_stop_drive_torque_limited),
       cmocka_unit_test(test_energy_books),
   };

@@ -274,9 +274,7 @@ void scenario_speeds_key(const cases_combination *c, const char *config_key, cha
   const cases_campaign *cp = c->campaign;
   store_hash h;
   store_hash_init(&h);
-  /* the search's method is part of the identity: a store keeps no speed found another way (2: the
-   * proportional crossing where the model is linear in v, explorer/sweep/speed_search.h) */
-  store_hash_add_text(&h, "pfmd-explorer permissible speeds 2\n");
+  store_hash_add_text(&h, "pfmd-explorer permissible speeds\n");
   hash_text(&h, "configuration", config_key);
   hash_number(&h, "transient_force_limit_N", cases_transient_force_limit(c->body_area));
   hash_number(&h, "iso_spring_stiffness_N_per_m", c->body_area->region ? c->body_area->region->spring_stiffness : NAN);

@@ -27,7 +27,7 @@
 /* The version of the physics a stored result was computed with, defined once: raise it with every change
  * to physics/ (model, integration, trace analysis, device recording), to the conversion or to the
  * permissible-speed search that changes a number, so that results of the old program are not reused. */
-#define SCENARIO_PHYSICS_VERSION 1
+#define SCENARIO_PHYSICS_VERSION 2 /* 2: the speed search's linear-in-v shortcut; the stop's worst-phase trip */
 
 /* A scenario, configuration or permissible-speed key: 64 hex digits and the NUL. */
 #define SCENARIO_KEY_SIZE STORE_HASH_HEX_SIZE
@@ -94,7 +94,7 @@ void scenario_key(const char *config_key, double speed, char key[SCENARIO_KEY_SI
 
 /* Writes the identity of the permissible speeds of combination c (configuration `config_key`) into key:
  * the configuration, the body area's transient force limit, ISO/TS 15066 Annex A's K (Table A.3), the
- * robot's moving mass and payload, the campaign's speeds and the version of the search's method. */
+ * robot's moving mass and payload, and the campaign's speeds. */
 void scenario_speeds_key(const cases_combination *c, const char *config_key, char key[SCENARIO_KEY_SIZE]);
 
 /* Writes the readable label of combination c: "UR10e|10.2 kg|KOLROBOT|area 8|free 17.1 kg". */

@@ -7,6 +7,10 @@
 /* State vector: positions and velocities of drive, link, bumper, carrier, then the dissipated energy. */
 enum { XD = 0, VD, XL, VL, XB, VB, XC, VC, XF, VF, DISS, NSTATE };
 
+/* Phases of the controller's cycle the reference tells apart (a bin each, its centre checked): the worst
+ * phase's trip to T / REF_PHASE_BINS (0.5 us at 2 ms). */
+#define REF_PHASE_BINS 4000
+
 typedef struct {
   const phys_model *m;
   int rigid;            /* drive_mass == 0: one robot body (the link) */
@@ -19,6 +23,8 @@ typedef struct {
   double friction;      /* [N], 0 when omitted */
   double friction_speed;
   double trip_time;     /* NaN until the threshold trips */
+  unsigned char seen[REF_PHASE_BINS]; /* drive STOP with a cycle: the phases whose check has seen the threshold */
+  int unseen;           /* how many have not */
   double lag_sign;      /* drive STOP, lagging: the sign of v - profile while it lags */
 } ref_ctx;
 
@@ -223,20 +229,31 @@ static double trip_force(const ref_ctx *c, const ref_options *o, const double *y
   return pad_law(c->m, y[XL] - y[XB], y[VL] - y[VB], &fel);
 }
 
-/* The threshold checked at the controller's cycles (from contact, at o->gap / speed) within (t_prev, t],
- * with the force interpolated between the step's ends; continuously without a cycle. */
+/* The trip within (t_prev, t], the force interpolated between the step's ends: continuously without a
+ * cycle; with one at the worst phase of the cycle (the phase is unknown): a check at phase x (times
+ * contact + x + k T) has seen the threshold once one of its times fell where the force was at or above it,
+ * and the stop trips when the last phase has - counted here on REF_PHASE_BINS phases, independently of
+ * physics/stop_phase.c's exact intervals. */
 static void check_trip(ref_ctx *c, const ref_options *o, double t_prev, double f_prev, double t, double f) {
   const phys_model *m = c->m;
-  double cycle = m->controller_cycle, contact = o->gap / m->speed;
+  double thr = m->force_threshold, cycle = m->controller_cycle, contact = o->gap / m->speed;
+  if (f < thr && f_prev < thr) return;
+  double cross = f_prev == f ? t_prev : t_prev + (thr - f_prev) / (f - f_prev) * (t - t_prev);
+  double a = f_prev >= thr ? t_prev : cross, b = f >= thr ? t : cross;
   if (!(cycle > 0.0)) {
-    if (f >= m->force_threshold)
-      c->trip_time = t_prev + ((f > f_prev) ? (m->force_threshold - f_prev) / (f - f_prev) : 1.0) * (t - t_prev);
+    c->trip_time = a;
     return;
   }
-  double k = ceil((t_prev - contact) / cycle - 1e-9);
-  for (double at = contact + k * cycle; at <= t + 1e-12; k += 1.0, at = contact + k * cycle) {
-    if (at <= t_prev - 1e-12) continue;
-    if (f_prev + (at - t_prev) / (t - t_prev) * (f - f_prev) >= m->force_threshold) {
+  double width = cycle / REF_PHASE_BINS;
+  for (long k = (long)floor((a - contact) / width - 0.5); ; k++) { /* bin centres contact + (k + 1/2) width */
+    double at = contact + ((double)k + 0.5) * width;
+    if (at > b) break;
+    if (at < a) continue;
+    long bin = k % REF_PHASE_BINS;
+    if (bin < 0) bin += REF_PHASE_BINS;
+    if (c->seen[bin]) continue;
+    c->seen[bin] = 1;
+    if (--c->unseen == 0) {
       c->trip_time = at;
       return;
     }
@@ -262,7 +279,7 @@ int ref_rk4_simulate(const phys_model *model, const ref_options *o, phys_trace *
   if (!(model->link_mass > 0.0) || !(model->bumper_mass > 0.0) || !(model->spring_stiffness > 0.0) ||
       !(model->drive_mass >= 0.0))
     return -1;
-  ref_ctx c;
+  ref_ctx c = {0};
   c.m = model;
   c.rigid = model->drive_mass <= 0.0;
   c.free_base = model->free_mass > 0.0;
@@ -277,6 +294,7 @@ int ref_rk4_simulate(const phys_model *model, const ref_options *o, phys_trace *
   c.friction = model->guide_friction;
   c.friction_speed = o->friction_speed;
   c.trip_time = NAN;
+  c.unseen = REF_PHASE_BINS;
   if (c.free_base && !(c.carrier_mass > 0.0)) return -1;
 
   phys_trace_clear(load_cell);

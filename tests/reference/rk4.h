@@ -19,7 +19,8 @@
  * stiffness and damping; the load cell then reads c_S (x_B - x_F). Static friction is not modelled.
  *
  * Drive STOP is a torque-limited servo on the drive body (the single body of a rigid robot): it follows a
- * speed profile (the model's speed; after the trip at a controller cycle and reaction_time a ramp down at
+ * speed profile (the model's speed; after the trip - at the worst phase of the controller's cycle: when
+ * the times at or above the threshold cover the whole cycle - and reaction_time a ramp down at
  * brake_deceleration; then rest) with the force that keeps the body on it, while that stays within
  * drive_force_limit; beyond, it pushes with the limit towards the profile until the body is back at the
  * profile's speed. The energy balance is not computed in STOP mode.
