@@ -29,7 +29,9 @@
 #   (m_R = M/2 + m_L); see each robot's `moving_mass_basis`.
 #
 # - stop_drive: the force-monitoring safety stop as the model's `drive: stop` runs it (physics/model.h,
-#   PHYS_DRIVE_STOP): the contact force is compared with force_threshold_N once every controller cycle;
+#   PHYS_DRIVE_STOP): the contact force is compared with force_threshold_N once every controller cycle, at
+#   a phase a test does not fix, so the model trips at the worst one (physics/stop_phase.h: one cycle after
+#   a steady crossing; a transient above the threshold shorter than a cycle trips nothing alone);
 #   after the reaction time the speed controller ramps the speed down at the braking deceleration and then
 #   holds still; the motors' force at the contact point never exceeds drive_force_limit_N, so the drive
 #   lags the ramp (and gives way at rest) when the contact pushes harder. Each robot's `basis:` says where
@@ -64,12 +66,13 @@ robots:
       11.2 kg also counts the fixed base, which does not move
     stop_drive:
       controller_cycle_ms: 2              # 500 Hz: the e-Series controller's real-time cycle
-      reaction_time_ms: 9                # calibrated in its band, see basis
+      reaction_time_ms: 8                # calibrated in its band, see basis
       brake_deceleration_m_per_s2: 17.5      # calibrated in its band, see basis
       drive_force_limit_N: 177            # elbow: 28 N m over 0.158 m, see basis
       basis: >-
         cycle: UR e-Series controllers run their control and safety loop at 500 Hz (RTDE, real-time
-        interface). Reaction: 9 ms and braking: 17.5 m/s^2 at the tool, calibrated within their plausible
+        interface). Reaction: 8 ms (after the worst phase's trip, one cycle after a steady crossing) and
+        braking: 17.5 m/s^2 at the tool, calibrated within their plausible
         bands (reaction 2-250 ms: one to a few cycles of filtering of the force estimate, UR's CB3 manual
         gives 250 ms as the worst-case detection time of its TCP force limit; braking 2-20 m/s^2: a stop
         ramp of 0.1-0.3 s from the test speeds) against the seed's measured Section 7 and test plan with
@@ -150,12 +153,13 @@ robots:
       33.5 kg also counts the fixed base, which does not move
     stop_drive:
       controller_cycle_ms: 2              # 500 Hz: the e-Series controller's real-time cycle
-      reaction_time_ms: 9                # calibrated in its band, see basis
+      reaction_time_ms: 8                # calibrated in its band, see basis
       brake_deceleration_m_per_s2: 17.5      # calibrated in its band, see basis
       drive_force_limit_N: 366            # elbow: 150 N m over 0.41 m, see basis
       basis: >-
         cycle: UR e-Series controllers run their control and safety loop at 500 Hz (RTDE, real-time
-        interface). Reaction: 9 ms and braking: 17.5 m/s^2 at the tool, calibrated within their plausible
+        interface). Reaction: 8 ms (after the worst phase's trip, one cycle after a steady crossing) and
+        braking: 17.5 m/s^2 at the tool, calibrated within their plausible
         bands (reaction 2-250 ms: one to a few cycles of filtering of the force estimate, UR's CB3 manual
         gives 250 ms as the worst-case detection time of its TCP force limit; braking 2-20 m/s^2: a stop
         ramp of 0.1-0.3 s from the test speeds) against the seed's measured Section 7 and test plan with
@@ -262,12 +266,12 @@ robots:
       Doosan publishes no M0607 data
     stop_drive:
       controller_cycle_ms: 1              # 1 kHz: Doosan's real-time control cycle
-      reaction_time_ms: 9                # calibrated in its band, see basis
+      reaction_time_ms: 8                # calibrated in its band, see basis
       brake_deceleration_m_per_s2: 17.5      # calibrated in its band, see basis
       drive_force_limit_N: 220            # ASSUMED, scaled from the UR10e, see basis
       basis: >-
         cycle: Doosan's controllers run real-time control at 1 kHz. Reaction and braking: as calibrated for
-        the UR robots (9 ms, plausible 2-250 ms; 17.5 m/s^2, plausible 2-20 m/s^2; no M0607 target of its
+        the UR robots (8 ms, plausible 2-250 ms; 17.5 m/s^2, plausible 2-20 m/s^2; no M0607 target of its
         own). Force limit: no joint
         torque ratings of the M0607 are public here; the UR10e's 366 N scaled by payload x reach (torque
         demand, 6 kg x 0.9 m vs 10 kg x 1.3 m) over reach (lever arms): 366 x 0.415 / 0.69 = 220 N,

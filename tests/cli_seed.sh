@@ -36,13 +36,14 @@ passed = failed = 0
 
 # The reproduced values, as recorded in cases/calibration/README.md ("seed vs pfmd-explorer"). Issue 16
 # moved them on purpose: the mechanisms of the seed's set-up (stop drive with the Table 3 thresholds in
-# (b) and (c), the structured free body, the guides' friction) calibrated within their plausible bands.
+# (b) and (c), the structured free body, the guides' friction) calibrated within their plausible bands;
+# then the stop's trip at the worst phase of the controller's cycle (reaction 9 -> 8 ms) moved (b) and (c) a little.
 FIG2_FIXED, FIG2_FREE7, FIG2_FREE18 = 225.47, 531.57, 404.92          # mm/s (issue 9: 220.81, 489.77, 358.55)
 FIG2_CONV7, FIG2_CONV18 = 491.48, 353.56                             # mm/s (issue 9: 485.55, 348.41)
 FIG2_GAIN_FREE, FIG2_GAIN_CONV = 0.7959, 0.5681                      # seed: 0.76, 0.74 (issue 9: 0.6238, 0.5779)
-S7_FIXED, S7_FREE, S7_CONV, S7_TRI = 335.47, 564.92, 540.10, 499.35  # seed: 340, 553, 544, 535 mm/s
-PLAN_P_REL, PLAN_P_ABS, PLAN_P_SHARE = 0.1035, 14.87, 0.8175         # seed: 0.13, 12 N, 0.90 (issue 9: -0.0006, 2.00, 0.431)
-PLAN_T_REL, PLAN_T_ABS, PLAN_T_SHARE = 0.1692, 26.37, 0.9058         # seed: 0.15, 13 N, - (issue 9: 0.0835, 15.11, 0.980)
+S7_FIXED, S7_FREE, S7_CONV, S7_TRI = 335.06, 565.55, 537.54, 501.81  # seed: 340, 553, 544, 535 mm/s (fixed-phase trip: 335.47, 564.92, 540.10, 499.35)
+PLAN_P_REL, PLAN_P_ABS, PLAN_P_SHARE = 0.1063, 14.97, 0.8133         # seed: 0.13, 12 N, 0.90 (issue 9: -0.0006, 2.00, 0.431)
+PLAN_T_REL, PLAN_T_ABS, PLAN_T_SHARE = 0.1711, 26.45, 0.9067         # seed: 0.15, 13 N, - (issue 9: 0.0835, 15.11, 0.980)
 
 
 def check(name, ok, detail=""):
@@ -172,8 +173,8 @@ try:
     check("report.html: the table 'seed vs pfmd-explorer' with one row per figure",
           table.count("<tr>") == 14 and table.count(">within<") + table.count(">outside<") == 13)
     check("report.html: the §7 fixed speed as computed", ("%.1f mm/s" % fixed7) in table)
-    check("report.html and summary.json: the stop drive's caveat (the force not monotone in the speed)",
-          "<b>Model caveat</b>" in html and "not monotone" in s.get("model_caveat", ""))
+    check("report.html and summary.json: the stop drive's caveat (the worst phase of the controller's cycle)",
+          "<b>Model caveat</b>" in html and "worst phase" in s.get("model_caveat", ""))
     within = sum(r["result"] == "within" for r in s["seed_comparison"])
     check("seed_comparison: 9 of 13 published figures within tolerance (README.md)", within == 9, str(within))
 except (KeyError, NameError, TypeError) as e:

@@ -57,10 +57,11 @@ edited() {
   check "$name: results as a fresh run's" 'cmp -s "$tmp/e_$name/results.csv" "$tmp/f_$name/results.csv"'
 }
 edited drive 's/drive: passive/drive: stop/'
-# the calibrated stop (issue 16: 9 ms, 17.5 m/s^2 at the 100 N threshold) pushes a little before it
-# brakes, so the fixed force is higher than passive (344.0 mm/s); was 233.3 with issue 9's 10 ms, 5 m/s^2
-check "drive: stop gives a lower fixed speed than passive (344.0 -> 335.5 mm/s, the UR10e's cobot stop)" \
-  '[[ $(grep ",fixed," "$tmp/e_drive/permissible_speeds.csv" | cut -d, -f7 | cut -c1-5) == 335.4 ]]'
+# the calibrated stop (issue 16: 8 ms, 17.5 m/s^2 at the 100 N threshold, the trip at the worst phase of
+# the controller's cycle) pushes a little before it brakes, so the fixed force is higher than passive
+# (344.0 mm/s); was 335.4 with the trip at one fixed phase and 9 ms, 233.3 with issue 9's 10 ms, 5 m/s^2
+check "drive: stop gives a lower fixed speed than passive (344.0 -> 335.1 mm/s, the UR10e's cobot stop)" \
+  '[[ $(grep ",fixed," "$tmp/e_drive/permissible_speeds.csv" | cut -d, -f7 | cut -c1-5) == 335.0 ]]'
 edited onset 's/drive: passive/onset_fraction: 0.02/'
 edited trace 's/drive: passive/trace: device/'
 edited dt 's/drive: passive/dt_s: 0.000002/'

@@ -244,13 +244,22 @@ def table(fig):
     return "\n".join(rows)
 
 
+def _scratch_ignore(folder, names):
+    """What a scratch copy leaves out: the traces, and every study but the seed's three, which a trial's
+    mechanisms could make invalid (a what-if study varying the stiffness of a pad a variant makes
+    Hunt-Crossley) while the loader checks every study of the folder."""
+    if os.path.basename(folder) == "studies":
+        return [n for n in names if n.endswith(".yaml") and not n.startswith("seed_")]
+    return [n for n in names if n == "traces"]
+
+
 class Trial:
     """A scratch copy of cases/ to write trial parameters into."""
 
     def __init__(self, cases):
         self.dir = tempfile.mkdtemp(prefix="pfmd_calib_")
         self.cases = os.path.join(self.dir, "cases")
-        shutil.copytree(cases, self.cases, ignore=shutil.ignore_patterns("traces"))
+        shutil.copytree(cases, self.cases, ignore=_scratch_ignore)
         with open(os.path.join(self.cases, "robots.yaml")) as f:
             self.robots = f.read()
         with open(os.path.join(self.cases, "materials.yaml")) as f:

@@ -264,6 +264,6 @@ def write_table(path, study, study_hash, cases_hash, physics_version, rows):
 # The chosen values (README.md, Recalibration): what `write-mechanisms` writes and `ablation` starts from.
 CHOSEN_ROBOT = [5.29, 12.93, 245.6, 913.6, 131.6]
 CHOSEN = {"front_kg": 1.0, "coupling_N_per_mm": 180.0, "coupling_damping_N_s_per_m": 20.0, "mount_kg": 20.0,
-          "mount_N_per_mm": 2000.0, "mount_damping_N_s_per_m": 200.0, "reaction_ms": 9.0, "brake_m_s2": 17.5,
+          "mount_N_per_mm": 2000.0, "mount_damping_N_s_per_m": 200.0, "reaction_ms": 8.0, "brake_m_s2": 17.5,
           "guide_static_N": 2.0, "guide_sliding_N": 0.5}
 CHOSEN_ON = {"structure": True, "mount": True, "drive": "stop", "pads": "", "friction": True}

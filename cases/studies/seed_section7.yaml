@@ -9,11 +9,11 @@
 # Device: KOLROBOT, whose carrier masses (6, 12, 17, 22 kg, devices.yaml) include the 17 kg class; the
 # study sets the free mass to the seed's 17.1 kg.
 # Drive: stop, as the experiments ran: the robot's force-monitoring safety stop at the UR10e's 100 N
-# threshold (seed Table 3; robots.yaml `stop_drive:`, its 9 ms reaction and 17.5 m/s^2 braking calibrated
+# threshold (seed Table 3; robots.yaml `stop_drive:`, its 8 ms reaction and 17.5 m/s^2 braking calibrated
 # within their plausible bands against this study and the test plan at once). The free PFMD is the seed's
 # set-up (§4) with structure (devices.yaml: a 1 kg front on 180 N/mm, the fixed PFMD's 20 kg mount on
-# 2000 N/mm). With them: fixed 335.5 mm/s (-1.3 %), free 564.9 (+2.2 %), converted 540.1 (-0.7 %); the
-# triangle 499.4 (-6.7 %) stays out of reach (calibration Finding 2). The seed's simplified model (`drive:
+# 2000 N/mm). With them: fixed 335.1 mm/s (-1.5 %), free 565.6 (+2.3 %), converted 537.5 (-1.2 %); the
+# triangle 501.8 (-6.2 %) stays out of reach (calibration Finding 2). The seed's simplified model (`drive:
 # passive`, rigid carrier) gives 341.5 / 556.2 / 554.8 / 515.4 mm/s (cases/calibration/README.md).
 # Trace: device. The seed's numbers are measured; the study analyses the trace as the KOLROBOT records
 # it (10 kHz, 0...1000 N, no saturation below 650 mm/s here). Against the simulation's trace it moves the
