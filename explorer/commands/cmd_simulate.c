@@ -90,7 +90,7 @@ static const sim_option sim_options[O_COUNT] = {
     [O_FORCE_THRESHOLD] = {MODEL(MOPT_FORCE_THRESHOLD), "Drive", "FORCE", NULL,
                            "contact force that trips the stop (--drive stop)"},
     [O_CONTROLLER_CYCLE] = {MODEL(MOPT_CONTROLLER_CYCLE), "Drive", "TIME", NULL,
-                            "the force is checked once a cycle; 0: continuously (--drive stop)"},
+                            "the force is checked once a cycle, at the worst phase; 0: continuously (--drive stop)"},
     [O_REACTION_TIME] = {MODEL(MOPT_REACTION_TIME), "Drive", "TIME", NULL,
                          "from trip to the start of braking (--drive stop)"},
     [O_BRAKE_DECELERATION] = {MODEL(MOPT_BRAKE_DECELERATION), "Drive", "ACC", NULL,
@@ -571,7 +571,7 @@ static void print_scenario(const sim_setup *s) {
          pad_law_name(m->pad_law));
   if (m->drive == PHYS_DRIVE_STOP) {
     char cycle[48] = "continuously";
-    if (m->controller_cycle > 0) snprintf(cycle, sizeof cycle, "every %g ms", m->controller_cycle * 1e3);
+    if (m->controller_cycle > 0) snprintf(cycle, sizeof cycle, "every %g ms (worst phase)", m->controller_cycle * 1e3);
     printf("Stop: %g N checked %s, reaction %g ms, braking %g m/s^2, drive force limit %g N.\n", m->force_threshold,
            cycle, m->reaction_time * 1e3, m->brake_deceleration, m->drive_force_limit);
   }
