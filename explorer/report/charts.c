@@ -105,34 +105,34 @@ static void setup_name(const cases_combination *c, char *out, size_t size) {
   snprintf(out, size, "%s_%gkg_%s_area%d%s", robot, c->payload->mass, device, c->body_area->id, vary);
 }
 
-void charts_force_speed_name(const cases_combination *c, char name[CHARTS_NAME_SIZE]) {
+/* "PREFIX_SETUP[SUFFIX].png": a chart file of c's set-up. */
+static void setup_file(const char *prefix, const cases_combination *c, const char *suffix,
+                       char name[CHARTS_NAME_SIZE]) {
   char setup[SETUP_SIZE];
   setup_name(c, setup, sizeof setup);
-  snprintf(name, CHARTS_NAME_SIZE, "force_speed_%s_free%gkg.png", setup, c->free_mass);
+  snprintf(name, CHARTS_NAME_SIZE, "%s_%s%s.png", prefix, setup, suffix);
+}
+
+void charts_force_speed_name(const cases_combination *c, char name[CHARTS_NAME_SIZE]) {
+  char free_mass[32];
+  snprintf(free_mass, sizeof free_mass, "_free%gkg", c->free_mass);
+  setup_file("force_speed", c, free_mass, name);
 }
 
 void charts_overview_name(const cases_combination *c, char name[CHARTS_NAME_SIZE]) {
-  char setup[SETUP_SIZE];
-  setup_name(c, setup, sizeof setup);
-  snprintf(name, CHARTS_NAME_SIZE, "force_speed_%s.png", setup);
+  setup_file("force_speed", c, "", name);
 }
 
 void charts_map_name(const cases_combination *c, char name[CHARTS_NAME_SIZE]) {
-  char setup[SETUP_SIZE];
-  setup_name(c, setup, sizeof setup);
-  snprintf(name, CHARTS_NAME_SIZE, "conservativeness_%s.png", setup);
+  setup_file("conservativeness", c, "", name);
 }
 
 void charts_p_map_name(const cases_combination *c, char name[CHARTS_NAME_SIZE]) {
-  char setup[SETUP_SIZE];
-  setup_name(c, setup, sizeof setup);
-  snprintf(name, CHARTS_NAME_SIZE, "p_conservative_%s.png", setup);
+  setup_file("p_conservative", c, "", name);
 }
 
 void charts_sobol_name(const cases_combination *c, char name[CHARTS_NAME_SIZE]) {
-  char setup[SETUP_SIZE];
-  setup_name(c, setup, sizeof setup);
-  snprintf(name, CHARTS_NAME_SIZE, "sobol_%s.png", setup);
+  setup_file("sobol", c, "", name);
 }
 
 vis_axes *charts_axes(vis_figure *fig, int row, int col, const char *title, const char *x, const char *y) {

@@ -516,10 +516,9 @@ static void body(FILE *f, const sweep_plan *p, store *db, const cases_study *stu
   mechanisms_html(f, study, db, esc);
   fputs("<h2>Permissible speeds</h2>\n<p class=note>The speed at which each method's peak force reaches the body "
         "area's transient limit (2 &times; the quasi-static limit of ISO/TS 15066 Table A.2), found by root "
-        "finding on simulated forces to 0.5 mm/s and never above the crossing it brackets (the first one where "
-        "the force grows with the speed; see the model caveat of a stop drive) (where the model is exactly "
-        "linear in the speed: passive drive, Kelvin&ndash;Voigt pads, no guide friction, in proportion from "
-        "one simulated speed). &mdash;: none (hover for "
+        "finding on simulated forces to 0.5 mm/s and never above the crossing it brackets, the first as the "
+        "force grows with the speed; where the model is exactly linear in the speed (passive drive, "
+        "Kelvin&ndash;Voigt pads, no guide friction), in proportion from one simulated speed. &mdash;: none (hover for "
         "why); <span class=extrapolated>*</span>: above the study's fastest speed, found by simulating beyond "
         "it or, for a model linear in the speed, in proportion (beyond the charts' data; permissible_speeds.csv: extrapolated = yes); "
         "<span class=notconservative>&dagger;</span>: a converted speed above the free PFMD's, so the "
